@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+project(gcs_core VERSION 0.1.0 LANGUAGES CXX)
+find_package(spot_common REQUIRED)
+spot_package()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Threads REQUIRED)
+
+add_library(gcs_core SHARED
+  src/polytope.cc
+  src/graph_of_convex_sets.cc
+  src/lp.cc
+  src/perspective_program.cc
+  src/rounding.cc
+  src/restriction.cc
+  src/preprocessing.cc
+  src/shortest_path.cc)
+target_include_directories(gcs_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(gcs_core PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::CLP PkgConfig::CBC PkgConfig::IPOPT Threads::Threads)
+target_compile_features(gcs_core PUBLIC cxx_std_17)
+
+spot_install_package(TARGETS gcs_core DEPENDENCIES "Eigen3 3.3 NO_MODULE")
+
+if(BUILD_TESTING)
+  enable_testing()
+  spot_add_gtest(gcs_core_test
+    SOURCES test/polytope_test.cc test/shortest_path_test.cc test/random_graph_test.cc
+    LIBS gcs_core)
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(gcs_core_bench bench/gcs_core_bench.cc)
+  target_link_libraries(gcs_core_bench PRIVATE gcs_core benchmark::benchmark)
+  install(TARGETS gcs_core_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// @brief Options of SolveShortestPath, a plain struct with a documented default on every field.
+
+#include <cstdint>
+#include <limits>
+
+namespace gcs {
+
+/// How the shortest path is found.
+enum class SolveMode {
+  /// Convex relaxation, randomized rounding, convex restriction of each candidate path (the best
+  /// wins). The relaxation's value is kept as a certified lower bound.
+  kRelaxation,
+  /// The exact mixed-integer program (binary flows) solved by branch and bound with Cbc; with
+  /// norm costs, an outer-approximation loop around it. Reports incumbent and bound.
+  kExact,
+};
+
+struct SolveOptions {
+  SolveMode mode = SolveMode::kRelaxation;  ///< default: relaxation + rounding
+  /// Remove edges that no simple s-t path can use (the two-flow LP test, Appendix A.2 of
+  /// arXiv 2205.04422). Default off: it costs one LP per edge.
+  bool preprocessing = false;
+  /// Add the two-cycle cuts (Drake PR #16397) to the relaxation. Default on.
+  bool two_cycle_cuts = true;
+  /// Rounding: stop after this many distinct paths. Default 100.
+  int max_rounded_paths = 100;
+  /// Rounding: stop after this many random depth-first searches. Default 100.
+  int max_rounding_trials = 100;
+  /// Rounding: seed of the random generator (results are reproducible). Default 0.
+  std::uint64_t rounding_seed = 0;
+  /// Rounding: edges with relaxed flow below this are never followed. Default 1e-5.
+  double flow_tolerance = 1e-5;
+  /// Norm costs: stop adding tangent cuts when every perspective term is within this relative
+  /// tolerance of its true value. Default 1e-6.
+  double cut_tolerance = 1e-6;
+  /// Norm costs: at most this many rounds of tangent cuts per solve. Default 100.
+  int max_cut_rounds = 100;
+  /// If every edge cost is an integer constant, every path cost is an integer, so the lower bound
+  /// is rounded up to the next integer (a valid, often tight, certificate). Default on.
+  bool integral_cost_bound = true;
+  /// A plan whose gap (cost - bound) / cost is at most this is reported optimal. Default 1e-6.
+  double optimality_gap = 1e-6;
+  /// Wall-clock limit for the whole solve, in seconds. Default: none.
+  double time_limit = std::numeric_limits<double>::infinity();
+  /// Print progress and solver logs to stderr. Default off.
+  bool verbose = false;
+};
+
+}  // namespace gcs

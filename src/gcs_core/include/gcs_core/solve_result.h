@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// @brief What SolveShortestPath returns: status, path, points, cost, bound, gap and statistics.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gcs_core/graph_of_convex_sets.h"
+
+namespace gcs {
+
+enum class SolveStatus {
+  kOptimal,        ///< a path whose gap to the certified lower bound is within optimality_gap
+  kFeasible,       ///< a feasible path, with a (possibly loose) lower bound
+  kInfeasible,     ///< proven: no path from source to target satisfies the constraints
+  kTimeLimit,      ///< time ran out before any feasible path was found
+  kSolverFailure,  ///< an LP/MIP/NLP solver failed numerically
+};
+
+/// "optimal", "feasible", "infeasible", "time_limit", "solver_failure".
+const char* ToString(SolveStatus status);
+
+struct SolveStats {
+  int vertices = 0;          ///< vertices of the graph
+  int edges = 0;             ///< edges of the graph
+  int edges_used = 0;        ///< edges left after dropping edges into s / out of t and preprocessing
+  int lp_rows = 0;           ///< rows of the relaxation (or MIP) program, before cuts
+  int lp_cols = 0;           ///< columns of the relaxation (or MIP) program
+  int cut_rounds = 0;        ///< rounds of tangent cuts (norm costs)
+  int cuts = 0;              ///< tangent cuts added
+  int paths_tried = 0;       ///< rounding trials run
+  int paths_distinct = 0;    ///< distinct candidate paths found by rounding
+  int paths_feasible = 0;    ///< candidate paths whose restriction was feasible
+  long mip_nodes = 0;        ///< branch-and-bound nodes (exact mode)
+  double build_ms = 0;       ///< building the program
+  double preprocessing_ms = 0;
+  double relaxation_ms = 0;  ///< solving the relaxation (exact mode: the MIP)
+  double rounding_ms = 0;    ///< sampling candidate paths
+  double restriction_ms = 0; ///< convex (and non-convex) restrictions
+  double total_ms = 0;
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kSolverFailure;
+  std::vector<VertexId> path;           ///< source ... target
+  std::vector<EdgeId> path_edges;       ///< path.size() - 1 edges
+  std::vector<Eigen::VectorXd> points;  ///< x_v for each vertex of `path`
+  double cost = std::numeric_limits<double>::infinity();          ///< cost of the path
+  double lower_bound = -std::numeric_limits<double>::infinity();  ///< certified
+  double relaxation_cost = -std::numeric_limits<double>::infinity(); ///< raw relaxation value
+  double gap = std::numeric_limits<double>::infinity();  ///< (cost - lower_bound) / max(|cost|, eps)
+  std::vector<double> flows;            ///< relaxed (or binary) flow per edge id; 0 for dropped edges
+  SolveStats stats;
+  std::string message;                  ///< a human-readable summary or the reason of a failure
+
+  [[nodiscard]] bool is_success() const {
+    return status == SolveStatus::kOptimal || status == SolveStatus::kFeasible;
+  }
+};
+
+}  // namespace gcs

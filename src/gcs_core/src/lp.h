@@ -1,0 +1,92 @@
+#pragma once
+// Internal: a sparse linear program builder and thin adapters to Clp (LP) and Cbc (MILP).
+// Nothing here is part of the public API; COIN-OR types stay inside lp.cc.
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gcs::internal {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// min c'x  s.t.  row_lo <= A x <= row_hi,  col_lo <= x <= col_hi.
+struct LinearProgram {
+  std::vector<double> col_lo, col_hi, obj;
+  std::vector<bool> integer;
+  std::vector<double> row_lo, row_hi;
+  // Row-major triplets.
+  std::vector<int> t_row, t_col;
+  std::vector<double> t_val;
+
+  int AddVariable(double lo, double hi, double cost = 0.0, bool is_integer = false) {
+    col_lo.push_back(lo);
+    col_hi.push_back(hi);
+    obj.push_back(cost);
+    integer.push_back(is_integer);
+    return static_cast<int>(obj.size()) - 1;
+  }
+  /// Starts a row lo <= (terms added with Add) <= hi. @returns its index.
+  int AddRow(double lo, double hi) {
+    row_lo.push_back(lo);
+    row_hi.push_back(hi);
+    return static_cast<int>(row_lo.size()) - 1;
+  }
+  void Add(int row, int col, double val) {
+    if (val == 0.0) return;
+    t_row.push_back(row);
+    t_col.push_back(col);
+    t_val.push_back(val);
+  }
+  [[nodiscard]] int num_cols() const { return static_cast<int>(obj.size()); }
+  [[nodiscard]] int num_rows() const { return static_cast<int>(row_lo.size()); }
+};
+
+enum class LpStatus { kOptimal, kInfeasible, kUnbounded, kTimeLimit, kError };
+
+struct LpSolution {
+  LpStatus status = LpStatus::kError;
+  std::vector<double> x;
+  double objective = kInf;
+  long nodes = 0;               // MILP only
+  double best_bound = -kInf;    // MILP only: proven bound
+  bool has_solution = false;    // MILP: an incumbent exists
+};
+
+/// A cut: lo <= sum val_i x_{col_i} <= hi.
+struct SparseRow {
+  std::vector<int> cols;
+  std::vector<double> vals;
+  double lo = -kInf;
+  double hi = kInf;
+};
+
+/// An LP held by Clp, re-solvable after adding rows (dual simplex warm start).
+class LpSolver {
+ public:
+  LpSolver();
+  ~LpSolver();
+  LpSolver(const LpSolver&) = delete;
+  LpSolver& operator=(const LpSolver&) = delete;
+
+  void Load(const LinearProgram& lp);
+  /// Solves from scratch (with presolve) or, after AddRows, warm-started by the dual simplex.
+  LpSolution Solve(double time_limit_s = kInf);
+  void AddRows(const std::vector<SparseRow>& rows);
+  void SetVerbose(bool verbose);
+  [[nodiscard]] int num_rows() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-shot LP solve with Clp.
+LpSolution SolveLp(const LinearProgram& lp, double time_limit_s = kInf, bool verbose = false);
+
+/// MILP with Cbc (integer columns as marked in lp.integer), optional incumbent x0.
+LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relative_gap,
+                     const std::vector<double>* incumbent, bool verbose);
+
+}  // namespace gcs::internal

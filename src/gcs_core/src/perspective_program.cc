@@ -1,0 +1,228 @@
+#include "perspective_program.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace gcs::internal {
+namespace {
+
+// Rows  A w <= b phi  and  C w = d phi,  where w occupies columns [w0, w0 + dim).
+void AddScaledSet(LinearProgram& lp, const Polytope& set, int w0, int phi) {
+  for (int i = 0; i < set.num_inequalities(); ++i) {
+    const int row = lp.AddRow(-kInf, 0.0);
+    for (int j = 0; j < set.dim(); ++j) lp.Add(row, w0 + j, set.A()(i, j));
+    lp.Add(row, phi, -set.b()(i));
+  }
+  for (int i = 0; i < set.num_equalities(); ++i) {
+    const int row = lp.AddRow(0.0, 0.0);
+    for (int j = 0; j < set.dim(); ++j) lp.Add(row, w0 + j, set.C()(i, j));
+    lp.Add(row, phi, -set.d()(i));
+  }
+}
+
+// Edge constraint over [y; z], y and z in separate column blocks.
+void AddScaledEdgeSet(LinearProgram& lp, const Polytope& set, int nu, int y0, int z0, int phi) {
+  auto col = [&](int j) { return j < nu ? y0 + j : z0 + (j - nu); };
+  for (int i = 0; i < set.num_inequalities(); ++i) {
+    const int row = lp.AddRow(-kInf, 0.0);
+    for (int j = 0; j < set.dim(); ++j) lp.Add(row, col(j), set.A()(i, j));
+    lp.Add(row, phi, -set.b()(i));
+  }
+  for (int i = 0; i < set.num_equalities(); ++i) {
+    const int row = lp.AddRow(0.0, 0.0);
+    for (int j = 0; j < set.dim(); ++j) lp.Add(row, col(j), set.C()(i, j));
+    lp.Add(row, phi, -set.d()(i));
+  }
+}
+
+}  // namespace
+
+PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                                           const std::vector<bool>& active, bool binary,
+                                           bool two_cycle_cuts) {
+  PerspectiveProgram p;
+  LinearProgram& lp = p.lp;
+  const int E = g.num_edges();
+  p.phi.assign(E, -1);
+  p.y0.assign(E, -1);
+  p.z0.assign(E, -1);
+
+  for (EdgeId e = 0; e < E; ++e) {
+    if (!active[e]) continue;
+    const Edge& ed = g.edge(e);
+    const int nu = g.vertex(ed.u).set.dim(), nv = g.vertex(ed.v).set.dim();
+    double constant = 0.0;
+    for (const auto& c : ed.costs)
+      if (c.kind == EdgeCost::Kind::kConstant || c.kind == EdgeCost::Kind::kLinear) constant += c.c;
+    p.phi[e] = lp.AddVariable(0.0, 1.0, constant, binary);
+    p.y0[e] = lp.num_cols();
+    for (int j = 0; j < nu; ++j) lp.AddVariable(-kInf, kInf);
+    p.z0[e] = lp.num_cols();
+    for (int j = 0; j < nv; ++j) lp.AddVariable(-kInf, kInf);
+    for (int k = 0; k < static_cast<int>(ed.costs.size()); ++k) {
+      const EdgeCost& c = ed.costs[k];
+      if (c.kind == EdgeCost::Kind::kLinear) {
+        for (int j = 0; j < nu + nv; ++j)
+          lp.obj[j < nu ? p.y0[e] + j : p.z0[e] + j - nu] += c.a(j);
+      } else if (c.kind == EdgeCost::Kind::kSquaredNorm || c.kind == EdgeCost::Kind::kNorm) {
+        const int ell = lp.AddVariable(0.0, kInf, 1.0);
+        p.norm_terms.push_back({e, k, ell});
+      }
+    }
+    AddScaledSet(lp, g.vertex(ed.u).set, p.y0[e], p.phi[e]);
+    AddScaledSet(lp, g.vertex(ed.v).set, p.z0[e], p.phi[e]);
+    for (const auto& c : ed.constraints) AddScaledEdgeSet(lp, c, nu, p.y0[e], p.z0[e], p.phi[e]);
+  }
+
+  for (VertexId v = 0; v < g.num_vertices(); ++v) {
+    const Vertex& vx = g.vertex(v);
+    const double rhs = (v == s ? 1.0 : 0.0) - (v == t ? 1.0 : 0.0);
+    // Flow conservation.
+    const int flow = lp.AddRow(rhs, rhs);
+    for (EdgeId e : vx.out)
+      if (active[e]) lp.Add(flow, p.phi[e], 1.0);
+    for (EdgeId e : vx.in)
+      if (active[e]) lp.Add(flow, p.phi[e], -1.0);
+    // Degree: at most one unit enters.
+    if (v != s) {
+      const int deg = lp.AddRow(-kInf, 1.0);
+      for (EdgeId e : vx.in)
+        if (active[e]) lp.Add(deg, p.phi[e], 1.0);
+    }
+    // Spatial conservation.
+    if (v != s && v != t) {
+      for (int j = 0; j < vx.set.dim(); ++j) {
+        const int row = lp.AddRow(0.0, 0.0);
+        for (EdgeId e : vx.in)
+          if (active[e]) lp.Add(row, p.z0[e] + j, 1.0);
+        for (EdgeId e : vx.out)
+          if (active[e]) lp.Add(row, p.y0[e] + j, -1.0);
+      }
+    }
+  }
+
+  if (two_cycle_cuts) {
+    // For each pair u->v, v->u, at each endpoint w (not s or t): the flow through w covers both,
+    // and the remaining spatial flow stays in the scaled set of w.
+    std::map<std::pair<VertexId, VertexId>, EdgeId> by_ends;
+    for (EdgeId e = 0; e < E; ++e)
+      if (active[e]) by_ends.emplace(std::make_pair(g.edge(e).u, g.edge(e).v), e);
+    for (const auto& [ends, e1] : by_ends) {
+      if (ends.first > ends.second) continue;
+      const auto it = by_ends.find({ends.second, ends.first});
+      if (it == by_ends.end()) continue;
+      const EdgeId e2 = it->second;
+      for (const VertexId w : {ends.first, ends.second}) {
+        if (w == s || w == t) continue;
+        const Vertex& vx = g.vertex(w);
+        const EdgeId out_e = (g.edge(e1).u == w) ? e1 : e2;  // w is the tail
+        const EdgeId in_e = (out_e == e1) ? e2 : e1;          // w is the head
+        const int scal = lp.AddRow(0.0, kInf);
+        for (EdgeId e : vx.out)
+          if (active[e]) lp.Add(scal, p.phi[e], 1.0);
+        lp.Add(scal, p.phi[e1], -1.0);
+        lp.Add(scal, p.phi[e2], -1.0);
+        if (binary) continue;
+        // A q <= b (p_w - phi1 - phi2), q = sum y_out - y_out_e - z_in_e.
+        const Polytope& X = vx.set;
+        auto add_q = [&](int row, int j, double coef) {
+          for (EdgeId e : vx.out)
+            if (active[e] && e != out_e) lp.Add(row, p.y0[e] + j, coef);
+          lp.Add(row, p.z0[in_e] + j, -coef);
+        };
+        auto add_scale = [&](int row, double coef) {
+          for (EdgeId e : vx.out)
+            if (active[e] && e != out_e) lp.Add(row, p.phi[e], -coef);
+          lp.Add(row, p.phi[in_e], coef);
+        };
+        for (int i = 0; i < X.num_inequalities(); ++i) {
+          const int row = lp.AddRow(-kInf, 0.0);
+          for (int j = 0; j < X.dim(); ++j) add_q(row, j, X.A()(i, j));
+          add_scale(row, X.b()(i));
+        }
+        for (int i = 0; i < X.num_equalities(); ++i) {
+          const int row = lp.AddRow(0.0, 0.0);
+          for (int j = 0; j < X.dim(); ++j) add_q(row, j, X.C()(i, j));
+          add_scale(row, X.d()(i));
+        }
+      }
+    }
+  }
+  return p;
+}
+
+Eigen::VectorXd EdgeVariable(const GraphOfConvexSets& g, const PerspectiveProgram& p, EdgeId e,
+                             const std::vector<double>& x) {
+  const Edge& ed = g.edge(e);
+  const int nu = g.vertex(ed.u).set.dim(), nv = g.vertex(ed.v).set.dim();
+  Eigen::VectorXd w(nu + nv);
+  for (int j = 0; j < nu; ++j) w(j) = x[p.y0[e] + j];
+  for (int j = 0; j < nv; ++j) w(nu + j) = x[p.z0[e] + j];
+  return w;
+}
+
+SparseRow TangentCut(const GraphOfConvexSets& g, const PerspectiveProgram& p, int k,
+                     const Eigen::VectorXd& z0) {
+  const auto& term = p.norm_terms[k];
+  const Edge& ed = g.edge(term.edge);
+  const EdgeCost& c = ed.costs[term.cost];
+  const int nu = g.vertex(ed.u).set.dim();
+  const Eigen::VectorXd r0 = c.M * z0 + c.m;
+  Eigen::VectorXd coef_w;  // ell >= coef_w . w + coef_phi phi
+  double coef_phi;
+  if (c.kind == EdgeCost::Kind::kSquaredNorm) {
+    coef_w = 2.0 * c.M.transpose() * r0;
+    coef_phi = 2.0 * r0.dot(c.m) - r0.squaredNorm();
+  } else {
+    const double n = r0.norm();
+    const Eigen::VectorXd gdir = n > 1e-12 ? Eigen::VectorXd(r0 / n) : Eigen::VectorXd::Zero(r0.size());
+    coef_w = c.M.transpose() * gdir;
+    coef_phi = gdir.dot(c.m);
+  }
+  SparseRow row;
+  row.lo = 0.0;
+  row.cols.push_back(term.ell);
+  row.vals.push_back(1.0);
+  for (int j = 0; j < coef_w.size(); ++j) {
+    if (coef_w(j) == 0.0) continue;
+    row.cols.push_back(j < nu ? p.y0[term.edge] + j : p.z0[term.edge] + j - nu);
+    row.vals.push_back(-coef_w(j));
+  }
+  if (coef_phi != 0.0) {
+    row.cols.push_back(p.phi[term.edge]);
+    row.vals.push_back(-coef_phi);
+  }
+  return row;
+}
+
+std::vector<SparseRow> ViolatedCuts(const GraphOfConvexSets& g, const PerspectiveProgram& p,
+                                    const std::vector<double>& x, double tol, double* gap) {
+  std::vector<SparseRow> cuts;
+  double total = 0.0;
+  for (int k = 0; k < static_cast<int>(p.norm_terms.size()); ++k) {
+    const auto& term = p.norm_terms[k];
+    const double phi = std::max(x[p.phi[term.edge]], 0.0);
+    if (phi < 1e-7) continue;  // an unused edge: its perspective term is zero up to round-off
+    const EdgeCost& c = g.edge(term.edge).costs[term.cost];
+    const Eigen::VectorXd w = EdgeVariable(g, p, term.edge, x);
+    const Eigen::VectorXd r = c.M * w + c.m * phi;
+    double value;
+    if (c.kind == EdgeCost::Kind::kSquaredNorm)
+      value = r.squaredNorm() / phi;
+    else
+      value = r.norm();
+    const double ell = x[term.ell];
+    const double shortfall = value - ell;
+    if (shortfall > tol * (1.0 + std::abs(value))) {
+      total += shortfall;
+      const Eigen::VectorXd z0 = w / phi;
+      cuts.push_back(TangentCut(g, p, k, z0));
+    }
+  }
+  if (gap != nullptr) *gap = total;
+  return cuts;
+}
+
+}  // namespace gcs::internal

@@ -1,0 +1,45 @@
+#pragma once
+// Internal: the perspective formulation of the shortest-path problem in a GCS, as a linear program
+// (binary or continuous flows), plus tangent-plane cuts for norm costs.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gcs_core/graph_of_convex_sets.h"
+#include "lp.h"
+
+namespace gcs::internal {
+
+struct PerspectiveProgram {
+  LinearProgram lp;
+  std::vector<int> phi;  ///< column of phi_e per edge id, -1 if the edge is not in the program
+  std::vector<int> y0;   ///< first column of y_e (copy of x_u), -1 if absent
+  std::vector<int> z0;   ///< first column of z_e (copy of x_v), -1 if absent
+  struct NormTerm {
+    EdgeId edge;
+    int cost;  ///< index into graph.edge(edge).costs
+    int ell;   ///< epigraph column
+  };
+  std::vector<NormTerm> norm_terms;
+};
+
+/// Builds the program over the edges with active[e] == true.
+PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                                           const std::vector<bool>& active, bool binary,
+                                           bool two_cycle_cuts);
+
+/// The edge variable w_e = [y_e; z_e] from a solution vector.
+Eigen::VectorXd EdgeVariable(const GraphOfConvexSets& g, const PerspectiveProgram& p, EdgeId e,
+                             const std::vector<double>& x);
+
+/// The tangent cut of norm term k at the point z0 of its edge (valid for every flow value).
+SparseRow TangentCut(const GraphOfConvexSets& g, const PerspectiveProgram& p, int k,
+                     const Eigen::VectorXd& z0);
+
+/// Cuts at the current solution for every norm term whose epigraph value is below the true
+/// perspective by more than the tolerance; `gap` gets the total shortfall.
+std::vector<SparseRow> ViolatedCuts(const GraphOfConvexSets& g, const PerspectiveProgram& p,
+                                    const std::vector<double>& x, double tol, double* gap);
+
+}  // namespace gcs::internal

@@ -1,0 +1,126 @@
+#include "gcs_core/polytope.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "lp.h"
+
+namespace gcs {
+namespace {
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("Polytope: " + what);
+}
+std::string Expected(const char* what, Eigen::Index expected, Eigen::Index got) {
+  return std::string(what) + ": expected " + std::to_string(expected) + ", got " +
+         std::to_string(got);
+}
+
+}  // namespace
+
+Polytope::Polytope(Eigen::MatrixXd A, Eigen::VectorXd b)
+    : Polytope(A, b, Eigen::MatrixXd(0, A.cols()), Eigen::VectorXd(0)) {}
+
+Polytope::Polytope(Eigen::MatrixXd A, Eigen::VectorXd b, Eigen::MatrixXd C, Eigen::VectorXd d)
+    : dim_(static_cast<int>(A.cols())),
+      A_(std::move(A)),
+      b_(std::move(b)),
+      C_(std::move(C)),
+      d_(std::move(d)) {
+  if (C_.rows() == 0 && C_.cols() != dim_) C_.resize(0, dim_);
+  if (A_.rows() == 0 && A_.cols() != dim_) A_.resize(0, dim_);
+  CheckInvariants();
+}
+
+void Polytope::CheckInvariants() const {
+  Require(A_.rows() == b_.size(), Expected("rows of A vs size of b", A_.rows(), b_.size()));
+  Require(C_.cols() == dim_, Expected("columns of C (the dimension)", dim_, C_.cols()));
+  Require(C_.rows() == d_.size(), Expected("rows of C vs size of d", C_.rows(), d_.size()));
+  Require(A_.allFinite() && b_.allFinite(), "A and b must be finite (NaN or Inf found)");
+  Require(C_.allFinite() && d_.allFinite(), "C and d must be finite (NaN or Inf found)");
+}
+
+Polytope Polytope::Point(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const auto n = x.size();
+  return Polytope(Eigen::MatrixXd(0, n), Eigen::VectorXd(0), Eigen::MatrixXd::Identity(n, n), x);
+}
+
+Polytope Polytope::Box(const Eigen::Ref<const Eigen::VectorXd>& lb,
+                       const Eigen::Ref<const Eigen::VectorXd>& ub) {
+  Require(lb.size() == ub.size(), Expected("size of ub vs lb", lb.size(), ub.size()));
+  const auto n = lb.size();
+  Eigen::MatrixXd A(2 * n, n);
+  A << Eigen::MatrixXd::Identity(n, n), -Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd b(2 * n);
+  b << ub, -lb;
+  return Polytope(A, b);
+}
+
+Polytope Polytope::Unconstrained(int n) {
+  Require(n >= 0, "dimension must be >= 0");
+  return Polytope(Eigen::MatrixXd(0, n), Eigen::VectorXd(0));
+}
+
+Polytope Polytope::Product(const Polytope& a, const Polytope& b) {
+  const int n = a.dim() + b.dim();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(a.num_inequalities() + b.num_inequalities(), n);
+  A.topLeftCorner(a.num_inequalities(), a.dim()) = a.A();
+  A.bottomRightCorner(b.num_inequalities(), b.dim()) = b.A();
+  Eigen::VectorXd bb(a.num_inequalities() + b.num_inequalities());
+  bb << a.b(), b.b();
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(a.num_equalities() + b.num_equalities(), n);
+  C.topLeftCorner(a.num_equalities(), a.dim()) = a.C();
+  C.bottomRightCorner(b.num_equalities(), b.dim()) = b.C();
+  Eigen::VectorXd d(a.num_equalities() + b.num_equalities());
+  d << a.d(), b.d();
+  return Polytope(A, bb, C, d);
+}
+
+Polytope Polytope::Intersect(const Polytope& other) const {
+  Require(other.dim() == dim_, Expected("dimension of the other set", dim_, other.dim()));
+  Eigen::MatrixXd A(num_inequalities() + other.num_inequalities(), dim_);
+  A << A_, other.A_;
+  Eigen::VectorXd b(A.rows());
+  b << b_, other.b_;
+  Eigen::MatrixXd C(num_equalities() + other.num_equalities(), dim_);
+  C << C_, other.C_;
+  Eigen::VectorXd d(C.rows());
+  d << d_, other.d_;
+  return Polytope(A, b, C, d);
+}
+
+bool Polytope::Contains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const {
+  if (x.size() != dim_) throw std::invalid_argument(Expected("Polytope::Contains: size of x", dim_, x.size()));
+  if (!x.allFinite()) return false;
+  if (num_inequalities() > 0 && ((A_ * x - b_).array() > tol).any()) return false;
+  if (num_equalities() > 0 && ((C_ * x - d_).array().abs() > tol).any()) return false;
+  return true;
+}
+
+std::optional<Eigen::VectorXd> Polytope::FeasiblePoint() const {
+  // max r  s.t.  A_i x + r ||A_i|| <= b_i,  C x = d,  0 <= r <= 1 (r bounded keeps it finite).
+  using internal::LinearProgram;
+  LinearProgram lp;
+  for (int j = 0; j < dim_; ++j) lp.AddVariable(-internal::kInf, internal::kInf);
+  const int r = lp.AddVariable(0.0, 1.0, -1.0);
+  for (int i = 0; i < num_inequalities(); ++i) {
+    const int row = lp.AddRow(-internal::kInf, b_(i));
+    for (int j = 0; j < dim_; ++j) lp.Add(row, j, A_(i, j));
+    lp.Add(row, r, A_.row(i).norm());
+  }
+  for (int i = 0; i < num_equalities(); ++i) {
+    const int row = lp.AddRow(d_(i), d_(i));
+    for (int j = 0; j < dim_; ++j) lp.Add(row, j, C_(i, j));
+  }
+  if (lp.num_rows() == 0) return Eigen::VectorXd::Zero(dim_);
+  // Allow a point on the boundary: r >= 0 only.
+  const auto sol = internal::SolveLp(lp);
+  if (sol.status != internal::LpStatus::kOptimal) return std::nullopt;
+  Eigen::VectorXd x(dim_);
+  for (int j = 0; j < dim_; ++j) x(j) = sol.x[j];
+  if (!Contains(x, 1e-7)) return std::nullopt;
+  return x;
+}
+
+}  // namespace gcs

@@ -1,0 +1,433 @@
+#include "gcs_core/shortest_path.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "lp.h"
+#include "perspective_program.h"
+#include "restriction.h"
+#include "rounding.h"
+
+namespace gcs {
+
+const char* ToString(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kOptimal: return "optimal";
+    case SolveStatus::kFeasible: return "feasible";
+    case SolveStatus::kInfeasible: return "infeasible";
+    case SolveStatus::kTimeLimit: return "time_limit";
+    case SolveStatus::kSolverFailure: return "solver_failure";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using internal::kInf;
+
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+class Deadline {
+ public:
+  explicit Deadline(double seconds) : start_(Clock::now()), limit_(seconds) {}
+  [[nodiscard]] double remaining() const {
+    if (!std::isfinite(limit_)) return kInf;
+    return limit_ - std::chrono::duration<double>(Clock::now() - start_).count();
+  }
+  [[nodiscard]] bool expired() const { return remaining() <= 0.0; }
+
+ private:
+  Clock::time_point start_;
+  double limit_;
+};
+
+void Log(const SolveOptions& o, const std::string& msg) {
+  if (o.verbose) std::fprintf(stderr, "[gcs] %s\n", msg.c_str());
+}
+
+void Validate(const GraphOfConvexSets& g, VertexId s, VertexId t, const SolveOptions& o) {
+  const int n = g.num_vertices();
+  if (s < 0 || s >= n) throw std::invalid_argument("SolveShortestPath: unknown source vertex " + std::to_string(s));
+  if (t < 0 || t >= n) throw std::invalid_argument("SolveShortestPath: unknown target vertex " + std::to_string(t));
+  if (s == t) throw std::invalid_argument("SolveShortestPath: source and target are the same vertex");
+  if (o.max_rounded_paths < 1 || o.max_rounding_trials < 1)
+    throw std::invalid_argument("SolveShortestPath: max_rounded_paths and max_rounding_trials must be >= 1");
+  if (!(o.flow_tolerance >= 0.0 && o.flow_tolerance < 1.0))
+    throw std::invalid_argument("SolveShortestPath: flow_tolerance must be in [0, 1)");
+  if (!(o.time_limit > 0.0)) throw std::invalid_argument("SolveShortestPath: time_limit must be > 0");
+  if (!(o.optimality_gap >= 0.0)) throw std::invalid_argument("SolveShortestPath: optimality_gap must be >= 0");
+}
+
+bool TargetReachable(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                     const std::vector<bool>& active) {
+  std::vector<bool> seen(g.num_vertices(), false);
+  std::deque<VertexId> q{s};
+  seen[s] = true;
+  while (!q.empty()) {
+    const VertexId v = q.front();
+    q.pop_front();
+    if (v == t) return true;
+    for (EdgeId e : g.vertex(v).out)
+      if (active[e] && !seen[g.edge(e).v]) {
+        seen[g.edge(e).v] = true;
+        q.push_back(g.edge(e).v);
+      }
+  }
+  return false;
+}
+
+bool IntegralCosts(const GraphOfConvexSets& g, const std::vector<bool>& active) {
+  for (EdgeId e = 0; e < g.num_edges(); ++e) {
+    if (!active[e]) continue;
+    for (const auto& c : g.edge(e).costs)
+      if (c.kind != EdgeCost::Kind::kConstant || c.c != std::floor(c.c)) return false;
+  }
+  return true;
+}
+
+bool HasNonconvex(const GraphOfConvexSets& g, const std::vector<EdgeId>& path) {
+  for (EdgeId e : path)
+    if (!g.edge(e).nonconvex.empty()) return true;
+  return false;
+}
+
+void FillPath(const GraphOfConvexSets& g, const std::vector<EdgeId>& edges,
+              const internal::RestrictionOutcome& r, SolveResult* out) {
+  out->path_edges = edges;
+  out->path = internal::PathVertices(g, edges);
+  out->points = r.points;
+  out->cost = r.cost;
+}
+
+void Finish(const SolveOptions& o, bool integral, SolveResult* r) {
+  if (integral && std::isfinite(r->lower_bound))
+    r->lower_bound = std::ceil(r->lower_bound - 1e-6);
+  if (r->is_success()) {
+    r->lower_bound = std::min(r->lower_bound, r->cost);
+    r->gap = (r->cost - r->lower_bound) / std::max(std::abs(r->cost), 1e-9);
+    if (r->gap < 0) r->gap = 0;
+    r->status = r->gap <= o.optimality_gap ? SolveStatus::kOptimal : SolveStatus::kFeasible;
+  }
+}
+
+// The convex relaxation with tangent cuts. Returns the LP solution (x over the program's columns).
+internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal::PerspectiveProgram& p,
+                                     const SolveOptions& o, const Deadline& dl,
+                                     std::vector<internal::SparseRow>* all_cuts, SolveStats* stats) {
+  internal::LpSolver solver;
+  solver.SetVerbose(o.verbose);
+  solver.Load(p.lp);
+  internal::LpSolution sol = solver.Solve(dl.remaining());
+  for (int round = 0; round < o.max_cut_rounds && sol.status == internal::LpStatus::kOptimal; ++round) {
+    double shortfall = 0;
+    auto cuts = internal::ViolatedCuts(g, p, sol.x, o.cut_tolerance, &shortfall);
+    if (cuts.empty() || dl.expired()) break;
+    ++stats->cut_rounds;
+    stats->cuts += static_cast<int>(cuts.size());
+    solver.AddRows(cuts);
+    if (all_cuts != nullptr) all_cuts->insert(all_cuts->end(), cuts.begin(), cuts.end());
+    sol = solver.Solve(dl.remaining());
+  }
+  return sol;
+}
+
+// A full column assignment of the program for a path with its points (for Cbc's incumbent).
+std::vector<double> ProgramPoint(const GraphOfConvexSets& g, const internal::PerspectiveProgram& p,
+                                 const SolveResult& r) {
+  std::vector<double> x(p.lp.num_cols(), 0.0);
+  for (size_t i = 0; i < r.path_edges.size(); ++i) {
+    const EdgeId e = r.path_edges[i];
+    x[p.phi[e]] = 1.0;
+    for (int j = 0; j < r.points[i].size(); ++j) x[p.y0[e] + j] = r.points[i](j);
+    for (int j = 0; j < r.points[i + 1].size(); ++j) x[p.z0[e] + j] = r.points[i + 1](j);
+  }
+  for (const auto& term : p.norm_terms) {
+    if (x[p.phi[term.edge]] < 0.5) continue;
+    const Eigen::VectorXd w = internal::EdgeVariable(g, p, term.edge, x);
+    x[term.ell] = g.edge(term.edge).costs[term.cost].Evaluate(w);
+  }
+  return x;
+}
+
+void AddRowsToProgram(const std::vector<internal::SparseRow>& rows, internal::LinearProgram* lp) {
+  for (const auto& r : rows) {
+    const int row = lp->AddRow(r.lo, r.hi);
+    for (size_t k = 0; k < r.cols.size(); ++k) lp->Add(row, r.cols[k], r.vals[k]);
+  }
+}
+
+// Best restriction over candidate paths; returns false if none is feasible.
+bool BestRestriction(const GraphOfConvexSets& g, const std::vector<std::vector<EdgeId>>& paths,
+                     const SolveOptions& o, const Deadline& dl, SolveResult* r) {
+  bool found = false;
+  for (const auto& path : paths) {
+    if (dl.expired() && found) break;
+    const auto out = internal::SolvePathRestriction(g, path, o, false, dl.remaining());
+    if (out.status != internal::RestrictionOutcome::Status::kSolved) continue;
+    ++r->stats.paths_feasible;
+    if (!found || out.cost < r->cost - 1e-12) {
+      FillPath(g, path, out, r);
+      found = true;
+    }
+  }
+  if (found && HasNonconvex(g, r->path_edges)) {
+    const auto out = internal::SolvePathRestriction(g, r->path_edges, o, true, dl.remaining());
+    if (out.status == internal::RestrictionOutcome::Status::kSolved && out.nonconvex_satisfied) {
+      FillPath(g, r->path_edges, out, r);
+    } else {
+      r->message += "the non-convex constraints could not be met on the chosen path; ";
+      return false;
+    }
+  }
+  return found;
+}
+
+SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std::vector<bool>& active,
+                  const SolveOptions& o, const Deadline& dl, SolveResult seed, bool integral);
+
+SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                       const std::vector<bool>& active, const SolveOptions& o, const Deadline& dl,
+                       bool integral, std::vector<internal::SparseRow>* cuts_out) {
+  SolveResult r;
+  auto t0 = Clock::now();
+  const auto p = internal::BuildPerspectiveProgram(g, s, t, active, false, o.two_cycle_cuts);
+  auto t1 = Clock::now();
+  r.stats.build_ms = Ms(t0, t1);
+  r.stats.lp_rows = p.lp.num_rows();
+  r.stats.lp_cols = p.lp.num_cols();
+  Log(o, "relaxation: " + std::to_string(p.lp.num_rows()) + " rows, " +
+             std::to_string(p.lp.num_cols()) + " columns");
+  const auto sol = SolveRelaxation(g, p, o, dl, cuts_out, &r.stats);
+  auto t2 = Clock::now();
+  r.stats.relaxation_ms = Ms(t1, t2);
+  if (sol.status == internal::LpStatus::kInfeasible) {
+    r.status = SolveStatus::kInfeasible;
+    r.message = "the convex relaxation is infeasible: no path satisfies the constraints";
+    return r;
+  }
+  if (sol.status == internal::LpStatus::kTimeLimit) {
+    r.status = SolveStatus::kTimeLimit;
+    r.message = "time limit reached in the convex relaxation";
+    return r;
+  }
+  if (sol.status != internal::LpStatus::kOptimal) {
+    r.status = SolveStatus::kSolverFailure;
+    r.message = "the LP solver failed on the convex relaxation";
+    return r;
+  }
+  r.relaxation_cost = sol.objective;
+  r.lower_bound = sol.objective;
+  r.flows.assign(g.num_edges(), 0.0);
+  for (EdgeId e = 0; e < g.num_edges(); ++e)
+    if (p.phi[e] >= 0) r.flows[e] = std::clamp(sol.x[p.phi[e]], 0.0, 1.0);
+  Log(o, "relaxation cost " + std::to_string(sol.objective) + " in " + std::to_string(r.stats.relaxation_ms) + " ms");
+
+  auto rounding = internal::SamplePaths(g, s, t, r.flows, o.flow_tolerance, o.max_rounded_paths,
+                                        o.max_rounding_trials, o.rounding_seed);
+  const auto greedy = internal::GreedyPath(g, s, t, r.flows, o.flow_tolerance);
+  if (!greedy.empty() && std::find(rounding.paths.begin(), rounding.paths.end(), greedy) == rounding.paths.end())
+    rounding.paths.insert(rounding.paths.begin(), greedy);
+  auto t3 = Clock::now();
+  r.stats.rounding_ms = Ms(t2, t3);
+  r.stats.paths_tried = rounding.trials;
+  r.stats.paths_distinct = static_cast<int>(rounding.paths.size());
+  Log(o, "rounding: " + std::to_string(rounding.paths.size()) + " distinct paths, " +
+             std::to_string(rounding.duplicates) + " duplicates in " + std::to_string(rounding.trials) + " trials");
+  const bool ok = BestRestriction(g, rounding.paths, o, dl, &r);
+  r.stats.restriction_ms = Ms(t3, Clock::now());
+  if (ok) {
+    r.status = SolveStatus::kFeasible;
+    Finish(o, integral, &r);
+    return r;
+  }
+  r.message += "rounding found no feasible path; ";
+  if (HasNonconvex(g, r.path_edges)) {
+    r.status = SolveStatus::kSolverFailure;
+    return r;
+  }
+  // Fall back to the exact program: rounding failing does not prove infeasibility.
+  Log(o, "rounding found no feasible path: falling back to the exact program");
+  return Exact(g, s, t, active, o, dl, r, integral);
+}
+
+SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std::vector<bool>& active,
+                  const SolveOptions& o, const Deadline& dl, SolveResult seed, bool integral) {
+  SolveResult r = std::move(seed);
+  auto t0 = Clock::now();
+  auto p = internal::BuildPerspectiveProgram(g, s, t, active, true, o.two_cycle_cuts);
+  r.stats.build_ms += Ms(t0, Clock::now());
+  r.stats.lp_rows = p.lp.num_rows();
+  r.stats.lp_cols = p.lp.num_cols();
+  double bound = r.lower_bound;
+  std::vector<internal::SparseRow> cuts;
+  // Norm costs: tangent cuts at the incumbent's points make the first MILP's costs exact there.
+  if (r.is_success()) {
+    const auto x = ProgramPoint(g, p, r);
+    for (int k = 0; k < static_cast<int>(p.norm_terms.size()); ++k)
+      if (x[p.phi[p.norm_terms[k].edge]] > 0.5)
+        cuts.push_back(internal::TangentCut(g, p, k, internal::EdgeVariable(g, p, p.norm_terms[k].edge, x)));
+  }
+  for (int round = 0; round < std::max(1, o.max_cut_rounds); ++round) {
+    internal::LinearProgram lp = p.lp;
+    AddRowsToProgram(cuts, &lp);
+    std::vector<double> incumbent;
+    if (r.is_success()) incumbent = ProgramPoint(g, p, r);
+    auto t1 = Clock::now();
+    const auto mip = internal::SolveMilp(lp, dl.remaining(), o.optimality_gap,
+                                         r.is_success() ? &incumbent : nullptr, o.verbose);
+    r.stats.relaxation_ms += Ms(t1, Clock::now());
+    r.stats.mip_nodes += mip.nodes;
+    if (mip.status == internal::LpStatus::kInfeasible) {
+      if (!r.is_success()) {
+        r.status = SolveStatus::kInfeasible;
+        r.message += "the mixed-integer program is infeasible: no path exists";
+        return r;
+      }
+      bound = std::max(bound, r.cost);  // nothing better than the incumbent exists
+      break;
+    }
+    if (std::isfinite(mip.best_bound)) bound = std::max(bound, mip.best_bound);
+    if (!mip.has_solution) {
+      if (!r.is_success()) {
+        r.status = mip.status == internal::LpStatus::kTimeLimit ? SolveStatus::kTimeLimit
+                                                                 : SolveStatus::kSolverFailure;
+        r.message += mip.status == internal::LpStatus::kTimeLimit ? "time limit without a path"
+                                                                   : "the MIP solver failed";
+        r.lower_bound = bound;
+        return r;
+      }
+      break;
+    }
+    // The MILP's path, re-solved by its restriction for clean points and the exact cost.
+    std::vector<double> flows(g.num_edges(), 0.0);
+    for (EdgeId e = 0; e < g.num_edges(); ++e)
+      if (p.phi[e] >= 0) flows[e] = mip.x[p.phi[e]];
+    const auto path = internal::GreedyPath(g, s, t, flows, 0.5);
+    if (!path.empty()) {
+      const auto out = internal::SolvePathRestriction(g, path, o, false, dl.remaining());
+      if (out.status == internal::RestrictionOutcome::Status::kSolved &&
+          (!r.is_success() || out.cost < r.cost - 1e-12)) {
+        FillPath(g, path, out, &r);
+        r.status = SolveStatus::kFeasible;
+        r.flows = flows;
+      }
+      if (out.status == internal::RestrictionOutcome::Status::kSolved) {
+        SolveResult tmp;
+        tmp.path_edges = path;
+        tmp.points = out.points;
+        const auto x = ProgramPoint(g, p, tmp);
+        for (int k = 0; k < static_cast<int>(p.norm_terms.size()); ++k)
+          if (x[p.phi[p.norm_terms[k].edge]] > 0.5)
+            cuts.push_back(internal::TangentCut(g, p, k, internal::EdgeVariable(g, p, p.norm_terms[k].edge, x)));
+      }
+    }
+    if (p.norm_terms.empty() || mip.status == internal::LpStatus::kTimeLimit || dl.expired()) break;
+    if (r.is_success() && r.cost - bound <= o.optimality_gap * std::max(std::abs(r.cost), 1e-9)) break;
+    double shortfall = 0;
+    auto more = internal::ViolatedCuts(g, p, mip.x, o.cut_tolerance, &shortfall);
+    if (more.empty()) break;
+    ++r.stats.cut_rounds;
+    r.stats.cuts += static_cast<int>(more.size());
+    cuts.insert(cuts.end(), more.begin(), more.end());
+  }
+  if (!r.is_success()) {
+    r.status = dl.expired() ? SolveStatus::kTimeLimit : SolveStatus::kSolverFailure;
+    r.message += "no feasible path found by the exact program";
+    return r;
+  }
+  if (HasNonconvex(g, r.path_edges)) {
+    const auto out = internal::SolvePathRestriction(g, r.path_edges, o, true, dl.remaining());
+    if (out.status == internal::RestrictionOutcome::Status::kSolved && out.nonconvex_satisfied)
+      FillPath(g, r.path_edges, out, &r);
+    else
+      r.message += "the non-convex constraints could not be met on the optimal convex path; ";
+  }
+  r.lower_bound = bound;
+  Finish(o, integral, &r);
+  if (dl.expired() && r.status == SolveStatus::kFeasible) r.message += "time limit reached; ";
+  return r;
+}
+
+}  // namespace
+
+SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                              const SolveOptions& o) {
+  Validate(g, s, t, o);
+  const auto start = Clock::now();
+  const Deadline dl(o.time_limit);
+  std::vector<bool> active(g.num_edges(), true);
+  for (EdgeId e = 0; e < g.num_edges(); ++e)
+    if (g.edge(e).v == s || g.edge(e).u == t) active[e] = false;
+  double pre_ms = 0;
+  if (o.preprocessing) {
+    const auto t0 = Clock::now();
+    const auto removable = PreprocessShortestPath(g, s, t);
+    for (EdgeId e = 0; e < g.num_edges(); ++e)
+      if (removable[e]) active[e] = false;
+    pre_ms = Ms(t0, Clock::now());
+  }
+  const int used = static_cast<int>(std::count(active.begin(), active.end(), true));
+  SolveResult r;
+  if (!TargetReachable(g, s, t, active)) {
+    r.status = SolveStatus::kInfeasible;
+    r.message = "the target cannot be reached from the source along any edge";
+  } else {
+    const bool integral = o.integral_cost_bound && IntegralCosts(g, active);
+    if (o.mode == SolveMode::kRelaxation) {
+      r = Relaxation(g, s, t, active, o, dl, integral, nullptr);
+    } else {
+      // Relaxation + rounding first: its path seeds the branch and bound, its value bounds it.
+      SolveOptions quick = o;
+      r = Relaxation(g, s, t, active, quick, dl, integral, nullptr);
+      if (r.status == SolveStatus::kFeasible || (r.status != SolveStatus::kOptimal && r.status != SolveStatus::kInfeasible))
+        if (!dl.expired() && r.status != SolveStatus::kInfeasible) r = Exact(g, s, t, active, o, dl, r, integral);
+    }
+  }
+  r.stats.vertices = g.num_vertices();
+  r.stats.edges = g.num_edges();
+  r.stats.edges_used = used;
+  r.stats.preprocessing_ms = pre_ms;
+  r.stats.total_ms = Ms(start, Clock::now());
+  if (r.flows.empty()) r.flows.assign(g.num_edges(), 0.0);
+  std::ostringstream msg;
+  msg << ToString(r.status) << ": cost " << r.cost << ", lower bound " << r.lower_bound << ", gap "
+      << r.gap << "; " << r.message;
+  r.message = msg.str();
+  Log(o, r.message);
+  return r;
+}
+
+SolveResult SolveRestriction(const GraphOfConvexSets& g, const std::vector<EdgeId>& path_edges,
+                             const SolveOptions& o, bool with_nonconvex) {
+  const auto start = Clock::now();
+  for (EdgeId e : path_edges)
+    if (e < 0 || e >= g.num_edges()) throw std::invalid_argument("SolveRestriction: unknown edge id " + std::to_string(e));
+  const auto out = internal::SolvePathRestriction(g, path_edges, o, with_nonconvex, o.time_limit);
+  SolveResult r;
+  r.stats.vertices = g.num_vertices();
+  r.stats.edges = g.num_edges();
+  if (out.status == internal::RestrictionOutcome::Status::kSolved) {
+    FillPath(g, path_edges, out, &r);
+    r.status = SolveStatus::kFeasible;
+    if (with_nonconvex && !out.nonconvex_satisfied) {
+      r.status = SolveStatus::kSolverFailure;
+      r.message = "the non-convex constraints are not met";
+    }
+  } else {
+    r.status = out.status == internal::RestrictionOutcome::Status::kInfeasible
+                   ? SolveStatus::kInfeasible : SolveStatus::kSolverFailure;
+  }
+  r.stats.restriction_ms = r.stats.total_ms = Ms(start, Clock::now());
+  return r;
+}
+
+}  // namespace gcs

@@ -1,0 +1,64 @@
+#include "gcs_core/polytope.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace gcs {
+namespace {
+
+TEST(PolytopeTest, BoxContainsAndFeasiblePoint) {
+  const Polytope box = Polytope::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(2, 1));
+  EXPECT_EQ(box.dim(), 2);
+  EXPECT_EQ(box.num_inequalities(), 4);
+  EXPECT_TRUE(box.Contains(Eigen::Vector2d(1, 0.5)));
+  EXPECT_TRUE(box.Contains(Eigen::Vector2d(2, 1)));
+  EXPECT_FALSE(box.Contains(Eigen::Vector2d(2.1, 0.5)));
+  const auto p = box.FeasiblePoint();
+  ASSERT_TRUE(p.has_value());
+  EXPECT_TRUE(box.Contains(*p, 1e-9));
+  EXPECT_FALSE(box.IsEmpty());
+}
+
+TEST(PolytopeTest, EmptySetDetected) {
+  // x <= 0 and x >= 1.
+  Eigen::MatrixXd A(2, 1);
+  A << 1, -1;
+  const Polytope empty(A, Eigen::Vector2d(0, -1));
+  EXPECT_TRUE(empty.IsEmpty());
+  // Equality outside the box.
+  const Polytope box = Polytope::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+  const Polytope line(Eigen::MatrixXd(0, 2), Eigen::VectorXd(0), Eigen::RowVector2d(1, 0), Eigen::VectorXd::Constant(1, 3.0));
+  EXPECT_TRUE(box.Intersect(line).IsEmpty());
+  EXPECT_FALSE(box.Intersect(Polytope::Point(Eigen::Vector2d(0.5, 0.5))).IsEmpty());
+}
+
+TEST(PolytopeTest, ProductStacksBlocks) {
+  const Polytope a = Polytope::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+  const Polytope b = Polytope::Point(Eigen::Vector2d(5, 6));
+  const Polytope ab = Polytope::Product(a, b);
+  EXPECT_EQ(ab.dim(), 4);
+  EXPECT_TRUE(ab.Contains(Eigen::Vector4d(0.5, 0.5, 5, 6)));
+  EXPECT_FALSE(ab.Contains(Eigen::Vector4d(0.5, 0.5, 5, 6.1)));
+  EXPECT_FALSE(ab.Contains(Eigen::Vector4d(1.5, 0.5, 5, 6)));
+}
+
+TEST(PolytopeTest, RejectsBadInput) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(Polytope(Eigen::MatrixXd::Identity(2, 2), Eigen::VectorXd::Constant(3, 1.0)),
+               std::invalid_argument);
+  EXPECT_THROW(Polytope::Point(Eigen::Vector2d(nan, 0)), std::invalid_argument);
+  EXPECT_THROW(Polytope::Box(Eigen::Vector2d(0, 0), Eigen::Vector3d(1, 1, 1)), std::invalid_argument);
+  try {
+    Polytope(Eigen::MatrixXd::Identity(2, 2), Eigen::VectorXd::Constant(3, 1.0));
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("expected 2, got 3"), std::string::npos) << e.what();
+  }
+  const Polytope box = Polytope::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+  EXPECT_THROW((void)box.Contains(Eigen::Vector3d(0, 0, 0)), std::invalid_argument);
+  EXPECT_FALSE(box.Contains(Eigen::Vector2d(nan, 0.5)));
+}
+
+}  // namespace
+}  // namespace gcs

@@ -1,0 +1,130 @@
+// Property tests on random graphs of boxes: bound <= exact <= rounded, and the exact program
+// against brute-force enumeration of every simple path (each solved by its convex restriction).
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "gcs_core/shortest_path.h"
+
+namespace gcs {
+namespace {
+
+struct RandomProblem {
+  GraphOfConvexSets g;
+  VertexId s = 0, t = 0;
+};
+
+// n boxes of side 0.3 in [0, 4] x [0, 2], source at (0,1), target at (4,1); each vertex gets edges
+// to up to `deg` random others. kind 0: Euclidean; 1: squared; 2: unit steps with |dx|,|dy| <= 1.6.
+RandomProblem MakeProblem(int n, int deg, int kind, unsigned seed) {
+  RandomProblem p;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(0.3, 3.4), uy(0.0, 1.7);
+  Eigen::MatrixXd D(2, 4);
+  D << -1, 0, 1, 0, 0, -1, 0, 1;
+  p.s = p.g.AddVertex(Polytope::Point(Eigen::Vector2d(0, 1)), "s");
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d lo(ux(rng), uy(rng));
+    p.g.AddVertex(Polytope::Box(lo, lo + Eigen::Vector2d(0.3, 0.3)));
+  }
+  p.t = p.g.AddVertex(Polytope::Point(Eigen::Vector2d(4, 1)), "t");
+  std::uniform_int_distribution<int> pick(0, n + 1);
+  auto add = [&](VertexId u, VertexId v) {
+    const EdgeId e = p.g.AddEdge(u, v);
+    if (kind == 0) p.g.AddEdgeCost(e, EdgeCost::Norm(D));
+    if (kind == 1) p.g.AddEdgeCost(e, EdgeCost::SquaredNorm(D));
+    if (kind == 2) {
+      Eigen::MatrixXd A(4, 4);
+      A << D, -D;
+      p.g.AddEdgeConstraint(e, Polytope(A, Eigen::Vector4d::Constant(1.6)));
+      p.g.AddEdgeCost(e, EdgeCost::Constant(1.0));
+    }
+  };
+  std::vector<std::vector<bool>> has(n + 2, std::vector<bool>(n + 2, false));
+  for (VertexId u = 0; u < n + 1; ++u) {
+    for (int k = 0; k < deg; ++k) {
+      const VertexId v = pick(rng);
+      if (v == u || v == p.s || has[u][v] || u == p.t) continue;
+      has[u][v] = true;
+      add(u, v);
+    }
+  }
+  return p;
+}
+
+// Minimum over every simple s-t path of its restriction's cost (inf if none is feasible).
+double BruteForce(const RandomProblem& p, int* feasible_paths) {
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<bool> on(p.g.num_vertices(), false);
+  std::vector<EdgeId> path;
+  std::function<void(VertexId)> dfs = [&](VertexId v) {
+    if (v == p.t) {
+      const SolveResult r = SolveRestriction(p.g, path);
+      if (r.is_success()) {
+        ++*feasible_paths;
+        best = std::min(best, r.cost);
+      }
+      return;
+    }
+    for (EdgeId e : p.g.vertex(v).out) {
+      const VertexId w = p.g.edge(e).v;
+      if (on[w]) continue;
+      on[w] = true;
+      path.push_back(e);
+      dfs(w);
+      path.pop_back();
+      on[w] = false;
+    }
+  };
+  on[p.s] = true;
+  dfs(p.s);
+  return best;
+}
+
+class RandomGraphTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomGraphTest, BoundExactRoundedAndBruteForceAgree) {
+  const int kind = GetParam();
+  int checked = 0;
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    const RandomProblem p = MakeProblem(7, 3, kind, 100 * kind + seed);
+    int feasible = 0;
+    const double brute = BruteForce(p, &feasible);
+    SolveOptions ro;
+    const SolveResult relax = SolveShortestPath(p.g, p.s, p.t, ro);
+    SolveOptions xo;
+    xo.mode = SolveMode::kExact;
+    const SolveResult exact = SolveShortestPath(p.g, p.s, p.t, xo);
+    if (!std::isfinite(brute)) {
+      EXPECT_EQ(exact.status, SolveStatus::kInfeasible) << "seed " << seed << ": " << exact.message;
+      EXPECT_FALSE(relax.is_success()) << "seed " << seed;
+      continue;
+    }
+    ++checked;
+    ASSERT_TRUE(exact.is_success()) << "seed " << seed << ": " << exact.message;
+    ASSERT_TRUE(relax.is_success()) << "seed " << seed << ": " << relax.message;
+    const double tol = 1e-5 * (1.0 + std::abs(brute));
+    EXPECT_EQ(exact.status, SolveStatus::kOptimal) << "seed " << seed << ": " << exact.message;
+    EXPECT_NEAR(exact.cost, brute, tol) << "seed " << seed;
+    EXPECT_LE(relax.lower_bound, brute + tol) << "seed " << seed;
+    EXPECT_LE(exact.lower_bound, brute + tol) << "seed " << seed;
+    EXPECT_GE(relax.cost, brute - tol) << "seed " << seed;
+    // Every returned point lies in its set and every edge constraint holds.
+    for (size_t i = 0; i < relax.path.size(); ++i)
+      EXPECT_TRUE(p.g.vertex(relax.path[i]).set.Contains(relax.points[i], 1e-6));
+    for (size_t i = 0; i < relax.path_edges.size(); ++i) {
+      Eigen::VectorXd z(4);
+      z << relax.points[i], relax.points[i + 1];
+      for (const auto& c : p.g.edge(relax.path_edges[i]).constraints) EXPECT_TRUE(c.Contains(z, 1e-6));
+      EXPECT_EQ(p.g.edge(relax.path_edges[i]).u, relax.path[i]);
+    }
+  }
+  EXPECT_GE(checked, 3) << "too few feasible random instances to mean anything";
+}
+
+INSTANTIATE_TEST_SUITE_P(CostKinds, RandomGraphTest, ::testing::Values(0, 1, 2));
+
+}  // namespace
+}  // namespace gcs
