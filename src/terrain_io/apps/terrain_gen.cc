@@ -1,0 +1,105 @@
+// terrain_gen: writes a stepping-stone terrain file (see terrain_io/terrain_file.h).
+//
+//   terrain_gen --out T.json [--kind grid|symmetric|default] [--rows 3] [--cols 6]
+//               [--stone-size 0.4] [--gap 0.15] [--rotation-deg 0] [--jitter 0] [--missing 0]
+//               [--seed 0] [--shrink 0]
+//
+// Exit codes: 0 success, 1 internal error (including failure to write the file), 2 bad input
+// (command-line syntax or an option value out of range). The output file is written atomically:
+// on failure nothing is left behind.
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "terrain_io/terrain_file.h"
+#include "terrain_io/terrain_generator.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+std::string Format(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3f", x);
+  return buffer;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Generate a stepping-stone terrain file for the spot-gcs footstep planner."};
+  std::string out;
+  std::string kind = "grid";
+  terrain_io::GridTerrainOptions options;
+  app.add_option("--out", out, "Output terrain file (JSON); written atomically")->required();
+  app.add_option("--kind", kind, "Terrain kind")
+      ->check(CLI::IsMember({"grid", "symmetric", "default"}))
+      ->capture_default_str();
+  app.add_option("--rows", options.rows, "grid: rows along y (>= 1)")->capture_default_str();
+  app.add_option("--cols", options.cols, "grid: columns along x (>= 2)")->capture_default_str();
+  app.add_option("--stone-size", options.stone_size, "grid: stone cell size, m (> 0)")
+      ->capture_default_str();
+  app.add_option("--gap", options.gap, "grid: gap between cells, m (>= 0)")
+      ->capture_default_str();
+  app.add_option("--rotation-deg", options.max_rotation_deg,
+                 "grid: max random rotation of a stone, degrees, in [0, 90]")
+      ->capture_default_str();
+  app.add_option("--jitter", options.size_jitter, "grid: random size reduction, in [0, 1)")
+      ->capture_default_str();
+  app.add_option("--missing", options.missing_probability,
+                 "grid: probability that an inner stone is missing, in [0, 1]")
+      ->capture_default_str();
+  app.add_option("--seed", options.seed, "grid: random seed")->capture_default_str();
+  double shrink = 0.0;
+  app.add_option("--shrink", shrink, "Shrink every stone by this margin, m (>= 0)")
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // Prints help or the error message.
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+
+  terrain_io::Terrain terrain;
+  try {
+    if (kind == "grid") {
+      options.shrink = shrink;
+      terrain = terrain_io::GenerateGridTerrain(options);
+    } else {
+      terrain = kind == "symmetric" ? terrain_io::SymmetricTerrain() : terrain_io::DefaultTerrain();
+      if (!(shrink >= 0)) throw std::invalid_argument("--shrink must be >= 0");
+      if (shrink > 0) terrain = terrain_io::ShrinkTerrain(terrain, shrink);
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "terrain_gen: bad input: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const terrain_io::TerrainError& e) {
+    // ShrinkTerrain() left a start foot off every stone: the --shrink value is too large.
+    std::cerr << "terrain_gen: bad input: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "terrain_gen: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+
+  try {
+    terrain_io::SaveTerrainFile(terrain, out);
+    const terrain_io::BoundingBox2d box = terrain.BoundingBox();
+    std::cout << "terrain_gen: wrote " << out << ": kind " << kind << ", "
+              << terrain.stones.size() << " stones, bounding box [" << Format(box.min.x())
+              << ", " << Format(box.min.y()) << "] .. [" << Format(box.max.x()) << ", "
+              << Format(box.max.y()) << "]\n";
+  } catch (const std::exception& e) {
+    std::cerr << "terrain_gen: error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return kExitOk;
+}

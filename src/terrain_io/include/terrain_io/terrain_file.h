@@ -1,0 +1,44 @@
+#pragma once
+
+#include <string>
+
+#include "terrain_io/terrain.h"
+#include "terrain_io/terrain_error.h"
+
+namespace terrain_io {
+
+// The terrain file format (JSON; other tools read it, so the keys are fixed):
+//
+//   {
+//     "stones": [{"name": "s0", "polygon": [[x, y], ...], "z": 0.0}, ...],
+//     "start": {"left": [x, y], "right": [x, y]},
+//     "goal": {"polygon": [[x, y], ...]}
+//   }
+//
+// "z" is optional (default 0). Polygons may be given CW or CCW; they are stored CCW. Numbers must
+// be finite (JSON has no NaN/Infinity literals; values that overflow a double, such as 1e400, are
+// rejected). Unknown keys are ignored, so other tools may add their own.
+
+/// Reads and validates a terrain file.
+/// @throws TerrainError (file = path) if the file cannot be read, is not valid JSON (the message
+///   gives the byte offset, line and column), or breaks a rule of the format or of the Terrain
+///   invariants; json_path() points at the offending value.
+[[nodiscard]] Terrain LoadTerrainFile(const std::string& path);
+
+/// Parses and validates the text of a terrain file, as LoadTerrainFile().
+/// @param file_name_for_errors  used as TerrainError::file().
+[[nodiscard]] Terrain ParseTerrainJson(const std::string& text,
+                                       const std::string& file_name_for_errors);
+
+/// The terrain as JSON text in the format above (one stone per line, numbers with round-trip
+/// precision, so ParseTerrainJson(TerrainToJson(t)) reproduces t exactly).
+/// @throws TerrainError (file "<terrain>") if terrain breaks the Terrain invariants.
+[[nodiscard]] std::string TerrainToJson(const Terrain& terrain);
+
+/// Writes TerrainToJson(terrain) to path atomically: the text goes to a temporary file in the
+/// same directory, which is flushed to disk and then renamed over path. On any failure the
+/// temporary file is removed and path is left as it was (absent or with its old contents).
+/// @throws TerrainError (file = path) if terrain is invalid or the file cannot be written.
+void SaveTerrainFile(const Terrain& terrain, const std::string& path);
+
+}  // namespace terrain_io

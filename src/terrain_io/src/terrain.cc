@@ -1,0 +1,115 @@
+#include "terrain_io/terrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "convex_polygon.h"
+#include "terrain_io/terrain_error.h"
+
+namespace terrain_io {
+namespace {
+
+void CheckFoot(const Terrain& terrain, const Eigen::Vector2d& foot, const std::string& which,
+               const std::string& source_name, const std::string& context) {
+  const std::string path = "/start/" + which;
+  if (!foot.allFinite()) {
+    throw TerrainError(source_name, path,
+                       which + " foot " + internal::FormatPoint(foot) + " is not finite");
+  }
+  if (terrain.FindStone(foot) >= 0) return;
+  // Say how far the nearest stone is, to make the error actionable.
+  double best = std::numeric_limits<double>::infinity();
+  std::string nearest;
+  for (const Stone& stone : terrain.stones) {
+    const double violation = stone.MaxViolation(foot);
+    if (violation < best) {
+      best = violation;
+      nearest = stone.name();
+    }
+  }
+  std::string problem = which + " foot " + internal::FormatPoint(foot) + " is not on any stone";
+  if (!context.empty()) problem += " " + context;
+  if (!nearest.empty()) {
+    problem += " (nearest stone '" + nearest + "' misses it by at least " +
+               internal::FormatDouble(best) + " m)";
+  }
+  throw TerrainError(source_name, path, problem);
+}
+
+}  // namespace
+
+int Terrain::FindStone(const Eigen::Vector2d& p, double tol) const {
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    if (stones[i].Contains(p, tol)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+BoundingBox2d Terrain::BoundingBox() const {
+  if (stones.empty()) throw std::invalid_argument("Terrain::BoundingBox(): no stones");
+  BoundingBox2d box = stones.front().BoundingBox();
+  for (const Stone& stone : stones) {
+    const BoundingBox2d b = stone.BoundingBox();
+    box.min = box.min.cwiseMin(b.min);
+    box.max = box.max.cwiseMax(b.max);
+  }
+  for (const Eigen::Vector2d& v : goal) {
+    box.min = box.min.cwiseMin(v);
+    box.max = box.max.cwiseMax(v);
+  }
+  return box;
+}
+
+void ValidateTerrain(const Terrain& terrain, const std::string& source_name) {
+  if (terrain.stones.empty()) throw TerrainError(source_name, "/stones", "there are no stones");
+  std::map<std::string, std::size_t> first_use;
+  for (std::size_t i = 0; i < terrain.stones.size(); ++i) {
+    const std::string& name = terrain.stones[i].name();
+    const std::string path = "/stones/" + std::to_string(i) + "/name";
+    if (name.empty()) throw TerrainError(source_name, path, "stone name is empty");
+    const auto [it, inserted] = first_use.emplace(name, i);
+    if (!inserted) {
+      throw TerrainError(source_name, path,
+                         "duplicate stone name '" + name + "' (already used by /stones/" +
+                             std::to_string(it->second) + ")");
+    }
+  }
+  CheckFoot(terrain, terrain.start.left, "left", source_name, "");
+  CheckFoot(terrain, terrain.start.right, "right", source_name, "");
+  if (const auto problem = internal::CheckConvexPolygon(terrain.goal)) {
+    std::string path = "/goal/polygon";
+    if (problem->vertex >= 0) path += "/" + std::to_string(problem->vertex);
+    throw TerrainError(source_name, path, "goal " + problem->message);
+  }
+  if (internal::SignedArea(terrain.goal) < 0) {
+    throw TerrainError(source_name, "/goal/polygon",
+                       "goal polygon must be counter-clockwise (it is clockwise)");
+  }
+}
+
+Terrain ShrinkTerrain(const Terrain& terrain, double margin) {
+  if (!std::isfinite(margin) || margin < 0) {
+    throw std::invalid_argument("ShrinkTerrain(margin = " + internal::FormatDouble(margin) +
+                                ") needs a finite margin >= 0");
+  }
+  Terrain shrunk;
+  shrunk.start = terrain.start;
+  shrunk.goal = terrain.goal;
+  for (const Stone& stone : terrain.stones) {
+    if (std::optional<Stone> s = stone.Shrunk(margin)) shrunk.stones.push_back(std::move(*s));
+  }
+  const std::string source = "<shrink>";
+  const std::string context = "after shrinking the stones by " + internal::FormatDouble(margin) +
+                              " m";
+  if (shrunk.stones.empty()) {
+    throw TerrainError(source, "/stones", "no stone is left " + context);
+  }
+  CheckFoot(shrunk, shrunk.start.left, "left", source, context);
+  CheckFoot(shrunk, shrunk.start.right, "right", source, context);
+  return shrunk;
+}
+
+}  // namespace terrain_io

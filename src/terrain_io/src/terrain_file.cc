@@ -1,0 +1,390 @@
+#include "terrain_io/terrain_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "convex_polygon.h"
+
+namespace terrain_io {
+namespace {
+
+using nlohmann::json;
+
+std::string ErrnoText(int error) { return std::strerror(error); }
+
+// RFC 6901 escaping of one reference token.
+std::string EscapePointerToken(const std::string& token) {
+  std::string out;
+  for (const char c : token) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Drops nlohmann's "[json.exception.parse_error.101] " tag.
+std::string StripExceptionTag(const std::string& what) {
+  if (!what.empty() && what.front() == '[') {
+    const std::size_t end = what.find("] ");
+    if (end != std::string::npos) return what.substr(end + 2);
+  }
+  return what;
+}
+
+// A SAX handler that only tracks where in the document the parser is, so that a syntax error (or
+// a number overflow such as 1e400) can be reported with a JSON path as well as a byte offset.
+class ErrorLocator final : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return Scalar(); }
+  bool boolean(bool /*val*/) override { return Scalar(); }
+  bool number_integer(number_integer_t /*val*/) override { return Scalar(); }
+  bool number_unsigned(number_unsigned_t /*val*/) override { return Scalar(); }
+  bool number_float(number_float_t /*val*/, const string_t& /*s*/) override { return Scalar(); }
+  bool string(string_t& /*val*/) override { return Scalar(); }
+  bool binary(binary_t& /*val*/) override { return Scalar(); }
+  bool start_object(std::size_t /*elements*/) override {
+    Value();
+    frames_.push_back(Frame{false, -1, "", false});
+    return true;
+  }
+  bool key(string_t& val) override {
+    frames_.back().key = val;
+    frames_.back().value_pending = true;
+    return true;
+  }
+  bool end_object() override {
+    frames_.pop_back();
+    ValueDone();
+    return true;
+  }
+  bool start_array(std::size_t /*elements*/) override {
+    Value();
+    frames_.push_back(Frame{true, -1, "", false});
+    return true;
+  }
+  bool end_array() override {
+    frames_.pop_back();
+    ValueDone();
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& /*last_token*/,
+                   const nlohmann::json::exception& ex) override {
+    found_ = true;
+    position_ = position;
+    message_ = StripExceptionTag(ex.what());
+    // The value being read when the error happened: the next element of the innermost array,
+    // or the value of the current key.
+    path_.clear();
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      const bool innermost = i + 1 == frames_.size();
+      if (f.is_array) {
+        path_ += "/" + std::to_string(innermost ? f.index + 1 : f.index);
+      } else if (!innermost || f.value_pending) {
+        path_ += "/" + EscapePointerToken(f.key);
+      }
+    }
+    return false;
+  }
+
+  [[nodiscard]] bool found() const { return found_; }
+  [[nodiscard]] std::size_t position() const { return position_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+ private:
+  struct Frame {
+    bool is_array;
+    long index;
+    std::string key;
+    bool value_pending;  // Objects: a key was read, its value is not complete yet.
+  };
+  // A value starts: scalars complete at once (ValueDone), containers at their end.
+  bool Value() {
+    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    return true;
+  }
+  void ValueDone() {
+    if (!frames_.empty() && !frames_.back().is_array) frames_.back().value_pending = false;
+  }
+  bool Scalar() {
+    Value();
+    ValueDone();
+    return true;
+  }
+
+  std::vector<Frame> frames_;
+  bool found_{false};
+  std::size_t position_{0};
+  std::string path_;
+  std::string message_;
+};
+
+[[noreturn]] void ThrowSyntaxError(const std::string& text, const std::string& file,
+                                   const std::string& fallback_message) {
+  ErrorLocator locator;
+  json::sax_parse(text, &locator);
+  const std::string message = locator.found() ? locator.message() : fallback_message;
+  const std::size_t byte = std::min(locator.position(), text.size());
+  std::size_t line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i + 1 < byte; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  throw TerrainError(file, locator.path(),
+                     "invalid JSON at byte " + std::to_string(locator.position()) + " (line " +
+                         std::to_string(line) + ", column " +
+                         std::to_string(byte > line_start ? byte - line_start : 1) +
+                         "): " + message);
+}
+
+// Reads the parsed document, naming every problem by file and JSON path.
+class DocumentReader {
+ public:
+  explicit DocumentReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const std::string& path, const std::string& problem) const {
+    throw TerrainError(file_, path, problem);
+  }
+
+  void ExpectType(const json& j, const std::string& path, json::value_t type,
+                  const std::string& what) const {
+    if (j.type() != type) Fail(path, "expected " + what + ", got " + j.type_name());
+  }
+
+  const json& Member(const json& object, const std::string& path, const std::string& key) const {
+    const auto it = object.find(key);
+    if (it == object.end()) {
+      Fail(path + "/" + EscapePointerToken(key), "missing required key \"" + key + "\"");
+    }
+    return *it;
+  }
+
+  double Number(const json& j, const std::string& path) const {
+    if (!j.is_number()) Fail(path, std::string("expected a number, got ") + j.type_name());
+    const double value = j.get<double>();
+    if (!std::isfinite(value)) Fail(path, "number is not finite");
+    return value;
+  }
+
+  Eigen::Vector2d Point(const json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 2) {
+      Fail(path, std::string("expected a point [x, y] of 2 numbers, got ") +
+                     (j.is_array() ? "an array of " + std::to_string(j.size()) + " elements"
+                                   : std::string(j.type_name())));
+    }
+    return Eigen::Vector2d(Number(j[0], path + "/0"), Number(j[1], path + "/1"));
+  }
+
+  std::vector<Eigen::Vector2d> Polygon(const json& j, const std::string& path,
+                                       const std::string& what) const {
+    ExpectType(j, path, json::value_t::array, "an array of points [[x, y], ...]");
+    std::vector<Eigen::Vector2d> polygon;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      polygon.push_back(Point(j[i], path + "/" + std::to_string(i)));
+    }
+    if (const auto problem = internal::CheckConvexPolygon(polygon)) {
+      Fail(problem->vertex >= 0 ? path + "/" + std::to_string(problem->vertex) : path,
+           what + problem->message);
+    }
+    internal::MakeCounterClockwise(&polygon);
+    return polygon;
+  }
+
+  Terrain Read(const json& doc) const {
+    ExpectType(doc, "", json::value_t::object, "a JSON object at the top level");
+    Terrain terrain;
+
+    const json& stones = Member(doc, "", "stones");
+    ExpectType(stones, "/stones", json::value_t::array, "an array of stones");
+    if (stones.empty()) Fail("/stones", "the stone list is empty");
+    std::map<std::string, std::size_t> first_use;
+    for (std::size_t i = 0; i < stones.size(); ++i) {
+      const std::string path = "/stones/" + std::to_string(i);
+      const json& stone = stones[i];
+      ExpectType(stone, path, json::value_t::object, "a stone object");
+      const json& name_json = Member(stone, path, "name");
+      ExpectType(name_json, path + "/name", json::value_t::string, "a string");
+      const std::string name = name_json.get<std::string>();
+      if (name.empty()) Fail(path + "/name", "stone name is empty");
+      const auto [it, inserted] = first_use.emplace(name, i);
+      if (!inserted) {
+        Fail(path + "/name", "duplicate stone name '" + name + "' (already used by /stones/" +
+                                 std::to_string(it->second) + ")");
+      }
+      std::vector<Eigen::Vector2d> polygon =
+          Polygon(Member(stone, path, "polygon"), path + "/polygon", "stone '" + name + "': ");
+      double z = 0.0;
+      if (const auto z_it = stone.find("z"); z_it != stone.end()) z = Number(*z_it, path + "/z");
+      try {
+        terrain.stones.emplace_back(name, std::move(polygon), z);
+      } catch (const std::invalid_argument& e) {
+        Fail(path, e.what());
+      }
+    }
+
+    const json& start = Member(doc, "", "start");
+    ExpectType(start, "/start", json::value_t::object, "an object {\"left\": ..., \"right\": ...}");
+    terrain.start.left = Point(Member(start, "/start", "left"), "/start/left");
+    terrain.start.right = Point(Member(start, "/start", "right"), "/start/right");
+
+    const json& goal = Member(doc, "", "goal");
+    ExpectType(goal, "/goal", json::value_t::object, "an object {\"polygon\": ...}");
+    terrain.goal = Polygon(Member(goal, "/goal", "polygon"), "/goal/polygon", "goal ");
+
+    ValidateTerrain(terrain, file_);
+    return terrain;
+  }
+
+ private:
+  std::string file_;
+};
+
+std::string Number(double x) { return json(x).dump(); }
+
+std::string PointJson(const Eigen::Vector2d& p) {
+  return "[" + Number(p.x()) + ", " + Number(p.y()) + "]";
+}
+
+std::string PolygonJson(const std::vector<Eigen::Vector2d>& polygon) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += PointJson(polygon[i]);
+  }
+  return out + "]";
+}
+
+// Writes all of text to fd.
+bool WriteAll(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+Terrain ParseTerrainJson(const std::string& text, const std::string& file_name_for_errors) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    ThrowSyntaxError(text, file_name_for_errors, StripExceptionTag(e.what()));
+  }
+  try {
+    return DocumentReader(file_name_for_errors).Read(doc);
+  } catch (const json::exception& e) {
+    // Not expected (every access is type-checked first), but never leak nlohmann's exceptions.
+    throw TerrainError(file_name_for_errors, "", StripExceptionTag(e.what()));
+  }
+}
+
+Terrain LoadTerrainFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw TerrainError(path, "", "cannot read terrain file: it is a directory");
+  }
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw TerrainError(path, "", "cannot open terrain file: " + ErrnoText(errno));
+  std::string text;
+  char buffer[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int error = errno;
+      ::close(fd);
+      throw TerrainError(path, "", "cannot read terrain file: " + ErrnoText(error));
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return ParseTerrainJson(text, path);
+}
+
+std::string TerrainToJson(const Terrain& terrain) {
+  ValidateTerrain(terrain, "<terrain>");
+  std::string out = "{\n  \"stones\": [\n";
+  for (std::size_t i = 0; i < terrain.stones.size(); ++i) {
+    const Stone& stone = terrain.stones[i];
+    out += "    {\"name\": " + json(stone.name()).dump() +
+           ", \"polygon\": " + PolygonJson(stone.vertices()) + ", \"z\": " + Number(stone.z()) +
+           "}";
+    out += i + 1 < terrain.stones.size() ? ",\n" : "\n";
+  }
+  out += "  ],\n";
+  out += "  \"start\": {\"left\": " + PointJson(terrain.start.left) +
+         ", \"right\": " + PointJson(terrain.start.right) + "},\n";
+  out += "  \"goal\": {\"polygon\": " + PolygonJson(terrain.goal) + "}\n}\n";
+  return out;
+}
+
+void SaveTerrainFile(const Terrain& terrain, const std::string& path) {
+  ValidateTerrain(terrain, path);
+  const std::string text = TerrainToJson(terrain);
+
+  // mkstemp() in the target's directory, so that rename() is atomic (same file system).
+  std::string temp = path + ".tmp-XXXXXX";
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) {
+    throw TerrainError(path, "", "cannot create a temporary file next to it: " +
+                                     ErrnoText(errno));
+  }
+  auto fail = [&](const std::string& what, int error) {
+    ::unlink(temp.c_str());
+    throw TerrainError(path, "", what + ": " + ErrnoText(error));
+  };
+  if (!WriteAll(fd, text)) {
+    const int error = errno;
+    ::close(fd);
+    fail("cannot write " + temp, error);
+  }
+  // mkstemp() creates the file 0600; terrain files are meant to be shared.
+  if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    fail("cannot flush " + temp, error);
+  }
+  if (::close(fd) != 0) fail("cannot close " + temp, errno);
+  if (std::rename(temp.c_str(), path.c_str()) != 0) fail("cannot rename " + temp, errno);
+  // Make the rename durable; best effort.
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
+}
+
+}  // namespace terrain_io
