@@ -143,8 +143,9 @@ Terrain SymmetricTerrain() {
     terrain.stones.emplace_back("lower_" + suffix, MirrorY(polygon));
   }
   terrain.stones.emplace_back("goal", Rectangle(2.5, -0.3, 3.0, 0.3));
-  terrain.start.left = Eigen::Vector2d(0.25, 0.15);
-  terrain.start.right = Eigen::Vector2d(0.25, -0.15);
+  // Feet near the front of the start stone: the first stones are one step (0.4 m) away.
+  terrain.start.left = Eigen::Vector2d(0.4, 0.15);
+  terrain.start.right = Eigen::Vector2d(0.4, -0.15);
   terrain.goal = Rectangle(2.5, -0.3, 3.0, 0.3);
   ValidateTerrain(terrain, "<SymmetricTerrain>");
   return terrain;
@@ -170,8 +171,9 @@ Terrain DefaultTerrain() {
   add("goal", Rectangle(3.4, -0.4, 4.0, 0.4));
   add("x_start", {{0.3, 0.6}, {0.6, 0.6}, {0.5, 0.9}});
   add("x_goal", {{3.2, -0.95}, {3.55, -0.9}, {3.45, -0.6}});
-  terrain.start.left = Eigen::Vector2d(0.3, 0.15);
-  terrain.start.right = Eigen::Vector2d(0.3, -0.15);
+  // Feet near the front of the start stone: the first stones are one step (0.4 m) away.
+  terrain.start.left = Eigen::Vector2d(0.5, 0.15);
+  terrain.start.right = Eigen::Vector2d(0.5, -0.15);
   terrain.goal = Rectangle(3.4, -0.4, 4.0, 0.4);
   ValidateTerrain(terrain, "<DefaultTerrain>");
   return terrain;
