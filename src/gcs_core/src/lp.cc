@@ -1,12 +1,14 @@
 #include "lp.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <string>
 
 #include <CbcModel.hpp>
 #include <CbcSolver.hpp>
 #include <ClpSimplex.hpp>
+#include <ClpSolve.hpp>
 #include <CoinMessageHandler.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <OsiClpSolverInterface.hpp>
@@ -36,6 +38,7 @@ struct LpSolver::Impl {
   ClpSimplex model;
   bool solved_once = false;
   bool verbose = false;
+  bool barrier = false;
 };
 
 LpSolver::LpSolver() : impl_(std::make_unique<Impl>()) { impl_->model.setLogLevel(0); }
@@ -54,6 +57,8 @@ void LpSolver::Load(const LinearProgram& lp) {
   impl_->model.setOptimizationDirection(1.0);
   impl_->solved_once = false;
 }
+
+void LpSolver::SetBarrier(bool barrier) { impl_->barrier = barrier; }
 
 int LpSolver::num_rows() const { return impl_->model.numberRows(); }
 
@@ -77,7 +82,19 @@ LpSolution LpSolver::Solve(double time_limit_s) {
   ClpSimplex& model = impl_->model;
   if (std::isfinite(time_limit_s)) model.setMaximumSeconds(std::max(time_limit_s, 1e-3));
   if (!impl_->solved_once) {
-    model.initialSolve();  // dual simplex with presolve
+    ClpSolve how;
+    const char* algo = std::getenv("GCS_LP_ALGO");
+    const std::string a = algo ? algo : "";
+    if (a == "primal") how.setSolveType(ClpSolve::usePrimal);
+    else if (a == "barrier") how.setSolveType(ClpSolve::useBarrier);
+    else if (a == "barriernc") how.setSolveType(ClpSolve::useBarrierNoCross);
+    else if (a == "auto") how.setSolveType(ClpSolve::automatic);
+    else if (a == "sprint") how.setSolveType(ClpSolve::usePrimalorSprint);
+    else if (a == "dual") how.setSolveType(ClpSolve::useDual);
+    else how.setSolveType(impl_->barrier ? ClpSolve::useBarrier : ClpSolve::useDual);
+    how.setPresolveType(ClpSolve::presolveOn);
+    if (const char* dump = std::getenv("GCS_LP_DUMP")) model.writeMps(dump);
+    model.initialSolve(how);
     impl_->solved_once = true;
   } else {
     model.dual(0);  // warm start: rows were added, the basis stays dual feasible

@@ -75,6 +75,9 @@ class LpSolver {
   LpSolution Solve(double time_limit_s = kInf);
   void AddRows(const std::vector<SparseRow>& rows);
   void SetVerbose(bool verbose);
+  /// Solve the first time with Clp's barrier (plus crossover) instead of the dual simplex: much
+  /// faster on the large, degenerate relaxations of footstep graphs.
+  void SetBarrier(bool barrier);
   [[nodiscard]] int num_rows() const;
 
  private:

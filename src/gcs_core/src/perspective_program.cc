@@ -41,7 +41,7 @@ void AddScaledEdgeSet(LinearProgram& lp, const Polytope& set, int nu, int y0, in
 
 PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId s, VertexId t,
                                            const std::vector<bool>& active, bool binary,
-                                           bool two_cycle_cuts) {
+                                           bool two_cycle_cuts, bool spatial_two_cycle_cuts) {
   PerspectiveProgram p;
   LinearProgram& lp = p.lp;
   const int E = g.num_edges();
@@ -124,7 +124,7 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
           if (active[e]) lp.Add(scal, p.phi[e], 1.0);
         lp.Add(scal, p.phi[e1], -1.0);
         lp.Add(scal, p.phi[e2], -1.0);
-        if (binary) continue;
+        if (binary || !spatial_two_cycle_cuts) continue;
         // A q <= b (p_w - phi1 - phi2), q = sum y_out - y_out_e - z_in_e.
         const Polytope& X = vx.set;
         auto add_q = [&](int row, int j, double coef) {

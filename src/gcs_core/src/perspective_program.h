@@ -27,7 +27,7 @@ struct PerspectiveProgram {
 /// Builds the program over the edges with active[e] == true.
 PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId s, VertexId t,
                                            const std::vector<bool>& active, bool binary,
-                                           bool two_cycle_cuts);
+                                           bool two_cycle_cuts, bool spatial_two_cycle_cuts);
 
 /// The edge variable w_e = [y_e; z_e] from a solution vector.
 Eigen::VectorXd EdgeVariable(const GraphOfConvexSets& g, const PerspectiveProgram& p, EdgeId e,

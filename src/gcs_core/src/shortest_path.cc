@@ -125,6 +125,7 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal:
                                      std::vector<internal::SparseRow>* all_cuts, SolveStats* stats) {
   internal::LpSolver solver;
   solver.SetVerbose(o.verbose);
+  solver.SetBarrier(p.lp.num_cols() > 2000);
   solver.Load(p.lp);
   internal::LpSolution sol = solver.Solve(dl.remaining());
   for (int round = 0; round < o.max_cut_rounds && sol.status == internal::LpStatus::kOptimal; ++round) {
@@ -199,7 +200,7 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
                        bool integral, std::vector<internal::SparseRow>* cuts_out) {
   SolveResult r;
   auto t0 = Clock::now();
-  const auto p = internal::BuildPerspectiveProgram(g, s, t, active, false, o.two_cycle_cuts);
+  const auto p = internal::BuildPerspectiveProgram(g, s, t, active, false, o.two_cycle_cuts, o.spatial_two_cycle_cuts);
   auto t1 = Clock::now();
   r.stats.build_ms = Ms(t0, t1);
   r.stats.lp_rows = p.lp.num_rows();
@@ -263,7 +264,7 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
                   const SolveOptions& o, const Deadline& dl, SolveResult seed, bool integral) {
   SolveResult r = std::move(seed);
   auto t0 = Clock::now();
-  auto p = internal::BuildPerspectiveProgram(g, s, t, active, true, o.two_cycle_cuts);
+  auto p = internal::BuildPerspectiveProgram(g, s, t, active, true, o.two_cycle_cuts, false);
   r.stats.build_ms += Ms(t0, Clock::now());
   r.stats.lp_rows = p.lp.num_rows();
   r.stats.lp_cols = p.lp.num_cols();

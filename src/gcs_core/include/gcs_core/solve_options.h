@@ -22,8 +22,13 @@ struct SolveOptions {
   /// Remove edges that no simple s-t path can use (the two-flow LP test, Appendix A.2 of
   /// arXiv 2205.04422). Default off: it costs one LP per edge.
   bool preprocessing = false;
-  /// Add the two-cycle cuts (Drake PR #16397) to the relaxation. Default on.
+  /// Add the scalar two-cycle cuts (Drake PR #16397: phi_uv + phi_vu <= flow through u) to the
+  /// relaxation. Default on (one row per two-cycle and endpoint).
   bool two_cycle_cuts = true;
+  /// Also add their spatial versions (one row per inequality of the endpoint's set). Default off:
+  /// on footstep graphs they multiply the relaxation's solve time by ~25 for little tightening
+  /// (measured on the default terrain, docs/benchmarks.md).
+  bool spatial_two_cycle_cuts = false;
   /// Rounding: stop after this many distinct paths. Default 100.
   int max_rounded_paths = 100;
   /// Rounding: stop after this many random depth-first searches. Default 100.

@@ -1,0 +1,128 @@
+// footstep_plan: plan the two front feet of Spot across stepping stones (GCS).
+// Exit codes: 0 plan found, 1 internal error, 2 bad input, 3 no plan exists, 4 time limit.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "footstep_planner/plan_file.h"
+#include "footstep_planner/plan_validator.h"
+#include "footstep_planner/planner.h"
+#include "terrain_io/terrain_file.h"
+#include "terrain_io/terrain_generator.h"
+
+namespace fp = footstep_planner;
+
+namespace {
+constexpr int kOk = 0, kInternal = 1, kBadInput = 2, kNoPlan = 3, kTimeLimit = 4;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"Plan footsteps for the two front feet across stepping stones (graph of convex sets)."};
+  std::string terrain_path, out_path, svg_path, heading = "+x", cost = "steps", mode = "relax";
+  fp::PlannerOptions o;
+  double lr_margin = 0;
+  bool preprocess = false, verbose = false, no_cycle_cuts = false;
+  int rounded = o.solve.max_rounded_paths, trials = o.solve.max_rounding_trials;
+  std::uint64_t seed = 0;
+  double time_limit = 0;
+  app.add_option("--terrain", terrain_path, "terrain JSON file (default: the built-in default terrain)");
+  app.add_option("--out", out_path, "plan JSON file to write")->required();
+  app.add_option("--svg", svg_path, "SVG picture of the plan to write");
+  app.add_option("--step", o.step, "max |dx|, |dy| of a swing foot per step [m]")->capture_default_str();
+  app.add_option("--sprawl-x", o.sprawl_x, "max |x_l - x_r| [m]")->capture_default_str();
+  app.add_option("--sprawl-y", o.sprawl_y, "max |y_l - y_r| [m]")->capture_default_str();
+  auto* lr = app.add_option("--lr-margin", lr_margin, "left-right margin delta [m] along --heading");
+  app.add_option("--heading", heading, "+x, -x, +y or -y")->capture_default_str();
+  app.add_option("--cost", cost, "steps or steps+sq")->capture_default_str();
+  app.add_option("--sq-weight", o.sq_weight, "weight w of steps+sq")->capture_default_str();
+  app.add_option("--max-visits", o.max_visits, "uses allowed per stone pair (vertex copies)")->capture_default_str();
+  app.add_option("--min-separation", o.min_separation, "min distance between the feet (non-convex, restriction only)");
+  app.add_option("--mode", mode, "relax or exact")->capture_default_str();
+  app.add_option("--max-rounded-paths", rounded, "distinct rounded paths")->capture_default_str();
+  app.add_option("--max-rounding-trials", trials, "rounding trials")->capture_default_str();
+  app.add_option("--seed", seed, "rounding seed")->capture_default_str();
+  app.add_flag("--preprocess", preprocess, "remove edges no s-t path can use first");
+  app.add_flag("--no-two-cycle-cuts", no_cycle_cuts, "leave the two-cycle cuts out of the relaxation");
+  app.add_option("--time-limit", time_limit, "time limit [s] (default: none)");
+  app.add_flag("-v,--verbose", verbose, "print solver progress");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  try {
+    const auto h = fp::ParseHeading(heading);
+    const auto c = fp::ParseCostKind(cost);
+    if (!h) { std::cerr << "error: --heading must be +x, -x, +y or -y, got \"" << heading << "\"\n"; return kBadInput; }
+    if (!c) { std::cerr << "error: --cost must be steps or steps+sq, got \"" << cost << "\"\n"; return kBadInput; }
+    if (mode != "relax" && mode != "exact") { std::cerr << "error: --mode must be relax or exact, got \"" << mode << "\"\n"; return kBadInput; }
+    o.heading = *h;
+    o.cost = *c;
+    if (lr->count() > 0) o.lr_margin = lr_margin;
+    o.solve.mode = mode == "exact" ? gcs::SolveMode::kExact : gcs::SolveMode::kRelaxation;
+    o.solve.max_rounded_paths = rounded;
+    o.solve.max_rounding_trials = trials;
+    o.solve.rounding_seed = seed;
+    o.solve.preprocessing = preprocess;
+    o.solve.two_cycle_cuts = !no_cycle_cuts;
+    o.solve.verbose = verbose;
+    if (app.count("--time-limit") > 0) o.solve.time_limit = time_limit;
+    fp::CheckPlannerOptions(o);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  }
+
+  terrain_io::Terrain terrain;
+  try {
+    if (terrain_path.empty()) {
+      std::cerr << "footstep_plan: no --terrain given, using the built-in default terrain\n";
+      terrain = terrain_io::DefaultTerrain();
+    } else {
+      terrain = terrain_io::LoadTerrainFile(terrain_path);
+    }
+  } catch (const terrain_io::TerrainError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  }
+
+  try {
+    std::cerr << "footstep_plan: " << terrain.stones.size() << " stones; building the graph and solving ("
+              << mode << ")...\n";
+    const fp::FootstepPlan plan = fp::PlanFootsteps(terrain, o);
+    const auto& s = plan.gcs_stats;
+    std::fprintf(stderr, "footstep_plan: graph %d vertices, %d edges (built in %.1f ms from %d stone pairs); LP %d x %d\n",
+                 s.vertices, s.edges, plan.graph_stats.build_ms, plan.graph_stats.pairs_explored, s.lp_rows, s.lp_cols);
+    if (!plan.is_success()) {
+      std::cerr << "footstep_plan: no plan: " << plan.message << "\n";
+      return plan.status == gcs::SolveStatus::kInfeasible ? kNoPlan
+             : plan.status == gcs::SolveStatus::kTimeLimit ? kTimeLimit : kInternal;
+    }
+    const auto violations = fp::ValidatePlan(terrain, plan, o);
+    if (!violations.empty()) {
+      std::cerr << "footstep_plan: internal error: the plan fails validation:\n";
+      for (const auto& v : violations) std::cerr << "  " << v << "\n";
+      return kInternal;
+    }
+    fp::WriteFileAtomically(out_path, fp::PlanToJson(plan, terrain, o));
+    if (!svg_path.empty()) fp::WriteFileAtomically(svg_path, fp::PlanToSvg(plan, terrain));
+    std::printf("%s: %zu steps, cost %.6g, lower bound %.6g, gap %.3g%%; %d vertices, %d edges; "
+                "relaxation %.1f ms, rounding %.1f ms (%d trials, %d distinct paths), restriction %.1f ms, total %.1f ms\n",
+                gcs::ToString(plan.status), plan.steps.size() - 1, plan.cost, plan.lower_bound, 100 * plan.gap,
+                s.vertices, s.edges, s.relaxation_ms, s.rounding_ms, s.paths_tried, s.paths_distinct,
+                s.restriction_ms, s.total_ms);
+    std::printf("wrote %s%s%s\n", out_path.c_str(), svg_path.empty() ? "" : " and ", svg_path.c_str());
+    return kOk;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;  // an output file that cannot be written
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// @brief Options of the footstep planner (plain struct, every default documented).
+
+#include <optional>
+#include <string>
+
+#include "gcs_core/solve_options.h"
+
+namespace footstep_planner {
+
+/// The a-priori direction of travel for the left-right margin (eq. 3 of the paper).
+enum class Heading { kPlusX, kMinusX, kPlusY, kMinusY };
+
+/// "+x", "-x", "+y", "-y" <-> Heading. ParseHeading returns nullopt for anything else.
+std::optional<Heading> ParseHeading(const std::string& text);
+const char* ToString(Heading heading);
+
+/// Edge cost: `steps` = 1 per step; `steps+sq` = 1 + w ||x_v - x_u||^2 (eq. 5).
+enum class CostKind { kSteps, kStepsPlusSquared };
+std::optional<CostKind> ParseCostKind(const std::string& text);
+const char* ToString(CostKind kind);
+
+struct PlannerOptions {
+  double step = 0.4;      ///< max |dx| and |dy| of the swing foot in one step [m]
+  double sprawl_x = 0.5;  ///< max |x_left - x_right| after every step [m]
+  double sprawl_y = 0.5;  ///< max |y_left - y_right| after every step [m]
+  /// Left-right margin delta (eq. 3): n . (p_left - p_right) >= delta, n the left normal of
+  /// `heading`, in every stance reached by a step. Default: off.
+  std::optional<double> lr_margin;
+  Heading heading = Heading::kPlusX;  ///< direction of travel for lr_margin. Default +x.
+  CostKind cost = CostKind::kSteps;   ///< default: number of steps
+  double sq_weight = 1.0;             ///< w of the steps+sq cost [1/m^2]. Default 1.
+  /// Each stone pair may be used up to this many times (vertex copies, Fig. 4), so a foot can step
+  /// within one stone. Default 1: the swing foot always lands on another stone.
+  int max_visits = 1;
+  /// Minimum distance between the two feet after every step (eq. 6), enforced only in the final
+  /// non-convex restriction. Default 0 = off.
+  double min_separation = 0.0;
+  /// The GCS solver's options (mode, rounding, preprocessing, time limit, ...).
+  gcs::SolveOptions solve;
+};
+
+/// @throws std::invalid_argument naming the option if a value is out of range (non-finite or
+/// non-positive step/sprawl, negative margin or weight, max_visits < 1, ...).
+void CheckPlannerOptions(const PlannerOptions& options);
+
+}  // namespace footstep_planner

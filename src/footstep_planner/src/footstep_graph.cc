@@ -1,0 +1,236 @@
+#include "footstep_planner/footstep_graph.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <optional>
+#include <tuple>
+
+namespace footstep_planner {
+namespace {
+
+using gcs::Polytope;
+using terrain_io::Stone;
+using terrain_io::Terrain;
+
+// The left normal of the heading: the direction in which the left foot must lie.
+Eigen::Vector2d LeftNormal(Heading h) {
+  switch (h) {
+    case Heading::kPlusX: return {0, 1};
+    case Heading::kMinusX: return {0, -1};
+    case Heading::kPlusY: return {-1, 0};
+    case Heading::kMinusY: return {1, 0};
+  }
+  return {0, 1};
+}
+
+Polytope StonePolytope(const Stone& s) { return Polytope(s.A(), s.b()); }
+
+// {(l, r) : l in a, r in b, sprawl, lr margin}: the set of a stance on stones (a, b).
+Polytope PairSet(const Stone& a, const Stone& b, const PlannerOptions& o) {
+  const Polytope prod = Polytope::Product(StonePolytope(a), StonePolytope(b));
+  const int extra = 4 + (o.lr_margin ? 1 : 0);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(extra, 4);
+  Eigen::VectorXd bb(extra);
+  A.row(0) << 1, 0, -1, 0;
+  A.row(1) << -1, 0, 1, 0;
+  A.row(2) << 0, 1, 0, -1;
+  A.row(3) << 0, -1, 0, 1;
+  bb << o.sprawl_x, o.sprawl_x, o.sprawl_y, o.sprawl_y;
+  if (o.lr_margin) {
+    const Eigen::Vector2d n = LeftNormal(o.heading);
+    A.row(4) << -n.x(), -n.y(), n.x(), n.y();  // -n.(l - r) <= -delta
+    bb(4) = -*o.lr_margin;
+  }
+  return prod.Intersect(Polytope(A, bb));
+}
+
+// Edge constraint on z = [l_u, r_u, l_v, r_v]: the stance foot stays, the swing foot moves at most
+// `step` in x and y. moved == kNone: nothing moves (a zero-motion link).
+Polytope StepConstraint(Moved moved, double step) {
+  const int swing = moved == Moved::kLeft ? 0 : 2;
+  const int stance = moved == Moved::kLeft ? 2 : 0;
+  if (moved == Moved::kNone) {
+    Eigen::MatrixXd C(4, 8);
+    C << -Eigen::MatrixXd::Identity(4, 4), Eigen::MatrixXd::Identity(4, 4);
+    return Polytope(Eigen::MatrixXd(0, 8), Eigen::VectorXd(0), C, Eigen::VectorXd::Zero(4));
+  }
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(2, 8);
+  C(0, stance) = -1;
+  C(0, 4 + stance) = 1;
+  C(1, stance + 1) = -1;
+  C(1, 4 + stance + 1) = 1;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 8);
+  for (int k = 0; k < 2; ++k) {
+    A(2 * k, swing + k) = -1;
+    A(2 * k, 4 + swing + k) = 1;
+    A(2 * k + 1, swing + k) = 1;
+    A(2 * k + 1, 4 + swing + k) = -1;
+  }
+  return Polytope(A, Eigen::VectorXd::Constant(4, step), C, Eigen::VectorXd::Zero(2));
+}
+
+bool BoxesWithin(const terrain_io::BoundingBox2d& a, const terrain_io::BoundingBox2d& b, double d) {
+  return a.min.x() - d <= b.max.x() && b.min.x() <= a.max.x() + d && a.min.y() - d <= b.max.y() &&
+         b.min.y() <= a.max.y() + d;
+}
+
+class Builder {
+ public:
+  Builder(const Terrain& t, const PlannerOptions& o) : t_(t), o_(o) {
+    for (const auto& s : t.stones) boxes_.push_back(s.BoundingBox());
+    for (int k = 0; k < 3; ++k) step_constraints_.push_back(StepConstraint(static_cast<Moved>(k), o.step));
+  }
+
+  FootstepGraph Build() {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Eigen::Vector4d start(t_.start.left.x(), t_.start.left.y(), t_.start.right.x(),
+                                t_.start.right.y());
+    g_.source = AddVertex(Polytope::Point(start), {-1, -1, 0}, "start");
+    const Polytope goal_poly = GoalPolytope();
+    g_.target = AddVertex(Polytope::Product(goal_poly, goal_poly), {-1, -1, 0}, "goal");
+    const int a0 = t_.FindStone(t_.start.left), b0 = t_.FindStone(t_.start.right);
+    const Polytope start_set = Polytope::Point(start);
+
+    // The start itself may already be in the goal.
+    if (goal_poly.Contains(t_.start.left, 1e-9) && goal_poly.Contains(t_.start.right, 1e-9)) {
+      AddEdge(g_.source, g_.target, Moved::kNone, false);
+    }
+    // Edges out of the start: one foot to another stone.
+    Expand(g_.source, start_set, a0, b0);
+    if (o_.max_visits > 1) {
+      // Stepping within the start stones: enter copy 0 of (a0, b0) with a zero-motion link.
+      const auto v = PairVertexId(a0, b0);
+      if (v) AddEdge(g_.source, *v, Moved::kNone, false);
+    }
+    while (!todo_.empty()) {
+      const auto [a, b] = todo_.front();
+      todo_.pop_front();
+      ++g_.stats.pairs_explored;
+      const gcs::VertexId exit = pairs_.at({a, b}).back();
+      Expand(exit, g_.graph.vertex(exit).set, a, b);
+      // Into the goal.
+      const Polytope& X = g_.graph.vertex(exit).set;
+      if (BoxesWithin(boxes_[a], goal_box_, 0) && BoxesWithin(boxes_[b], goal_box_, 0) &&
+          !X.Intersect(g_.graph.vertex(g_.target).set).IsEmpty())
+        AddEdge(exit, g_.target, Moved::kNone, false);
+    }
+    g_.stats.build_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(g_);
+  }
+
+ private:
+  Polytope GoalPolytope() {
+    // The goal polygon is convex and CCW (validated): a Stone gives its H-representation.
+    const Stone goal("goal", t_.goal);
+    goal_box_ = goal.BoundingBox();
+    return StonePolytope(goal);
+  }
+
+  gcs::VertexId AddVertex(Polytope set, PairVertex pv, std::string name) {
+    const auto id = g_.graph.AddVertex(std::move(set), std::move(name));
+    g_.vertices.push_back(pv);
+    return id;
+  }
+
+  gcs::EdgeId AddEdge(gcs::VertexId u, gcs::VertexId v, Moved moved, bool is_step) {
+    const auto e = g_.graph.AddEdge(u, v);
+    g_.edges.push_back({moved});
+    if (v == g_.target) {
+      Eigen::MatrixXd C(4, 8);
+      C << -Eigen::MatrixXd::Identity(4, 4), Eigen::MatrixXd::Identity(4, 4);
+      g_.graph.AddEdgeConstraint(e, Polytope(Eigen::MatrixXd(0, 8), Eigen::VectorXd(0), C, Eigen::VectorXd::Zero(4)));
+      return e;
+    }
+    g_.graph.AddEdgeConstraint(e, step_constraints_[static_cast<int>(is_step ? moved : Moved::kNone)]);
+    if (!is_step) return e;
+    g_.graph.AddEdgeCost(e, gcs::EdgeCost::Constant(1.0));
+    if (o_.cost == CostKind::kStepsPlusSquared && o_.sq_weight > 0) {
+      Eigen::MatrixXd M(4, 8);
+      M << -Eigen::MatrixXd::Identity(4, 4), Eigen::MatrixXd::Identity(4, 4);
+      g_.graph.AddEdgeCost(e, gcs::EdgeCost::SquaredNorm(std::sqrt(o_.sq_weight) * M));
+    }
+    if (o_.min_separation > 0) {
+      gcs::MinNormConstraint c;
+      c.M = Eigen::MatrixXd::Zero(2, 8);
+      c.M(0, 4) = 1;
+      c.M(0, 6) = -1;
+      c.M(1, 5) = 1;
+      c.M(1, 7) = -1;
+      c.m = Eigen::VectorXd::Zero(2);
+      c.r = o_.min_separation;
+      g_.graph.AddEdgeNonconvexConstraint(e, c);
+    }
+    return e;
+  }
+
+  // The vertex (copy 0) of stone pair (a, b), created with its copies on first use; nullopt if the
+  // pair's stance set is empty.
+  std::optional<gcs::VertexId> PairVertexId(int a, int b) {
+    const auto it = pairs_.find({a, b});
+    if (it != pairs_.end()) return it->second.front();
+    if (empty_pairs_.count({a, b})) return std::nullopt;
+    Polytope set = PairSet(t_.stones[a], t_.stones[b], o_);
+    if (set.IsEmpty()) {
+      empty_pairs_.insert({{a, b}, true});
+      return std::nullopt;
+    }
+    std::vector<gcs::VertexId> copies;
+    for (int k = 0; k < o_.max_visits; ++k) {
+      std::string name = t_.stones[a].name() + "|" + t_.stones[b].name();
+      if (o_.max_visits > 1) name += "#" + std::to_string(k);
+      copies.push_back(AddVertex(set, {a, b, k}, name));
+    }
+    // Chain the copies: a step within a stone, or a zero-motion link, to the next copy.
+    for (int k = 0; k + 1 < o_.max_visits; ++k) {
+      const gcs::VertexId u = copies[k], v = copies[k + 1];
+      AddEdge(u, v, Moved::kNone, false);
+      AddEdge(u, v, Moved::kLeft, true);
+      AddEdge(u, v, Moved::kRight, true);
+    }
+    pairs_.emplace(std::make_pair(a, b), copies);
+    todo_.push_back({a, b});
+    return copies.front();
+  }
+
+  // Edges from vertex u (stones a, b; set X_u) moving one foot to another stone.
+  void Expand(gcs::VertexId u, const Polytope Xu, int a, int b) {  // a copy: adding vertices moves the graph's sets
+    for (int c = 0; c < static_cast<int>(t_.stones.size()); ++c) {
+      for (Moved moved : {Moved::kLeft, Moved::kRight}) {
+        const int from = moved == Moved::kLeft ? a : b;
+        if (c == from) continue;  // the swing foot lands on another stone (copies handle the rest)
+        ++g_.stats.candidates;
+        if (!BoxesWithin(boxes_[from], boxes_[c], o_.step)) continue;
+        const int na = moved == Moved::kLeft ? c : a, nb = moved == Moved::kLeft ? b : c;
+        const auto v = PairVertexId(na, nb);
+        if (!v) continue;
+        ++g_.stats.candidates_lp;
+        const Polytope joint = Polytope::Product(Xu, g_.graph.vertex(*v).set)
+                                   .Intersect(step_constraints_[static_cast<int>(moved)]);
+        if (joint.IsEmpty()) continue;
+        AddEdge(u, *v, moved, true);
+      }
+    }
+  }
+
+  const Terrain& t_;
+  const PlannerOptions& o_;
+  FootstepGraph g_;
+  std::vector<terrain_io::BoundingBox2d> boxes_;
+  terrain_io::BoundingBox2d goal_box_;
+  std::vector<Polytope> step_constraints_;
+  std::map<std::pair<int, int>, std::vector<gcs::VertexId>> pairs_;
+  std::map<std::pair<int, int>, bool> empty_pairs_;
+  std::deque<std::pair<int, int>> todo_;
+};
+
+}  // namespace
+
+FootstepGraph BuildFootstepGraph(const Terrain& terrain, const PlannerOptions& options) {
+  CheckPlannerOptions(options);
+  return Builder(terrain, options).Build();
+}
+
+}  // namespace footstep_planner

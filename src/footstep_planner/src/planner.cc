@@ -1,0 +1,46 @@
+#include "footstep_planner/planner.h"
+
+#include <chrono>
+
+#include "gcs_core/shortest_path.h"
+
+namespace footstep_planner {
+
+FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const FootstepGraph fg = BuildFootstepGraph(terrain, options);
+  FootstepPlan plan;
+  plan.graph_stats = fg.stats;
+  const gcs::SolveResult r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, options.solve);
+  plan.status = r.status;
+  plan.gcs_stats = r.stats;
+  plan.gcs_stats.build_ms += fg.stats.build_ms;  // graph construction counts as building
+  plan.gcs_stats.total_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  plan.message = r.message;
+  if (!r.is_success()) return plan;
+  plan.cost = r.cost;
+  plan.lower_bound = r.lower_bound;
+  plan.gap = r.gap;
+  for (size_t i = 0; i < r.path.size(); ++i) {
+    const gcs::VertexId v = r.path[i];
+    const Eigen::VectorXd& x = r.points[i];
+    if (v == fg.target) break;  // the target repeats the last stance
+    if (i > 0 && fg.edges[r.path_edges[i - 1]].moved == Moved::kNone) continue;  // zero-motion link
+    Stance s;
+    s.left = x.head<2>();
+    s.right = x.tail<2>();
+    s.moved = i == 0 ? Moved::kNone : fg.edges[r.path_edges[i - 1]].moved;
+    if (v == fg.source) {
+      s.left_stone = terrain.FindStone(s.left);
+      s.right_stone = terrain.FindStone(s.right);
+    } else {
+      s.left_stone = fg.vertices[v].left_stone;
+      s.right_stone = fg.vertices[v].right_stone;
+    }
+    plan.steps.push_back(s);
+  }
+  return plan;
+}
+
+}  // namespace footstep_planner

@@ -1,0 +1,238 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "footstep_planner/plan_file.h"
+#include "footstep_planner/plan_validator.h"
+#include "footstep_planner/planner.h"
+#include "gcs_core/shortest_path.h"
+#include "terrain_io/terrain_file.h"
+#include "terrain_io/terrain_generator.h"
+
+namespace footstep_planner {
+namespace {
+
+using terrain_io::Stone;
+using terrain_io::Terrain;
+
+Stone Square(const std::string& name, double x, double y, double side) {
+  return Stone(name, {{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}});
+}
+
+// A row of stones along +x, two per column (left and right), gaps `gap`.
+Terrain Corridor(int columns, double side, double gap) {
+  Terrain t;
+  for (int c = 0; c < columns; ++c) {
+    const double x = c * (side + gap);
+    t.stones.push_back(Square("L" + std::to_string(c), x, 0.05, side));
+    t.stones.push_back(Square("R" + std::to_string(c), x, -0.05 - side, side));
+  }
+  t.start.left = {side / 2, 0.05 + side / 2};
+  t.start.right = {side / 2, -0.05 - side / 2};
+  const double xl = (columns - 1) * (side + gap);
+  t.goal = {{xl, -0.05 - side}, {xl + side, -0.05 - side}, {xl + side, 0.05 + side}, {xl, 0.05 + side}};
+  return t;
+}
+
+void ExpectValid(const Terrain& t, const FootstepPlan& p, const PlannerOptions& o) {
+  const auto v = ValidatePlan(t, p, o);
+  for (const auto& msg : v) ADD_FAILURE() << msg;
+}
+
+TEST(PlannerTest, CorridorNeedsOneStepPerFootPerColumn) {
+  // Columns 0.45 m apart with step 0.5: each foot advances one column per step.
+  const Terrain t = Corridor(4, 0.3, 0.15);
+  PlannerOptions o;
+  o.step = 0.5;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success()) << p.message;
+  EXPECT_EQ(p.status, gcs::SolveStatus::kOptimal);
+  EXPECT_EQ(p.steps.size() - 1, 6u);  // 3 columns to go, 2 feet
+  EXPECT_DOUBLE_EQ(p.cost, 6.0);
+  EXPECT_DOUBLE_EQ(p.lower_bound, 6.0);
+  EXPECT_DOUBLE_EQ(p.gap, 0.0);
+  ExpectValid(t, p, o);
+  // The exact program agrees.
+  o.solve.mode = gcs::SolveMode::kExact;
+  const FootstepPlan x = PlanFootsteps(t, o);
+  ASSERT_TRUE(x.is_success()) << x.message;
+  EXPECT_DOUBLE_EQ(x.cost, 6.0);
+  ExpectValid(t, x, o);
+}
+
+TEST(PlannerTest, DefaultTerrainPlansAndValidates) {
+  const Terrain t = terrain_io::DefaultTerrain();
+  for (CostKind cost : {CostKind::kSteps, CostKind::kStepsPlusSquared}) {
+    PlannerOptions o;
+    o.cost = cost;
+    const FootstepPlan p = PlanFootsteps(t, o);
+    ASSERT_TRUE(p.is_success()) << p.message;
+    ExpectValid(t, p, o);
+    EXPECT_LE(p.lower_bound, p.cost + 1e-9);
+    EXPECT_GT(p.gcs_stats.vertices, 2);
+    if (cost == CostKind::kStepsPlusSquared) {
+      // The cost is the step count plus the squared step lengths, recomputed here.
+      double c = 0;
+      for (size_t i = 1; i < p.steps.size(); ++i)
+        c += 1.0 + (p.steps[i].left - p.steps[i - 1].left).squaredNorm() +
+             (p.steps[i].right - p.steps[i - 1].right).squaredNorm();
+      EXPECT_NEAR(p.cost, c, 1e-6);
+    }
+  }
+}
+
+TEST(PlannerTest, RandomFieldsMatchExactOptimum) {
+  int solved = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    terrain_io::GridTerrainOptions g;
+    g.rows = 2;
+    g.cols = 4;
+    g.seed = seed;
+    g.missing_probability = 0.2;
+    g.max_rotation_deg = 15;
+    const Terrain t = terrain_io::GenerateGridTerrain(g);
+    PlannerOptions o;
+    const FootstepPlan r = PlanFootsteps(t, o);
+    o.solve.mode = gcs::SolveMode::kExact;
+    const FootstepPlan x = PlanFootsteps(t, o);
+    if (x.status == gcs::SolveStatus::kInfeasible) {
+      EXPECT_FALSE(r.is_success()) << "seed " << seed;
+      continue;
+    }
+    ASSERT_TRUE(x.is_success()) << "seed " << seed << ": " << x.message;
+    ASSERT_TRUE(r.is_success()) << "seed " << seed << ": " << r.message;
+    EXPECT_EQ(x.status, gcs::SolveStatus::kOptimal);
+    EXPECT_LE(r.lower_bound, x.cost + 1e-9);
+    EXPECT_GE(r.cost, x.cost - 1e-9);
+    ExpectValid(t, r, o);
+    ExpectValid(t, x, o);
+    ++solved;
+  }
+  EXPECT_GE(solved, 2);
+}
+
+TEST(PlannerTest, LeftRightMarginHolds) {
+  const Terrain t = terrain_io::DefaultTerrain();
+  PlannerOptions o;
+  o.lr_margin = 0.15;
+  o.heading = Heading::kPlusX;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success()) << p.message;
+  ExpectValid(t, p, o);
+  for (size_t i = 1; i < p.steps.size(); ++i) EXPECT_GE(p.steps[i].left.y() - p.steps[i].right.y(), 0.15 - 1e-6);
+}
+
+TEST(PlannerTest, VertexCopiesAllowSteppingWithinOneStone) {
+  // One long stone: without copies no plan exists (the swing foot must change stone);
+  // with copies the feet shuffle along it (paper Fig. 8).
+  Terrain t;
+  t.stones.push_back(Stone("long", {{0, -0.3}, {1.5, -0.3}, {1.5, 0.3}, {0, 0.3}}));
+  t.start.left = {0.1, 0.15};
+  t.start.right = {0.1, -0.15};
+  t.goal = {{1.1, -0.3}, {1.5, -0.3}, {1.5, 0.3}, {1.1, 0.3}};
+  PlannerOptions o;
+  o.step = 0.4;
+  const FootstepPlan none = PlanFootsteps(t, o);
+  EXPECT_EQ(none.status, gcs::SolveStatus::kInfeasible) << none.message;
+  o.max_visits = 6;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success()) << p.message;
+  ExpectValid(t, p, o);
+  EXPECT_EQ(p.steps.size() - 1, 6u);  // each foot: 0.1 -> >= 1.1 needs 3 steps of <= 0.4
+}
+
+TEST(PlannerTest, MinimumSeparationIsEnforced) {
+  const Terrain t = terrain_io::DefaultTerrain();
+  PlannerOptions o;
+  o.min_separation = 0.3;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success()) << p.message;
+  ExpectValid(t, p, o);
+  for (size_t i = 1; i < p.steps.size(); ++i)
+    EXPECT_GE((p.steps[i].left - p.steps[i].right).norm(), 0.3 - 1e-6);
+}
+
+TEST(PlannerTest, SymmetricTerrainIsCertified) {
+  const Terrain t = terrain_io::SymmetricTerrain();
+  PlannerOptions o;
+  o.solve.mode = gcs::SolveMode::kExact;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success()) << p.message;
+  EXPECT_EQ(p.status, gcs::SolveStatus::kOptimal);
+  EXPECT_NEAR(p.gap, 0.0, 1e-9);
+  ExpectValid(t, p, o);
+}
+
+TEST(PlannerTest, UnreachableGoalIsInfeasible) {
+  Terrain t = Corridor(2, 0.3, 0.15);
+  t.stones.push_back(Square("far", 5, 0, 0.4));
+  t.goal = {{5, 0}, {5.4, 0}, {5.4, 0.4}, {5, 0.4}};
+  const FootstepPlan p = PlanFootsteps(t, PlannerOptions{});
+  EXPECT_EQ(p.status, gcs::SolveStatus::kInfeasible) << p.message;
+}
+
+TEST(PlannerTest, BadOptionsThrow) {
+  const Terrain t = Corridor(2, 0.3, 0.15);
+  PlannerOptions o;
+  o.step = std::nan("");
+  EXPECT_THROW(PlanFootsteps(t, o), std::invalid_argument);
+  o = PlannerOptions{};
+  o.max_visits = 0;
+  EXPECT_THROW(PlanFootsteps(t, o), std::invalid_argument);
+  o = PlannerOptions{};
+  o.sprawl_x = -1;
+  EXPECT_THROW(PlanFootsteps(t, o), std::invalid_argument);
+}
+
+TEST(PlannerTest, ValidatorCatchesBrokenPlans) {
+  const Terrain t = Corridor(4, 0.3, 0.15);
+  PlannerOptions o;
+  o.step = 0.5;
+  const FootstepPlan good = PlanFootsteps(t, o);
+  ASSERT_TRUE(good.is_success());
+  ASSERT_TRUE(ValidatePlan(t, good, o).empty());
+  FootstepPlan p = good;
+  p.steps[2].left.x() += 0.6;  // leaves its stone and steps too far
+  EXPECT_FALSE(ValidatePlan(t, p, o).empty());
+  p = good;
+  p.steps[1].right.y() += 0.01;  // the stance foot slides
+  p.steps[1].left = p.steps[0].left;
+  EXPECT_FALSE(ValidatePlan(t, p, o).empty());
+  p = good;
+  p.steps.pop_back();  // never reaches the goal
+  p.cost -= 1;
+  EXPECT_FALSE(ValidatePlan(t, p, o).empty());
+  p = good;
+  p.cost = 3;  // the cost does not count the steps
+  EXPECT_FALSE(ValidatePlan(t, p, o).empty());
+}
+
+TEST(PlannerTest, PlanFileRoundTrip) {
+  const Terrain t = Corridor(3, 0.3, 0.15);
+  PlannerOptions o;
+  o.step = 0.5;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success());
+  const std::string json = PlanToJson(p, t, o);
+  const FootstepPlan q = ParsePlanJson(json, t, "plan.json");
+  ASSERT_EQ(q.steps.size(), p.steps.size());
+  for (size_t i = 0; i < p.steps.size(); ++i) {
+    EXPECT_TRUE(q.steps[i].left.isApprox(p.steps[i].left, 1e-12));
+    EXPECT_EQ(q.steps[i].right_stone, p.steps[i].right_stone);
+    EXPECT_EQ(q.steps[i].moved, p.steps[i].moved);
+  }
+  EXPECT_TRUE(ValidatePlan(t, q, o).empty());
+  const std::string svg = PlanToSvg(p, t);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("#d03030"), std::string::npos);  // left feet red
+  try {
+    (void)ParsePlanJson("{\"status\": \"optimal\", \"cost\": 1, \"lower_bound\": 1, \"gap\": 0, \"steps\": [{\"left\": [0, \"x\"]}]}", t, "p.json");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("p.json: /steps/0/left"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParsePlanJson("{not json", t, "p.json"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace footstep_planner
