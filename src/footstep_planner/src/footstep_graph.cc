@@ -1,5 +1,6 @@
 #include "footstep_planner/footstep_graph.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -173,7 +174,7 @@ class Builder {
     if (it != pairs_.end()) return it->second.front();
     if (empty_pairs_.count({a, b})) return std::nullopt;
     Polytope set = PairSet(t_.stones[a], t_.stones[b], o_);
-    if (set.IsEmpty()) {
+    if (set.IsEmpty() || !SeparationPossible(t_.stones[a], t_.stones[b])) {
       empty_pairs_.insert({{a, b}, true});
       return std::nullopt;
     }
@@ -193,6 +194,17 @@ class Builder {
     pairs_.emplace(std::make_pair(a, b), copies);
     todo_.push_back({a, b});
     return copies.front();
+  }
+
+  // The minimum separation (a non-convex constraint, absent from the relaxation) can hold on the
+  // stones (a, b) only if their farthest points are at least min_separation apart; the farthest
+  // pair of points of two convex polygons is a pair of vertices.
+  bool SeparationPossible(const Stone& a, const Stone& b) const {
+    if (o_.min_separation <= 0) return true;
+    double far = 0;
+    for (const auto& p : a.vertices())
+      for (const auto& q : b.vertices()) far = std::max(far, (p - q).norm());
+    return far >= o_.min_separation;
   }
 
   // Edges from vertex u (stones a, b; set X_u) moving one foot to another stone.

@@ -142,8 +142,7 @@ TEST(PlannerTest, DISABLED_LeftRightMarginHolds) {
   for (size_t i = 1; i < p.steps.size(); ++i) EXPECT_GE(p.steps[i].left.y() - p.steps[i].right.y(), 0.15 - 1e-6);
 }
 
-// Disabled until fixed: see the closing note of issue 2 (slow or failing).
-TEST(PlannerTest, DISABLED_VertexCopiesAllowSteppingWithinOneStone) {
+TEST(PlannerTest, VertexCopiesAllowSteppingWithinOneStone) {
   // One long stone: without copies no plan exists (the swing foot must change stone);
   // with copies the feet shuffle along it (paper Fig. 8).
   Terrain t;
@@ -155,27 +154,33 @@ TEST(PlannerTest, DISABLED_VertexCopiesAllowSteppingWithinOneStone) {
   o.step = 0.4;
   const FootstepPlan none = PlanFootsteps(t, o);
   EXPECT_EQ(none.status, gcs::SolveStatus::kInfeasible) << none.message;
-  o.max_visits = 6;
+  o.max_visits = 7;  // 7 stances on the pair (the start is the first): 6 in-stone steps
   const FootstepPlan p = PlanFootsteps(t, o);
   ASSERT_TRUE(p.is_success()) << p.message;
   ExpectValid(t, p, o);
   EXPECT_EQ(p.steps.size() - 1, 6u);  // each foot: 0.1 -> >= 1.1 needs 3 steps of <= 0.4
 }
 
-// Disabled until fixed: see the closing note of issue 2 (slow or failing).
-TEST(PlannerTest, DISABLED_MinimumSeparationIsEnforced) {
-  const Terrain t = terrain_io::DefaultTerrain();
+TEST(PlannerTest, MinimumSeparationIsEnforced) {
+  // The left and right stones of the corridor are 0.1 m apart: without the constraint the feet
+  // may stand 0.1 m apart; with it, every stance reached by a step keeps them >= 0.45 m apart.
+  const Terrain t = Corridor(3, 0.3, 0.15);
   PlannerOptions o;
-  o.min_separation = 0.3;
+  o.step = 0.5;
+  o.sprawl_y = 0.7;
+  o.min_separation = 0.45;
   const FootstepPlan p = PlanFootsteps(t, o);
   ASSERT_TRUE(p.is_success()) << p.message;
   ExpectValid(t, p, o);
   for (size_t i = 1; i < p.steps.size(); ++i)
-    EXPECT_GE((p.steps[i].left - p.steps[i].right).norm(), 0.3 - 1e-6);
+    EXPECT_GE((p.steps[i].left - p.steps[i].right).norm(), 0.45 - 1e-6) << "step " << i;
+  // Infeasible separation (more than the sprawl allows): a clear failure, not a wrong plan.
+  o.min_separation = 1.2;
+  const FootstepPlan q = PlanFootsteps(t, o);
+  EXPECT_FALSE(q.is_success());
 }
 
-// Disabled until fixed: see the closing note of issue 2 (slow or failing).
-TEST(PlannerTest, DISABLED_SymmetricTerrainIsCertified) {
+TEST(PlannerTest, SymmetricTerrainIsCertified) {
   const Terrain t = terrain_io::SymmetricTerrain();
   PlannerOptions o;
   o.solve.mode = gcs::SolveMode::kExact;

@@ -72,6 +72,13 @@ Eigen::VectorXd EdgeZ(const GraphOfConvexSets& g, const PathProgram& pp, size_t 
   return z;
 }
 
+// Column of entry j of z = [x_u; x_v] for the i-th edge of the path.
+int EdgeCol(const GraphOfConvexSets& g, const PathProgram& pp, const std::vector<EdgeId>& edges,
+            size_t i, int j) {
+  const int nu = g.vertex(g.edge(edges[i]).u).set.dim();
+  return j < nu ? pp.offset[i] + j : pp.offset[i + 1] + j - nu;
+}
+
 double PathCost(const GraphOfConvexSets& g, const PathProgram& pp,
                 const std::vector<EdgeId>& edges, const double* x) {
   double cost = 0.0;
@@ -80,31 +87,12 @@ double PathCost(const GraphOfConvexSets& g, const PathProgram& pp,
 }
 
 // ---------------------------------------------------------------- Ipopt adapter
-// min  lin.x + sum_e costs_e(z_e)   s.t. row_lo <= A x <= row_hi,
-//      ||M z_e + m||^2 >= r^2 for each non-convex constraint (if enabled).
+// min  lin.x + sum_e norm costs_e(z_e)   s.t.  row_lo <= A x <= row_hi   (convex).
 class PathNlp final : public Ipopt::TNLP {
  public:
   PathNlp(const GraphOfConvexSets& g, const PathProgram& pp, const std::vector<EdgeId>& edges,
-          std::vector<double> x0, bool with_nonconvex)
+          std::vector<double> x0)
       : g_(g), pp_(pp), edges_(edges), x0_(std::move(x0)) {
-    for (size_t i = 0; i < edges.size(); ++i) {
-      if (!with_nonconvex) break;
-      const auto& nc = g.edge(edges[i]).nonconvex;
-      for (size_t k = 0; k < nc.size(); ++k) nonconvex_.push_back({i, k});
-    }
-    // Jacobian: linear triplets, then a dense block per non-convex row.
-    for (size_t k = 0; k < pp.lp.t_val.size(); ++k) {
-      jrow_.push_back(pp.lp.t_row[k]);
-      jcol_.push_back(pp.lp.t_col[k]);
-    }
-    for (size_t k = 0; k < nonconvex_.size(); ++k) {
-      const auto [i, c] = nonconvex_[k];
-      const int n = g.edge_dim(edges[i]);
-      for (int j = 0; j < n; ++j) {
-        jrow_.push_back(pp.lp.num_rows() + static_cast<int>(k));
-        jcol_.push_back(Col(i, j));
-      }
-    }
     // Hessian: dense lower triangle of each edge block (duplicates are summed by Ipopt).
     for (size_t i = 0; i < edges.size(); ++i) {
       const int n = g.edge_dim(edges[i]);
@@ -123,8 +111,8 @@ class PathNlp final : public Ipopt::TNLP {
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
                     IndexStyleEnum& style) override {
     n = pp_.lp.num_cols();
-    m = pp_.lp.num_rows() + static_cast<int>(nonconvex_.size());
-    nnz_jac = static_cast<int>(jrow_.size());
+    m = pp_.lp.num_rows();
+    nnz_jac = static_cast<int>(pp_.lp.t_val.size());
     nnz_h = static_cast<int>(hrow_.size());
     style = C_STYLE;
     return true;
@@ -132,19 +120,12 @@ class PathNlp final : public Ipopt::TNLP {
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m,
                        Ipopt::Number* gl, Ipopt::Number* gu) override {
     for (int j = 0; j < n; ++j) {
-      xl[j] = -1e19;
-      xu[j] = 1e19;
+      xl[j] = std::isinf(pp_.lp.col_lo[j]) ? -1e19 : pp_.lp.col_lo[j];
+      xu[j] = std::isinf(pp_.lp.col_hi[j]) ? 1e19 : pp_.lp.col_hi[j];
     }
-    const int ml = pp_.lp.num_rows();
-    for (int i = 0; i < ml; ++i) {
+    for (int i = 0; i < m; ++i) {
       gl[i] = std::isinf(pp_.lp.row_lo[i]) ? -1e19 : pp_.lp.row_lo[i];
       gu[i] = std::isinf(pp_.lp.row_hi[i]) ? 1e19 : pp_.lp.row_hi[i];
-    }
-    for (int k = ml; k < m; ++k) {
-      const auto [i, c] = nonconvex_[k - ml];
-      const double r = g_.edge(edges_[i]).nonconvex[c].r;
-      gl[k] = r > 0 ? r * r : -1e19;
-      gu[k] = 1e19;
     }
     return true;
   }
@@ -171,7 +152,8 @@ class PathNlp final : public Ipopt::TNLP {
       const Eigen::VectorXd z = EdgeZ(g_, pp_, i, edges_[i], x);
       Eigen::VectorXd grad = Eigen::VectorXd::Zero(z.size());
       for (const auto& c : g_.edge(edges_[i]).costs) {
-        const Eigen::VectorXd r = c.M.size() ? Eigen::VectorXd(c.M * z + c.m) : Eigen::VectorXd();
+        if (c.kind != EdgeCost::Kind::kSquaredNorm && c.kind != EdgeCost::Kind::kNorm) continue;
+        const Eigen::VectorXd r = c.M * z + c.m;
         if (c.kind == EdgeCost::Kind::kSquaredNorm) grad += 2.0 * c.M.transpose() * r;
         if (c.kind == EdgeCost::Kind::kNorm) grad += c.M.transpose() * r / Smooth(r.squaredNorm());
       }
@@ -183,41 +165,26 @@ class PathNlp final : public Ipopt::TNLP {
     std::fill(gv, gv + m, 0.0);
     for (size_t k = 0; k < pp_.lp.t_val.size(); ++k)
       gv[pp_.lp.t_row[k]] += pp_.lp.t_val[k] * x[pp_.lp.t_col[k]];
-    const int ml = pp_.lp.num_rows();
-    for (size_t k = 0; k < nonconvex_.size(); ++k) {
-      const auto [i, c] = nonconvex_[k];
-      const auto& nc = g_.edge(edges_[i]).nonconvex[c];
-      gv[ml + k] = (nc.M * EdgeZ(g_, pp_, i, edges_[i], x) + nc.m).squaredNorm();
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index,
+                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      std::copy(pp_.lp.t_row.begin(), pp_.lp.t_row.end(), iRow);
+      std::copy(pp_.lp.t_col.begin(), pp_.lp.t_col.end(), jCol);
+    } else {
+      std::copy(pp_.lp.t_val.begin(), pp_.lp.t_val.end(), values);
     }
     return true;
   }
-  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index nele,
-                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override {
-    if (values == nullptr) {
-      std::copy(jrow_.begin(), jrow_.end(), iRow);
-      std::copy(jcol_.begin(), jcol_.end(), jCol);
-      return true;
-    }
-    const size_t nl = pp_.lp.t_val.size();
-    std::copy(pp_.lp.t_val.begin(), pp_.lp.t_val.end(), values);
-    size_t pos = nl;
-    for (const auto& [i, c] : nonconvex_) {
-      const auto& nc = g_.edge(edges_[i]).nonconvex[c];
-      const Eigen::VectorXd grad =
-          2.0 * nc.M.transpose() * (nc.M * EdgeZ(g_, pp_, i, edges_[i], x) + nc.m);
-      for (int j = 0; j < grad.size(); ++j) values[pos++] = grad(j);
-    }
-    return static_cast<Ipopt::Index>(pos) == nele;
-  }
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number sigma, Ipopt::Index,
-              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* iRow,
-              Ipopt::Index* jCol, Ipopt::Number* values) override {
+              const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+              Ipopt::Number* values) override {
     if (values == nullptr) {
       std::copy(hrow_.begin(), hrow_.end(), iRow);
       std::copy(hcol_.begin(), hcol_.end(), jCol);
       return true;
     }
-    const int ml = pp_.lp.num_rows();
     size_t pos = 0;
     for (size_t i = 0; i < edges_.size(); ++i) {
       const Eigen::VectorXd z = EdgeZ(g_, pp_, i, edges_[i], x);
@@ -231,11 +198,6 @@ class PathNlp final : public Ipopt::TNLP {
               Eigen::MatrixXd::Identity(r.size(), r.size()) / f - r * r.transpose() / (f * f * f);
           H += sigma * c.M.transpose() * inner * c.M;
         }
-      }
-      for (size_t k = 0; k < nonconvex_.size(); ++k) {
-        if (nonconvex_[k].first != i) continue;
-        const auto& nc = g_.edge(edges_[i]).nonconvex[nonconvex_[k].second];
-        H += lambda[ml + k] * 2.0 * nc.M.transpose() * nc.M;
       }
       for (int a = 0; a < H.rows(); ++a)
         for (int b = 0; b <= a; ++b) values[pos++] = H(a, b);
@@ -252,18 +214,13 @@ class PathNlp final : public Ipopt::TNLP {
 
  private:
   static double Smooth(double sq) { return std::sqrt(sq + 1e-16); }
-  int Col(size_t i, int j) const {
-    const Edge& ed = g_.edge(edges_[i]);
-    const int nu = g_.vertex(ed.u).set.dim();
-    return j < nu ? pp_.offset[i] + j : pp_.offset[i + 1] + j - nu;
-  }
+  int Col(size_t i, int j) const { return EdgeCol(g_, pp_, edges_, i, j); }
 
   const GraphOfConvexSets& g_;
   const PathProgram& pp_;
   const std::vector<EdgeId>& edges_;
   std::vector<double> x0_;
-  std::vector<std::pair<size_t, size_t>> nonconvex_;
-  std::vector<int> jrow_, jcol_, hrow_, hcol_;
+  std::vector<int> hrow_, hcol_;
 };
 
 bool RunIpopt(PathNlp* nlp, const SolveOptions& options, double time_limit_s) {
@@ -306,27 +263,92 @@ RestrictionOutcome SolvePathRestriction(const GraphOfConvexSets& g,
   const std::vector<VertexId> verts = PathVertices(g, edges);
   const PathProgram pp = BuildPathProgram(g, edges, verts);
   RestrictionOutcome out;
-  // 1. The linear part (exact when every cost is constant or linear).
-  const LpSolution lp = SolveLp(pp.lp, time_limit_s, false);
-  if (lp.status == LpStatus::kInfeasible) {
-    out.status = RestrictionOutcome::Status::kInfeasible;
+  // The convex program of a path: an LP, then Ipopt from its point when there are norm costs.
+  auto convex_solve = [&](const PathProgram& prog, std::vector<double>* x) {
+    const LpSolution lp = SolveLp(prog.lp, time_limit_s, false);
+    if (lp.status == LpStatus::kInfeasible) return RestrictionOutcome::Status::kInfeasible;
+    if (lp.status != LpStatus::kOptimal) return RestrictionOutcome::Status::kFailed;
+    *x = lp.x;
+    if (prog.has_norm_costs) {
+      Ipopt::SmartPtr<PathNlp> nlp = new PathNlp(g, prog, edges, *x);
+      // Ipopt's point replaces the LP's if it is better; feasibility is verified below.
+      if (RunIpopt(Ipopt::GetRawPtr(nlp), options, time_limit_s) &&
+          PathCost(g, prog, edges, nlp->solution.data()) <= PathCost(g, prog, edges, x->data()) + 1e-12)
+        *x = nlp->solution;
+    }
+    return RestrictionOutcome::Status::kSolved;
+  };
+  std::vector<double> x;
+  const auto status = convex_solve(pp, &x);
+  if (status != RestrictionOutcome::Status::kSolved) {
+    out.status = status;
     return out;
   }
-  if (lp.status != LpStatus::kOptimal) return out;
-  std::vector<double> x = lp.x;
-  // 2. Norm costs and non-convex constraints: Ipopt from the LP point.
+  const std::vector<double> convex_x = x;
+  // Non-convex constraints ||M z + m|| >= r by the penalty convex-concave procedure (Lipp & Boyd):
+  // replace each by its linearization g.(M z + m) + s >= r, g the unit direction at the current
+  // point (an inner approximation, since ||v|| >= g.v), with a slack s >= 0 of growing price tau;
+  // solve the convex program and repeat. A solution with zero slacks meets the true constraints.
   const bool nonconvex = with_nonconvex && pp.has_nonconvex;
-  if (pp.has_norm_costs || nonconvex) {
-    Ipopt::SmartPtr<PathNlp> nlp = new PathNlp(g, pp, edges, x, nonconvex);
-    if (RunIpopt(Ipopt::GetRawPtr(nlp), options, time_limit_s)) {
-      const double before = PathCost(g, pp, edges, x.data());
-      const double after = PathCost(g, pp, edges, nlp->solution.data());
-      // Accept Ipopt's point if it is feasible (checked below) and not worse, or if the
-      // non-convex constraints need it.
-      if (after <= before + 1e-12 || nonconvex) x = nlp->solution;
-    } else if (!pp.has_norm_costs) {
-      out.nonconvex_satisfied = false;  // keep the convex point, report the failure
+  if (nonconvex) {
+    bool ok = false;
+    double previous = kInf, tau = 1.0;
+    std::vector<double> xk = x;
+    for (int iter = 0; iter < 60; ++iter, tau = std::min(2.0 * tau, 1e6)) {
+      PathProgram cur = pp;
+      xk.resize(pp.lp.num_cols());
+      // Values v = M z + m of every non-convex constraint along the path, in order.
+      struct Term {
+        size_t edge;
+        const MinNormConstraint* c;
+        Eigen::VectorXd v;
+      };
+      std::vector<Term> terms;
+      for (size_t i = 0; i < edges.size(); ++i) {
+        const Eigen::VectorXd z = EdgeZ(g, pp, i, edges[i], xk.data());
+        for (const auto& c : g.edge(edges[i]).nonconvex) terms.push_back({i, &c, c.M * z + c.m});
+      }
+      for (size_t k = 0; k < terms.size(); ++k) {
+        Eigen::VectorXd dir = terms[k].v;
+        if (dir.norm() < 1e-9) {
+          // No direction here (e.g. two points that coincide): borrow the nearest one along the
+          // path, else try +e_j, -e_j in turn over the iterations.
+          dir.setZero();
+          for (size_t d = 1; d < terms.size() && dir.norm() == 0.0; ++d)
+            for (const long q : {static_cast<long>(k) - static_cast<long>(d), static_cast<long>(k + d)})
+              if (q >= 0 && q < static_cast<long>(terms.size()) && terms[q].v.size() == dir.size() &&
+                  terms[q].v.norm() >= 1e-9) {
+                dir = terms[q].v;
+                break;
+              }
+          if (dir.norm() == 0.0) {
+            const int j = (iter / 2) % static_cast<int>(dir.size());
+            dir = Eigen::VectorXd::Unit(dir.size(), j) * (iter % 2 == 0 ? 1.0 : -1.0);
+          }
+        }
+        dir.normalize();
+        const MinNormConstraint& c = *terms[k].c;
+        const Eigen::RowVectorXd row = dir.transpose() * c.M;
+        const int slack = cur.lp.AddVariable(0.0, kInf, tau);
+        const int r = cur.lp.AddRow(c.r - dir.dot(c.m), kInf);
+        for (int j = 0; j < row.size(); ++j) cur.lp.Add(r, EdgeCol(g, pp, edges, terms[k].edge, j), row(j));
+        cur.lp.Add(r, slack, 1.0);
+      }
+      std::vector<double> xn;
+      if (convex_solve(cur, &xn) != RestrictionOutcome::Status::kSolved) break;
+      double slack_sum = 0;
+      for (int j = pp.lp.num_cols(); j < cur.lp.num_cols(); ++j) slack_sum += xn[j];
+      xk = xn;
+      const double cost = PathCost(g, pp, edges, xk.data());
+      if (slack_sum <= 1e-9) {
+        ok = true;
+        if (std::abs(previous - cost) <= 1e-9 * (1.0 + std::abs(cost))) break;
+        previous = cost;
+      }
     }
+    xk.resize(pp.lp.num_cols());
+    if (ok) x = xk;
+    else out.nonconvex_satisfied = false;
   }
   out.points.resize(verts.size());
   for (size_t i = 0; i < verts.size(); ++i)
@@ -346,9 +368,9 @@ RestrictionOutcome SolvePathRestriction(const GraphOfConvexSets& g,
   };
   if (!feasible(out.points)) {
     for (size_t i = 0; i < verts.size(); ++i)
-      out.points[i] = Eigen::Map<const Eigen::VectorXd>(lp.x.data() + pp.offset[i],
+      out.points[i] = Eigen::Map<const Eigen::VectorXd>(convex_x.data() + pp.offset[i],
                                                         g.vertex(verts[i]).set.dim());
-    x = lp.x;
+    x = convex_x;
     if (nonconvex) out.nonconvex_satisfied = false;
   }
   if (nonconvex && out.nonconvex_satisfied) {

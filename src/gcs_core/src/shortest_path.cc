@@ -166,29 +166,43 @@ void AddRowsToProgram(const std::vector<internal::SparseRow>& rows, internal::Li
   }
 }
 
-// Best restriction over candidate paths; returns false if none is feasible.
+// Best restriction over candidate paths; returns false if none is feasible. With non-convex
+// constraints, the candidates are tried in increasing convex cost (a lower bound of their
+// non-convex cost) until no remaining one can beat the best non-convex solution.
 bool BestRestriction(const GraphOfConvexSets& g, const std::vector<std::vector<EdgeId>>& paths,
                      const SolveOptions& o, const Deadline& dl, SolveResult* r) {
-  bool found = false;
+  struct Candidate {
+    const std::vector<EdgeId>* path;
+    internal::RestrictionOutcome convex;
+  };
+  std::vector<Candidate> feasible;
   for (const auto& path : paths) {
-    if (dl.expired() && found) break;
-    const auto out = internal::SolvePathRestriction(g, path, o, false, dl.remaining());
+    if (dl.expired() && !feasible.empty()) break;
+    auto out = internal::SolvePathRestriction(g, path, o, false, dl.remaining());
     if (out.status != internal::RestrictionOutcome::Status::kSolved) continue;
-    ++r->stats.paths_feasible;
-    if (!found || out.cost < r->cost - 1e-12) {
-      FillPath(g, path, out, r);
+    feasible.push_back({&path, std::move(out)});
+  }
+  r->stats.paths_feasible = static_cast<int>(feasible.size());
+  if (feasible.empty()) return false;
+  std::stable_sort(feasible.begin(), feasible.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.convex.cost < b.convex.cost; });
+  bool found = false;
+  for (const auto& c : feasible) {
+    if (found && c.convex.cost >= r->cost - 1e-12) break;
+    if (!HasNonconvex(g, *c.path)) {
+      FillPath(g, *c.path, c.convex, r);
+      found = true;
+      continue;
+    }
+    if (found && dl.expired()) break;
+    const auto out = internal::SolvePathRestriction(g, *c.path, o, true, dl.remaining());
+    if (out.status == internal::RestrictionOutcome::Status::kSolved && out.nonconvex_satisfied &&
+        (!found || out.cost < r->cost - 1e-12)) {
+      FillPath(g, *c.path, out, r);
       found = true;
     }
   }
-  if (found && HasNonconvex(g, r->path_edges)) {
-    const auto out = internal::SolvePathRestriction(g, r->path_edges, o, true, dl.remaining());
-    if (out.status == internal::RestrictionOutcome::Status::kSolved && out.nonconvex_satisfied) {
-      FillPath(g, r->path_edges, out, r);
-    } else {
-      r->message += "the non-convex constraints could not be met on the chosen path; ";
-      return false;
-    }
-  }
+  if (!found) r->message += "the non-convex constraints could not be met on any candidate path; ";
   return found;
 }
 
@@ -250,11 +264,13 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
     Finish(o, integral, &r);
     return r;
   }
-  r.message += "rounding found no feasible path; ";
-  if (HasNonconvex(g, r.path_edges)) {
+  if (r.stats.paths_feasible > 0) {
+    // Convex candidates exist, the non-convex constraints failed on all of them: the exact
+    // (convex) program would only find such a path again.
     r.status = SolveStatus::kSolverFailure;
     return r;
   }
+  r.message += "rounding found no feasible path; ";
   // Fall back to the exact program: rounding failing does not prove infeasibility.
   Log(o, "rounding found no feasible path: falling back to the exact program");
   return Exact(g, s, t, active, o, dl, r, integral);

@@ -133,20 +133,22 @@ Terrain SymmetricTerrain() {
   //  start                                      goal     (nothing near the x axis in between)
   //        lower_0      lower_1      lower_2
   const std::vector<std::pair<std::string, std::vector<Eigen::Vector2d>>> upper{
-      {"0", Rectangle(0.7, 0.35, 1.1, 0.75)},
-      {"1", {{1.3, 0.45}, {1.7, 0.45}, {1.65, 0.85}, {1.35, 0.85}}},
-      {"2", Rectangle(1.9, 0.35, 2.3, 0.75)}};
+      {"0", Rectangle(0.6, 0.25, 0.9, 0.6)},
+      {"1", {{1.0, 0.3}, {1.3, 0.3}, {1.27, 0.65}, {1.03, 0.65}}},
+      {"2", Rectangle(1.4, 0.25, 1.7, 0.6)}};
   Terrain terrain;
   terrain.stones.emplace_back("start", Rectangle(0.0, -0.3, 0.5, 0.3));
   for (const auto& [suffix, polygon] : upper) {
     terrain.stones.emplace_back("upper_" + suffix, polygon);
     terrain.stones.emplace_back("lower_" + suffix, MirrorY(polygon));
   }
-  terrain.stones.emplace_back("goal", Rectangle(2.5, -0.3, 3.0, 0.3));
+  terrain.stones.emplace_back("goal", Rectangle(1.8, -0.3, 2.3, 0.3));
   // Feet near the front of the start stone: the first stones are one step (0.4 m) away.
-  terrain.start.left = Eigen::Vector2d(0.4, 0.15);
-  terrain.start.right = Eigen::Vector2d(0.4, -0.15);
-  terrain.goal = Rectangle(2.5, -0.3, 3.0, 0.3);
+  // Both feet can join either branch (the right foot reaches y = 0.25 from -0.1 in one 0.4 m step),
+  // and each stone of a branch is one step (0.4 m in x) after the previous one.
+  terrain.start.left = Eigen::Vector2d(0.4, 0.1);
+  terrain.start.right = Eigen::Vector2d(0.4, -0.1);
+  terrain.goal = Rectangle(1.8, -0.3, 2.3, 0.3);
   ValidateTerrain(terrain, "<SymmetricTerrain>");
   return terrain;
 }

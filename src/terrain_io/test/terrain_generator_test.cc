@@ -185,11 +185,15 @@ GTEST_TEST(SymmetricTerrainTest, IsMirrorSymmetricAboutTheXAxis) {
   EXPECT_NEAR(t.start.left.x(), t.start.right.x(), 1e-12);
   EXPECT_NEAR(t.start.left.y(), -t.start.right.y(), 1e-12);
   EXPECT_GT(t.start.left.y(), 0.0);
-  // Nothing near the x axis between start and goal: a plan must take a branch.
+  // Nothing within 0.2 m of the x axis between the start stone and the goal: a plan must take a
+  // branch (the start feet stand 0.1 m off the axis).
+  const double start_end = t.stones.front().BoundingBox().max.x();
+  const double goal_begin = t.stones.back().BoundingBox().min.x();
+  ASSERT_LT(start_end, goal_begin);
   for (const Stone& s : t.stones) {
     const BoundingBox2d box = s.BoundingBox();
-    if (box.min.x() > 0.6 && box.max.x() < 2.4) {
-      EXPECT_GT(std::min(std::abs(box.min.y()), std::abs(box.max.y())), 0.3) << s.name();
+    if (box.min.x() > start_end && box.max.x() < goal_begin) {
+      EXPECT_GT(std::min(std::abs(box.min.y()), std::abs(box.max.y())), 0.2) << s.name();
     }
   }
   EXPECT_TRUE(test::PlanOnSamples(t, kStep, kSprawl, 0.05).has_value());
