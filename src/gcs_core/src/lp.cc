@@ -1,7 +1,6 @@
 #include "lp.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <string>
 
@@ -83,17 +82,8 @@ LpSolution LpSolver::Solve(double time_limit_s) {
   if (std::isfinite(time_limit_s)) model.setMaximumSeconds(std::max(time_limit_s, 1e-3));
   if (!impl_->solved_once) {
     ClpSolve how;
-    const char* algo = std::getenv("GCS_LP_ALGO");
-    const std::string a = algo ? algo : "";
-    if (a == "primal") how.setSolveType(ClpSolve::usePrimal);
-    else if (a == "barrier") how.setSolveType(ClpSolve::useBarrier);
-    else if (a == "barriernc") how.setSolveType(ClpSolve::useBarrierNoCross);
-    else if (a == "auto") how.setSolveType(ClpSolve::automatic);
-    else if (a == "sprint") how.setSolveType(ClpSolve::usePrimalorSprint);
-    else if (a == "dual") how.setSolveType(ClpSolve::useDual);
-    else how.setSolveType(impl_->barrier ? ClpSolve::useBarrier : ClpSolve::useDual);
+    how.setSolveType(impl_->barrier ? ClpSolve::useBarrier : ClpSolve::useDual);
     how.setPresolveType(ClpSolve::presolveOn);
-    if (const char* dump = std::getenv("GCS_LP_DUMP")) model.writeMps(dump);
     model.initialSolve(how);
     impl_->solved_once = true;
   } else {

@@ -372,6 +372,7 @@ RestrictionOutcome SolvePathRestriction(const GraphOfConvexSets& g,
                                                         g.vertex(verts[i]).set.dim());
     x = convex_x;
     if (nonconvex) out.nonconvex_satisfied = false;
+    if (!feasible(out.points)) return out;  // the solver's point is not feasible: kFailed
   }
   if (nonconvex && out.nonconvex_satisfied) {
     for (size_t i = 0; i < edges.size(); ++i) {
