@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -127,16 +128,42 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal:
   solver.SetVerbose(o.verbose);
   solver.SetBarrier(p.lp.num_cols() > 2000);
   solver.Load(p.lp);
+  // First cuts: each norm term at a point of its edge's sets, so the first LP already prices
+  // the norm costs.
+  if (!p.norm_terms.empty()) {
+    std::vector<std::optional<Eigen::VectorXd>> centre(g.num_vertices());
+    auto point_of = [&](VertexId v) -> const std::optional<Eigen::VectorXd>& {
+      if (!centre[v]) centre[v] = g.vertex(v).set.FeasiblePoint().value_or(Eigen::VectorXd::Zero(g.vertex(v).set.dim()));
+      return centre[v];
+    };
+    std::vector<internal::SparseRow> first;
+    for (int k = 0; k < static_cast<int>(p.norm_terms.size()); ++k) {
+      const Edge& ed = g.edge(p.norm_terms[k].edge);
+      Eigen::VectorXd z0(g.edge_dim(p.norm_terms[k].edge));
+      z0 << *point_of(ed.u), *point_of(ed.v);
+      first.push_back(internal::TangentCut(g, p, k, z0));
+    }
+    stats->cuts += static_cast<int>(first.size());
+    solver.AddRows(first);
+    if (all_cuts != nullptr) all_cuts->insert(all_cuts->end(), first.begin(), first.end());
+  }
   internal::LpSolution sol = solver.Solve(dl.remaining());
   for (int round = 0; round < o.max_cut_rounds && sol.status == internal::LpStatus::kOptimal; ++round) {
     double shortfall = 0;
-    auto cuts = internal::ViolatedCuts(g, p, sol.x, o.cut_tolerance, &shortfall);
-    if (cuts.empty() || dl.expired()) break;
+    // Cut every term below its true value; stop once the total shortfall is within tolerance.
+    auto cuts = internal::ViolatedCuts(g, p, sol.x, 1e-9, &shortfall);
+    if (cuts.empty() || shortfall <= o.cut_tolerance * std::max(1.0, std::abs(sol.objective)) ||
+        dl.expired())
+      break;
     ++stats->cut_rounds;
     stats->cuts += static_cast<int>(cuts.size());
     solver.AddRows(cuts);
     if (all_cuts != nullptr) all_cuts->insert(all_cuts->end(), cuts.begin(), cuts.end());
-    sol = solver.Solve(dl.remaining());
+    internal::LpSolution next = solver.Solve(dl.remaining());
+    // Cuts cannot make the LP infeasible (the epigraph variables are unbounded above): a failed
+    // re-solve is numerical; the last optimal value is still a valid bound.
+    if (next.status != internal::LpStatus::kOptimal) break;
+    sol = std::move(next);
   }
   return sol;
 }

@@ -37,8 +37,10 @@ struct SolveOptions {
   std::uint64_t rounding_seed = 0;
   /// Rounding: edges with relaxed flow below this are never followed. Default 1e-5.
   double flow_tolerance = 1e-5;
-  /// Norm costs: stop adding tangent cuts when every perspective term is within this relative
-  /// tolerance of its true value. Default 1e-6.
+  /// Norm costs: stop adding tangent cuts when the epigraph values fall short of the true
+  /// perspective terms by at most cut_tolerance * max(1, |relaxation value|) in total. The bound
+  /// is valid at any tolerance; this only sets how close it is to the exact relaxation.
+  /// Default 1e-6.
   double cut_tolerance = 1e-6;
   /// Norm costs: at most this many rounds of tangent cuts per solve. Default 100.
   int max_cut_rounds = 100;
