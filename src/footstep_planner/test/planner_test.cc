@@ -130,16 +130,24 @@ TEST(PlannerTest, DISABLED_SquaredCostOnCorridor) {
   EXPECT_EQ(p.steps.size() - 1, 4u);
 }
 
-// Disabled until fixed: see the closing note of issue 2 (slow or failing).
-TEST(PlannerTest, DISABLED_LeftRightMarginHolds) {
-  const Terrain t = terrain_io::DefaultTerrain();
+TEST(PlannerTest, LeftRightMarginHolds) {
+  // With a 0.3 m margin along +x the left foot must stay at least 0.3 m left of the right foot:
+  // only the left stones for the left foot, and points far enough apart on them.
+  const Terrain t = Corridor(4, 0.3, 0.15);
   PlannerOptions o;
-  o.lr_margin = 0.15;
+  o.step = 0.5;
+  o.lr_margin = 0.3;
   o.heading = Heading::kPlusX;
   const FootstepPlan p = PlanFootsteps(t, o);
   ASSERT_TRUE(p.is_success()) << p.message;
   ExpectValid(t, p, o);
-  for (size_t i = 1; i < p.steps.size(); ++i) EXPECT_GE(p.steps[i].left.y() - p.steps[i].right.y(), 0.15 - 1e-6);
+  for (size_t i = 1; i < p.steps.size(); ++i) {
+    EXPECT_GE(p.steps[i].left.y() - p.steps[i].right.y(), 0.3 - 1e-6) << "step " << i;
+    EXPECT_EQ(t.stones[p.steps[i].left_stone].name()[0], 'L') << "step " << i;
+  }
+  // Heading -x asks for the mirror image, which the start stance breaks at once: no plan.
+  o.heading = Heading::kMinusX;
+  EXPECT_FALSE(PlanFootsteps(t, o).is_success());
 }
 
 TEST(PlannerTest, VertexCopiesAllowSteppingWithinOneStone) {

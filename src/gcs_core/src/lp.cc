@@ -80,7 +80,9 @@ void LpSolver::AddRows(const std::vector<SparseRow>& rows) {
 LpSolution LpSolver::Solve(double time_limit_s) {
   ClpSimplex& model = impl_->model;
   if (std::isfinite(time_limit_s)) model.setMaximumSeconds(std::max(time_limit_s, 1e-3));
-  if (!impl_->solved_once) {
+  // The barrier re-solves from scratch: on the degenerate perspective LPs that beats a dual
+  // simplex warm start by orders of magnitude (docs/benchmarks.md).
+  if (!impl_->solved_once || impl_->barrier) {
     ClpSolve how;
     how.setSolveType(impl_->barrier ? ClpSolve::useBarrier : ClpSolve::useDual);
     how.setPresolveType(ClpSolve::presolveOn);

@@ -76,6 +76,39 @@ RoundingOutcome SamplePaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
   return out;
 }
 
+std::vector<EdgeId> FeasibilityGuidedPath(
+    const GraphOfConvexSets& g, VertexId s, VertexId t, const std::vector<double>& flows,
+    double flow_tolerance, int max_checks,
+    const std::function<bool(const std::vector<EdgeId>&)>& prefix_feasible, int* checks) {
+  std::vector<bool> on_path(g.num_vertices(), false);
+  std::vector<EdgeId> path;
+  int used = 0;
+  // Recursive DFS over edges in decreasing flow; a vertex is free again after backtracking.
+  std::function<bool(VertexId)> dfs = [&](VertexId v) {
+    if (v == t) return true;
+    std::vector<EdgeId> out;
+    for (EdgeId e : g.vertex(v).out)
+      if (flows[e] > flow_tolerance && !on_path[g.edge(e).v]) out.push_back(e);
+    std::stable_sort(out.begin(), out.end(), [&](EdgeId a, EdgeId b) { return flows[a] > flows[b]; });
+    for (EdgeId e : out) {
+      if (used >= max_checks) return false;
+      path.push_back(e);
+      ++used;
+      if (prefix_feasible(path)) {
+        on_path[g.edge(e).v] = true;
+        if (dfs(g.edge(e).v)) return true;
+        on_path[g.edge(e).v] = false;
+      }
+      path.pop_back();
+    }
+    return false;
+  };
+  on_path[s] = true;
+  const bool ok = dfs(s);
+  if (checks != nullptr) *checks = used;
+  return ok ? path : std::vector<EdgeId>{};
+}
+
 std::vector<EdgeId> GreedyPath(const GraphOfConvexSets& g, VertexId s, VertexId t,
                                const std::vector<double>& flows, double flow_tolerance) {
   auto pick = [&](const std::vector<EdgeId>& c) {

@@ -126,7 +126,7 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal:
                                      std::vector<internal::SparseRow>* all_cuts, SolveStats* stats) {
   internal::LpSolver solver;
   solver.SetVerbose(o.verbose);
-  solver.SetBarrier(p.lp.num_cols() > 2000);
+  solver.SetBarrier(true);
   solver.Load(p.lp);
   // First cuts: each norm term at a point of its edge's sets, so the first LP already prices
   // the norm costs.
@@ -296,6 +296,27 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
     // (convex) program would only find such a path again.
     r.status = SolveStatus::kSolverFailure;
     return r;
+  }
+  // Second chance: follow the flow depth-first, backtracking at every prefix whose convex
+  // restriction is infeasible.
+  {
+    const auto t4 = Clock::now();
+    int checks = 0;
+    auto prefix_ok = [&](const std::vector<EdgeId>& prefix) {
+      return internal::SolvePathRestriction(g, prefix, o, false, dl.remaining()).status ==
+             internal::RestrictionOutcome::Status::kSolved;
+    };
+    const auto guided = internal::FeasibilityGuidedPath(g, s, t, r.flows, o.flow_tolerance,
+                                                        o.max_guided_checks, prefix_ok, &checks);
+    r.stats.restriction_ms += Ms(t4, Clock::now());
+    Log(o, "feasibility-guided search: " + std::to_string(checks) + " prefix checks, " +
+               (guided.empty() ? "no path" : "found a path"));
+    if (!guided.empty() && BestRestriction(g, {guided}, o, dl, &r)) {
+      r.stats.paths_distinct += 1;
+      r.status = SolveStatus::kFeasible;
+      Finish(o, integral, &r);
+      return r;
+    }
   }
   r.message += "rounding found no feasible path; ";
   // Fall back to the exact program: rounding failing does not prove infeasibility.

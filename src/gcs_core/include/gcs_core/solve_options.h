@@ -35,6 +35,10 @@ struct SolveOptions {
   int max_rounding_trials = 100;
   /// Rounding: seed of the random generator (results are reproducible). Default 0.
   std::uint64_t rounding_seed = 0;
+  /// Rounding: if no sampled path is feasible, a depth-first search along the flow that
+  /// backtracks at infeasible prefixes (each check one small restriction LP) runs before the
+  /// exact fallback, with at most this many checks. Default 2000.
+  int max_guided_checks = 2000;
   /// Rounding: edges with relaxed flow below this are never followed. Default 1e-5.
   double flow_tolerance = 1e-5;
   /// Norm costs: stop adding tangent cuts when the epigraph values fall short of the true
