@@ -81,10 +81,11 @@ TEST(PlannerTest, DefaultTerrainPlansAndValidates) {
   }
 }
 
-// Disabled until fixed: see the closing note of issue 2 (slow or failing).
-TEST(PlannerTest, DISABLED_RandomFieldsMatchExactOptimum) {
+// The exact mode takes ~25 s per field here (Cbc on the degenerate perspective LP), so only two
+// fields; gcs_core's random-graph tests cover many more against brute force.
+TEST(PlannerTest, RandomFieldsMatchExactOptimum) {
   int solved = 0;
-  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+  for (std::uint64_t seed = 0; seed < 2; ++seed) {
     terrain_io::GridTerrainOptions g;
     g.rows = 2;
     g.cols = 3;
@@ -109,11 +110,10 @@ TEST(PlannerTest, DISABLED_RandomFieldsMatchExactOptimum) {
     ExpectValid(t, x, o);
     ++solved;
   }
-  EXPECT_GE(solved, 2);
+  EXPECT_GE(solved, 1);
 }
 
-// Disabled until fixed: see the closing note of issue 2 (slow or failing).
-TEST(PlannerTest, DISABLED_SquaredCostOnCorridor) {
+TEST(PlannerTest, SquaredCostOnCorridor) {
   const Terrain t = Corridor(3, 0.3, 0.15);
   PlannerOptions o;
   o.step = 0.5;

@@ -306,8 +306,30 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
       return internal::SolvePathRestriction(g, prefix, o, false, dl.remaining()).status ==
              internal::RestrictionOutcome::Status::kSolved;
     };
-    const auto guided = internal::FeasibilityGuidedPath(g, s, t, r.flows, o.flow_tolerance,
-                                                        o.max_guided_checks, prefix_ok, &checks);
+    auto guided = internal::FeasibilityGuidedPath(g, s, t, r.flows, o.flow_tolerance,
+                                                  o.max_guided_checks, prefix_ok, &checks);
+    if (guided.empty()) {
+      // The flow's support holds no feasible path: search every edge, flow-carrying ones first.
+      // Ties broken towards the target: fewer edges from the head to t first.
+      std::vector<int> hops(g.num_vertices(), g.num_vertices());
+      std::deque<VertexId> q{t};
+      hops[t] = 0;
+      while (!q.empty()) {
+        const VertexId v = q.front();
+        q.pop_front();
+        for (EdgeId e : g.vertex(v).in)
+          if (active[e] && hops[g.edge(e).u] > hops[v] + 1) {
+            hops[g.edge(e).u] = hops[v] + 1;
+            q.push_back(g.edge(e).u);
+          }
+      }
+      std::vector<double> all = r.flows;
+      for (EdgeId e = 0; e < g.num_edges(); ++e)
+        if (active[e]) all[e] += 1e-9 / (1.0 + hops[g.edge(e).v]);
+      int more = 0;
+      guided = internal::FeasibilityGuidedPath(g, s, t, all, 0.0, o.max_guided_checks, prefix_ok, &more);
+      checks += more;
+    }
     r.stats.restriction_ms += Ms(t4, Clock::now());
     Log(o, "feasibility-guided search: " + std::to_string(checks) + " prefix checks, " +
                (guided.empty() ? "no path" : "found a path"));
