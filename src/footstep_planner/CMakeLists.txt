@@ -9,15 +9,12 @@ find_package(terrain_io 0.1 REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(footstep_planner SHARED
+spot_add_library(footstep_planner
   src/planner_options.cc
   src/footstep_graph.cc
   src/planner.cc
   src/plan_validator.cc
   src/plan_file.cc)
-target_include_directories(footstep_planner PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(footstep_planner PUBLIC gcs_core::gcs_core terrain_io::terrain_io Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)
 

@@ -10,7 +10,7 @@ pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
 
-add_library(gcs_core SHARED
+spot_add_library(gcs_core
   src/polytope.cc
   src/graph_of_convex_sets.cc
   src/lp.cc
@@ -19,12 +19,8 @@ add_library(gcs_core SHARED
   src/restriction.cc
   src/preprocessing.cc
   src/shortest_path.cc)
-target_include_directories(gcs_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gcs_core PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::CLP PkgConfig::CBC PkgConfig::IPOPT Threads::Threads)
-target_compile_features(gcs_core PUBLIC cxx_std_17)
 
 spot_install_package(TARGETS gcs_core DEPENDENCIES "Eigen3 3.3 NO_MODULE")
 

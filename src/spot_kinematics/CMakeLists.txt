@@ -8,19 +8,15 @@ find_package(urdfdom REQUIRED)          # no version: urdfdom ships no version f
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(spot_kinematics SHARED
+spot_add_library(spot_kinematics
   src/model.cc
   src/kinematics.cc
   src/inverse_kinematics.cc
   src/body_pose.cc
   src/gait.cc
   src/gait_io.cc)
-target_include_directories(spot_kinematics PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(spot_kinematics PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
-target_compile_features(spot_kinematics PUBLIC cxx_std_17)
 # The installed URDF first, the source tree as the fallback (build-tree tests, uninstalled use).
 target_compile_definitions(spot_kinematics PRIVATE
   SPOT_KINEMATICS_INSTALL_URDF="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/spot_kinematics/urdf/spot.urdf"

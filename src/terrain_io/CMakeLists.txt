@@ -7,19 +7,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(terrain_io SHARED
+spot_add_library(terrain_io
   src/convex_polygon.cc
   src/stone.cc
   src/terrain.cc
   src/terrain_error.cc
   src/terrain_file.cc
   src/terrain_generator.cc)
-target_include_directories(terrain_io PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # nlohmann_json is an implementation detail: no public header includes it.
 target_link_libraries(terrain_io PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
-target_compile_features(terrain_io PUBLIC cxx_std_17)
 
 add_executable(terrain_gen apps/terrain_gen.cc)
 target_link_libraries(terrain_gen PRIVATE terrain_io CLI11::CLI11)

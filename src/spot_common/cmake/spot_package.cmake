@@ -64,6 +64,16 @@ function(spot_install_package)
   install(FILES package.xml DESTINATION share/${PROJECT_NAME})
 endfunction()
 
+# spot_add_library(name src...): the package's shared library with its public include/ folder
+# (build and install interfaces) and C++17 in its usage requirements.
+function(spot_add_library name)
+  add_library(${name} SHARED ${ARGN})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${name} PUBLIC cxx_std_17)
+endfunction()
+
 # spot_add_gtest(name SOURCES a.cc ... LIBS lib...): a GoogleTest executable registered with CTest.
 function(spot_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
