@@ -39,12 +39,14 @@ void Run(benchmark::State& state, Case c) {
   o.step = c.step;
   o.sprawl_x = o.sprawl_y = c.sprawl;
   if (c.exact) o.solve.mode = gcs::SolveMode::kExact;
+  o.solve.time_limit = 30.0;  // a case that finds no plan in 30 s reports status 0
   fp::FootstepPlan plan;
   for (auto _ : state) {
     plan = fp::PlanFootsteps(terrain, o);
     benchmark::DoNotOptimize(plan.cost);
   }
-  if (!plan.is_success()) state.SkipWithError(plan.message.c_str());
+  state.counters["found"] = plan.is_success() ? 1 : 0;
+  state.counters["certified"] = plan.status == gcs::SolveStatus::kOptimal ? 1 : 0;
   state.counters["stones"] = static_cast<double>(terrain.stones.size());
   state.counters["vertices"] = plan.gcs_stats.vertices;
   state.counters["edges"] = plan.gcs_stats.edges;

@@ -1,5 +1,5 @@
 // footstep_compare: relaxation + rounding against the exact program on N random fields.
-//   footstep_compare [N=100]
+//   footstep_compare [N=100] [rows=2] [cols=4]
 // Prints per-field results and a summary: how often the rounded plan equals the exact optimum,
 // the gap distribution, and the speed ratio.
 #include <algorithm>
@@ -18,8 +18,8 @@ int main(int argc, char** argv) {
   std::vector<double> gaps, certified_gaps, t_relax, t_exact;
   for (int k = 0; k < n; ++k) {
     terrain_io::GridTerrainOptions g;
-    g.rows = 3;
-    g.cols = 5;
+    g.rows = argc > 2 ? std::atoi(argv[2]) : 2;
+    g.cols = argc > 3 ? std::atoi(argv[3]) : 4;
     g.seed = 1000 + k;
     g.max_rotation_deg = 20;
     g.size_jitter = 0.2;
@@ -28,8 +28,9 @@ int main(int argc, char** argv) {
     fp::PlannerOptions o;
     const auto r = fp::PlanFootsteps(terrain, o);
     o.solve.mode = gcs::SolveMode::kExact;
+    o.solve.time_limit = 60.0;
     const auto x = fp::PlanFootsteps(terrain, o);
-    if (!x.is_success()) {
+    if (x.status != gcs::SolveStatus::kOptimal) {  // no plan, or not proven within 60 s
       ++infeasible;
       continue;
     }
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
     return v[v.size() / 2];
   };
   int zero_cert = static_cast<int>(std::count_if(certified_gaps.begin(), certified_gaps.end(), [](double g) { return g <= 1e-9; }));
-  std::printf("\nfields with a plan: %d of %d (%d have none)\n", both, n, infeasible);
+  std::printf("\nfields with a proven optimum (exact, 60 s limit): %d of %d (%d without)\n", both, n, infeasible);
   std::printf("relaxation+rounding equals the exact optimum: %d of %d (%.1f%%)\n", equal, both, both ? 100.0 * equal / both : 0.0);
   std::printf("gap of rounded cost to the exact optimum: max %.3g%%, median %.3g%%\n",
               gaps.empty() ? 0.0 : 100 * *std::max_element(gaps.begin(), gaps.end()), 100 * median(gaps));
