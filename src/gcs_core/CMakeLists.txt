@@ -30,10 +30,3 @@ if(BUILD_TESTING)
     SOURCES test/polytope_test.cc test/shortest_path_test.cc test/random_graph_test.cc
     LIBS gcs_core)
 endif()
-
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(gcs_core_bench bench/gcs_core_bench.cc)
-  target_link_libraries(gcs_core_bench PRIVATE gcs_core benchmark::benchmark)
-  install(TARGETS gcs_core_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()

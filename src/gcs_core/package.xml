@@ -13,7 +13,6 @@
   <build_depend>coinor-libcbc-dev</build_depend>
   <build_depend>coinor-libipopt-dev</build_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>benchmark</test_depend>
   <export>
     <build_type>cmake</build_type>
   </export>

@@ -122,8 +122,7 @@ void Finish(const SolveOptions& o, bool integral, SolveResult* r) {
 
 // The convex relaxation with tangent cuts. Returns the LP solution (x over the program's columns).
 internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal::PerspectiveProgram& p,
-                                     const SolveOptions& o, const Deadline& dl,
-                                     std::vector<internal::SparseRow>* all_cuts, SolveStats* stats) {
+                                     const SolveOptions& o, const Deadline& dl, SolveStats* stats) {
   internal::LpSolver solver;
   solver.SetVerbose(o.verbose);
   solver.SetBarrier(true);
@@ -145,7 +144,6 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal:
     }
     stats->cuts += static_cast<int>(first.size());
     solver.AddRows(first);
-    if (all_cuts != nullptr) all_cuts->insert(all_cuts->end(), first.begin(), first.end());
   }
   internal::LpSolution sol = solver.Solve(dl.remaining());
   for (int round = 0; round < o.max_cut_rounds && sol.status == internal::LpStatus::kOptimal; ++round) {
@@ -158,7 +156,6 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal:
     ++stats->cut_rounds;
     stats->cuts += static_cast<int>(cuts.size());
     solver.AddRows(cuts);
-    if (all_cuts != nullptr) all_cuts->insert(all_cuts->end(), cuts.begin(), cuts.end());
     internal::LpSolution next = solver.Solve(dl.remaining());
     // Cuts cannot make the LP infeasible (the epigraph variables are unbounded above): a failed
     // re-solve is numerical; the last optimal value is still a valid bound.
@@ -236,9 +233,11 @@ bool BestRestriction(const GraphOfConvexSets& g, const std::vector<std::vector<E
 SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std::vector<bool>& active,
                   const SolveOptions& o, const Deadline& dl, SolveResult seed, bool integral);
 
+// Relaxation, rounding, restriction. If no candidate is feasible and `fallback_to_exact`, the
+// exact program decides; otherwise the result is a kSolverFailure without a path.
 SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
                        const std::vector<bool>& active, const SolveOptions& o, const Deadline& dl,
-                       bool integral, std::vector<internal::SparseRow>* cuts_out) {
+                       bool integral, bool fallback_to_exact) {
   SolveResult r;
   auto t0 = Clock::now();
   const auto p = internal::BuildPerspectiveProgram(g, s, t, active, false, o.two_cycle_cuts, o.spatial_two_cycle_cuts);
@@ -248,7 +247,7 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
   r.stats.lp_cols = p.lp.num_cols();
   Log(o, "relaxation: " + std::to_string(p.lp.num_rows()) + " rows, " +
              std::to_string(p.lp.num_cols()) + " columns");
-  const auto sol = SolveRelaxation(g, p, o, dl, cuts_out, &r.stats);
+  const auto sol = SolveRelaxation(g, p, o, dl, &r.stats);
   auto t2 = Clock::now();
   r.stats.relaxation_ms = Ms(t1, t2);
   if (sol.status == internal::LpStatus::kInfeasible) {
@@ -341,6 +340,10 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
     }
   }
   r.message += "rounding found no feasible path; ";
+  if (!fallback_to_exact) {
+    r.status = SolveStatus::kSolverFailure;
+    return r;
+  }
   // Fall back to the exact program: rounding failing does not prove infeasibility.
   Log(o, "rounding found no feasible path: falling back to the exact program");
   return Exact(g, s, t, active, o, dl, r, integral);
@@ -470,13 +473,12 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   } else {
     const bool integral = o.integral_cost_bound && IntegralCosts(g, active);
     if (o.mode == SolveMode::kRelaxation) {
-      r = Relaxation(g, s, t, active, o, dl, integral, nullptr);
+      r = Relaxation(g, s, t, active, o, dl, integral, /*fallback_to_exact=*/true);
     } else {
       // Relaxation + rounding first: its path seeds the branch and bound, its value bounds it.
-      SolveOptions quick = o;
-      r = Relaxation(g, s, t, active, quick, dl, integral, nullptr);
-      if (r.status == SolveStatus::kFeasible || (r.status != SolveStatus::kOptimal && r.status != SolveStatus::kInfeasible))
-        if (!dl.expired() && r.status != SolveStatus::kInfeasible) r = Exact(g, s, t, active, o, dl, r, integral);
+      r = Relaxation(g, s, t, active, o, dl, integral, /*fallback_to_exact=*/false);
+      const bool settled = r.status == SolveStatus::kOptimal || r.status == SolveStatus::kInfeasible;
+      if (!settled && !dl.expired()) r = Exact(g, s, t, active, o, dl, r, integral);
     }
   }
   r.stats.vertices = g.num_vertices();
