@@ -154,29 +154,42 @@ Terrain SymmetricTerrain() {
 }
 
 Terrain DefaultTerrain() {
+  // Two lanes of slightly irregular stones (left foot above the x axis, right foot below),
+  // columns 0.36 m apart so that each foot can advance one column per 0.4 m step. Column 3 has
+  // no upper stone (the left foot must use the middle one), column 5 is one wide stone for both
+  // feet. Plannable with the default limits, and also with a left-right margin or a minimum
+  // separation of the front feet (docs/formats.md).
   Terrain terrain;
   auto add = [&terrain](std::string name, std::vector<Eigen::Vector2d> polygon) {
     terrain.stones.emplace_back(std::move(name), std::move(polygon));
   };
-  add("start", Rectangle(0.0, -0.4, 0.6, 0.4));
-  add("a_up", {{0.8, 0.15}, {1.2, 0.2}, {1.15, 0.6}, {0.78, 0.55}});
-  add("a_down", {{0.85, -0.55}, {1.2, -0.5}, {1.25, -0.1}, {0.82, -0.15}});
-  add("b_up", {{1.45, 0.35}, {1.85, 0.4}, {1.8, 0.8}, {1.4, 0.7}});
-  add("b_mid", {{1.4, -0.2}, {1.6, -0.28}, {1.8, -0.2}, {1.8, 0.15}, {1.45, 0.2}});
-  add("b_down", {{1.45, -0.9}, {1.8, -0.85}, {1.85, -0.45}, {1.4, -0.5}});
-  add("c_up", {{2.05, 0.3}, {2.45, 0.25}, {2.5, 0.7}, {2.1, 0.75}});
-  add("c_down", {{2.0, -0.6}, {2.4, -0.65}, {2.45, -0.2}, {2.05, -0.15}});
-  add("c_far", Rectangle(2.1, 1.1, 2.4, 1.4));
-  add("d_up", {{2.7, 0.0}, {3.1, 0.05}, {3.05, 0.45}, {2.65, 0.4}});
-  add("d_down", {{2.7, -0.7}, {3.05, -0.65}, {3.1, -0.3}, {2.75, -0.25}});
-  add("e_up", Rectangle(3.25, 0.55, 3.45, 0.75));
-  add("goal", Rectangle(3.4, -0.4, 4.0, 0.4));
-  add("x_start", {{0.3, 0.6}, {0.6, 0.6}, {0.5, 0.9}});
-  add("x_goal", {{3.2, -0.95}, {3.55, -0.9}, {3.45, -0.6}});
-  // Feet near the front of the start stone: the first stones are one step (0.4 m) away.
-  terrain.start.left = Eigen::Vector2d(0.5, 0.15);
-  terrain.start.right = Eigen::Vector2d(0.5, -0.15);
-  terrain.goal = Rectangle(3.4, -0.4, 4.0, 0.4);
+  // A quadrilateral over [x0, x0 + 0.28] x [y0, y1] with its corners nudged by up to 0.02 m.
+  auto quad = [](double x0, double y0, double y1, double a, double b) {
+    const double x1 = x0 + 0.28;
+    return std::vector<Eigen::Vector2d>{
+        {x0 + a, y0}, {x1, y0 + b}, {x1 - b, y1}, {x0, y1 - a}};
+  };
+  add("start", Rectangle(0.0, -0.4, 0.5, 0.4));
+  const double pitch = 0.36, first = 0.62;
+  const char* names[] = {"1", "2", "3", "4", "5", "6", "7"};
+  for (int k = 0; k < 7; ++k) {
+    const double x0 = first + pitch * k;
+    const double a = 0.01 * ((k % 3) - 1), b = 0.01 * (((k + 1) % 3) - 1);
+    const std::string n = names[k];
+    if (k == 2) {
+      add("mid_" + n, quad(x0, -0.15, 0.15, a, b));
+      add("down_" + n, quad(x0, -0.42, -0.2, b, a));
+    } else if (k == 4) {
+      add("wide_" + n, quad(x0, -0.4, 0.4, a, b));
+    } else {
+      add("up_" + n, quad(x0, 0.05, 0.4, a, b));
+      add("down_" + n, quad(x0, -0.4, -0.05, b, a));
+    }
+  }
+  add("goal", Rectangle(first + pitch * 7, -0.4, first + pitch * 7 + 0.56, 0.4));
+  terrain.start.left = Eigen::Vector2d(0.4, 0.15);
+  terrain.start.right = Eigen::Vector2d(0.4, -0.15);
+  terrain.goal = terrain.stones.back().vertices();
   ValidateTerrain(terrain, "<DefaultTerrain>");
   return terrain;
 }

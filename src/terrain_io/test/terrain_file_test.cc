@@ -84,7 +84,7 @@ GTEST_TEST(TerrainFileTest, ParseTerrainJsonMatchesTerrainToJson) {
   const Terrain t = DefaultTerrain();
   const std::string text = TerrainToJson(t);
   EXPECT_NE(text.find("\"stones\": ["), std::string::npos);
-  EXPECT_NE(text.find("\"start\": {\"left\": [0.5, 0.15], \"right\": [0.5, -0.15]}"),
+  EXPECT_NE(text.find("\"start\": {\"left\": [0.4, 0.15], \"right\": [0.4, -0.15]}"),
             std::string::npos)
       << text;
   ExpectSameTerrain(t, ParseTerrainJson(text, "<memory>"));
