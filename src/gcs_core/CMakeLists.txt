@@ -16,6 +16,7 @@ spot_add_library(gcs_core
   src/lp.cc
   src/perspective_program.cc
   src/rounding.cc
+  src/path_search.cc
   src/restriction.cc
   src/preprocessing.cc
   src/shortest_path.cc)

@@ -131,18 +131,19 @@ TEST(PlannerTest, SquaredCostOnCorridor) {
 }
 
 TEST(PlannerTest, LeftRightMarginHolds) {
-  // With a 0.3 m margin along +x the left foot must stay at least 0.3 m left of the right foot:
-  // only the left stones for the left foot, and points far enough apart on them.
+  // With a 0.31 m margin along +x the left foot must stay at least 0.31 m left of the right foot.
+  // The stones are 0.3 m wide, so both feet cannot share a row: the left foot stays on the left
+  // stones. (At exactly 0.3 m both feet could stand on opposite edges of the right row.)
   const Terrain t = Corridor(4, 0.3, 0.15);
   PlannerOptions o;
   o.step = 0.5;
-  o.lr_margin = 0.3;
+  o.lr_margin = 0.31;
   o.heading = Heading::kPlusX;
   const FootstepPlan p = PlanFootsteps(t, o);
   ASSERT_TRUE(p.is_success()) << p.message;
   ExpectValid(t, p, o);
   for (size_t i = 1; i < p.steps.size(); ++i) {
-    EXPECT_GE(p.steps[i].left.y() - p.steps[i].right.y(), 0.3 - 1e-6) << "step " << i;
+    EXPECT_GE(p.steps[i].left.y() - p.steps[i].right.y(), 0.31 - 1e-6) << "step " << i;
     EXPECT_EQ(t.stones[p.steps[i].left_stone].name()[0], 'L') << "step " << i;
   }
   // Heading -x asks for the mirror image, which the start stance breaks at once: no plan.

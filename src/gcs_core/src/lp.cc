@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <string>
 
 #include <CbcModel.hpp>
@@ -14,6 +18,21 @@
 
 namespace gcs::internal {
 namespace {
+
+constexpr int kSmallRows = 3000;
+
+#ifdef __GLIBC__
+// Clp allocates and frees its work areas (a few hundred kB) on every solve. With glibc's default
+// trim threshold and top pad, each free returns the heap top to the kernel and the next solve
+// faults it back in: that was 75 % of the footstep graph's build time (thousands of tiny LPs).
+// Keep up to 32 MB of freed heap and grow it 16 MB at a time. Process-wide, set once when the
+// library loads; memory actually used is unchanged.
+const bool kMallocTuned = [] {
+  mallopt(M_TRIM_THRESHOLD, 32 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
+  return true;
+}();
+#endif
 
 double ClpBound(double v) { return std::isinf(v) ? (v > 0 ? COIN_DBL_MAX : -COIN_DBL_MAX) : v; }
 
@@ -82,7 +101,12 @@ LpSolution LpSolver::Solve(double time_limit_s) {
   if (std::isfinite(time_limit_s)) model.setMaximumSeconds(std::max(time_limit_s, 1e-3));
   // The barrier re-solves from scratch: on the degenerate perspective LPs that beats a dual
   // simplex warm start by orders of magnitude (docs/benchmarks.md).
-  if (!impl_->solved_once || impl_->barrier) {
+  if (!impl_->solved_once && !impl_->barrier && model.numberRows() <= kSmallRows) {
+    // Small programs (restrictions, emptiness tests): Clp's presolve costs ~8x the solve
+    // (165 vs 20 us on a 40 x 8 LP), so go straight to the primal simplex.
+    model.primal(0);
+    impl_->solved_once = true;
+  } else if (!impl_->solved_once || impl_->barrier) {
     ClpSolve how;
     how.setSolveType(impl_->barrier ? ClpSolve::useBarrier : ClpSolve::useDual);
     how.setPresolveType(ClpSolve::presolveOn);
@@ -113,7 +137,117 @@ LpSolution LpSolver::Solve(double time_limit_s) {
   return sol;
 }
 
+struct IncrementalLp::Impl {
+  ClpSimplex model;
+  bool solved_once = false;
+};
+
+IncrementalLp::IncrementalLp() : impl_(std::make_unique<Impl>()) { impl_->model.setLogLevel(0); }
+IncrementalLp::~IncrementalLp() = default;
+
+int IncrementalLp::num_rows() const { return impl_->model.numberRows(); }
+int IncrementalLp::num_cols() const { return impl_->model.numberColumns(); }
+
+int IncrementalLp::AddColumns(int n, double lo, double hi) {
+  const int first = impl_->model.numberColumns();
+  if (n <= 0) return first;
+  std::vector<double> cl(n, ClpBound(lo)), cu(n, ClpBound(hi)), obj(n, 0.0);
+  std::vector<CoinBigIndex> starts(n + 1, 0);
+  impl_->model.addColumns(n, cl.data(), cu.data(), obj.data(), starts.data(), nullptr, nullptr);
+  return first;
+}
+
+void IncrementalLp::AddRows(const std::vector<SparseRow>& rows) {
+  if (rows.empty()) return;
+  std::vector<double> lo, hi, el;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> cols;
+  for (const auto& r : rows) {
+    lo.push_back(ClpBound(r.lo));
+    hi.push_back(ClpBound(r.hi));
+    cols.insert(cols.end(), r.cols.begin(), r.cols.end());
+    el.insert(el.end(), r.vals.begin(), r.vals.end());
+    starts.push_back(static_cast<CoinBigIndex>(cols.size()));
+  }
+  impl_->model.addRows(static_cast<int>(rows.size()), lo.data(), hi.data(), starts.data(),
+                       cols.data(), el.data());
+}
+
+void IncrementalLp::Truncate(int num_rows, int num_cols) {
+  ClpSimplex& m = impl_->model;
+  if (m.numberRows() > num_rows) {
+    std::vector<int> which;
+    for (int i = num_rows; i < m.numberRows(); ++i) which.push_back(i);
+    m.deleteRows(static_cast<int>(which.size()), which.data());
+  }
+  if (m.numberColumns() > num_cols) {
+    std::vector<int> which;
+    for (int j = num_cols; j < m.numberColumns(); ++j) which.push_back(j);
+    m.deleteColumns(static_cast<int>(which.size()), which.data());
+  }
+}
+
+LpStatus IncrementalLp::Solve(double time_limit_s) {
+  ClpSimplex& m = impl_->model;
+  if (m.numberRows() == 0) return LpStatus::kOptimal;
+  if (std::isfinite(time_limit_s)) m.setMaximumSeconds(std::max(time_limit_s, 1e-3));
+  auto status = [&]() {
+    if (m.isProvenOptimal()) return LpStatus::kOptimal;
+    if (m.status() == 1 || m.isProvenPrimalInfeasible()) return LpStatus::kInfeasible;
+    if (m.status() == 3) return LpStatus::kTimeLimit;
+    return LpStatus::kError;
+  };
+  // Zero objective: phase 1 of the primal simplex from the last basis. (The dual simplex, natural
+  // here since every basis is dual feasible, wrongly reports infeasibility with the free,
+  // nonbasic new columns: measured on footstep graphs.)
+  m.primal(0);
+  LpStatus st = status();
+  if (st == LpStatus::kError) {  // numerical trouble: once more from scratch
+    m.allSlackBasis(true);
+    m.primal(0);
+    st = status();
+  }
+  return st;
+}
+
+std::vector<double> IncrementalLp::solution() const {
+  const double* x = impl_->model.primalColumnSolution();
+  return {x, x + impl_->model.numberColumns()};
+}
+
 LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
+  if (lp.num_rows() <= kSmallRows && !verbose) {
+    // Small LPs come by the thousand (emptiness tests, restrictions, path checks): one Clp model
+    // per thread, reloaded each time, avoids re-allocating its work areas (which dominated: the
+    // allocator returned and re-mapped them on every solve).
+    thread_local ClpSimplex model;
+    model.setLogLevel(0);
+    const CoinPackedMatrix m = Matrix(lp);
+    const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
+    const auto rl = Bounds(lp.row_lo), ru = Bounds(lp.row_hi);
+    model.loadProblem(m, cl.data(), cu.data(), lp.obj.data(), rl.data(), ru.data());
+    model.setOptimizationDirection(1.0);
+    model.setMaximumSeconds(std::isfinite(time_limit_s) ? std::max(time_limit_s, 1e-3) : -1.0);
+    model.allSlackBasis(true);
+    model.primal(0);
+    LpSolution sol;
+    if (model.isProvenOptimal()) {
+      sol.status = LpStatus::kOptimal;
+      const double* x = model.primalColumnSolution();
+      sol.x.assign(x, x + model.numberColumns());
+      sol.objective = model.objectiveValue();
+      sol.has_solution = true;
+    } else if (model.status() == 1 || model.isProvenPrimalInfeasible()) {
+      sol.status = LpStatus::kInfeasible;
+    } else if (model.status() == 2 || model.isProvenDualInfeasible()) {
+      sol.status = LpStatus::kUnbounded;
+    } else if (model.status() == 3) {
+      sol.status = LpStatus::kTimeLimit;
+    } else {
+      sol.status = LpStatus::kError;
+    }
+    return sol;
+  }
   LpSolver solver;
   solver.SetVerbose(verbose);
   solver.Load(lp);

@@ -85,6 +85,33 @@ class LpSolver {
   std::unique_ptr<Impl> impl_;
 };
 
+/// A feasibility LP (zero objective) grown and shrunk at the end, like a stack: columns and rows
+/// are appended, Truncate drops the newest ones, and each Solve warm-starts from the last basis.
+/// Built for checking the prefixes of a path search, where consecutive checks share most rows.
+class IncrementalLp {
+ public:
+  IncrementalLp();
+  ~IncrementalLp();
+  IncrementalLp(const IncrementalLp&) = delete;
+  IncrementalLp& operator=(const IncrementalLp&) = delete;
+
+  /// Appends n columns with bounds [lo, hi] (zero objective). @returns the first new index.
+  int AddColumns(int n, double lo, double hi);
+  void AddRows(const std::vector<SparseRow>& rows);
+  /// Keeps the first num_rows rows and num_cols columns.
+  void Truncate(int num_rows, int num_cols);
+  /// kOptimal (feasible), kInfeasible, kTimeLimit or kError.
+  LpStatus Solve(double time_limit_s = kInf);
+  [[nodiscard]] int num_rows() const;
+  [[nodiscard]] int num_cols() const;
+  /// The last solution (valid after Solve returned kOptimal).
+  [[nodiscard]] std::vector<double> solution() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// One-shot LP solve with Clp.
 LpSolution SolveLp(const LinearProgram& lp, double time_limit_s = kInf, bool verbose = false);
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "lp.h"
+#include "path_search.h"
 #include "perspective_program.h"
 #include "restriction.h"
 #include "rounding.h"
@@ -467,20 +468,98 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   }
   const int used = static_cast<int>(std::count(active.begin(), active.end(), true));
   SolveResult r;
+  SolveStats search_stats;
   if (!TargetReachable(g, s, t, active)) {
     r.status = SolveStatus::kInfeasible;
     r.message = "the target cannot be reached from the source along any edge";
   } else {
     const bool integral = o.integral_cost_bound && IntegralCosts(g, active);
-    if (o.mode == SolveMode::kRelaxation) {
-      r = Relaxation(g, s, t, active, o, dl, integral, /*fallback_to_exact=*/true);
+    // 1. The path search: certifies alone, or gives a path and a bound that prune the graph.
+    bool bounded = o.max_search_checks > 0;
+    for (EdgeId e = 0; bounded && e < g.num_edges(); ++e)
+      if (active[e] && !std::isfinite(internal::EdgeCostLowerBound(g, e))) bounded = false;
+    internal::SearchOutcome so;
+    std::vector<bool> rest = active;
+    if (bounded) {
+      const auto t0 = Clock::now();
+      const auto h = internal::BoundDistances(g, t, active, /*forward=*/false);
+      so = internal::SearchPaths(g, s, t, active, h, o, o.max_search_checks, dl.remaining());
+      search_stats.search_checks = so.checks;
+      search_stats.search_expanded = so.expanded;
+      if (so.found && !so.settled) {
+        // Edges on which every path costs at least the cutoff cannot lead to a better path.
+        const double best = so.restriction.cost;
+        const double cutoff = best - o.optimality_gap * std::max(std::abs(best), 1e-9);
+        const auto from_s = internal::BoundDistances(g, s, active, /*forward=*/true);
+        for (EdgeId e = 0; e < g.num_edges(); ++e) {
+          if (!rest[e]) continue;
+          const double through = from_s[g.edge(e).u] + std::max(0.0, internal::EdgeCostLowerBound(g, e)) + h[g.edge(e).v];
+          if (!(through < cutoff)) {
+            rest[e] = false;
+            ++search_stats.edges_pruned;
+          }
+        }
+      }
+      search_stats.search_ms = Ms(t0, Clock::now());
+      Log(o, "path search: " + std::to_string(so.checks) + " prefix LPs, " +
+                 (so.found ? "cost " + std::to_string(so.restriction.cost) : std::string("no path")) +
+                 ", bound " + std::to_string(so.lower_bound) + (so.settled ? " (settled)" : "") +
+                 ", " + std::to_string(search_stats.edges_pruned) + " edges pruned");
+    }
+    if (so.settled) {
+      search_stats.search_settled = true;
+      if (so.found) {
+        FillPath(g, so.path, so.restriction, &r);
+        r.status = SolveStatus::kFeasible;
+        r.lower_bound = so.lower_bound;
+        r.message = "certified by the path search; ";
+        Finish(o, integral, &r);
+      } else {
+        r.status = SolveStatus::kInfeasible;
+        r.lower_bound = kInf;
+        r.message = "the path search proved that no path satisfies the convex constraints";
+      }
     } else {
-      // Relaxation + rounding first: its path seeds the branch and bound, its value bounds it.
-      r = Relaxation(g, s, t, active, o, dl, integral, /*fallback_to_exact=*/false);
-      const bool settled = r.status == SolveStatus::kOptimal || r.status == SolveStatus::kInfeasible;
-      if (!settled && !dl.expired()) r = Exact(g, s, t, active, o, dl, r, integral);
+      // 2. Relaxation + rounding (exact: then branch and bound) on the pruned graph.
+      const bool have = so.found;
+      SolveResult rr;
+      if (have && !TargetReachable(g, s, t, rest)) {
+        rr.status = SolveStatus::kInfeasible;  // no better path than the search's can exist
+        rr.lower_bound = kInf;
+      } else if (o.mode == SolveMode::kRelaxation) {
+        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/!have);
+      } else {
+        // Relaxation + rounding first: its path seeds the branch and bound, its value bounds it.
+        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/false);
+        const bool settled = rr.status == SolveStatus::kOptimal || rr.status == SolveStatus::kInfeasible;
+        if (!settled && !dl.expired()) rr = Exact(g, s, t, rest, o, dl, rr, integral);
+      }
+      if (!have) {
+        r = std::move(rr);
+        r.lower_bound = std::max(r.lower_bound, so.lower_bound);
+        if (r.is_success()) Finish(o, integral, &r);
+      } else {
+        // Combine: the pruned graph's bound covers only paths better than the search's path.
+        r = std::move(rr);
+        const double best = so.restriction.cost;
+        const double rest_lb = r.status == SolveStatus::kInfeasible ? kInf : r.lower_bound;
+        const double lb = std::max(so.lower_bound, std::min(best, rest_lb));
+        if (!r.is_success() || r.cost >= best) {
+          const std::string msg = r.message;
+          FillPath(g, so.path, so.restriction, &r);
+          r.message = msg;
+        }
+        r.status = SolveStatus::kFeasible;
+        r.lower_bound = lb;
+        Finish(o, integral, &r);
+      }
     }
   }
+  r.stats.search_checks = search_stats.search_checks;
+  r.stats.search_expanded = search_stats.search_expanded;
+  r.stats.edges_pruned = search_stats.edges_pruned;
+  r.stats.search_settled = search_stats.search_settled;
+  r.stats.search_ms = search_stats.search_ms;
   r.stats.vertices = g.num_vertices();
   r.stats.edges = g.num_edges();
   r.stats.edges_used = used;

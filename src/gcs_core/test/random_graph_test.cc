@@ -92,14 +92,22 @@ TEST_P(RandomGraphTest, BoundExactRoundedAndBruteForceAgree) {
     const RandomProblem p = MakeProblem(7, 3, kind, 100 * kind + seed);
     int feasible = 0;
     const double brute = BruteForce(p, &feasible);
-    SolveOptions ro;
+    SolveOptions ro;  // defaults: path search first, then relaxation + rounding if needed
     const SolveResult relax = SolveShortestPath(p.g, p.s, p.t, ro);
+    SolveOptions po;  // the paper's method alone
+    po.max_search_checks = 0;
+    const SolveResult paper = SolveShortestPath(p.g, p.s, p.t, po);
+    SolveOptions bo;  // a search cut short: its path and bound prune the relaxation's graph
+    bo.max_search_checks = 4;
+    const SolveResult both = SolveShortestPath(p.g, p.s, p.t, bo);
     SolveOptions xo;
     xo.mode = SolveMode::kExact;
     const SolveResult exact = SolveShortestPath(p.g, p.s, p.t, xo);
     if (!std::isfinite(brute)) {
       EXPECT_EQ(exact.status, SolveStatus::kInfeasible) << "seed " << seed << ": " << exact.message;
       EXPECT_FALSE(relax.is_success()) << "seed " << seed;
+      EXPECT_FALSE(paper.is_success()) << "seed " << seed;
+      EXPECT_FALSE(both.is_success()) << "seed " << seed;
       continue;
     }
     ++checked;
@@ -111,6 +119,18 @@ TEST_P(RandomGraphTest, BoundExactRoundedAndBruteForceAgree) {
     EXPECT_LE(relax.lower_bound, brute + tol) << "seed " << seed;
     EXPECT_LE(exact.lower_bound, brute + tol) << "seed " << seed;
     EXPECT_GE(relax.cost, brute - tol) << "seed " << seed;
+    for (const SolveResult* other : {&paper, &both}) {
+      ASSERT_TRUE(other->is_success()) << "seed " << seed << ": " << other->message;
+      EXPECT_LE(other->lower_bound, brute + tol) << "seed " << seed << ": " << other->message;
+      EXPECT_GE(other->cost, brute - tol) << "seed " << seed;
+      if (other->status == SolveStatus::kOptimal) EXPECT_NEAR(other->cost, brute, tol) << "seed " << seed;
+    }
+    // Unit step costs (kind 2): the search alone proves the optimum.
+    if (kind == 2) {
+      EXPECT_EQ(relax.status, SolveStatus::kOptimal) << "seed " << seed << ": " << relax.message;
+      EXPECT_NEAR(relax.cost, brute, tol) << "seed " << seed;
+    }
+    if (relax.status == SolveStatus::kOptimal) EXPECT_NEAR(relax.cost, brute, tol) << "seed " << seed;
     // Every returned point lies in its set and every edge constraint holds.
     for (size_t i = 0; i < relax.path.size(); ++i)
       EXPECT_TRUE(p.g.vertex(relax.path[i]).set.Contains(relax.points[i], 1e-6));

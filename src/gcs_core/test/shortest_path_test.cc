@@ -48,7 +48,9 @@ TEST(ShortestPathTest, SingleBoxSquared) {
   const auto t = g.AddVertex(Polytope::Point(Eigen::Vector2d(3, 0)));
   g.AddEdgeCost(g.AddEdge(s, b), EdgeCost::SquaredNorm(Diff2()));
   g.AddEdgeCost(g.AddEdge(b, t), EdgeCost::SquaredNorm(Diff2()));
-  const SolveResult r = SolveShortestPath(g, s, t);
+  SolveOptions o;
+  o.max_search_checks = 0;  // the relaxation with its tangent cuts, not the path search
+  const SolveResult r = SolveShortestPath(g, s, t, o);
   ASSERT_TRUE(r.is_success()) << r.message;
   EXPECT_NEAR(r.cost, 4.5, 1e-7);
   EXPECT_NEAR(r.lower_bound, 4.5, 1e-4);
@@ -104,7 +106,9 @@ TEST(ShortestPathTest, Figure9SymmetryIsLooseButSolved) {
   // Optimum through p1: 5 + min over x in q of |x - p1|^2 + |t - x|^2: x = midpoint (2.5, 1) clipped
   // to y <= 1, x = 2.5: 1.5^2 + 1 + 1.5^2 + 1 = 6.5. Total 11.5.
   const double optimum = 11.5;
-  const SolveResult r = SolveShortestPath(g, s, t);
+  SolveOptions relax_only;
+  relax_only.max_search_checks = 0;
+  const SolveResult r = SolveShortestPath(g, s, t, relax_only);
   ASSERT_TRUE(r.is_success()) << r.message;
   // The tangent-cut outer approximation is exact only to cut_tolerance, so the split is 1/2 to 2e-3.
   EXPECT_NEAR(r.flows[es[0]], 0.5, 2e-3);
@@ -120,6 +124,15 @@ TEST(ShortestPathTest, Figure9SymmetryIsLooseButSolved) {
   EXPECT_EQ(x.status, SolveStatus::kOptimal) << x.message;
   EXPECT_NEAR(x.cost, optimum, 1e-6);
   EXPECT_NEAR(x.lower_bound, optimum, 1e-4);
+
+  // The path search (default) enumerates both prefixes and proves the optimum outright: its
+  // bound is the smallest exact cost of a complete path, not the relaxation's 1/2 split.
+  const SolveResult d = SolveShortestPath(g, s, t);
+  ASSERT_TRUE(d.is_success()) << d.message;
+  EXPECT_EQ(d.status, SolveStatus::kOptimal) << d.message;
+  EXPECT_TRUE(d.stats.search_settled);
+  EXPECT_NEAR(d.cost, optimum, 1e-6);
+  EXPECT_NEAR(d.lower_bound, optimum, 1e-6);  // both mirror routes cost 11.5
 }
 
 // Integer step costs: the bound is rounded up, which certifies the rounded path.

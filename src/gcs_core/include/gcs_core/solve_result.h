@@ -35,8 +35,13 @@ struct SolveStats {
   int paths_distinct = 0;    ///< distinct candidate paths found by rounding
   int paths_feasible = 0;    ///< candidate paths whose restriction was feasible
   long mip_nodes = 0;        ///< branch-and-bound nodes (exact mode)
+  int search_checks = 0;     ///< prefix feasibility LPs of the path search
+  int search_expanded = 0;   ///< prefixes the path search expanded
+  int edges_pruned = 0;      ///< edges the search's bounds removed before the relaxation
+  bool search_settled = false; ///< the path search alone proved the result (no relaxation ran)
   double build_ms = 0;       ///< building the program
   double preprocessing_ms = 0;
+  double search_ms = 0;      ///< the path search (max_search_checks)
   double relaxation_ms = 0;  ///< solving the relaxation (exact mode: the MIP)
   double rounding_ms = 0;    ///< sampling candidate paths
   double restriction_ms = 0; ///< convex (and non-convex) restrictions

@@ -1,0 +1,218 @@
+#include "path_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+#include <tuple>
+
+#include "lp.h"
+
+namespace gcs::internal {
+
+double EdgeCostLowerBound(const GraphOfConvexSets& g, EdgeId e) {
+  double lb = 0.0;
+  for (const auto& c : g.edge(e).costs) {
+    switch (c.kind) {
+      case EdgeCost::Kind::kConstant: lb += c.c; break;
+      case EdgeCost::Kind::kLinear:
+        if (c.a.size() > 0 && c.a.cwiseAbs().maxCoeff() > 0.0) return -kInf;
+        lb += c.c;
+        break;
+      case EdgeCost::Kind::kSquaredNorm:
+      case EdgeCost::Kind::kNorm: break;  // >= 0
+    }
+  }
+  return lb;
+}
+
+std::vector<double> BoundDistances(const GraphOfConvexSets& g, VertexId root,
+                                   const std::vector<bool>& active, bool forward) {
+  std::vector<double> d(g.num_vertices(), kInf);
+  using Item = std::pair<double, VertexId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  d[root] = 0.0;
+  q.push({0.0, root});
+  while (!q.empty()) {
+    const auto [dv, v] = q.top();
+    q.pop();
+    if (dv > d[v]) continue;
+    for (EdgeId e : forward ? g.vertex(v).out : g.vertex(v).in) {
+      if (!active[e]) continue;
+      const double c = std::max(0.0, EdgeCostLowerBound(g, e));
+      const VertexId w = forward ? g.edge(e).v : g.edge(e).u;
+      if (dv + c < d[w]) {
+        d[w] = dv + c;
+        q.push({d[w], w});
+      }
+    }
+  }
+  return d;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void AppendSetRows(const Polytope& set, const std::vector<int>& cols, std::vector<SparseRow>* rows) {
+  auto row = [&](const auto& coeffs, int i, double lo, double hi) {
+    SparseRow r;
+    r.lo = lo;
+    r.hi = hi;
+    for (int j = 0; j < set.dim(); ++j)
+      if (coeffs(i, j) != 0.0) {
+        r.cols.push_back(cols[j]);
+        r.vals.push_back(coeffs(i, j));
+      }
+    rows->push_back(std::move(r));
+  };
+  for (int i = 0; i < set.num_inequalities(); ++i) row(set.A(), i, -kInf, set.b()(i));
+  for (int i = 0; i < set.num_equalities(); ++i) row(set.C(), i, set.d()(i), set.d()(i));
+}
+
+struct Node {
+  int parent = -1;
+  EdgeId edge = -1;  // edge from the parent's head (-1 at the root)
+  VertexId head = -1;
+  int depth = 0;
+  double g = 0.0;    // lower bound of the prefix's cost
+  double f = 0.0;    // g + h(head)
+  int first_col = 0; // the head's point in the LP while the node is on the LP stack
+  int rows_end = 0, cols_end = 0;
+};
+
+// The LP of the prefix ending at the top of `stack`, kept in sync with the search tree.
+class PrefixLp {
+ public:
+  PrefixLp(const GraphOfConvexSets& g, std::vector<Node>* nodes) : g_(g), nodes_(*nodes) {}
+
+  // Makes the LP hold exactly the chain root..n and solves it.
+  LpStatus Check(int n, double time_limit_s) {
+    std::vector<int> chain;
+    for (int k = n; k >= 0; k = nodes_[k].parent) chain.push_back(k);
+    std::reverse(chain.begin(), chain.end());
+    size_t common = 0;
+    while (common < chain.size() && common < stack_.size() && chain[common] == stack_[common]) ++common;
+    if (common < stack_.size()) {
+      const int rows = common == 0 ? 0 : nodes_[stack_[common - 1]].rows_end;
+      const int cols = common == 0 ? 0 : nodes_[stack_[common - 1]].cols_end;
+      lp_.Truncate(rows, cols);
+      stack_.resize(common);
+    }
+    for (size_t k = common; k < chain.size(); ++k) Push(chain[k]);
+    return lp_.Solve(time_limit_s);
+  }
+
+ private:
+  void Push(int n) {
+    Node& node = nodes_[n];
+    const Polytope& set = g_.vertex(node.head).set;
+    node.first_col = lp_.AddColumns(set.dim(), -kInf, kInf);
+    std::vector<int> cols(set.dim());
+    for (int j = 0; j < set.dim(); ++j) cols[j] = node.first_col + j;
+    std::vector<SparseRow> rows;
+    AppendSetRows(set, cols, &rows);
+    if (node.edge >= 0) {
+      const Node& parent = nodes_[node.parent];
+      const int nu = g_.vertex(parent.head).set.dim();
+      std::vector<int> ecols(nu + set.dim());
+      for (int j = 0; j < nu; ++j) ecols[j] = parent.first_col + j;
+      for (int j = 0; j < set.dim(); ++j) ecols[nu + j] = node.first_col + j;
+      for (const auto& c : g_.edge(node.edge).constraints) AppendSetRows(c, ecols, &rows);
+    }
+    lp_.AddRows(rows);
+    node.rows_end = lp_.num_rows();
+    node.cols_end = lp_.num_cols();
+    stack_.push_back(n);
+  }
+
+  const GraphOfConvexSets& g_;
+  std::vector<Node>& nodes_;
+  IncrementalLp lp_;
+  std::vector<int> stack_;
+};
+
+}  // namespace
+
+SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                          const std::vector<bool>& active, const std::vector<double>& h,
+                          const SolveOptions& o, int max_checks, double time_limit_s) {
+  const auto start = Clock::now();
+  auto remaining = [&] {
+    return time_limit_s - std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  SearchOutcome out;
+  std::vector<Node> nodes;
+  nodes.push_back({-1, -1, s, 0, 0.0, h[s]});
+  // Open prefixes: smallest f first; ties: the larger g (nearer the target), then the newest
+  // (depth-first among equals, which also keeps the LP stack short).
+  auto worse = [&](int a, int b) {
+    const Node &na = nodes[a], &nb = nodes[b];
+    return std::make_tuple(na.f, -na.g, -a) > std::make_tuple(nb.f, -nb.g, -b);
+  };
+  std::priority_queue<int, std::vector<int>, decltype(worse)> open(worse);
+  open.push(0);
+  PrefixLp lp(g, &nodes);
+  double best = kInf;       // cost of the best path found
+  double pruned_min = kInf; // smallest f of the prefixes dropped for not beating `best`
+  auto cutoff = [&] { return best - o.optimality_gap * std::max(std::abs(best), 1e-9); };
+  bool stopped = false;
+  std::vector<bool> on_chain(g.num_vertices(), false);
+  while (!open.empty()) {
+    const int n = open.top();
+    if (nodes[n].f >= cutoff()) break;
+    if (out.checks >= max_checks || remaining() <= 0.0) {
+      stopped = true;
+      break;
+    }
+    open.pop();
+    ++out.checks;
+    const LpStatus st = lp.Check(n, remaining());
+    if (st == LpStatus::kTimeLimit || st == LpStatus::kError) {
+      // Undecided prefix: keep its bound in the result, stop (the caller goes on from here).
+      open.push(n);
+      stopped = true;
+      break;
+    }
+    if (st != LpStatus::kOptimal) continue;  // infeasible prefix: the whole subtree is gone
+    const Node node = nodes[n];
+    if (node.head == t) {
+      std::vector<EdgeId> path;
+      for (int k = n; nodes[k].parent >= 0; k = nodes[k].parent) path.push_back(nodes[k].edge);
+      std::reverse(path.begin(), path.end());
+      bool nonconvex = false;
+      for (EdgeId e : path) nonconvex = nonconvex || !g.edge(e).nonconvex.empty();
+      auto r = SolvePathRestriction(g, path, o, nonconvex, remaining());
+      if (r.status == RestrictionOutcome::Status::kSolved && r.nonconvex_satisfied && r.cost < best) {
+        best = r.cost;
+        out.found = true;
+        out.path = std::move(path);
+        out.restriction = std::move(r);
+      }
+      continue;
+    }
+    ++out.expanded;
+    for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = true;
+    for (EdgeId e : g.vertex(node.head).out) {
+      if (!active[e]) continue;
+      const VertexId v = g.edge(e).v;
+      if (on_chain[v] || !std::isfinite(h[v])) continue;
+      const double gc = node.g + std::max(0.0, EdgeCostLowerBound(g, e));
+      const double f = gc + h[v];
+      if (f >= cutoff()) {
+        pruned_min = std::min(pruned_min, f);
+        continue;
+      }
+      nodes.push_back({n, e, v, node.depth + 1, gc, f});
+      open.push(static_cast<int>(nodes.size()) - 1);
+    }
+    for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
+  }
+  const double open_min = open.empty() ? kInf : nodes[open.top()].f;
+  out.lower_bound = std::min({best, pruned_min, open_min});
+  out.settled = !stopped && (out.found ? out.lower_bound >= cutoff() : open.empty());
+  if (!out.found && !stopped && open.empty()) out.lower_bound = kInf;  // proven infeasible
+  return out;
+}
+
+}  // namespace gcs::internal

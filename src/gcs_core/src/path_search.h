@@ -1,0 +1,48 @@
+#pragma once
+// Internal: best-first search over paths of a GCS, certified by combinatorial lower bounds.
+//
+// Every edge cost has a lower bound that does not depend on the continuous points (the constant
+// terms; norm terms are >= 0). Shortest-path distances with these bounds give an admissible,
+// consistent heuristic h(v) <= cost of any v-t path. A* runs over path prefixes (a prefix is a
+// node of a search tree, not a vertex: feasibility depends on the whole history), keyed by
+// f = (bound of the prefix's cost) + h(head), and keeps only prefixes whose convex restriction
+// is feasible (one small LP each). min f over the open prefixes is a certified lower bound on
+// every path not yet found, so when the first complete path has only constant costs it is
+// optimal; with other costs the search continues until the bound meets the best cost.
+//
+// This is the forward-search idea of GCS* (Chia et al. 2024) with only sound pruning (no
+// sampled domination checks), so every bound it reports is a proof.
+
+#include <vector>
+
+#include "gcs_core/graph_of_convex_sets.h"
+#include "gcs_core/solve_options.h"
+#include "restriction.h"
+
+namespace gcs::internal {
+
+/// Lower bound of edge e's cost over all points: the sum of its constant terms (linear costs
+/// contribute their constant only when `a` is zero; otherwise the bound is unknown: -inf).
+double EdgeCostLowerBound(const GraphOfConvexSets& g, EdgeId e);
+
+/// Dijkstra distances with EdgeCostLowerBound over the active edges: from s (forward) or to t
+/// (backward). Unreachable vertices get +inf.
+std::vector<double> BoundDistances(const GraphOfConvexSets& g, VertexId root,
+                                   const std::vector<bool>& active, bool forward);
+
+struct SearchOutcome {
+  bool found = false;              ///< a feasible path (restriction solved, non-convex met)
+  std::vector<EdgeId> path;
+  RestrictionOutcome restriction;  ///< of `path`
+  double lower_bound = -kInf;      ///< certified bound on every s-t path
+  bool settled = false;            ///< proven optimal (within the gap) or proven infeasible
+  int checks = 0;                  ///< prefix feasibility LPs solved
+  int expanded = 0;                ///< prefixes expanded
+};
+
+/// A* over path prefixes (see the file comment) with at most `max_checks` feasibility LPs.
+SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                          const std::vector<bool>& active, const std::vector<double>& h,
+                          const SolveOptions& o, int max_checks, double time_limit_s);
+
+}  // namespace gcs::internal
