@@ -96,8 +96,11 @@ int main(int argc, char** argv) {
               << mode << ")...\n";
     const fp::FootstepPlan plan = fp::PlanFootsteps(terrain, o);
     const auto& s = plan.gcs_stats;
-    std::fprintf(stderr, "footstep_plan: graph %d vertices, %d edges (built in %.1f ms from %d stone pairs); LP %d x %d\n",
-                 s.vertices, s.edges, plan.graph_stats.build_ms, plan.graph_stats.pairs_explored, s.lp_rows, s.lp_cols);
+    std::fprintf(stderr, "footstep_plan: graph %d vertices, %d edges (built in %.1f ms from %d stone pairs, "
+                 "%d candidate steps, %d needing an LP)%s\n",
+                 s.vertices, s.edges, plan.graph_stats.build_ms, plan.graph_stats.pairs_explored,
+                 plan.graph_stats.candidates, plan.graph_stats.candidates_lp,
+                 s.lp_rows > 0 ? ("; relaxation LP " + std::to_string(s.lp_rows) + " x " + std::to_string(s.lp_cols)).c_str() : "");
     if (!plan.is_success()) {
       std::cerr << "footstep_plan: no plan: " << plan.message << "\n";
       return plan.status == gcs::SolveStatus::kInfeasible ? kNoPlan
@@ -112,10 +115,17 @@ int main(int argc, char** argv) {
     fp::WriteFileAtomically(out_path, fp::PlanToJson(plan, terrain, o));
     if (!svg_path.empty()) fp::WriteFileAtomically(svg_path, fp::PlanToSvg(plan, terrain));
     std::printf("%s: %zu steps, cost %.6g, lower bound %.6g, gap %.3g%%; %d vertices, %d edges; "
-                "relaxation %.1f ms, rounding %.1f ms (%d trials, %d distinct paths), restriction %.1f ms, total %.1f ms\n",
+                "graph %.1f ms, path search %.1f ms (%d prefix LPs%s), ",
                 gcs::ToString(plan.status), plan.steps.size() - 1, plan.cost, plan.lower_bound, 100 * plan.gap,
-                s.vertices, s.edges, s.relaxation_ms, s.rounding_ms, s.paths_tried, s.paths_distinct,
-                s.restriction_ms, s.total_ms);
+                s.vertices, s.edges, plan.graph_stats.build_ms, s.search_ms, s.search_checks,
+                s.search_settled ? ", certified alone" : "");
+    if (s.search_settled)
+      std::printf("no relaxation needed, total %.1f ms\n", s.total_ms);
+    else
+      std::printf("%d edges pruned, relaxation %.1f ms, rounding %.1f ms (%d trials, %d distinct paths), "
+                  "restriction %.1f ms, total %.1f ms\n",
+                  s.edges_pruned, s.relaxation_ms, s.rounding_ms, s.paths_tried, s.paths_distinct,
+                  s.restriction_ms, s.total_ms);
     std::printf("wrote %s%s%s\n", out_path.c_str(), svg_path.empty() ? "" : " and ", svg_path.c_str());
     return kOk;
   } catch (const std::runtime_error& e) {

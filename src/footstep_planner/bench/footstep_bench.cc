@@ -54,6 +54,8 @@ void Run(benchmark::State& state, Case c) {
   state.counters["gap"] = plan.gap;
   state.counters["graph_ms"] = plan.graph_stats.build_ms;
   state.counters["relax_ms"] = plan.gcs_stats.relaxation_ms;
+  state.counters["search_ms"] = plan.gcs_stats.search_ms;
+  state.counters["search_lps"] = plan.gcs_stats.search_checks;
 }
 
 }  // namespace

@@ -218,6 +218,10 @@ class Builder {
         const int na = moved == Moved::kLeft ? c : a, nb = moved == Moved::kLeft ? b : c;
         const auto v = PairVertexId(na, nb);
         if (!v) continue;
+        if (Witness(u, *v, moved)) {  // a feasible step found by hand: no LP needed
+          AddEdge(u, *v, moved, true);
+          continue;
+        }
         ++g_.stats.candidates_lp;
         const Polytope joint = Polytope::Product(Xu, g_.graph.vertex(*v).set)
                                    .Intersect(step_constraints_[static_cast<int>(moved)]);
@@ -227,8 +231,46 @@ class Builder {
     }
   }
 
+  // A central point of vertex v's set (computed once).
+  Eigen::Vector4d Centre(gcs::VertexId v) {
+    if (static_cast<int>(centre_.size()) <= v) centre_.resize(v + 1);
+    if (!centre_[v]) {
+      const auto p = g_.graph.vertex(v).set.FeasiblePoint();
+      centre_[v] = p ? Eigen::Vector4d(*p) : Eigen::Vector4d::Constant(std::nan(""));
+    }
+    return *centre_[v];
+  }
+
+  // Tries a few explicit steps u -> v moving `moved` (stance foot at either set's centre, swing
+  // foot from u's centre towards v's, clipped to the step) and checks every constraint. A hit
+  // proves the edge's polytope non-empty without an LP; a miss proves nothing.
+  bool Witness(gcs::VertexId u, gcs::VertexId v, Moved moved) {
+    const Eigen::Vector4d cu = Centre(u);  // copies: Centre may grow the cache
+    const Eigen::Vector4d cv = Centre(v);
+    if (!cu.allFinite() || !cv.allFinite()) return false;
+    const int sw = moved == Moved::kLeft ? 0 : 2, st = 2 - sw;
+    const Polytope& Xu = g_.graph.vertex(u).set;
+    const Polytope& Xv = g_.graph.vertex(v).set;
+    const Eigen::Vector2d swing_u = cu.segment<2>(sw);
+    const Eigen::Vector2d towards =
+        swing_u + (cv.segment<2>(sw) - swing_u).cwiseMax(-o_.step).cwiseMin(o_.step);
+    for (const Eigen::Vector2d& stance : {Eigen::Vector2d(cu.segment<2>(st)), Eigen::Vector2d(cv.segment<2>(st))}) {
+      for (const Eigen::Vector2d& swing_v : {Eigen::Vector2d(cv.segment<2>(sw)), towards}) {
+        if ((swing_v - swing_u).cwiseAbs().maxCoeff() > o_.step) continue;
+        Eigen::Vector4d xu, xv;
+        xu.segment<2>(sw) = swing_u;
+        xu.segment<2>(st) = stance;
+        xv.segment<2>(sw) = swing_v;
+        xv.segment<2>(st) = stance;
+        if (Xu.Contains(xu, 1e-9) && Xv.Contains(xv, 1e-9)) return true;
+      }
+    }
+    return false;
+  }
+
   const Terrain& t_;
   const PlannerOptions& o_;
+  std::vector<std::optional<Eigen::Vector4d>> centre_;
   FootstepGraph g_;
   std::vector<terrain_io::BoundingBox2d> boxes_;
   terrain_io::BoundingBox2d goal_box_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <queue>
 #include <tuple>
 
@@ -151,13 +152,67 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
     return std::make_tuple(na.f, -na.g, -a) > std::make_tuple(nb.f, -nb.g, -b);
   };
   std::priority_queue<int, std::vector<int>, decltype(worse)> open(worse);
-  open.push(0);
   PrefixLp lp(g, &nodes);
   double best = kInf;       // cost of the best path found
   double pruned_min = kInf; // smallest f of the prefixes dropped for not beating `best`
   auto cutoff = [&] { return best - o.optimality_gap * std::max(std::abs(best), 1e-9); };
   bool stopped = false;
   std::vector<bool> on_chain(g.num_vertices(), false);
+  auto path_of = [&](int n) {
+    std::vector<EdgeId> path;
+    for (int k = n; nodes[k].parent >= 0; k = nodes[k].parent) path.push_back(nodes[k].edge);
+    std::reverse(path.begin(), path.end());
+    return path;
+  };
+  auto try_complete = [&](int n) {
+    std::vector<EdgeId> path = path_of(n);
+    bool nonconvex = false;
+    for (EdgeId e : path) nonconvex = nonconvex || !g.edge(e).nonconvex.empty();
+    auto r = SolvePathRestriction(g, path, o, nonconvex, remaining());
+    if (r.status == RestrictionOutcome::Status::kSolved && r.nonconvex_satisfied && r.cost < best) {
+      best = r.cost;
+      out.found = true;
+      out.path = std::move(path);
+      out.restriction = std::move(r);
+      return true;
+    }
+    return false;
+  };
+
+  // 1. A greedy dive for a first path (an upper bound that lets A* and the caller prune):
+  // depth-first from the root, the edge whose head is nearest the target first, backtracking at
+  // infeasible prefixes, with a quarter of the LP budget.
+  if (h[s] < kInf) {
+    const int dive_budget = max_checks / 4;
+    std::function<bool(int)> dive = [&](int n) -> bool {
+      if (nodes[n].head == t) return try_complete(n);
+      std::vector<EdgeId> outs;
+      for (EdgeId e : g.vertex(nodes[n].head).out)
+        if (active[e] && !on_chain[g.edge(e).v] && std::isfinite(h[g.edge(e).v])) outs.push_back(e);
+      std::stable_sort(outs.begin(), outs.end(),
+                       [&](EdgeId a, EdgeId b) { return h[g.edge(a).v] < h[g.edge(b).v]; });
+      for (EdgeId e : outs) {
+        if (out.checks >= dive_budget || remaining() <= 0.0) return false;
+        const VertexId v = g.edge(e).v;
+        const double gc = nodes[n].g + std::max(0.0, EdgeCostLowerBound(g, e));
+        nodes.push_back({n, e, v, nodes[n].depth + 1, gc, gc + h[v]});
+        const int c = static_cast<int>(nodes.size()) - 1;
+        ++out.checks;
+        if (lp.Check(c, remaining()) != LpStatus::kOptimal) continue;
+        on_chain[v] = true;
+        const bool done = dive(c);
+        on_chain[v] = false;
+        if (done) return true;
+      }
+      return false;
+    };
+    on_chain[s] = true;
+    if (lp.Check(0, remaining()) == LpStatus::kOptimal) dive(0);
+    on_chain[s] = false;
+  }
+
+  // 2. A* over prefixes, pruned by the dive's cost.
+  open.push(0);
   while (!open.empty()) {
     const int n = open.top();
     if (nodes[n].f >= cutoff()) break;
@@ -177,18 +232,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
     if (st != LpStatus::kOptimal) continue;  // infeasible prefix: the whole subtree is gone
     const Node node = nodes[n];
     if (node.head == t) {
-      std::vector<EdgeId> path;
-      for (int k = n; nodes[k].parent >= 0; k = nodes[k].parent) path.push_back(nodes[k].edge);
-      std::reverse(path.begin(), path.end());
-      bool nonconvex = false;
-      for (EdgeId e : path) nonconvex = nonconvex || !g.edge(e).nonconvex.empty();
-      auto r = SolvePathRestriction(g, path, o, nonconvex, remaining());
-      if (r.status == RestrictionOutcome::Status::kSolved && r.nonconvex_satisfied && r.cost < best) {
-        best = r.cost;
-        out.found = true;
-        out.path = std::move(path);
-        out.restriction = std::move(r);
-      }
+      try_complete(n);
       continue;
     }
     ++out.expanded;
