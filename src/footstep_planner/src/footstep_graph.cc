@@ -173,6 +173,10 @@ class Builder {
     const auto it = pairs_.find({a, b});
     if (it != pairs_.end()) return it->second.front();
     if (empty_pairs_.count({a, b})) return std::nullopt;
+    if (std::abs(t_.stones[a].z() - t_.stones[b].z()) > o_.max_step_up + 1e-12) {  // 2.5-D
+      empty_pairs_.insert({{a, b}, true});
+      return std::nullopt;
+    }
     Polytope set = PairSet(t_.stones[a], t_.stones[b], o_);
     if (set.IsEmpty() || !SeparationPossible(t_.stones[a], t_.stones[b])) {
       empty_pairs_.insert({{a, b}, true});
@@ -215,6 +219,7 @@ class Builder {
         if (c == from) continue;  // the swing foot lands on another stone (copies handle the rest)
         ++g_.stats.candidates;
         if (!BoxesWithin(boxes_[from], boxes_[c], o_.step)) continue;
+        if (std::abs(t_.stones[from].z() - t_.stones[c].z()) > o_.max_step_up + 1e-12) continue;
         const int na = moved == Moved::kLeft ? c : a, nb = moved == Moved::kLeft ? b : c;
         const auto v = PairVertexId(na, nb);
         if (!v) continue;

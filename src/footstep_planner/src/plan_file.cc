@@ -35,6 +35,9 @@ std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terr
     st["left_stone"] = s.left_stone >= 0 ? json(terrain.stones[s.left_stone].name()) : json(nullptr);
     st["right_stone"] = s.right_stone >= 0 ? json(terrain.stones[s.right_stone].name()) : json(nullptr);
     st["moved"] = s.moved == Moved::kNone ? json(nullptr) : json(ToString(s.moved));
+    // Heights of the feet (2.5-D terrains): the z of each foot's stone.
+    if (s.left_stone >= 0) st["left_z"] = terrain.stones[s.left_stone].z();
+    if (s.right_stone >= 0) st["right_z"] = terrain.stones[s.right_stone].z();
     steps.push_back(st);
   }
   j["steps"] = steps;
@@ -67,6 +70,7 @@ std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terr
                   {"heading", ToString(o.heading)},
                   {"cost", ToString(o.cost)},
                   {"max_visits", o.max_visits},
+                  {"max_step_up", o.max_step_up},
                   {"min_separation", o.min_separation},
                   {"mode", o.solve.mode == gcs::SolveMode::kExact ? "exact" : "relax"}};
   return j.dump(2) + "\n";

@@ -71,6 +71,11 @@ std::vector<std::string> ValidatePlan(const terrain_io::Terrain& terrain, const 
       if (o.heading == Heading::kMinusY) n = {1, 0};
       if (n.dot(lr) < *o.lr_margin - tol) fail(i, "the left-right margin is violated");
     }
+    if (s.left_stone >= 0 && s.right_stone >= 0 &&
+        std::abs(terrain.stones[s.left_stone].z() - terrain.stones[s.right_stone].z()) > o.max_step_up + tol)
+      fail(i, "the feet's stones differ in height by more than max_step_up");
+    if (from >= 0 && to >= 0 && std::abs(terrain.stones[from].z() - terrain.stones[to].z()) > o.max_step_up + tol)
+      fail(i, "the swing foot stepped up or down more than max_step_up");
     if (o.min_separation > 0 && lr.norm() < o.min_separation - tol)
       fail(i, "the feet are closer than min_separation");
   }

@@ -58,6 +58,9 @@ void CheckPlannerOptions(const PlannerOptions& o) {
     throw std::invalid_argument("option max_visits must be in [1, 16], got " + std::to_string(o.max_visits));
   if (!std::isfinite(o.min_separation) || o.min_separation < 0)
     throw std::invalid_argument("option min_separation must be finite and >= 0");
+  if (!std::isfinite(o.max_step_up) || o.max_step_up < 0)
+    throw std::invalid_argument("option max_step_up must be finite and >= 0");
+  if (o.solve.max_search_checks < 0) throw std::invalid_argument("option max_search_checks must be >= 0");
   if (o.solve.max_rounded_paths < 1) throw std::invalid_argument("option max_rounded_paths must be >= 1");
   if (o.solve.max_rounding_trials < 1) throw std::invalid_argument("option max_rounding_trials must be >= 1");
   if (!(o.solve.time_limit > 0)) throw std::invalid_argument("option time_limit must be > 0");

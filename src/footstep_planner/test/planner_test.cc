@@ -151,6 +151,44 @@ TEST(PlannerTest, LeftRightMarginHolds) {
   EXPECT_FALSE(PlanFootsteps(t, o).is_success());
 }
 
+TEST(PlannerTest, HeightLimitsOnTwoAndAHalfDTerrain) {
+  // A corridor of three lanes whose middle column is raised: 0.35 m in the upper lanes, 0.1 m in
+  // the lowest. With max_step_up 0.25 m the feet must use the low stones there.
+  Terrain t;
+  const double side = 0.3, gap = 0.1;
+  for (int c = 0; c < 5; ++c)
+    for (int r = 0; r < 3; ++r) {
+      const double z = c == 2 ? (r == 0 ? 0.1 : 0.35) : 0.0;
+      const double x = c * (side + gap), y = -0.6 + r * (side + 0.05);
+      t.stones.emplace_back("c" + std::to_string(c) + "r" + std::to_string(r),
+                            std::vector<Eigen::Vector2d>{{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}}, z);
+    }
+  t.start.left = {0.15, -0.6 + 0.35 + 0.15};
+  t.start.right = {0.15, -0.6 + 0.15};
+  const double xl = 4 * (side + gap);
+  t.goal = {{xl, -0.6}, {xl + side, -0.6}, {xl + side, 0.45}, {xl, 0.45}};
+  PlannerOptions o;
+  o.max_step_up = 0.25;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success()) << p.message;
+  ExpectValid(t, p, o);
+  bool used_low = false;
+  for (const auto& st : p.steps) {
+    for (int idx : {st.left_stone, st.right_stone}) {
+      EXPECT_LE(t.stones[idx].z(), 0.1 + 1e-12) << t.stones[idx].name();
+      used_low = used_low || t.stones[idx].z() > 0.05;
+    }
+    EXPECT_LE(std::abs(t.stones[st.left_stone].z() - t.stones[st.right_stone].z()), 0.25 + 1e-12);
+  }
+  EXPECT_TRUE(used_low);
+  // The validator catches a plan that breaks the limit.
+  PlannerOptions strict = o;
+  strict.max_step_up = 0.05;
+  EXPECT_FALSE(ValidatePlan(t, p, strict).empty());
+  // And with 0.05 m no plan exists: every route crosses a raised column.
+  EXPECT_EQ(PlanFootsteps(t, strict).status, gcs::SolveStatus::kInfeasible);
+}
+
 TEST(PlannerTest, VertexCopiesAllowSteppingWithinOneStone) {
   // One long stone: without copies no plan exists (the swing foot must change stone);
   // with copies the feet shuffle along it (paper Fig. 8).

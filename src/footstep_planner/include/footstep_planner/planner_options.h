@@ -37,6 +37,11 @@ struct PlannerOptions {
   /// Minimum distance between the two feet after every step (eq. 6), enforced only in the final
   /// non-convex restriction. Default 0 = off.
   double min_separation = 0.0;
+  /// 2.5-D terrains: the largest height difference between the stones of the two feet of a
+  /// stance, and between the stone a foot leaves and the one it lands on [m]. Both are
+  /// constraints on stone pairs (stones are flat), applied while the graph is built. Default
+  /// 0.25 m (no effect on flat terrain).
+  double max_step_up = 0.25;
   /// The GCS solver's options (mode, rounding, preprocessing, time limit, ...).
   gcs::SolveOptions solve;
 };
