@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <queue>
 #include <tuple>
 
@@ -80,15 +81,150 @@ struct Node {
   double f = 0.0;    // g + h(head)
   int first_col = 0; // the head's point in the LP while the node is on the LP stack
   int rows_end = 0, cols_end = 0;
+  Eigen::VectorXd point;  // the head's point in some feasible solution of the prefix (once checked)
+  Eigen::VectorXd lo, hi; // a box containing every feasible head point of the prefix
 };
+
+// One pass of bound propagation (feasibility-based bound tightening) over the rows
+// sign * M z[offset:] <= sign * rhs. Returns false if a box becomes empty or a row cannot hold.
+bool PropagateRows(const Eigen::MatrixXd& M, const Eigen::VectorXd& rhs, int offset, double sign,
+                   Eigen::VectorXd* lo, Eigen::VectorXd* hi) {
+  for (int i = 0; i < M.rows(); ++i) {
+    const double b = sign * rhs(i);
+    // min of a.z over the box, and how many entries are unbounded below.
+    double minsum = 0.0;
+    int inf_count = 0, inf_j = -1;
+    for (int j = 0; j < M.cols(); ++j) {
+      const double a = sign * M(i, j);
+      if (a == 0.0) continue;
+      const double m = a > 0 ? a * (*lo)(offset + j) : a * (*hi)(offset + j);
+      if (std::isinf(m)) {
+        ++inf_count;
+        inf_j = j;
+      } else {
+        minsum += m;
+      }
+    }
+    if (inf_count == 0 && minsum > b + 1e-9 * (1.0 + std::abs(b))) return false;
+    if (inf_count > 1) continue;
+    for (int j = 0; j < M.cols(); ++j) {
+      const double a = sign * M(i, j);
+      if (a == 0.0 || (inf_count == 1 && j != inf_j)) continue;
+      const double own = a > 0 ? a * (*lo)(offset + j) : a * (*hi)(offset + j);
+      const double rest = inf_count == 1 ? minsum : minsum - own;
+      const double bound = (b - rest) / a;  // a z_j <= b - rest
+      if (a > 0) (*hi)(offset + j) = std::min((*hi)(offset + j), bound);
+      else (*lo)(offset + j) = std::max((*lo)(offset + j), bound);
+      if ((*lo)(offset + j) > (*hi)(offset + j) + 1e-9) return false;
+    }
+  }
+  return true;
+}
+
+bool PropagateSet(const Polytope& set, int offset, Eigen::VectorXd* lo, Eigen::VectorXd* hi) {
+  return PropagateRows(set.A(), set.b(), offset, 1.0, lo, hi) &&
+         PropagateRows(set.C(), set.d(), offset, 1.0, lo, hi) &&
+         PropagateRows(set.C(), set.d(), offset, -1.0, lo, hi);
+}
+
+// Bound propagation on the rows of X_v and of edge e over z = [x_u; x_v], tightening both boxes.
+// Returns false if a box becomes empty, which proves that no x_u in the u-box and x_v satisfy
+// the rows: the prefix is infeasible.
+bool Propagate(const GraphOfConvexSets& g, EdgeId e, Eigen::VectorXd* lo, Eigen::VectorXd* hi) {
+  const Edge& ed = g.edge(e);
+  const int nu = g.vertex(ed.u).set.dim();
+  const Polytope& set = g.vertex(ed.v).set;
+  for (int sweep = 0; sweep < 3; ++sweep) {
+    if (!PropagateSet(set, nu, lo, hi)) return false;
+    for (const auto& c : ed.constraints)
+      if (!PropagateSet(c, 0, lo, hi)) return false;
+  }
+  return true;
+}
+
+// A point x_v of X_v with (x_u, x_v) in every constraint of edge e, x_u fixed: a small LP over
+// x_v alone (its rows are the set's and the edge's with x_u moved to the right-hand side).
+std::optional<Eigen::VectorXd> Extend(const GraphOfConvexSets& g, EdgeId e, const Eigen::VectorXd& xu) {
+  const Edge& ed = g.edge(e);
+  const Polytope& set = g.vertex(ed.v).set;
+  const int nu = static_cast<int>(xu.size()), nv = set.dim();
+  LinearProgram lp;
+  for (int j = 0; j < nv; ++j) lp.AddVariable(-kInf, kInf);
+  auto rows = [&](const Eigen::MatrixXd& M, const Eigen::VectorXd& rhs, bool equality, int offset) {
+    for (int i = 0; i < M.rows(); ++i) {
+      double shift = 0.0;
+      for (int j = 0; j < offset; ++j) shift += M(i, j) * xu(j);
+      const double r = rhs(i) - shift;
+      const int row = lp.AddRow(equality ? r : -kInf, r);
+      for (int j = 0; j < nv; ++j) lp.Add(row, j, M(i, offset + j));
+    }
+  };
+  rows(set.A(), set.b(), false, 0);
+  rows(set.C(), set.d(), true, 0);
+  for (const auto& c : ed.constraints) {
+    rows(c.A(), c.b(), false, nu);
+    rows(c.C(), c.d(), true, nu);
+  }
+  if (lp.num_rows() == 0) return Eigen::VectorXd::Zero(nv);
+  const LpSolution sol = SolveLp(lp);
+  if (sol.status != LpStatus::kOptimal) return std::nullopt;
+  return Eigen::Map<const Eigen::VectorXd>(sol.x.data(), nv);
+}
 
 // The LP of the prefix ending at the top of `stack`, kept in sync with the search tree.
 class PrefixLp {
  public:
   PrefixLp(const GraphOfConvexSets& g, std::vector<Node>* nodes) : g_(g), nodes_(*nodes) {}
 
-  // Makes the LP hold exactly the chain root..n and solves it.
+  int cheap = 0;   // checks settled by extending the parent's point
+  int pruned = 0;  // checks settled by interval bounds
+
+  // Feasibility of the prefix root..n. First the cheap way: extend the parent's known point by
+  // one vertex (sound: the parent's solution with this point appended is feasible). Otherwise the
+  // whole prefix LP, warm-started on the stack.
   LpStatus Check(int n, double time_limit_s) {
+    if (nodes_[n].parent >= 0 && nodes_[nodes_[n].parent].lo.size() > 0) {
+      // Interval bounds first: an empty box proves the prefix infeasible without an LP.
+      const Node& parent = nodes_[nodes_[n].parent];
+      const int nu = static_cast<int>(parent.lo.size());
+      const int nv = g_.vertex(nodes_[n].head).set.dim();
+      Eigen::VectorXd lo(nu + nv), hi(nu + nv);
+      lo << parent.lo, Eigen::VectorXd::Constant(nv, -kInf);
+      hi << parent.hi, Eigen::VectorXd::Constant(nv, kInf);
+      if (!Propagate(g_, nodes_[n].edge, &lo, &hi)) {
+        ++pruned;
+        return LpStatus::kInfeasible;
+      }
+      nodes_[n].lo = lo.tail(nv);
+      nodes_[n].hi = hi.tail(nv);
+    } else if (nodes_[n].parent < 0) {
+      const int nv = g_.vertex(nodes_[n].head).set.dim();
+      nodes_[n].lo = Eigen::VectorXd::Constant(nv, -kInf);
+      nodes_[n].hi = Eigen::VectorXd::Constant(nv, kInf);
+      for (int sweep = 0; sweep < 3; ++sweep)
+        if (!PropagateSet(g_.vertex(nodes_[n].head).set, 0, &nodes_[n].lo, &nodes_[n].hi))
+          return LpStatus::kInfeasible;
+    }
+    if (nodes_[n].parent >= 0 && nodes_[nodes_[n].parent].point.size() > 0) {
+      auto x = Extend(g_, nodes_[n].edge, nodes_[nodes_[n].parent].point);
+      if (x) {
+        nodes_[n].point = std::move(*x);
+        ++cheap;
+        return LpStatus::kOptimal;
+      }
+    }
+    const LpStatus st = Full(n, time_limit_s);
+    if (st == LpStatus::kOptimal) {
+      const std::vector<double> x = lp_.solution();
+      const int dim = g_.vertex(nodes_[n].head).set.dim();
+      nodes_[n].point = Eigen::Map<const Eigen::VectorXd>(x.data() + nodes_[n].first_col, dim);
+    }
+    return st;
+  }
+
+ private:
+  // Makes the LP hold exactly the chain root..n and solves it.
+  LpStatus Full(int n, double time_limit_s) {
     std::vector<int> chain;
     for (int k = n; k >= 0; k = nodes_[k].parent) chain.push_back(k);
     std::reverse(chain.begin(), chain.end());
@@ -104,7 +240,6 @@ class PrefixLp {
     return lp_.Solve(time_limit_s);
   }
 
- private:
   void Push(int n) {
     Node& node = nodes_[n];
     const Polytope& set = g_.vertex(node.head).set;
@@ -252,6 +387,8 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
     }
     for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
   }
+  out.extended = lp.cheap;
+  out.bounded = lp.pruned;
   const double open_min = open.empty() ? kInf : nodes[open.top()].f;
   out.lower_bound = std::min({best, pruned_min, open_min});
   out.settled = !stopped && (out.found ? out.lower_bound >= cutoff() : open.empty());

@@ -38,6 +38,8 @@ struct SearchOutcome {
   bool settled = false;            ///< proven optimal (within the gap) or proven infeasible
   int checks = 0;                  ///< prefix feasibility LPs solved
   int expanded = 0;                ///< prefixes expanded
+  int extended = 0;                ///< checks settled by extending the parent's point (tiny LP)
+  int bounded = 0;                 ///< checks settled by interval bound propagation (no LP)
 };
 
 /// A* over path prefixes (see the file comment) with at most `max_checks` feasibility LPs.

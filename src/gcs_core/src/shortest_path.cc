@@ -501,7 +501,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         }
       }
       search_stats.search_ms = Ms(t0, Clock::now());
-      Log(o, "path search: " + std::to_string(so.checks) + " prefix LPs, " +
+      Log(o, "path search: " + std::to_string(so.checks) + " prefix checks (" + std::to_string(so.extended) + " by extension, " + std::to_string(so.bounded) + " by bounds), " +
                  (so.found ? "cost " + std::to_string(so.restriction.cost) : std::string("no path")) +
                  ", bound " + std::to_string(so.lower_bound) + (so.settled ? " (settled)" : "") +
                  ", " + std::to_string(search_stats.edges_pruned) + " edges pruned");

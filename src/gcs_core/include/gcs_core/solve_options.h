@@ -29,14 +29,16 @@ struct SolveOptions {
   /// on footstep graphs they multiply the relaxation's solve time by ~25 for little tightening
   /// (measured on the default terrain, docs/benchmarks.md).
   bool spatial_two_cycle_cuts = false;
-  /// Before the relaxation, an A* search over path prefixes with combinatorial lower bounds
-  /// (constant cost terms, shortest-path distances to the target), checking each prefix's convex
-  /// restriction with one small warm-started LP. It often finds and certifies the optimum alone;
+  /// Before the relaxation, a search over path prefixes: a greedy dive for a first path, then A*
+  /// keyed by combinatorial lower bounds (constant cost terms, shortest-path distances to the
+  /// target). Each prefix is checked by interval bound propagation (proves most infeasible
+  /// prefixes without an LP), then by extending the parent's known point (one tiny LP), and only
+  /// then by the whole prefix LP, warm-started. It often finds and certifies the optimum alone;
   /// otherwise its best path prunes every edge that cannot lead to a better one before the
-  /// relaxation runs, and its bound is kept. At most this many prefix LPs; 0 turns it off (the
-  /// paper's relaxation + rounding alone). Skipped when a linear cost has no constant lower bound.
-  /// Default 3000.
-  int max_search_checks = 3000;
+  /// relaxation runs, and its bound is kept. At most this many prefix checks (~5-50 us each);
+  /// 0 turns it off (the paper's relaxation + rounding alone). Skipped when a linear cost has no
+  /// constant lower bound. Default 5000.
+  int max_search_checks = 5000;
   /// Rounding: stop after this many distinct paths. Default 100.
   int max_rounded_paths = 100;
   /// Rounding: stop after this many random depth-first searches. Default 100.
