@@ -16,6 +16,7 @@ struct Case {
   double step, sprawl;
   bool symmetric = false;
   bool exact = false;
+  bool no_search = false;  ///< max_search_checks = 0: relaxation + rounding alone
 };
 
 Case Make(int rows, int cols, double size, double gap, double step, double sprawl, double rot,
@@ -39,6 +40,7 @@ void Run(benchmark::State& state, Case c) {
   o.step = c.step;
   o.sprawl_x = o.sprawl_y = c.sprawl;
   if (c.exact) o.solve.mode = gcs::SolveMode::kExact;
+  if (c.no_search) o.solve.max_search_checks = 0;
   o.solve.time_limit = 30.0;  // a case that finds no plan in 30 s reports status 0
   fp::FootstepPlan plan;
   for (auto _ : state) {
@@ -60,16 +62,29 @@ void Run(benchmark::State& state, Case c) {
 
 }  // namespace
 
+// Fields of the paper's graph sizes whose column pitch (0.38-0.40 m) is within the 0.4 m step, as
+// in the paper's terrains: a foot can advance one column per step.
 // 15 stones (paper Fig. 1: 1.88 s).
-BENCHMARK_CAPTURE(Run, fig1_15_stones, Make(3, 5, 0.4, 0.15, 0.4, 0.5, 10, 0.0, 1))->Unit(benchmark::kMillisecond);
-// Paper Fig. 6 sizes (11.6 s, 23.8 s, 83.2 s).
-BENCHMARK_CAPTURE(Run, fig6a_medium, Make(3, 9, 0.35, 0.12, 0.4, 0.5, 10, 0.1, 2))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Run, fig6b_large, Make(3, 15, 0.35, 0.12, 0.4, 0.5, 10, 0.1, 3))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Run, fig6c_wide_spans, Make(3, 6, 0.3, 0.1, 0.6, 0.7, 10, 0.0, 4))->Unit(benchmark::kMillisecond);
-// Exact mode on the same graphs.
-BENCHMARK_CAPTURE(Run, fig1_15_stones_exact, [] { auto c = Make(3, 5, 0.4, 0.15, 0.4, 0.5, 10, 0.0, 1); c.exact = true; return c; }())->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Run, fig6a_medium_exact, [] { auto c = Make(3, 9, 0.35, 0.12, 0.4, 0.5, 10, 0.1, 2); c.exact = true; return c; }())->Unit(benchmark::kMillisecond);
-// Symmetric terrain (paper Fig. 10a, unsolved after 7 minutes), certified by the exact mode.
-BENCHMARK_CAPTURE(Run, fig10a_symmetric_exact, [] { Case c; c.symmetric = true; c.exact = true; c.step = 0.4; c.sprawl = 0.5; return c; }())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, paper_15_stones, Make(3, 5, 0.3, 0.08, 0.4, 0.5, 10, 0.0, 1))->Unit(benchmark::kMillisecond);
+// Paper Fig. 6 sizes (147 V / 1 073 E: 11.6 s; 251 V / 1 893 E: 23.8 s; 120 V / 1 307 E wide
+// spans: 83.2 s).
+BENCHMARK_CAPTURE(Run, paper_150v, Make(3, 6, 0.3, 0.08, 0.4, 0.5, 10, 0.1, 2))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, paper_250v, Make(3, 8, 0.3, 0.08, 0.4, 0.5, 10, 0.1, 3))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, paper_wide_spans, Make(2, 8, 0.3, 0.1, 0.5, 0.6, 10, 0.0, 4))->Unit(benchmark::kMillisecond);
+// The paper's method alone (no path search) on the first two, for comparison.
+BENCHMARK_CAPTURE(Run, paper_15_stones_relaxation_only, [] { auto c = Make(3, 5, 0.3, 0.08, 0.4, 0.5, 10, 0.0, 1); c.no_search = true; return c; }())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, paper_150v_relaxation_only, [] { auto c = Make(3, 6, 0.3, 0.08, 0.4, 0.5, 10, 0.1, 2); c.no_search = true; return c; }())->Unit(benchmark::kMillisecond);
+
+// Hard fields: column pitch 0.47-0.55 m, more than the 0.4 m step, so feet must shuffle sideways
+// to advance: long, intricate optimal plans.
+BENCHMARK_CAPTURE(Run, hard_15_stones, Make(3, 5, 0.4, 0.15, 0.4, 0.5, 10, 0.0, 1))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, hard_150v, Make(3, 9, 0.35, 0.12, 0.4, 0.5, 10, 0.1, 2))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, hard_250v, Make(3, 15, 0.35, 0.12, 0.4, 0.5, 10, 0.1, 3))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, hard_wide_spans, Make(3, 6, 0.3, 0.1, 0.6, 0.7, 10, 0.0, 4))->Unit(benchmark::kMillisecond);
+// Exact mode.
+BENCHMARK_CAPTURE(Run, hard_15_stones_exact, [] { auto c = Make(3, 5, 0.4, 0.15, 0.4, 0.5, 10, 0.0, 1); c.exact = true; return c; }())->Unit(benchmark::kMillisecond);
+// Symmetric terrain (paper Fig. 10a, unsolved after 7 minutes).
+BENCHMARK_CAPTURE(Run, fig10a_symmetric, [] { Case c; c.symmetric = true; c.step = 0.4; c.sprawl = 0.5; return c; }())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, fig10a_symmetric_relaxation_only, [] { Case c; c.symmetric = true; c.no_search = true; c.step = 0.4; c.sprawl = 0.5; return c; }())->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

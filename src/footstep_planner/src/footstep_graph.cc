@@ -178,7 +178,8 @@ class Builder {
       return std::nullopt;
     }
     Polytope set = PairSet(t_.stones[a], t_.stones[b], o_);
-    if (set.IsEmpty() || !SeparationPossible(t_.stones[a], t_.stones[b])) {
+    const auto centre = SeparationPossible(t_.stones[a], t_.stones[b]) ? set.FeasiblePoint() : std::nullopt;
+    if (!centre) {
       empty_pairs_.insert({{a, b}, true});
       return std::nullopt;
     }
@@ -187,6 +188,7 @@ class Builder {
       std::string name = t_.stones[a].name() + "|" + t_.stones[b].name();
       if (o_.max_visits > 1) name += "#" + std::to_string(k);
       copies.push_back(AddVertex(set, {a, b, k}, name));
+      SetCentre(copies.back(), *centre);
     }
     // Chain the copies: a step within a stone, or a zero-motion link, to the next copy.
     for (int k = 0; k + 1 < o_.max_visits; ++k) {
@@ -234,6 +236,11 @@ class Builder {
         AddEdge(u, *v, moved, true);
       }
     }
+  }
+
+  void SetCentre(gcs::VertexId v, const Eigen::VectorXd& x) {
+    if (static_cast<int>(centre_.size()) <= v) centre_.resize(v + 1);
+    centre_[v] = Eigen::Vector4d(x);
   }
 
   // A central point of vertex v's set (computed once).

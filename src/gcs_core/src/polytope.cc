@@ -93,8 +93,11 @@ Polytope Polytope::Intersect(const Polytope& other) const {
 bool Polytope::Contains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) const {
   if (x.size() != dim_) throw std::invalid_argument(Expected("Polytope::Contains: size of x", dim_, x.size()));
   if (!x.allFinite()) return false;
-  if (num_inequalities() > 0 && ((A_ * x - b_).array() > tol).any()) return false;
-  if (num_equalities() > 0 && ((C_ * x - d_).array().abs() > tol).any()) return false;
+  // Row by row, no temporaries: called by the million (witness tests, validation).
+  for (int i = 0; i < num_inequalities(); ++i)
+    if (A_.row(i).dot(x) - b_(i) > tol) return false;
+  for (int i = 0; i < num_equalities(); ++i)
+    if (std::abs(C_.row(i).dot(x) - d_(i)) > tol) return false;
   return true;
 }
 
