@@ -528,6 +528,8 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         rr.lower_bound = kInf;
       } else if (o.mode == SolveMode::kRelaxation) {
         rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/!have);
+      } else if (!o.exact_warm_start) {
+        rr = Exact(g, s, t, rest, o, dl, SolveResult{}, integral);
       } else {
         // Relaxation + rounding first: its path seeds the branch and bound, its value bounds it.
         rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/false);

@@ -39,6 +39,10 @@ struct SolveOptions {
   /// 0 turns it off (the paper's relaxation + rounding alone). Skipped when a linear cost has no
   /// constant lower bound. Default 5000.
   int max_search_checks = 5000;
+  /// Exact mode: run relaxation + rounding first (its path seeds the branch and bound; when its
+  /// bound already certifies the path, Cbc never runs). Off: Cbc alone, the plain MICP (for
+  /// comparisons). Default on.
+  bool exact_warm_start = true;
   /// Rounding: stop after this many distinct paths. Default 100.
   int max_rounded_paths = 100;
   /// Rounding: stop after this many random depth-first searches. Default 100.
