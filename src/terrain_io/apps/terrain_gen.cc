@@ -2,7 +2,7 @@
 //
 //   terrain_gen --out T.json [--kind grid|symmetric|default] [--rows 3] [--cols 6]
 //               [--stone-size 0.4] [--gap 0.15] [--rotation-deg 0] [--jitter 0] [--missing 0]
-//               [--seed 0] [--shrink 0]
+//               [--seed 0] [--shrink 0] [--heights 0]
 //
 // Exit codes: 0 success, 1 internal error (including failure to write the file), 2 bad input
 // (command-line syntax or an option value out of range). The output file is written atomically:
@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
                  "grid: probability that an inner stone is missing, in [0, 1]")
       ->capture_default_str();
   app.add_option("--seed", options.seed, "grid: random seed")->capture_default_str();
+  app.add_option("--heights", options.max_height,
+                 "grid: 2.5-D, every stone's z uniform in [0, heights], m (>= 0)")
+      ->capture_default_str();
   double shrink = 0.0;
   app.add_option("--shrink", shrink, "Shrink every stone by this margin, m (>= 0)")
       ->capture_default_str();

@@ -1,14 +1,6 @@
 #include "terrain_io/terrain_file.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -17,14 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "atomic_file.h"
 #include "convex_polygon.h"
 
 namespace terrain_io {
 namespace {
 
 using nlohmann::json;
-
-std::string ErrnoText(int error) { return std::strerror(error); }
 
 // RFC 6901 escaping of one reference token.
 std::string EscapePointerToken(const std::string& token) {
@@ -213,9 +204,9 @@ class DocumentReader {
     return polygon;
   }
 
-  Terrain Read(const json& doc) const {
+  std::vector<Stone> ReadStones(const json& doc) const {
     ExpectType(doc, "", json::value_t::object, "a JSON object at the top level");
-    Terrain terrain;
+    std::vector<Stone> result;
 
     const json& stones = Member(doc, "", "stones");
     ExpectType(stones, "/stones", json::value_t::array, "an array of stones");
@@ -239,11 +230,18 @@ class DocumentReader {
       double z = 0.0;
       if (const auto z_it = stone.find("z"); z_it != stone.end()) z = Number(*z_it, path + "/z");
       try {
-        terrain.stones.emplace_back(name, std::move(polygon), z);
+        result.emplace_back(name, std::move(polygon), z);
       } catch (const std::invalid_argument& e) {
         Fail(path, e.what());
       }
     }
+
+    return result;
+  }
+
+  Terrain Read(const json& doc) const {
+    Terrain terrain;
+    terrain.stones = ReadStones(doc);
 
     const json& start = Member(doc, "", "start");
     ExpectType(start, "/start", json::value_t::object, "an object {\"left\": ..., \"right\": ...}");
@@ -277,29 +275,48 @@ std::string PolygonJson(const std::vector<Eigen::Vector2d>& polygon) {
   return out + "]";
 }
 
-// Writes all of text to fd.
-bool WriteAll(int fd, const std::string& text) {
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
+// One line per stone, each ending in ",\n" except the last ("\n").
+std::string StonesJsonLines(const std::vector<Stone>& stones) {
+  std::string out;
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    const Stone& stone = stones[i];
+    out += "    {\"name\": " + json(stone.name()).dump() +
+           ", \"polygon\": " + PolygonJson(stone.vertices()) + ", \"z\": " + Number(stone.z()) +
+           "}";
+    out += i + 1 < stones.size() ? ",\n" : "\n";
   }
-  return true;
+  return out;
+}
+
+// The stone-list rules of ValidateTerrain(): at least one stone, names non-empty and unique.
+void CheckStones(const std::vector<Stone>& stones, const std::string& source_name) {
+  if (stones.empty()) throw TerrainError(source_name, "/stones", "there are no stones");
+  std::map<std::string, std::size_t> first_use;
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    const std::string& name = stones[i].name();
+    const std::string path = "/stones/" + std::to_string(i) + "/name";
+    if (name.empty()) throw TerrainError(source_name, path, "stone name is empty");
+    const auto [it, inserted] = first_use.emplace(name, i);
+    if (!inserted) {
+      throw TerrainError(source_name, path,
+                         "duplicate stone name '" + name + "' (already used by /stones/" +
+                             std::to_string(it->second) + ")");
+    }
+  }
+}
+
+json ParseDocument(const std::string& text, const std::string& file_name_for_errors) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    ThrowSyntaxError(text, file_name_for_errors, StripExceptionTag(e.what()));
+  }
 }
 
 }  // namespace
 
 Terrain ParseTerrainJson(const std::string& text, const std::string& file_name_for_errors) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    ThrowSyntaxError(text, file_name_for_errors, StripExceptionTag(e.what()));
-  }
+  const json doc = ParseDocument(text, file_name_for_errors);
   try {
     return DocumentReader(file_name_for_errors).Read(doc);
   } catch (const json::exception& e) {
@@ -309,39 +326,25 @@ Terrain ParseTerrainJson(const std::string& text, const std::string& file_name_f
 }
 
 Terrain LoadTerrainFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw TerrainError(path, "", "cannot read terrain file: it is a directory");
+  return ParseTerrainJson(internal::ReadWholeFile(path, "terrain file"), path);
+}
+
+std::vector<Stone> ParseStonesJson(const std::string& text, const std::string& file_name_for_errors) {
+  const json doc = ParseDocument(text, file_name_for_errors);
+  try {
+    return DocumentReader(file_name_for_errors).ReadStones(doc);
+  } catch (const json::exception& e) {
+    throw TerrainError(file_name_for_errors, "", StripExceptionTag(e.what()));
   }
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw TerrainError(path, "", "cannot open terrain file: " + ErrnoText(errno));
-  std::string text;
-  char buffer[1 << 16];
-  while (true) {
-    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int error = errno;
-      ::close(fd);
-      throw TerrainError(path, "", "cannot read terrain file: " + ErrnoText(error));
-    }
-    if (n == 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  return ParseTerrainJson(text, path);
+}
+
+std::vector<Stone> LoadStonesFile(const std::string& path) {
+  return ParseStonesJson(internal::ReadWholeFile(path, "terrain file"), path);
 }
 
 std::string TerrainToJson(const Terrain& terrain) {
   ValidateTerrain(terrain, "<terrain>");
-  std::string out = "{\n  \"stones\": [\n";
-  for (std::size_t i = 0; i < terrain.stones.size(); ++i) {
-    const Stone& stone = terrain.stones[i];
-    out += "    {\"name\": " + json(stone.name()).dump() +
-           ", \"polygon\": " + PolygonJson(stone.vertices()) + ", \"z\": " + Number(stone.z()) +
-           "}";
-    out += i + 1 < terrain.stones.size() ? ",\n" : "\n";
-  }
+  std::string out = "{\n  \"stones\": [\n" + StonesJsonLines(terrain.stones);
   out += "  ],\n";
   out += "  \"start\": {\"left\": " + PointJson(terrain.start.left) +
          ", \"right\": " + PointJson(terrain.start.right) + "},\n";
@@ -351,40 +354,17 @@ std::string TerrainToJson(const Terrain& terrain) {
 
 void SaveTerrainFile(const Terrain& terrain, const std::string& path) {
   ValidateTerrain(terrain, path);
-  const std::string text = TerrainToJson(terrain);
+  internal::WriteFileAtomically(path, TerrainToJson(terrain));
+}
 
-  // mkstemp() in the target's directory, so that rename() is atomic (same file system).
-  std::string temp = path + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) {
-    throw TerrainError(path, "", "cannot create a temporary file next to it: " +
-                                     ErrnoText(errno));
-  }
-  auto fail = [&](const std::string& what, int error) {
-    ::unlink(temp.c_str());
-    throw TerrainError(path, "", what + ": " + ErrnoText(error));
-  };
-  if (!WriteAll(fd, text)) {
-    const int error = errno;
-    ::close(fd);
-    fail("cannot write " + temp, error);
-  }
-  // mkstemp() creates the file 0600; terrain files are meant to be shared.
-  if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    fail("cannot flush " + temp, error);
-  }
-  if (::close(fd) != 0) fail("cannot close " + temp, errno);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) fail("cannot rename " + temp, errno);
-  // Make the rename durable; best effort.
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
-  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir_fd >= 0) {
-    ::fsync(dir_fd);
-    ::close(dir_fd);
-  }
+std::string StonesToJson(const std::vector<Stone>& stones) {
+  CheckStones(stones, "<stones>");
+  return "{\n  \"stones\": [\n" + StonesJsonLines(stones) + "  ]\n}\n";
+}
+
+void SaveStonesFile(const std::vector<Stone>& stones, const std::string& path) {
+  CheckStones(stones, path);
+  internal::WriteFileAtomically(path, StonesToJson(stones));
 }
 
 }  // namespace terrain_io

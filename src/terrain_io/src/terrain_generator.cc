@@ -60,6 +60,8 @@ void CheckGridTerrainOptions(const GridTerrainOptions& o) {
               " must be in [0, 1]");
   Require(std::isfinite(o.shrink) && o.shrink >= 0,
           "shrink = " + FormatDouble(o.shrink) + " must be finite and >= 0");
+  Require(std::isfinite(o.max_height) && o.max_height >= 0 && o.max_height <= 1e3,
+          "max_height = " + FormatDouble(o.max_height) + " must be in [0, 1000]");
 }
 
 Terrain GenerateGridTerrain(const GridTerrainOptions& o) {
@@ -99,9 +101,12 @@ Terrain GenerateGridTerrain(const GridTerrainOptions& o) {
 
   Terrain terrain;
   std::optional<Stone> start_stone;
+  // Heights come from a stream of their own, so that max_height changes nothing else.
+  std::mt19937_64 height_rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
   for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const double z = o.max_height * Uniform01(&height_rng);
     std::optional<Stone> stone =
-        Stone("s" + std::to_string(terrain.stones.size()), std::move(polygons[i]))
+        Stone("s" + std::to_string(terrain.stones.size()), std::move(polygons[i]), z)
             .Shrunk(o.shrink);
     if (static_cast<int>(i) == start_index) {
       if (!stone) {

@@ -151,6 +151,63 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+GTEST_TEST(StoneFileTest, RoundTripAndTerrainFilesAreStoneFiles) {
+  GridTerrainOptions g;
+  g.max_rotation_deg = 20;
+  g.max_height = 0.2;
+  const Terrain t = GenerateGridTerrain(g);
+  const std::string text = StonesToJson(t.stones);
+  EXPECT_EQ(text.find("\"start\""), std::string::npos);
+  const std::vector<Stone> back = ParseStonesJson(text, "s.json");
+  ASSERT_EQ(back.size(), t.stones.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].name(), t.stones[i].name());
+    EXPECT_EQ(back[i].vertices(), t.stones[i].vertices());
+    EXPECT_EQ(back[i].z(), t.stones[i].z());
+  }
+  // A full terrain file is a valid stone file; a stone file is not a terrain file.
+  EXPECT_EQ(ParseStonesJson(TerrainToJson(t), "t.json").size(), t.stones.size());
+  try {
+    (void)ParseTerrainJson(text, "s.json");
+    ADD_FAILURE();
+  } catch (const TerrainError& e) {
+    EXPECT_EQ(e.json_path(), "/start");
+  }
+  const fs::path dir = TempDir("stones");
+  SaveStonesFile(t.stones, (dir / "s.json").string());
+  EXPECT_EQ(LoadStonesFile((dir / "s.json").string()).size(), t.stones.size());
+  EXPECT_EQ(FilesIn(dir), std::vector<std::string>{"s.json"});
+}
+
+GTEST_TEST(StoneFileTest, Errors) {
+  auto expect = [](const std::string& text, const std::string& path, const std::string& what) {
+    try {
+      (void)ParseStonesJson(text, "bad.json");
+      ADD_FAILURE() << text;
+    } catch (const TerrainError& e) {
+      EXPECT_EQ(e.file(), "bad.json");
+      EXPECT_EQ(e.json_path(), path) << e.what();
+      EXPECT_CONTAINS(e.what(), what);
+    }
+  };
+  expect("{}", "/stones", "missing required key");
+  expect("{\"stones\": []}", "/stones", "empty");
+  expect("{\"stones\": [{\"name\": \"a\", \"polygon\": [[0,0],[1,0],[1,1],[0.9,0.1]]}]}",
+         "/stones/0/polygon/3", "not convex");
+  expect("{\"stones\": [{\"name\": \"a\", \"polygon\": [[0,0],[1,0],[1,1]]}, "
+         "{\"name\": \"a\", \"polygon\": [[0,0],[1,0],[1,1]]}]}",
+         "/stones/1/name", "duplicate stone name");
+  expect("{\"stones\": [", "/stones/0", "invalid JSON");
+  EXPECT_THROW((void)StonesToJson({}), TerrainError);
+  const fs::path dir = TempDir("stones_errors");
+  EXPECT_THROW(SaveStonesFile({}, (dir / "s.json").string()), TerrainError);
+  EXPECT_THROW(SaveStonesFile({Stone("a", {{0, 0}, {1, 0}, {1, 1}})},
+                              (dir / "no_such_dir" / "s.json").string()),
+               TerrainError);
+  EXPECT_TRUE(FilesIn(dir).empty());
+  EXPECT_THROW((void)LoadStonesFile((dir / "missing.json").string()), TerrainError);
+}
+
 GTEST_TEST(TerrainFileTest, MissingFile) {
   try {
     (void)LoadTerrainFile("data/no_such_terrain.json");

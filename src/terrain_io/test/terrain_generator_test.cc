@@ -1,5 +1,6 @@
 #include "terrain_io/terrain_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -131,6 +132,31 @@ GTEST_TEST(GridTerrainTest, ShrinkOption) {
   ASSERT_EQ(t.stones.size(), 18u);
   EXPECT_NEAR(t.stones[0].Area(), 0.3 * 0.3, 1e-12);
   options.shrink = 0.2;  // Everything vanishes, the start stone included.
+  EXPECT_THROW((void)GenerateGridTerrain(options), std::invalid_argument);
+}
+
+GTEST_TEST(GridTerrainTest, HeightsMakeA25DTerrainWithoutChangingOutlines) {
+  GridTerrainOptions options;
+  options.max_rotation_deg = 30;
+  options.missing_probability = 0.2;
+  options.seed = 8;
+  const Terrain flat = GenerateGridTerrain(options);
+  options.max_height = 0.3;
+  const Terrain stepped = GenerateGridTerrain(options);
+  ASSERT_EQ(flat.stones.size(), stepped.stones.size());
+  double lo = 1, hi = -1;
+  for (std::size_t i = 0; i < flat.stones.size(); ++i) {
+    EXPECT_EQ(flat.stones[i].vertices(), stepped.stones[i].vertices());
+    EXPECT_EQ(flat.stones[i].z(), 0.0);
+    lo = std::min(lo, stepped.stones[i].z());
+    hi = std::max(hi, stepped.stones[i].z());
+  }
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 0.3);
+  EXPECT_GT(hi - lo, 0.15);  // They really differ.
+  EXPECT_EQ(stepped.start.left, flat.start.left);
+  EXPECT_EQ(GenerateGridTerrain(options).stones[3].z(), stepped.stones[3].z());  // Seeded.
+  options.max_height = -0.1;
   EXPECT_THROW((void)GenerateGridTerrain(options), std::invalid_argument);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "terrain_io/terrain.h"
 #include "terrain_io/terrain_error.h"
@@ -40,5 +41,28 @@ namespace terrain_io {
 /// temporary file is removed and path is left as it was (absent or with its old contents).
 /// @throws TerrainError (file = path) if terrain is invalid or the file cannot be written.
 void SaveTerrainFile(const Terrain& terrain, const std::string& path);
+
+// Stone files: the "stones" list alone, {"stones": [...]}, e.g. stones extracted from a map that
+// has no start or goal yet (octomap_to_terrain without --start-left). A full terrain file is also
+// a valid stone file (its other keys are ignored).
+
+/// Parses the "stones" list of a stone file or a terrain file with the same rules as
+/// ParseTerrainJson() (polygons, z, unique non-empty names, at least one stone); "start" and
+/// "goal" are neither required nor read.
+/// @throws TerrainError (file = file_name_for_errors) naming the JSON path of the problem.
+[[nodiscard]] std::vector<Stone> ParseStonesJson(const std::string& text,
+                                                 const std::string& file_name_for_errors);
+
+/// Reads a stone file or a terrain file, as ParseStonesJson().
+/// @throws TerrainError (file = path) if the file cannot be read or is not valid.
+[[nodiscard]] std::vector<Stone> LoadStonesFile(const std::string& path);
+
+/// {"stones": [...]} with one stone per line, in the format of TerrainToJson().
+/// @throws TerrainError (file "<stones>") if there is no stone or a name is empty or repeated.
+[[nodiscard]] std::string StonesToJson(const std::vector<Stone>& stones);
+
+/// Writes StonesToJson(stones) to path atomically (as SaveTerrainFile()).
+/// @throws TerrainError (file = path) if the stones are invalid or the file cannot be written.
+void SaveStonesFile(const std::vector<Stone>& stones, const std::string& path);
 
 }  // namespace terrain_io

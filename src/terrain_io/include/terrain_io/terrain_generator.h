@@ -37,6 +37,10 @@ struct GridTerrainOptions {
   /// Every stone is replaced by Stone::Shrunk(shrink) (the conservative terrain); stones that
   /// vanish are dropped. >= 0. Default 0 (no shrinking).
   double shrink = 0.0;
+  /// 2.5-D terrains: every stone's z is uniform in [0, max_height], drawn from a stream of its
+  /// own (seeded with `seed`), so the stones' outlines do not depend on max_height. >= 0.
+  /// Default 0 (all stones at z = 0).
+  double max_height = 0.0;
 };
 
 /// A seeded random field of stones on a grid along +x (see GridTerrainOptions). Stones are named
