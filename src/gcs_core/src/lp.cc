@@ -133,6 +133,9 @@ LpSolution LpSolver::Solve(double time_limit_s) {
     sol.x.assign(x, x + model.numberColumns());
     sol.objective = model.objectiveValue();
     sol.has_solution = true;
+    const double* dj = model.dualColumnSolution();
+    sol.reduced_costs.assign(dj, dj + model.numberColumns());
+    sol.dual_infeasibility = model.sumDualInfeasibilities();
   }
   return sol;
 }

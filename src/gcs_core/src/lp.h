@@ -52,6 +52,8 @@ struct LpSolution {
   long nodes = 0;               // MILP only
   double best_bound = -kInf;    // MILP only: proven bound
   bool has_solution = false;    // MILP: an incumbent exists
+  std::vector<double> reduced_costs;  // LpSolver at an optimum: per column
+  double dual_infeasibility = 0;      // LpSolver at an optimum: Clp's sum of dual infeasibilities
 };
 
 /// A cut: lo <= sum val_i x_{col_i} <= hi.

@@ -238,7 +238,8 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
 // exact program decides; otherwise the result is a kSolverFailure without a path.
 SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
                        const std::vector<bool>& active, const SolveOptions& o, const Deadline& dl,
-                       bool integral, bool fallback_to_exact) {
+                       bool integral, bool fallback_to_exact,
+                       std::vector<double>* phi_reduced_costs = nullptr) {
   SolveResult r;
   auto t0 = Clock::now();
   const auto p = internal::BuildPerspectiveProgram(g, s, t, active, false, o.two_cycle_cuts, o.spatial_two_cycle_cuts);
@@ -268,6 +269,13 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
   }
   r.relaxation_cost = sol.objective;
   r.lower_bound = sol.objective;
+  if (phi_reduced_costs != nullptr && sol.reduced_costs.size() == sol.x.size()) {
+    // Reduced costs of the flows: a path through edge e has relaxation value at least
+    // objective + rc_e (LP duality; the other columns only add, up to the dual infeasibility).
+    phi_reduced_costs->assign(g.num_edges(), -kInf);
+    for (EdgeId e = 0; e < g.num_edges(); ++e)
+      if (p.phi[e] >= 0) (*phi_reduced_costs)[e] = sol.reduced_costs[p.phi[e]] - 10.0 * sol.dual_infeasibility;
+  }
   r.flows.assign(g.num_edges(), 0.0);
   for (EdgeId e = 0; e < g.num_edges(); ++e)
     if (p.phi[e] >= 0) r.flows[e] = std::clamp(sol.x[p.phi[e]], 0.0, 1.0);
@@ -480,9 +488,11 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
       if (active[e] && !std::isfinite(internal::EdgeCostLowerBound(g, e))) bounded = false;
     internal::SearchOutcome so;
     std::vector<bool> rest = active;
+    std::vector<double> h, from_s;
     if (bounded) {
       const auto t0 = Clock::now();
-      const auto h = internal::BoundDistances(g, t, active, /*forward=*/false);
+      h = internal::BoundDistances(g, t, active, /*forward=*/false);
+      from_s = internal::BoundDistances(g, s, active, /*forward=*/true);
       so = internal::SearchPaths(g, s, t, active, h, o, o.max_search_checks, dl.remaining());
       search_stats.search_checks = so.checks;
       search_stats.search_expanded = so.expanded;
@@ -490,7 +500,6 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         // Edges on which every path costs at least the cutoff cannot lead to a better path.
         const double best = so.restriction.cost;
         const double cutoff = best - o.optimality_gap * std::max(std::abs(best), 1e-9);
-        const auto from_s = internal::BoundDistances(g, s, active, /*forward=*/true);
         for (EdgeId e = 0; e < g.num_edges(); ++e) {
           if (!rest[e]) continue;
           const double through = from_s[g.edge(e).u] + std::max(0.0, internal::EdgeCostLowerBound(g, e)) + h[g.edge(e).v];
@@ -522,12 +531,15 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
     } else {
       // 2. Relaxation + rounding (exact: then branch and bound) on the pruned graph.
       const bool have = so.found;
+      std::vector<double> rc;  // reduced costs of the flows in the last relaxation (kRelaxation)
+      double rc_value = -kInf; // that relaxation's value
       SolveResult rr;
       if (have && !TargetReachable(g, s, t, rest)) {
         rr.status = SolveStatus::kInfeasible;  // no better path than the search's can exist
         rr.lower_bound = kInf;
       } else if (o.mode == SolveMode::kRelaxation) {
-        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/!have);
+        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/!have, &rc);
+        rc_value = rr.relaxation_cost;
       } else if (!o.exact_warm_start) {
         rr = Exact(g, s, t, rest, o, dl, SolveResult{}, integral);
       } else {
@@ -555,6 +567,61 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         r.lower_bound = lb;
         Finish(o, integral, &r);
       }
+      // 3. Tighten: with a path of cost C known, drop every edge through which no path can beat
+      // C (combinatorial bounds); the relaxation of what is left bounds every better path, and is
+      // tighter than the first (fewer edges to split the flow over). Repeat while it pays.
+      std::vector<bool> current = rest;
+      for (int round = 0; bounded && round < 3 && r.status == SolveStatus::kFeasible && !dl.expired(); ++round) {
+        const double best = r.cost;
+        const double cutoff = best - o.optimality_gap * std::max(std::abs(best), 1e-9);
+        // Keep an edge only if a path through it may cost <= keep (integral costs: C - 1).
+        const double keep = integral ? best - 1.0 : cutoff;
+        const bool use_rc = rc.size() == static_cast<size_t>(g.num_edges()) && std::isfinite(rc_value);
+        const double margin = 1e-6 * (1.0 + std::abs(rc_value));
+        std::vector<bool> tight = current;
+        int before = 0, kept = 0;
+        for (EdgeId e = 0; e < g.num_edges(); ++e) {
+          if (!tight[e]) continue;
+          ++before;
+          const double through = from_s[g.edge(e).u] + std::max(0.0, internal::EdgeCostLowerBound(g, e)) + h[g.edge(e).v];
+          // Reduced-cost fixing: every path through e has relaxation value >= rc_value + rc[e].
+          const bool rc_out = use_rc && rc_value + rc[e] > keep + margin;
+          if (!(through < cutoff) || rc_out) tight[e] = false;
+          else ++kept;
+        }
+        if (kept > 0.5 * before) break;  // too little gone to change the relaxation much
+        SolveResult tr;
+        rc.clear();
+        if (TargetReachable(g, s, t, tight)) {
+          tr = Relaxation(g, s, t, tight, o, dl, integral, /*fallback_to_exact=*/false, &rc);
+          rc_value = tr.relaxation_cost;
+        } else {
+          tr.status = SolveStatus::kInfeasible;
+        }
+        ++search_stats.tighten_rounds;
+        search_stats.edges_pruned = std::max(search_stats.edges_pruned, before - kept);
+        const bool proven = tr.status == SolveStatus::kInfeasible || std::isfinite(tr.lower_bound);
+        if (!proven) break;
+        const double tlb = tr.status == SolveStatus::kInfeasible ? kInf : tr.lower_bound;
+        const double lb = std::max(r.lower_bound, std::min(best, tlb));
+        Log(o, "tightening round " + std::to_string(round + 1) + ": " + std::to_string(kept) + " of " +
+                   std::to_string(before) + " edges kept, bound " + std::to_string(lb));
+        if (tr.is_success() && tr.cost < best - 1e-9) {
+          const std::string msg = r.message;
+          r.path = tr.path;
+          r.path_edges = tr.path_edges;
+          r.points = tr.points;
+          r.cost = tr.cost;
+          r.flows = tr.flows;
+          r.message = msg;
+        }
+        r.relaxation_cost = std::max(r.relaxation_cost, tr.relaxation_cost);
+        r.stats.relaxation_ms += tr.stats.relaxation_ms;
+        r.stats.restriction_ms += tr.stats.restriction_ms;
+        r.lower_bound = lb;
+        Finish(o, integral, &r);
+        current = tight;
+      }
     }
   }
   r.stats.search_checks = search_stats.search_checks;
@@ -562,6 +629,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   r.stats.edges_pruned = search_stats.edges_pruned;
   r.stats.search_settled = search_stats.search_settled;
   r.stats.search_ms = search_stats.search_ms;
+  r.stats.tighten_rounds = search_stats.tighten_rounds;
   r.stats.vertices = g.num_vertices();
   r.stats.edges = g.num_edges();
   r.stats.edges_used = used;

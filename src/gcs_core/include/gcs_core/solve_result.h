@@ -38,6 +38,7 @@ struct SolveStats {
   int search_checks = 0;     ///< prefix feasibility LPs of the path search
   int search_expanded = 0;   ///< prefixes the path search expanded
   int edges_pruned = 0;      ///< edges the search's bounds removed before the relaxation
+  int tighten_rounds = 0;    ///< relaxations re-solved on graphs pruned by the best cost found
   bool search_settled = false; ///< the path search alone proved the result (no relaxation ran)
   double build_ms = 0;       ///< building the program
   double preprocessing_ms = 0;
