@@ -177,8 +177,22 @@ class Builder {
       empty_pairs_.insert({{a, b}, true});
       return std::nullopt;
     }
+    // Stones farther apart than the sprawl can never hold a stance: no LP needed.
+    const auto& ba = boxes_[a];
+    const auto& bb = boxes_[b];
+    if (ba.min.x() - o_.sprawl_x > bb.max.x() || bb.min.x() - o_.sprawl_x > ba.max.x() ||
+        ba.min.y() - o_.sprawl_y > bb.max.y() || bb.min.y() - o_.sprawl_y > ba.max.y() ||
+        !SeparationPossible(t_.stones[a], t_.stones[b])) {
+      empty_pairs_.insert({{a, b}, true});
+      return std::nullopt;
+    }
     Polytope set = PairSet(t_.stones[a], t_.stones[b], o_);
-    const auto centre = SeparationPossible(t_.stones[a], t_.stones[b]) ? set.FeasiblePoint() : std::nullopt;
+    // The two centroids, if they make a stance, prove the set non-empty without an LP.
+    std::optional<Eigen::VectorXd> centre;
+    Eigen::Vector4d cc;
+    cc << t_.stones[a].Centroid(), t_.stones[b].Centroid();
+    if (set.Contains(cc, -1e-3)) centre = Eigen::VectorXd(cc);  // with a 1 mm margin
+    else centre = set.FeasiblePoint();
     if (!centre) {
       empty_pairs_.insert({{a, b}, true});
       return std::nullopt;
