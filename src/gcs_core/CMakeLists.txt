@@ -12,6 +12,7 @@ find_package(Threads REQUIRED)
 
 spot_add_library(gcs_core
   src/polytope.cc
+  src/bounds.cc
   src/graph_of_convex_sets.cc
   src/lp.cc
   src/perspective_program.cc

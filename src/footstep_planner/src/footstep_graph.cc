@@ -246,7 +246,16 @@ class Builder {
         ++g_.stats.candidates_lp;
         const Polytope joint = Polytope::Product(Xu, g_.graph.vertex(*v).set)
                                    .Intersect(step_constraints_[static_cast<int>(moved)]);
-        if (joint.IsEmpty()) continue;
+        // Each foot lies in its stone's bounding box: interval propagation over that box proves
+        // most empty steps without an LP.
+        Eigen::VectorXd lo(8), hi(8);
+        int k = 0;
+        for (int stone : {a, b, na, nb}) {
+          lo.segment<2>(k) = boxes_[stone].min;
+          hi.segment<2>(k) = boxes_[stone].max;
+          k += 2;
+        }
+        if (joint.IsEmptyInBox(lo, hi)) continue;
         AddEdge(u, *v, moved, true);
       }
     }

@@ -1,5 +1,7 @@
 #include "gcs_core/polytope.h"
 
+#include "bounds.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -101,11 +103,44 @@ bool Polytope::Contains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) 
   return true;
 }
 
-std::optional<Eigen::VectorXd> Polytope::FeasiblePoint() const {
+std::optional<Eigen::VectorXd> Polytope::FeasiblePoint() const { return FeasiblePointImpl(nullptr, nullptr); }
+
+std::optional<Eigen::VectorXd> Polytope::FeasiblePointInBox(const Eigen::VectorXd& lo,
+                                                            const Eigen::VectorXd& hi) const {
+  if (lo.size() != dim_ || hi.size() != dim_)
+    throw std::invalid_argument(Expected("Polytope::FeasiblePointInBox: size of the box", dim_, lo.size()));
+  Eigen::VectorXd l = lo, h = hi;
+  for (int sweep = 0; sweep < 4; ++sweep)
+    if (!internal::PropagateSet(*this, 0, &l, &h)) return std::nullopt;
+  return FeasiblePointImpl(&l, &h);
+}
+
+bool Polytope::IsEmptyInBox(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) const {
+  if (lo.size() != dim_ || hi.size() != dim_)
+    throw std::invalid_argument(Expected("Polytope::IsEmptyInBox: size of the box", dim_, lo.size()));
+  Eigen::VectorXd l = lo, h = hi;
+  for (int sweep = 0; sweep < 4; ++sweep)
+    if (!internal::PropagateSet(*this, 0, &l, &h)) return true;
+  internal::LinearProgram lp;
+  for (int j = 0; j < dim_; ++j) lp.AddVariable(l(j), h(j));
+  for (int i = 0; i < num_inequalities(); ++i) {
+    const int row = lp.AddRow(-internal::kInf, b_(i));
+    for (int j = 0; j < dim_; ++j) lp.Add(row, j, A_(i, j));
+  }
+  for (int i = 0; i < num_equalities(); ++i) {
+    const int row = lp.AddRow(d_(i), d_(i));
+    for (int j = 0; j < dim_; ++j) lp.Add(row, j, C_(i, j));
+  }
+  if (lp.num_rows() == 0) return false;
+  return internal::SolveLp(lp).status == internal::LpStatus::kInfeasible;
+}
+
+std::optional<Eigen::VectorXd> Polytope::FeasiblePointImpl(const Eigen::VectorXd* lo, const Eigen::VectorXd* hi) const {
   // max r  s.t.  A_i x + r ||A_i|| <= b_i,  C x = d,  0 <= r <= 1 (r bounded keeps it finite).
   using internal::LinearProgram;
   LinearProgram lp;
-  for (int j = 0; j < dim_; ++j) lp.AddVariable(-internal::kInf, internal::kInf);
+  for (int j = 0; j < dim_; ++j)
+    lp.AddVariable(lo ? (*lo)(j) : -internal::kInf, hi ? (*hi)(j) : internal::kInf);
   const int r = lp.AddVariable(0.0, 1.0, -1.0);
   for (int i = 0; i < num_inequalities(); ++i) {
     const int row = lp.AddRow(-internal::kInf, b_(i));
@@ -116,7 +151,7 @@ std::optional<Eigen::VectorXd> Polytope::FeasiblePoint() const {
     const int row = lp.AddRow(d_(i), d_(i));
     for (int j = 0; j < dim_; ++j) lp.Add(row, j, C_(i, j));
   }
-  if (lp.num_rows() == 0) return Eigen::VectorXd::Zero(dim_);
+  if (lp.num_rows() == 0 && lo == nullptr) return Eigen::VectorXd::Zero(dim_);
   // Allow a point on the boundary: r >= 0 only.
   const auto sol = internal::SolveLp(lp);
   if (sol.status != internal::LpStatus::kOptimal) return std::nullopt;

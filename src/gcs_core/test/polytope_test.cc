@@ -1,6 +1,7 @@
 #include "gcs_core/polytope.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -32,6 +33,39 @@ TEST(PolytopeTest, EmptySetDetected) {
   const Polytope line(Eigen::MatrixXd(0, 2), Eigen::VectorXd(0), Eigen::RowVector2d(1, 0), Eigen::VectorXd::Constant(1, 3.0));
   EXPECT_TRUE(box.Intersect(line).IsEmpty());
   EXPECT_FALSE(box.Intersect(Polytope::Point(Eigen::Vector2d(0.5, 0.5))).IsEmpty());
+}
+
+// Emptiness within a box (bound propagation, then an LP) agrees with the plain LP test of the set
+// intersected with the box, on random polytopes in R^3 (rotated slabs, some empty).
+TEST(PolytopeTest, EmptinessInABoxAgreesWithTheLp) {
+  std::srand(7);
+  auto u = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+  int empty = 0, nonempty = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int m = 3 + trial % 6;
+    Eigen::MatrixXd A(m, 3);
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) {
+      A.row(i) << u(), u(), u();
+      b(i) = 0.6 * u();
+    }
+    const Eigen::Vector3d lo(u() - 0.5, u() - 0.5, u() - 0.5);
+    const Eigen::Vector3d hi = lo + Eigen::Vector3d(0.2 + std::abs(u()), 0.2 + std::abs(u()), 0.2 + std::abs(u()));
+    const Polytope set(A, b);
+    const bool reference = set.Intersect(Polytope::Box(lo, hi)).IsEmpty();
+    EXPECT_EQ(set.IsEmptyInBox(lo, hi), reference) << "trial " << trial;
+    const auto x = set.FeasiblePointInBox(lo, hi);
+    EXPECT_EQ(!x.has_value(), reference) << "trial " << trial;
+    if (x) {
+      EXPECT_TRUE(set.Contains(*x, 1e-7));
+      EXPECT_TRUE((x->array() >= lo.array() - 1e-7).all() && (x->array() <= hi.array() + 1e-7).all());
+    }
+    (reference ? empty : nonempty) += 1;
+  }
+  EXPECT_GT(empty, 30);  // both outcomes occur often enough to mean something
+  EXPECT_GT(nonempty, 30);
+  EXPECT_THROW((void)Polytope::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)).IsEmptyInBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()),
+               std::invalid_argument);
 }
 
 TEST(PolytopeTest, ProductStacksBlocks) {

@@ -51,6 +51,15 @@ class Polytope final {
   [[nodiscard]] std::optional<Eigen::VectorXd> FeasiblePoint() const;
   /// True if the set has no point (an LP with Clp).
   [[nodiscard]] bool IsEmpty() const { return !FeasiblePoint().has_value(); }
+  /// A point of the set inside the box lo <= x <= hi, or nullopt if there is none. Interval bound
+  /// propagation first (it often proves emptiness without an LP), then an LP with the box as
+  /// column bounds. Callers that know a box around the set (e.g. bounding boxes of its blocks)
+  /// get a much cheaper emptiness test. @throws std::invalid_argument on a size mismatch.
+  [[nodiscard]] std::optional<Eigen::VectorXd> FeasiblePointInBox(const Eigen::VectorXd& lo,
+                                                                  const Eigen::VectorXd& hi) const;
+  /// True if the set has no point in the box lo <= x <= hi: bound propagation, then a pure
+  /// feasibility LP (cheaper than FeasiblePointInBox, which also centres the point).
+  [[nodiscard]] bool IsEmptyInBox(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) const;
 
   /// The intersection of this set with another of the same dimension.
   /// @throws std::invalid_argument on a dimension mismatch.
@@ -58,6 +67,7 @@ class Polytope final {
 
  private:
   void CheckInvariants() const;
+  std::optional<Eigen::VectorXd> FeasiblePointImpl(const Eigen::VectorXd* lo, const Eigen::VectorXd* hi) const;
 
   int dim_ = 0;
   Eigen::MatrixXd A_{0, 0};
