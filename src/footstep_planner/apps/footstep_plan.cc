@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--sq-weight", o.sq_weight, "weight w of steps+sq")->capture_default_str();
   app.add_option("--max-visits", o.max_visits, "uses allowed per stone pair (vertex copies)")->capture_default_str();
   app.add_option("--min-separation", o.min_separation, "min distance between the feet (non-convex, restriction only)");
+  app.add_option("--foot-margin", o.foot_margin, "steps cost: footholds up to this far inside their stones [m]")->capture_default_str();
   app.add_option("--max-step-up", o.max_step_up, "2.5-D: max height difference between the feet's stones and per step [m]")->capture_default_str();
   app.add_option("--max-search-checks", o.solve.max_search_checks, "path search budget in prefix LPs (0: relaxation + rounding only)")->capture_default_str();
   app.add_option("--mode", mode, "relax or exact")->capture_default_str();

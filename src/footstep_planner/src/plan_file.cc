@@ -71,6 +71,7 @@ std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terr
                   {"cost", ToString(o.cost)},
                   {"max_visits", o.max_visits},
                   {"max_step_up", o.max_step_up},
+                  {"foot_margin", o.foot_margin},
                   {"min_separation", o.min_separation},
                   {"mode", o.solve.mode == gcs::SolveMode::kExact ? "exact" : "relax"}};
   return j.dump(2) + "\n";

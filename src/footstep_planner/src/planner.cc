@@ -11,7 +11,9 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
   const FootstepGraph fg = BuildFootstepGraph(terrain, options);
   FootstepPlan plan;
   plan.graph_stats = fg.stats;
-  const gcs::SolveResult r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, options.solve);
+  gcs::SolveOptions solve = options.solve;
+  solve.centering = options.foot_margin;
+  const gcs::SolveResult r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, solve);
   plan.status = r.status;
   plan.gcs_stats = r.stats;
   plan.gcs_stats.build_ms += fg.stats.build_ms;  // graph construction counts as building

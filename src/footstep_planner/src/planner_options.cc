@@ -58,6 +58,8 @@ void CheckPlannerOptions(const PlannerOptions& o) {
     throw std::invalid_argument("option max_visits must be in [1, 16], got " + std::to_string(o.max_visits));
   if (!std::isfinite(o.min_separation) || o.min_separation < 0)
     throw std::invalid_argument("option min_separation must be finite and >= 0");
+  if (!std::isfinite(o.foot_margin) || o.foot_margin < 0)
+    throw std::invalid_argument("option foot_margin must be finite and >= 0");
   if (!std::isfinite(o.max_step_up) || o.max_step_up < 0)
     throw std::invalid_argument("option max_step_up must be finite and >= 0");
   if (o.solve.max_search_checks < 0) throw std::invalid_argument("option max_search_checks must be >= 0");

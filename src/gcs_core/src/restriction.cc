@@ -279,7 +279,31 @@ RestrictionOutcome SolvePathRestriction(const GraphOfConvexSets& g,
     return RestrictionOutcome::Status::kSolved;
   };
   std::vector<double> x;
-  const auto status = convex_solve(pp, &x);
+  auto status = RestrictionOutcome::Status::kFailed;
+  bool all_constant = !pp.has_norm_costs;
+  for (double c : pp.lp.obj) all_constant = all_constant && c == 0.0;
+  if (options.centering > 0.0 && all_constant) {
+    // Every feasible point has the same cost: take the one deepest inside the vertex sets. Each
+    // path vertex i gets a margin m_i in [0, centering] that every inequality of its set must
+    // keep (a.x + m_i ||a|| <= b), and the LP maximizes sum m_i.
+    PathProgram centred = pp;
+    LinearProgram& lp = centred.lp;
+    int row = 0;
+    for (size_t i = 0; i < verts.size(); ++i) {
+      const Polytope& set = g.vertex(verts[i]).set;
+      const int m = lp.AddVariable(0.0, options.centering, -1.0);
+      // The set's inequality rows were added first, vertex by vertex, then its equalities.
+      for (int k = 0; k < set.num_inequalities(); ++k) lp.Add(row + k, m, set.A().row(k).norm());
+      row += set.num_inequalities() + set.num_equalities();
+    }
+    std::vector<double> xc;
+    if (convex_solve(centred, &xc) == RestrictionOutcome::Status::kSolved) {
+      xc.resize(pp.lp.num_cols());
+      x = std::move(xc);
+      status = RestrictionOutcome::Status::kSolved;
+    }
+  }
+  if (status != RestrictionOutcome::Status::kSolved) status = convex_solve(pp, &x);
   if (status != RestrictionOutcome::Status::kSolved) {
     out.status = status;
     return out;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -133,6 +134,37 @@ TEST(ShortestPathTest, Figure9SymmetryIsLooseButSolved) {
   EXPECT_TRUE(d.stats.search_settled);
   EXPECT_NEAR(d.cost, optimum, 1e-6);
   EXPECT_NEAR(d.lower_bound, optimum, 1e-6);  // both mirror routes cost 11.5
+}
+
+// Constant costs leave the points free: centering puts them deep inside their sets (up to the
+// cap), still satisfying every edge constraint.
+TEST(ShortestPathTest, CenteringMovesConstantCostPointsInside) {
+  GraphOfConvexSets g;
+  const auto s = g.AddVertex(Polytope::Point(Eigen::Vector2d(0, 0)), "s");
+  const auto b = g.AddVertex(Polytope::Box(Eigen::Vector2d(0.5, -1), Eigen::Vector2d(2.5, 1)), "b");
+  const auto t = g.AddVertex(Polytope::Box(Eigen::Vector2d(3, -1), Eigen::Vector2d(4, 1)), "t");
+  // Steps of at most `d` in x and y between consecutive points: 2 into b, 1.5 into t.
+  Eigen::MatrixXd A(4, 4);
+  A << -1, 0, 1, 0, 1, 0, -1, 0, 0, -1, 0, 1, 0, 1, 0, -1;
+  for (auto [u, v, d] : {std::tuple{s, b, 2.0}, {b, t, 1.5}}) {
+    const auto e = g.AddEdge(u, v);
+    g.AddEdgeConstraint(e, Polytope(A, Eigen::Vector4d::Constant(d)));
+    g.AddEdgeCost(e, EdgeCost::Constant(1.0));
+  }
+  SolveOptions o;
+  o.centering = 0.25;
+  const SolveResult r = SolveShortestPath(g, s, t, o);
+  ASSERT_TRUE(r.is_success()) << r.message;
+  EXPECT_EQ(r.status, SolveStatus::kOptimal);
+  EXPECT_NEAR(r.cost, 2.0, 1e-9);
+  // Both points can be 0.25 inside their boxes at once (x_b in [1.75, 2], x_t in [3.25, 3.5]):
+  // the maximum total margin puts them there.
+  for (int i : {1, 2}) {
+    const Polytope& set = g.vertex(r.path[i]).set;
+    EXPECT_LE((set.A() * r.points[i] - set.b()).maxCoeff(), -0.25 + 1e-7) << "point " << i;
+  }
+  EXPECT_LE((r.points[2] - r.points[1]).cwiseAbs().maxCoeff(), 1.5 + 1e-7);
+  EXPECT_LE((r.points[1] - r.points[0]).cwiseAbs().maxCoeff(), 2.0 + 1e-7);
 }
 
 // Integer step costs: the bound is rounded up, which certifies the rounded path.

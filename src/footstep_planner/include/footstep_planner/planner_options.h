@@ -42,6 +42,11 @@ struct PlannerOptions {
   /// constraints on stone pairs (stones are flat), applied while the graph is built. Default
   /// 0.25 m (no effect on flat terrain).
   double max_step_up = 0.25;
+  /// With the `steps` cost every feasible foothold of the chosen path costs the same: the planner
+  /// then takes footholds up to this far inside their stones (and inside the sprawl limits)
+  /// rather than on an edge, where a foot would slip [m]. 0: any point (LP vertices, on edges).
+  /// Sets solve.centering. Default 0.05 m.
+  double foot_margin = 0.05;
   /// The GCS solver's options (mode, rounding, preprocessing, time limit, ...).
   gcs::SolveOptions solve;
 };

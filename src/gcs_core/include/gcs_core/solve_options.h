@@ -43,6 +43,11 @@ struct SolveOptions {
   /// bound already certifies the path, Cbc never runs). Off: Cbc alone, the plain MICP (for
   /// comparisons). Default on.
   bool exact_warm_start = true;
+  /// Restriction of a path whose cost does not depend on the points (constant costs): pick the
+  /// points deepest inside their vertex sets, each vertex's margin to its set's facets maximized
+  /// up to this value (in the sets' units), instead of an arbitrary vertex of the LP, which lies
+  /// on the boundary. 0 turns it off. Default 0.
+  double centering = 0.0;
   /// Rounding: stop after this many distinct paths. Default 100.
   int max_rounded_paths = 100;
   /// Rounding: stop after this many random depth-first searches. Default 100.
