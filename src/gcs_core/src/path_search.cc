@@ -273,36 +273,35 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
     return false;
   };
 
-  // 1. A greedy dive for a first path (an upper bound that lets A* and the caller prune):
-  // depth-first from the root, the edge whose head is nearest the target first, backtracking at
-  // infeasible prefixes, with a quarter of the LP budget.
+  // 1. A greedy search for a first path (an upper bound that lets A* and the caller prune):
+  // weighted A* (key g + 3 h), which goes for the target but, unlike a depth-first dive, resumes
+  // from the most promising open prefix anywhere in the tree after a dead end. A quarter of the
+  // budget.
   if (h[s] < kInf) {
-    const int dive_budget = max_checks / 4;
-    std::function<bool(int)> dive = [&](int n) -> bool {
-      if (nodes[n].head == t) return try_complete(n);
-      std::vector<EdgeId> outs;
-      for (EdgeId e : g.vertex(nodes[n].head).out)
-        if (active[e] && !on_chain[g.edge(e).v] && std::isfinite(h[g.edge(e).v])) outs.push_back(e);
-      std::stable_sort(outs.begin(), outs.end(),
-                       [&](EdgeId a, EdgeId b) { return h[g.edge(a).v] < h[g.edge(b).v]; });
-      for (EdgeId e : outs) {
-        if (out.checks >= dive_budget || remaining() <= 0.0) return false;
+    const int greedy_budget = max_checks / 4;
+    auto key = [&](int n) { return nodes[n].g + 3.0 * h[nodes[n].head]; };
+    auto later = [&](int a, int b) { return std::make_pair(key(a), -a) > std::make_pair(key(b), -b); };
+    std::priority_queue<int, std::vector<int>, decltype(later)> frontier(later);
+    frontier.push(0);
+    while (!frontier.empty() && !out.found && out.checks < greedy_budget && remaining() > 0.0) {
+      const int n = frontier.top();
+      frontier.pop();
+      ++out.checks;
+      if (lp.Check(n, remaining()) != LpStatus::kOptimal) continue;
+      if (nodes[n].head == t) {
+        try_complete(n);
+        continue;
+      }
+      for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = true;
+      for (EdgeId e : g.vertex(nodes[n].head).out) {
         const VertexId v = g.edge(e).v;
+        if (!active[e] || on_chain[v] || !std::isfinite(h[v])) continue;
         const double gc = nodes[n].g + std::max(0.0, EdgeCostLowerBound(g, e));
         nodes.push_back({n, e, v, nodes[n].depth + 1, gc, gc + h[v]});
-        const int c = static_cast<int>(nodes.size()) - 1;
-        ++out.checks;
-        if (lp.Check(c, remaining()) != LpStatus::kOptimal) continue;
-        on_chain[v] = true;
-        const bool done = dive(c);
-        on_chain[v] = false;
-        if (done) return true;
+        frontier.push(static_cast<int>(nodes.size()) - 1);
       }
-      return false;
-    };
-    on_chain[s] = true;
-    if (lp.Check(0, remaining()) == LpStatus::kOptimal) dive(0);
-    on_chain[s] = false;
+      for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
+    }
   }
 
   // 2. A* over prefixes, pruned by the dive's cost.
