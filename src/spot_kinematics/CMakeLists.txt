@@ -14,7 +14,8 @@ spot_add_library(spot_kinematics
   src/inverse_kinematics.cc
   src/body_pose.cc
   src/gait.cc
-  src/gait_io.cc)
+  src/gait_io.cc
+  src/gait_svg.cc)
 target_link_libraries(spot_kinematics PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
 # The installed URDF first, the source tree as the fallback (build-tree tests, uninstalled use).
@@ -33,6 +34,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_kinematics_test
     SOURCES test/model_test.cc test/kinematics_test.cc test/ik_test.cc test/gait_test.cc
+      test/gait_limits_test.cc
     LIBS spot_kinematics)
   target_compile_definitions(spot_kinematics_test PRIVATE
     SPOT_KINEMATICS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
@@ -44,5 +46,7 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(spot_kinematics_bench bench/spot_kinematics_bench.cc)
   target_link_libraries(spot_kinematics_bench PRIVATE spot_kinematics benchmark::benchmark)
+  target_compile_definitions(spot_kinematics_bench PRIVATE
+    SPOT_KINEMATICS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   install(TARGETS spot_kinematics_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

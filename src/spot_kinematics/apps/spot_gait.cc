@@ -1,5 +1,6 @@
 // spot_gait: crawl gait (four-foot stances + joint targets) from a front-foot pair plan.
-//   spot_gait --plan plan.json --terrain terrain.json --out gait.json [--urdf spot.urdf]
+//   spot_gait --plan plan.json --terrain terrain.json --out gait.json [--svg gait.svg]
+//             [--urdf spot.urdf] [--height 0.45] [--com-margin 0.02]
 // Exit codes: 0 gait written; 2 bad input (arguments, URDF, plan, terrain); 3 gait cannot be
 // built (the failing plan step, foot and reason go to stderr, the partial gait to --out).
 #include <fstream>
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   app.add_option("--plan", plan_path, "plan JSON written by footstep_plan")->required();
   app.add_option("--terrain", terrain_path, "terrain JSON (stones)")->required();
   app.add_option("--out", out_path, "gait JSON to write")->required();
+  std::string svg_path;
+  app.add_option("--svg", svg_path, "SVG picture of the gait to write (also on failure)");
   app.add_option("--urdf", urdf_path, "Spot URDF")->capture_default_str();
   app.add_option("--height", opt.body.height, "body height above the mean foothold (m)")
       ->capture_default_str();
@@ -40,13 +43,21 @@ int main(int argc, char** argv) {
       return 2;
     }
     out << gaitToJson(model, gait) << "\n";
+    if (!svg_path.empty()) {
+      std::ofstream svg(svg_path);
+      if (!svg) {
+        std::cerr << "spot_gait: cannot write '" << svg_path << "'\n";
+        return 2;
+      }
+      svg << gaitToSvg(model, gait, terrain);
+    }
     if (!gait.is_success()) {
       std::cerr << "spot_gait: gait cannot be built: " << gait.message << "\n";
       return 3;
     }
     std::cout << "spot_gait: " << gait.stances.size() << " stances from " << plan.steps.size()
-              << " plan steps (" << gait.hind_steps_skipped << " hind steps skipped) -> "
-              << out_path << "\n";
+              << " plan steps (" << gait.hind_steps_skipped << " hind steps skipped, "
+              << gait.catch_up_steps << " catch-up steps) -> " << out_path << "\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "spot_gait: " << e.what() << "\n";

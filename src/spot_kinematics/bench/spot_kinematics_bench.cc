@@ -1,5 +1,6 @@
 // Targets (issue 3): IK <= 1 us per leg, FK + CoM + Jacobians <= 5 us, 30-step gait <= 1 ms.
 #include <random>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
@@ -35,6 +36,24 @@ void BM_LegIk(benchmark::State& state) {
 }
 BENCHMARK(BM_LegIk);
 
+void BM_LegWorkspaceMargin(benchmark::State& state) {
+  const Model& m = model();
+  std::mt19937_64 rng(2);
+  std::vector<Eigen::Vector3d> targets;
+  for (int i = 0; i < 1024; ++i) {
+    Eigen::Vector3d q;
+    for (int k = 0; k < 3; ++k) {
+      q(k) = std::uniform_real_distribution<double>(m.q_lower(k), m.q_upper(k))(rng);
+    }
+    targets.push_back(legForwardKinematics(m, Leg::kFrontLeft, q));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(legWorkspaceMargin(m, Leg::kFrontLeft, targets[i++ & 1023]));
+  }
+}
+BENCHMARK(BM_LegWorkspaceMargin);
+
 void BM_FkComJacobians(benchmark::State& state) {
   const Model& m = model();
   Data d(m);
@@ -61,8 +80,8 @@ void BM_CentroidalMap(benchmark::State& state) {
 }
 BENCHMARK(BM_CentroidalMap);
 
-void BM_Gait30Steps(benchmark::State& state) {
-  const Model& m = model();
+/// 30 alternating front steps of `step` m on flat ground, front feet 0.34 m apart.
+PairPlan straightPlan(double step) {
   PairPlan plan;
   plan.status = "optimal";
   PlanStep s;
@@ -71,22 +90,52 @@ void BM_Gait30Steps(benchmark::State& state) {
   plan.steps.push_back(s);
   for (int i = 0; i < 30; ++i) {
     if (i % 2 == 0) {
-      s.left.x() += 0.15;
+      s.left.x() += step;
       s.moved = Side::kLeft;
     } else {
-      s.right.x() += 0.15;
+      s.right.x() += step;
       s.moved = Side::kRight;
     }
     plan.steps.push_back(s);
   }
-  const Terrain terrain;  // no stones: flat ground at z = 0
+  return plan;
+}
+
+void runGait(benchmark::State& state, const PairPlan& plan, const Terrain& terrain) {
+  const Model& m = model();
+  std::size_t stances = 0;
   for (auto _ : state) {
     const GaitResult g = buildGait(m, plan, terrain);
     if (!g.is_success()) state.SkipWithError(g.message.c_str());
+    stances = g.stances.size();
     benchmark::DoNotOptimize(g.stances.data());
   }
+  state.counters["stances"] = static_cast<double>(stances);
 }
+
+/// The issue's target: a 30-step gait (0.15 m steps, the old benchmark's plan).
+void BM_Gait30Steps(benchmark::State& state) { runGait(state, straightPlan(0.15), Terrain{}); }
 BENCHMARK(BM_Gait30Steps)->Unit(benchmark::kMicrosecond);
+
+/// 30 steps of the pipeline's longest step (0.4 m).
+void BM_Gait30Steps04(benchmark::State& state) { runGait(state, straightPlan(0.4), Terrain{}); }
+BENCHMARK(BM_Gait30Steps04)->Unit(benchmark::kMicrosecond);
+
+/// footstep_plan's output on the built-in default terrain with the pipeline's options (16 steps).
+void BM_GaitDefaultTerrain(benchmark::State& state) {
+  const std::string data = SPOT_KINEMATICS_TEST_DATA;
+  const Terrain terrain = loadTerrain(data + "/default_terrain.json");
+  runGait(state, loadPlan(data + "/default_plan_recommended.json", &terrain), terrain);
+}
+BENCHMARK(BM_GaitDefaultTerrain)->Unit(benchmark::kMicrosecond);
+
+/// footstep_plan's output on a jittered 2 x 8 grid with the pipeline's options (14 steps).
+void BM_GaitGridTerrain(benchmark::State& state) {
+  const std::string data = SPOT_KINEMATICS_TEST_DATA;
+  const Terrain terrain = loadTerrain(data + "/grid_terrain.json");
+  runGait(state, loadPlan(data + "/grid_plan_recommended.json", &terrain), terrain);
+}
+BENCHMARK(BM_GaitGridTerrain)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -11,12 +11,13 @@ namespace spot_kinematics {
 namespace {
 
 using Feet = std::array<Eigen::Vector3d, kNumLegs>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double edgeDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     double orientation) {
   const Eigen::Vector2d e = b - a;
   const double len = e.norm();
-  if (len == 0.0) return -std::numeric_limits<double>::infinity();
+  if (len == 0.0) return -kInf;
   const Eigen::Vector2d d = p - a;
   return orientation * (e.x() * d.y() - e.y() * d.x()) / len;
 }
@@ -30,26 +31,29 @@ Eigen::Vector2d closestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d
 }
 
 /// Min signed edge distance (positive inside) for a convex polygon of either orientation.
-double polygonMargin(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+template <typename Poly>
+double polygonMargin(const Eigen::Vector2d& p, const Poly& poly) {
+  const std::size_t n = poly.size();
   double area2 = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const auto& a = poly[i];
-    const auto& b = poly[(i + 1) % poly.size()];
+    const auto& b = poly[(i + 1) % n];
     area2 += a.x() * b.y() - a.y() * b.x();
   }
-  const double orient = area2 >= 0.0 ? 1.0 : -1.0;
-  double m = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    m = std::min(m, edgeDistance(p, poly[i], poly[(i + 1) % poly.size()], orient));
+  if (area2 == 0.0) return -kInf;  // degenerate: no interior
+  const double orient = area2 > 0.0 ? 1.0 : -1.0;
+  double m = kInf;
+  for (std::size_t i = 0; i < n; ++i) {
+    m = std::min(m, edgeDistance(p, poly[i], poly[(i + 1) % n], orient));
   }
   return m;
 }
 
-/// Closest point of a convex polygon, moved `inset` inward along the nearest edge normal.
+/// Closest point of a convex polygon (p itself if inside).
 Eigen::Vector2d closestInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
   if (polygonMargin(p, poly) >= 0.0) return p;
   Eigen::Vector2d best = poly[0];
-  double bd = std::numeric_limits<double>::infinity();
+  double bd = kInf;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const Eigen::Vector2d c = closestOnSegment(p, poly[i], poly[(i + 1) % poly.size()]);
     if ((c - p).norm() < bd) {
@@ -60,210 +64,736 @@ Eigen::Vector2d closestInPolygon(const Eigen::Vector2d& p, const std::vector<Eig
   return best;
 }
 
-struct Evaluator {
-  const Model& model;
-  const GaitOptions& opt;
-  Data data;
+/// Signed margin of p inside the convex hull of four points: the best of the four triangles
+/// (>= 0 iff inside the hull; a lower bound of the distance to the hull's boundary).
+double hullMargin(const Eigen::Vector2d& p, const Feet& pts) {
+  double best = -kInf;
+  for (int skip = 0; skip < kNumLegs; ++skip) {
+    std::array<Eigen::Vector2d, 3> t;
+    int n = 0;
+    for (int i = 0; i < kNumLegs; ++i) {
+      if (i != skip) t[n++] = pts[i].head<2>();
+    }
+    best = std::max(best, polygonMargin(p, t));
+  }
+  return best;
+}
 
-  /// IK of four contacts at a body pose; fills q and com. Returns an error text or "".
-  std::string solve(const Feet& feet, const BodyPose& body, Vector12d& q, Eigen::Vector3d& com,
-                    std::optional<Leg>& bad_leg) {
+std::array<Eigen::Vector2d, 3> supportTriangle(const Feet& feet, Leg swing) {
+  std::array<Eigen::Vector2d, 3> tri;
+  int n = 0;
+  for (Leg leg : kAllLegs) {
+    if (leg != swing) tri[n++] = feet[legIndex(leg)].head<2>();
+  }
+  return tri;
+}
+
+BodyPose interpolate(const BodyPose& a, const BodyPose& b, double t) {
+  BodyPose p;
+  p.xyz = (1.0 - t) * a.xyz + t * b.xyz;
+  p.yaw = a.yaw + t * std::remainder(b.yaw - a.yaw, 2.0 * 3.14159265358979323846);
+  return p;
+}
+
+double meanZ(const Feet& f) { return (f[0].z() + f[1].z() + f[2].z() + f[3].z()) / 4.0; }
+
+/// Why a phase could not be built.
+struct Failure {
+  std::optional<Leg> leg;
+  std::string reason;
+};
+
+/// One configuration (four contacts at a body pose) as seen by the body-pose search.
+struct Config {
+  double leg_margin = -kInf;  ///< min legWorkspaceMargin over the four legs (rad-like)
+  Vector12d q = Vector12d::Zero();
+};
+
+/// Builds phases: IK, CoM and the body-pose search.
+class PhaseBuilder {
+ public:
+  PhaseBuilder(const Model& model, const GaitOptions& opt) : model_(model), opt_(opt), data_(model) {}
+
+  /// Contacts -> sphere-centre targets, then the four legs' margins and q at `body`.
+  Config evaluate(const Feet& feet, const BodyPose& body) const {
+    Config c;
+    c.leg_margin = kInf;
+    const Eigen::Isometry3d inv = body.transform().inverse();
+    for (Leg leg : kAllLegs) {
+      const int l = legIndex(leg);
+      Eigen::Vector3d q;
+      const double m =
+          legWorkspaceMargin(model_, leg, inv * footTargetFromContact(model_, feet[l]),
+                             KneeBranch::kBackward, &q);
+      c.q.segment<3>(3 * l) = q;
+      c.leg_margin = std::min(c.leg_margin, m);
+    }
+    return c;
+  }
+
+  Eigen::Vector3d com(const BodyPose& body, const Vector12d& q) {
+    return centerOfMass(model_, data_, body.transform(), q);
+  }
+
+  /// The definitive check: "" if every leg is in reach and inside its limits (q, c filled),
+  /// else the IK's reason naming the leg. legWorkspaceMargin >= 0 is exactly IK success and
+  /// yields the same angles; the full IK runs only to word a failure.
+  std::string solve(const Feet& feet, const BodyPose& body, Vector12d& q, Eigen::Vector3d& c,
+                    std::optional<Leg>& bad_leg, double* leg_margin = nullptr) {
+    const Config cfg = evaluate(feet, body);
+    if (leg_margin != nullptr) *leg_margin = cfg.leg_margin;
+    if (cfg.leg_margin >= 0.0) {
+      q = cfg.q;
+      c = com(body, q);
+      return "";
+    }
     Feet targets;
-    for (int l = 0; l < kNumLegs; ++l) targets[l] = footTargetFromContact(model, feet[l]);
-    const IkResult ik = inverseKinematics(model, body.transform(), targets);
+    for (int l = 0; l < kNumLegs; ++l) targets[l] = footTargetFromContact(model_, feet[l]);
+    const IkResult ik = inverseKinematics(model_, body.transform(), targets);
     if (!ik.is_success()) {
       bad_leg = ik.failed_leg;
-      return ik.message(model);
+      return ik.message(model_);
     }
     q = ik.q;
-    com = centerOfMass(model, data, body.transform(), q);
+    c = com(body, q);
     return "";
+  }
+
+  /// The plan's overall direction of travel (yaw), also tried by the grid fallback.
+  void setReferenceYaw(double yaw) { ref_yaw_ = yaw; }
+
+  /// The plan's start pair comes from the terrain: it is exempt from min_foot_separation.
+  void setStartPair(const Eigen::Vector3d& left, const Eigen::Vector3d& right) {
+    start_left_ = left;
+    start_right_ = right;
   }
 
   std::string separation(const Feet& feet, std::optional<Leg>& bad_leg) const {
     for (int a = 0; a < kNumLegs; ++a) {
       for (int b = a + 1; b < kNumLegs; ++b) {
-        if ((feet[a] - feet[b]).head<2>().norm() < opt.min_foot_separation) {
+        if (a == legIndex(Leg::kFrontLeft) && b == legIndex(Leg::kFrontRight) &&
+            feet[a] == start_left_ && feet[b] == start_right_) {
+          continue;
+        }
+        if ((feet[a] - feet[b]).head<2>().norm() < opt_.min_foot_separation) {
           bad_leg = kAllLegs[b];
           return std::string(legName(kAllLegs[a])) + " and " + std::string(legName(kAllLegs[b])) +
-                 " footholds closer than " + std::to_string(opt.min_foot_separation) + " m";
+                 " footholds closer than " + std::to_string(opt_.min_foot_separation) + " m";
         }
       }
     }
     return "";
   }
 
-  /// A four-foot stance at the paper's body pose.
-  std::string stance(const Feet& feet, Stance& out, std::optional<Leg>& bad_leg) {
-    if (auto e = separation(feet, bad_leg); !e.empty()) return e;
-    out.feet = feet;
-    out.body = bodyPoseFromFootholds(feet, opt.body);
-    if (auto e = solve(feet, out.body, out.q, out.com, bad_leg); !e.empty()) return e;
-    if (!insideConvexHull(out.com.head<2>(), feet)) return "CoM outside the stance support polygon";
+  /// Pattern (compass) search over (x, y, yaw) maximising score(pose), and over z in
+  /// [z_lo, z_hi] if that range is not empty (a crouch; otherwise z is kept). Stops at
+  /// `target`, when the x-y step falls below 4 mm, or after max_shift_iterations polls.
+  template <typename Score>
+  std::pair<BodyPose, double> climb(BodyPose pose, double s, Score&& score, double target,
+                                    double z_lo = kInf, double z_hi = -kInf) {
+    double step_xy = 0.04, step_yaw = 0.08, step_z = 0.02;
+    const int dirs = z_lo < z_hi ? 8 : 6;
+    for (int it = 0; it < std::max(1, opt_.max_shift_iterations) && s < target; ++it) {
+      BodyPose best = pose;
+      double best_s = s;
+      for (int d = 0; d < dirs; ++d) {
+        BodyPose c = pose;
+        const double sign = (d % 2 == 0) ? 1.0 : -1.0;
+        if (d < 2) c.xyz.x() += sign * step_xy;
+        else if (d < 4) c.xyz.y() += sign * step_xy;
+        else if (d < 6) c.yaw += sign * step_yaw;
+        else c.xyz.z() = std::clamp(c.xyz.z() - sign * step_z, z_lo, z_hi);
+        if (d >= 6 && c.xyz.z() == pose.xyz.z()) continue;
+        const double cs = score(c, best_s);
+        if (cs > best_s) {
+          best_s = cs;
+          best = c;
+        }
+      }
+      if (best_s > s) {
+        pose = best;
+        s = best_s;
+      } else {
+        step_xy /= 2.0;
+        step_yaw /= 2.0;
+        step_z /= 2.0;
+        if (step_xy < 0.004) break;
+      }
+    }
+    return {pose, s};
+  }
+
+  /// Grid over x-y (+-0.3 m, 6 cm) and three yaws around `centre`'s, and three around the plan's
+  /// heading if that differs, at centre's z and at z_lo if lower: the fallback when the climb from the heuristic start ends
+  /// infeasible (separate feasible islands, ridges of the min).
+  template <typename Score>
+  std::pair<BodyPose, double> grid(const BodyPose& centre, Score&& score, double z_lo = kInf) {
+    BodyPose best = centre;
+    double best_s = -kInf;
+    std::vector<double> yaws = {centre.yaw, centre.yaw - 0.25, centre.yaw + 0.25};
+    if (std::abs(std::remainder(ref_yaw_ - centre.yaw, 2.0 * 3.14159265358979323846)) > 0.2) {
+      yaws.insert(yaws.end(), {ref_yaw_, ref_yaw_ - 0.25, ref_yaw_ + 0.25});
+    }
+    std::vector<double> zs = {centre.xyz.z()};
+    if (z_lo < centre.xyz.z()) zs.push_back(z_lo);
+    for (double z : zs) {
+    for (double yaw : yaws) {
+      for (int ix = -5; ix <= 5; ++ix) {
+        for (int iy = -5; iy <= 5; ++iy) {
+          BodyPose c = centre;
+          c.xyz.x() += 0.06 * ix;
+          c.xyz.y() += 0.06 * iy;
+          c.xyz.z() = z;
+          c.yaw = yaw;
+          const double cs = score(c, best_s);
+          if (cs > best_s) {
+            best_s = cs;
+            best = c;
+          }
+        }
+      }
+    }
+    }
+    return {best, best_s};
+  }
+
+  /// The body shift from `from` to `to` with `feet` planted: every leg in reach and inside its
+  /// limits at t = 1/4, 1/2, 3/4 of the straight line, the CoM inside the four feet's hull at
+  /// t = 1/2 (the end poses are checked by their phases).
+  std::string transition(const Feet& feet, const BodyPose& from, const BodyPose& to,
+                         std::optional<Leg>& bad_leg) {
+    for (double t : {0.5, 0.25, 0.75}) {
+      const BodyPose p = interpolate(from, to, t);
+      const Config c = evaluate(feet, p);
+      if (c.leg_margin < 0.0) {
+        Vector12d q;
+        Eigen::Vector3d com_unused;
+        const std::string e = solve(feet, p, q, com_unused, bad_leg);
+        if (!e.empty()) return e;
+      }
+      if (t == 0.5 && hullMargin(com(p, c.q).head<2>(), feet) < 0.0) {
+        return "CoM leaves the support polygon";
+      }
+    }
     return "";
   }
 
-  /// Support phase for `swing` moving from `before` to `after` (the other three feet equal).
-  std::string support(const Feet& before, const Feet& after, Leg swing, const BodyPose& start,
-                      SupportPhase& out, std::optional<Leg>& bad_leg) {
-    std::array<Eigen::Vector2d, 3> tri;
-    int n = 0;
-    for (Leg leg : kAllLegs) {
-      if (leg != swing) tri[n++] = before[legIndex(leg)].head<2>();
+  /// The support phase of `swing` moving from `before` to `after`, entered from the body pose
+  /// `from` (the previous stance's).
+  bool support(const Feet& before, const Feet& after, Leg swing, const BodyPose& from,
+               const Eigen::Vector3d& from_com, SupportPhase& out, Failure& why, bool thorough) {
+    const auto tri = supportTriangle(before, swing);
+    const double z = 0.5 * (meanZ(before) + meanZ(after)) + opt_.body.height;
+    // The last complete evaluation, reused by the final check when it is the chosen pose.
+    struct {
+      BodyPose p;
+      Config c0, c1;
+      Eigen::Vector3d com0, com1;
+      bool valid = false;
+    } last;
+    // score(p, floor): exact when >= floor; below floor it only guarantees a value < floor (the
+    // remaining terms, the CoM's forward kinematics above all, are skipped).
+    auto score = [&](const BodyPose& p, double floor) {
+      const Config c0 = evaluate(before, p);
+      if (c0.leg_margin < floor) return c0.leg_margin;
+      const Config c1 = evaluate(after, p);
+      if (c1.leg_margin < floor) return c1.leg_margin;
+      const Config cm = evaluate(before, interpolate(from, p, 0.5));
+      const double legs = std::min({c0.leg_margin, c1.leg_margin, cm.leg_margin});
+      if (legs < floor) return legs;
+      last = {p, c0, c1, com(p, c0.q), com(p, c1.q), true};
+      const double m0 = triangleMargin(last.com0.head<2>(), tri[0], tri[1], tri[2]);
+      const double m1 = triangleMargin(last.com1.head<2>(), tri[0], tri[1], tri[2]);
+      return std::min(legs, kComWeight * (std::min(m0, m1) - opt_.com_margin));
+    };
+    // Starts: the CoM (the previous stance's, from_com) moved onto the triangle shrunk by the
+    // margin (the smallest shift) and onto the incentre; the CoM follows a body shift with the
+    // legs planted at roughly 0.85.
+    BodyPose start = from;
+    start.xyz.z() = z;
+    const Eigen::Vector2d c = from_com.head<2>();
+    const double la = (tri[1] - tri[2]).norm(), lb = (tri[2] - tri[0]).norm(),
+                 lc = (tri[0] - tri[1]).norm();
+    const Eigen::Vector2d incentre = (la * tri[0] + lb * tri[1] + lc * tri[2]) / (la + lb + lc);
+    const double inradius = triangleMargin(incentre, tri[0], tri[1], tri[2]);
+    if (!(inradius > opt_.com_margin)) {
+      why = {swing, "support triangle too narrow for the CoM margin"};
+      return false;
     }
-    BodyPose body = start;
-    body.xyz.z() = 0.0;
-    for (const auto& f : before) body.xyz.z() += f.z() / 4.0;
-    body.xyz.z() += opt.body.height;
-    std::string err = "no body shift puts the CoM inside the support triangle";
-    for (int it = 0; it < opt.max_shift_iterations; ++it) {
-      Vector12d q0, q1;
-      Eigen::Vector3d c0, c1;
-      if (auto e = solve(before, body, q0, c0, bad_leg); !e.empty()) return e + " (swing lift-off)";
-      if (auto e = solve(after, body, q1, c1, bad_leg); !e.empty()) return e + " (swing touch-down)";
-      const double m0 = triangleMargin(c0.head<2>(), tri[0], tri[1], tri[2]);
-      const double m1 = triangleMargin(c1.head<2>(), tri[0], tri[1], tri[2]);
-      if (std::min(m0, m1) >= opt.com_margin) {
-        out = {body, q0, q1, c0, c1, std::min(m0, m1)};
-        return "";
+    const double s = (inradius - opt_.com_margin - 1e-3) / inradius;
+    std::vector<Eigen::Vector2d> shrunk;
+    for (const auto& v : tri) shrunk.push_back(incentre + std::max(0.0, s) * (v - incentre));
+    BodyPose best = start;
+    double best_s = -kInf;
+    for (const Eigen::Vector2d& goal : {closestInPolygon(c, shrunk), incentre}) {
+      if (best_s >= kTargetScore) break;
+      BodyPose p = start;
+      p.xyz.head<2>() += (goal - c) / 0.85;
+      const double ps = score(p, best_s);
+      if (ps > best_s) {
+        best_s = ps;
+        best = p;
       }
-      // Shift the body by the CoM's distance to the triangle shrunk by the margin (plus 1 mm),
-      // moving it toward the incentre; the CoM follows the body at ~85% (legs stay planted).
-      const Eigen::Vector2d worst = (m0 < m1 ? c0 : c1).head<2>();
-      const double la = (tri[1] - tri[2]).norm(), lb = (tri[2] - tri[0]).norm(),
-                   lc = (tri[0] - tri[1]).norm();
-      const Eigen::Vector2d incentre = (la * tri[0] + lb * tri[1] + lc * tri[2]) / (la + lb + lc);
-      const double inradius = triangleMargin(incentre, tri[0], tri[1], tri[2]);
-      const double need = opt.com_margin + 1e-3;
-      if (inradius <= need) return "support triangle too narrow for the CoM margin";
-      const double s = (inradius - need) / inradius;
-      std::vector<Eigen::Vector2d> shrunk;
-      for (const auto& v : tri) shrunk.push_back(incentre + s * (v - incentre));
-      const Eigen::Vector2d target = closestInPolygon(worst, shrunk);
-      body.xyz.head<2>() += target - worst;
     }
-    bad_leg = swing;
-    return err;
+    const double z_lo = z - opt_.max_crouch;
+    std::tie(best, best_s) = climb(best, best_s, score, kTargetScore, z_lo, z);
+    if (best_s < 0.0 && thorough) {
+      BodyPose centre = start;
+      centre.xyz.head<2>() += (incentre - c) / 0.85;
+      auto [g, gs] = grid(centre, score, z_lo);
+      std::tie(best, best_s) = climb(g, gs, score, kTargetScore, z_lo, z);
+    }
+    // Definitive checks at the chosen pose: IK of both configurations, CoM margins, the shift.
+    SupportPhase sp;
+    sp.body = best;
+    std::optional<Leg> bad;
+    double lm0 = 0.0, lm1 = 0.0;
+    const bool cached = last.valid && last.p.xyz == best.xyz && last.p.yaw == best.yaw &&
+                        last.c0.leg_margin >= 0.0 && last.c1.leg_margin >= 0.0;
+    if (cached) {
+      sp.q_liftoff = last.c0.q;
+      sp.q_touchdown = last.c1.q;
+      sp.com_liftoff = last.com0;
+      sp.com_touchdown = last.com1;
+      lm0 = last.c0.leg_margin;
+      lm1 = last.c1.leg_margin;
+    } else {
+      if (auto e = solve(before, best, sp.q_liftoff, sp.com_liftoff, bad, &lm0); !e.empty()) {
+        why = {bad, e + " (swing lift-off)"};
+        return false;
+      }
+      if (auto e = solve(after, best, sp.q_touchdown, sp.com_touchdown, bad, &lm1); !e.empty()) {
+        why = {bad, e + " (swing touch-down)"};
+        return false;
+      }
+    }
+    sp.margin = std::min(triangleMargin(sp.com_liftoff.head<2>(), tri[0], tri[1], tri[2]),
+                         triangleMargin(sp.com_touchdown.head<2>(), tri[0], tri[1], tri[2]));
+    if (sp.margin < opt_.com_margin) {
+      why = {swing, "no body pose keeps the CoM " + std::to_string(opt_.com_margin) +
+                        " m inside the support triangle with every leg in reach"};
+      return false;
+    }
+    if (auto e = transition(before, from, best, bad); !e.empty()) {
+      why = {bad, e + " (body shift to the support pose)"};
+      return false;
+    }
+    sp.leg_margin = std::min(lm0, lm1);
+    out = sp;
+    return true;
   }
+
+  /// The stance on `feet`, reached from the support pose `from`: the paper's body pose when it is
+  /// feasible, else the pose found by the search (Stance::body_adjusted).
+  bool stance(const Feet& feet, const std::optional<BodyPose>& from, Stance& out, Failure& why,
+              bool thorough = true) {
+    std::optional<Leg> bad;
+    if (auto e = separation(feet, bad); !e.empty()) {
+      why = {bad, e};
+      return false;
+    }
+    const BodyPose paper = bodyPoseFromFootholds(feet, opt_.body);
+    struct {
+      BodyPose p;
+      Config c;
+      Eigen::Vector3d com;
+      bool valid = false;
+    } last;  // see support()
+    auto score = [&](const BodyPose& p, double floor) {  // see support()
+      const Config c = evaluate(feet, p);
+      double legs = c.leg_margin;
+      if (legs < floor) return legs;
+      if (from) legs = std::min(legs, evaluate(feet, interpolate(*from, p, 0.5)).leg_margin);
+      if (legs < floor) return legs;
+      last = {p, c, com(p, c.q), true};
+      return std::min(legs, kComWeight * hullMargin(last.com.head<2>(), feet));
+    };
+    BodyPose best = paper;
+    double best_s = score(paper, -kInf);
+    out.body_adjusted = best_s < 0.0;
+    if (out.body_adjusted) {
+      std::tie(best, best_s) = climb(best, best_s, score, kTargetScore);
+      if (best_s < 0.0 && thorough) {
+        auto [g, gs] = grid(paper, score);
+        std::tie(best, best_s) = climb(g, gs, score, kTargetScore);
+      }
+    }
+    out.feet = feet;
+    out.body = best;
+    if (last.valid && last.p.xyz == best.xyz && last.p.yaw == best.yaw &&
+        last.c.leg_margin >= 0.0) {
+      out.q = last.c.q;
+      out.com = last.com;
+    } else if (auto e = solve(feet, best, out.q, out.com, bad); !e.empty()) {
+      why = {bad, e};
+      return false;
+    }
+    if (!insideConvexHull(out.com.head<2>(), feet, 0.0)) {
+      why = {std::nullopt, "CoM outside the stance support polygon"};
+      return false;
+    }
+    if (from) {
+      if (auto e = transition(feet, *from, best, bad); !e.empty()) {
+        why = {bad, e + " (body shift after touch-down)"};
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// `swing` moves to `target` from stance `prev`: the support phase, then the new stance.
+  /// thorough = false skips the grid fallback (a cheap first pass).
+  bool step(const Stance& prev, Leg swing, const Eigen::Vector3d& target, Stance& next,
+            Failure& why, bool thorough) {
+    Feet after = prev.feet;
+    after[legIndex(swing)] = target;
+    std::optional<Leg> bad;
+    if (auto e = separation(after, bad); !e.empty()) {
+      why = {bad, e};
+      return false;
+    }
+    SupportPhase sp;
+    if (!support(prev.feet, after, swing, prev.body, prev.com, sp, why, thorough)) return false;
+    if (!stance(after, sp.body, next, why, thorough)) return false;
+    next.swing = swing;
+    next.support = sp;
+    return true;
+  }
+
+  /// Weight of the CoM margin against the legs' angular margins in the search (rad per m).
+  static constexpr double kComWeight = 4.0;
+  /// The search stops once every leg is 0.1 rad from its limits and the CoM 0.025 m beyond
+  /// the required margin.
+  static constexpr double kTargetScore = 0.05;
+
+ private:
+  const Model& model_;
+  const GaitOptions& opt_;
+  Data data_;
+  double ref_yaw_ = 0.0;
+  Eigen::Vector3d start_left_ = Eigen::Vector3d::Constant(kInf);
+  Eigen::Vector3d start_right_ = Eigen::Vector3d::Constant(kInf);
 };
 
 }  // namespace
 
 double triangleMargin(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                       const Eigen::Vector2d& c) {
-  return polygonMargin(p, {a, b, c});
+  return polygonMargin(p, std::array<Eigen::Vector2d, 3>{a, b, c});
 }
 
 bool insideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector3d, kNumLegs>& pts,
                       double tol) {
-  // The hull of four points is the union of the four triangles they form.
-  for (int skip = 0; skip < kNumLegs; ++skip) {
-    std::vector<Eigen::Vector2d> t;
-    for (int i = 0; i < kNumLegs; ++i) {
-      if (i != skip) t.push_back(pts[i].head<2>());
-    }
-    if (polygonMargin(p, t) >= -tol) return true;
-  }
-  return false;
+  return hullMargin(p, pts) >= -tol;
 }
+
+/// Hind-pair stagger (m, along the heading) beyond which a hind candidate is tried late.
+constexpr double kHindStagger = 0.35;
 
 GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
                      const GaitOptions& options) {
   if (plan.steps.empty()) throw std::invalid_argument("plan has no steps: expected >= 1, got 0");
   GaitResult res;
-  Evaluator ev{model, options, Data(model)};
+  PhaseBuilder pb(model, options);
   const int FL = legIndex(Leg::kFrontLeft), FR = legIndex(Leg::kFrontRight);
   const int RL = legIndex(Leg::kRearLeft), RR = legIndex(Leg::kRearRight);
-  auto fail = [&](int step, std::optional<Leg> leg, const std::string& why) {
-    res.status = GaitStatus::kUnreachable;
-    res.failed_plan_step = step;
-    res.failed_leg = leg;
-    res.message = "plan step " + std::to_string(step) +
-                  (leg ? ", " + std::string(legName(*leg)) : std::string()) + ": " + why;
-    return res;
-  };
 
-  // Initial stance: hind feet one hip spacing behind the front feet along the plan heading.
+  // The front steps of the plan (zero steps dropped) and, per side, the front footholds in order
+  // (index 0: the start); history_index = index of the step's foothold in its side's history.
+  struct FrontStep {
+    int plan_step;
+    int side;  // 0 left, 1 right
+    Eigen::Vector3d foothold;
+    int history_index;
+  };
   const PlanStep& s0 = plan.steps.front();
+  pb.setStartPair(s0.left, s0.right);
+  std::array<std::vector<Eigen::Vector3d>, 2> history = {{{s0.left}, {s0.right}}};
+  std::vector<FrontStep> fronts;
+  for (std::size_t i = 1; i < plan.steps.size(); ++i) {
+    const PlanStep& ps = plan.steps[i];
+    if (!ps.moved) continue;
+    const int side = *ps.moved == Side::kLeft ? 0 : 1;
+    const Eigen::Vector3d& f = side == 0 ? ps.left : ps.right;
+    if ((f - history[side].back()).norm() <= 1e-12) continue;  // a zero step
+    history[side].push_back(f);
+    fronts.push_back({static_cast<int>(i), side, f, static_cast<int>(history[side].size()) - 1});
+  }
+
+  // Initial hind feet: about one hip spacing (front hip_x.x - rear hip_x.x, from the model) behind
+  // the front feet along the plan's overall heading; a few spacings are tried (the first decision
+  // of the search).
   const Eigen::Vector2d mid0 = ((s0.left + s0.right) / 2).head<2>();
   const Eigen::Vector2d midN = ((plan.steps.back().left + plan.steps.back().right) / 2).head<2>();
   Eigen::Vector2d heading = midN - mid0;
   if (heading.norm() < 1e-6) heading = Eigen::Vector2d::UnitX();
   heading.normalize();
+  pb.setReferenceYaw(std::atan2(heading.y(), heading.x()));
   const double spacing = model.leg(Leg::kFrontLeft).hip_x_origin.x() -
                          model.leg(Leg::kRearLeft).hip_x_origin.x();
-  auto hindStart = [&](const Eigen::Vector3d& front, const std::string& stone_name, double f) {
-    Eigen::Vector2d p = front.head<2>() - f * spacing * heading;
-    double z = front.z();
-    const Stone* on = nullptr;
-    for (const Stone& s : terrain.stones) {
-      if (polygonMargin(p, s.polygon) >= 0.0) on = &s;
+  // Candidate footholds near an ideal point: on flat ground (no stones) the point itself at the
+  // front foot's height; else per stone the nearest point, the centroid and the vertices, the ten
+  // nearest first.
+  auto nearby = [&](const Eigen::Vector2d& ideal, double z_flat) {
+    std::vector<std::pair<double, Eigen::Vector3d>> c;
+    if (terrain.stones.empty()) c.push_back({0.0, Eigen::Vector3d(ideal.x(), ideal.y(), z_flat)});
+    for (const Stone& st : terrain.stones) {
+      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+      for (const auto& v : st.polygon) centroid += v / static_cast<double>(st.polygon.size());
+      std::vector<Eigen::Vector2d> pts = {closestInPolygon(ideal, st.polygon), centroid};
+      pts.insert(pts.end(), st.polygon.begin(), st.polygon.end());
+      for (const Eigen::Vector2d& p : pts) {
+        c.push_back({(p - ideal).norm(), Eigen::Vector3d(p.x(), p.y(), st.z)});
+      }
     }
-    if (on == nullptr) on = terrain.find(stone_name);
-    if (on != nullptr) {
-      p = closestInPolygon(p, on->polygon);
-      z = on->z;
-    }
-    return Eigen::Vector3d(p.x(), p.y(), z);
+    std::stable_sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (c.size() > 10) c.resize(10);
+    return c;
   };
-  Stance st;
-  std::optional<Leg> bad;
-  std::string err = "no initial hind footholds found";
-  for (double f : {1.0, 0.95, 1.05, 0.9, 1.1, 0.85, 0.8}) {
-    Feet feet;
-    feet[FL] = s0.left;
-    feet[FR] = s0.right;
-    feet[RL] = hindStart(s0.left, s0.left_stone, f);
-    feet[RR] = hindStart(s0.right, s0.right_stone, f);
-    bad.reset();
-    err = ev.stance(feet, st, bad);
-    if (err.empty()) break;
+  // Start pairs: every combination of the candidates for a few spacing factors that keeps the
+  // hind feet behind the front foot of their side, the left one left of the right one,
+  // min_foot_separation to every other foot, and a support triangle for either front foot's
+  // first swing that can hold the CoM margin (inradius >= com_margin + 1 cm); the least total
+  // distance to the ideal points first, at most 12.
+  const Eigen::Vector2d left_normal(-heading.y(), heading.x());
+  struct StartPair {
+    double cost;
+    Eigen::Vector3d rl, rr;
+  };
+  std::vector<StartPair> starts;
+  auto inradius = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+    const Eigen::Vector2d i = (la * a + lb * b + lc * c) / std::max(la + lb + lc, 1e-300);
+    return triangleMargin(i, a, b, c);
+  };
+  for (double f : {0.7, 0.85, 1.0, 0.55, 1.15}) {
+    const auto cl = nearby(s0.left.head<2>() - f * spacing * heading, s0.left.z());
+    const auto cr = nearby(s0.right.head<2>() - f * spacing * heading, s0.right.z());
+    for (const auto& [dl, pl] : cl) {
+      for (const auto& [dr, pr] : cr) {
+        auto far = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+          return (a - b).head<2>().norm() >= options.min_foot_separation;
+        };
+        const bool behind = (s0.left - pl).head<2>().dot(heading) > 0.0 &&
+                            (s0.right - pr).head<2>().dot(heading) > 0.0;
+        if (!behind || !far(pl, pr) || !far(pl, s0.left) || !far(pl, s0.right) ||
+            !far(pr, s0.left) || !far(pr, s0.right) || (pl - pr).head<2>().dot(left_normal) < 0.0) {
+          continue;
+        }
+        const double need = options.com_margin + 0.01;
+        if (inradius(s0.right.head<2>(), pl.head<2>(), pr.head<2>()) < need ||
+            inradius(s0.left.head<2>(), pl.head<2>(), pr.head<2>()) < need) {
+          continue;
+        }
+        const bool dup = std::any_of(starts.begin(), starts.end(), [&](const StartPair& q) {
+          return (q.rl - pl).norm() < 1e-9 && (q.rr - pr).norm() < 1e-9;
+        });
+        if (!dup) starts.push_back({dl + dr, pl, pr});
+      }
+    }
   }
-  if (!err.empty()) return fail(0, bad, "initial stance: " + err);
-  res.stances.push_back(st);
+  std::stable_sort(starts.begin(), starts.end(),
+                   [](const StartPair& a, const StartPair& b) { return a.cost < b.cost; });
+  if (starts.size() > 12) starts.resize(12);
 
-  // Front-foot foothold history per side; hind_at[side] = history index the hind foot is on.
-  std::array<std::vector<Eigen::Vector3d>, 2> history = {{{s0.left}, {s0.right}}};
-  std::array<int, 2> hind_at = {-1, -1};
-  for (std::size_t i = 1; i < plan.steps.size(); ++i) {
-    const PlanStep& ps = plan.steps[i];
-    if (!ps.moved) continue;  // a zero step
-    const int side = *ps.moved == Side::kLeft ? 0 : 1;
-    const Leg front = side == 0 ? Leg::kFrontLeft : Leg::kFrontRight;
-    const Leg hind = side == 0 ? Leg::kRearLeft : Leg::kRearRight;
-    const Feet before = res.stances.back().feet;
-    Feet after = before;
-    after[legIndex(front)] = side == 0 ? ps.left : ps.right;
-    Stance next;
-    bad.reset();
-    if (auto e = ev.stance(after, next, bad); !e.empty()) return fail(static_cast<int>(i), front, e);
-    SupportPhase sp;
-    if (auto e = ev.support(before, after, front, res.stances.back().body, sp, bad); !e.empty()) {
-      return fail(static_cast<int>(i), front, e);
+  // Per front step j, the index of each side's current front foothold in its history.
+  std::vector<std::array<int, 2>> current(fronts.size());
+  {
+    std::array<int, 2> cur = {0, 0};
+    for (std::size_t j = 0; j < fronts.size(); ++j) {
+      cur[static_cast<std::size_t>(fronts[j].side)] = fronts[j].history_index;
+      current[j] = cur;
     }
-    next.swing = front;
-    next.support = sp;
-    res.stances.push_back(next);
-    history[side].push_back(after[legIndex(front)]);
-    // Hind foot: the most advanced earlier front foothold that keeps everything feasible.
-    bool stepped = false;
-    const int newest = static_cast<int>(history[side].size()) - 2;  // exclude the current one
-    for (int c = newest; c > hind_at[side]; --c) {
-      Feet h = after;
-      h[legIndex(hind)] = history[side][static_cast<std::size_t>(c)];
+  }
+
+  // Depth-first search over the hind-foot decisions (the front steps are fixed by the plan).
+  // Decisions (levels): the initial hind pair; after front step j, the hind foot of the same side
+  // (the paper's step; "no step" is its last option) and then the other hind foot (a catch-up
+  // step; "no step" is its first option, so it steps only when backtracking needs it, e.g. after
+  // a run of front steps on one side that would strand that hind foot).
+  enum class Kind { kStart, kSameSide, kCatchUp };
+  struct Option {
+    int c;  // start pair index, or history index of the foothold, or -1: no step
+    bool thorough;
+  };
+  struct Level {
+    Kind kind;
+    int j;     // front step (-1 for the start)
+    int side;  // side of the hind foot decided (0 left, 1 right)
+    std::size_t stance_count;  // stances before this decision's stance
+    std::array<int, 2> hind_at;
+    std::vector<Option> options;
+    std::size_t next = 0;
+    std::vector<int> cheap_ok;  // candidates that succeeded in the cheap pass
+  };
+  std::array<int, 2> hind_at = {-1, -1};  // history index the hind foot stands on (-1: start)
+  std::vector<Level> levels;
+  int deepest = -2;
+  Failure deepest_why;
+  int deepest_step = 0;
+  std::vector<Stance> deepest_stances;
+  auto record = [&](int j, int plan_step, const Failure& why) {
+    if (j > deepest) {
+      deepest = j;
+      deepest_why = why;
+      deepest_step = plan_step;
+      deepest_stances = res.stances;
+    }
+  };
+
+  // Candidate footholds for the hind foot of `side` after front step j: earlier front footholds
+  // of that side ahead of the hind foot, vacated by the front foot and at least half the hip
+  // spacing behind it along the body's heading (a hind foot next to or ahead of its front foot
+  // shortens or twists the body), nearest first to (hip spacing - last front step / 2) behind, which centres the
+  // front-hind distance on the hip spacing over the next front step; candidates that leave the
+  // hind pair staggered by more than kHindStagger come after the others. Every candidate is tried
+  // cheaply, then (if it failed) with the search's grid fallback.
+  auto makeLevel = [&](Kind kind, int j, int side) {
+    Level L{kind, j, side, res.stances.size(), hind_at, {}, 0, {}};
+    const auto& h = history[static_cast<std::size_t>(side)];
+    const int cur = current[static_cast<std::size_t>(j)][static_cast<std::size_t>(side)];
+    const Stance& now = res.stances.back();
+    const Eigen::Vector2d u(std::cos(now.body.yaw), std::sin(now.body.yaw));
+    const Eigen::Vector3d& front = h[static_cast<std::size_t>(cur)];
+    const double len =
+        cur > 0 ? (front - h[static_cast<std::size_t>(cur - 1)]).head<2>().norm() : 0.0;
+    const double want = spacing - 0.5 * len;
+    auto behind = [&](int c) { return (front - h[static_cast<std::size_t>(c)]).head<2>().dot(u); };
+    const Eigen::Vector3d& other_hind =
+        now.feet[legIndex(side == 0 ? Leg::kRearRight : Leg::kRearLeft)];
+    auto stagger = [&](int c) {
+      return std::max(0.0, std::abs((h[static_cast<std::size_t>(c)] - other_hind).head<2>().dot(u)) -
+                               kHindStagger);
+    };
+    std::vector<int> cand;
+    for (int c = cur - 1; c > hind_at[static_cast<std::size_t>(side)]; --c) {
+      if (behind(c) >= 0.5 * spacing) cand.push_back(c);
+    }
+    std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) {
+      const double sa = stagger(a), sb = stagger(b);
+      if (std::abs(sa - sb) > 1e-9) return sa < sb;
+      return std::abs(behind(a) - want) < std::abs(behind(b) - want) - 1e-9;
+    });
+
+    // A catch-up step comes first only if this hind foot lags more than the hip spacing behind
+    // its front foot; otherwise "no step" is its first option.
+    const Eigen::Vector3d& hind_now = now.feet[legIndex(side == 0 ? Leg::kRearLeft : Leg::kRearRight)];
+    const bool lagging = (front - hind_now).head<2>().dot(u) > spacing;
+    const bool step_first = kind == Kind::kSameSide || lagging;
+    if (!step_first) L.options.push_back({-1, false});
+    for (int c : cand) L.options.push_back({c, false});
+    for (int c : cand) L.options.push_back({c, true});
+    if (step_first) L.options.push_back({-1, false});
+    return L;
+  };
+
+  // Tries the level's remaining options; true when one produced its stance (or "no step").
+  auto advance = [&](Level& L) {
+    res.stances.resize(L.stance_count);
+    hind_at = L.hind_at;
+    while (L.next < L.options.size()) {
+      const Option opt = L.options[L.next++];
+      if (L.kind == Kind::kStart) {
+        Feet feet;
+        feet[FL] = s0.left;
+        feet[FR] = s0.right;
+        feet[RL] = starts[static_cast<std::size_t>(opt.c)].rl;
+        feet[RR] = starts[static_cast<std::size_t>(opt.c)].rr;
+        Stance st;
+        Failure why;
+        if (pb.stance(feet, std::nullopt, st, why)) {
+          res.stances.push_back(st);
+          return true;
+        }
+        why.reason = "initial stance: " + why.reason;
+        record(-1, 0, why);
+        continue;
+      }
+      if (opt.c < 0) return true;  // no step
+      if (opt.thorough &&
+          std::find(L.cheap_ok.begin(), L.cheap_ok.end(), opt.c) != L.cheap_ok.end()) {
+        continue;  // already explored from its cheap success
+      }
+      const Leg hind = L.side == 0 ? Leg::kRearLeft : Leg::kRearRight;
       Stance hs;
-      std::optional<Leg> hb;
-      if (!ev.stance(h, hs, hb).empty()) continue;
-      SupportPhase hsp;
-      if (!ev.support(after, h, hind, next.body, hsp, hb).empty()) continue;
-      hs.swing = hind;
-      hs.support = hsp;
-      res.stances.push_back(hs);
-      hind_at[side] = c;
-      stepped = true;
-      break;
+      Failure why;
+      if (pb.step(res.stances.back(), hind,
+                  history[static_cast<std::size_t>(L.side)][static_cast<std::size_t>(opt.c)], hs,
+                  why, opt.thorough)) {
+        if (!opt.thorough) L.cheap_ok.push_back(opt.c);
+        res.stances.push_back(hs);
+        hind_at[static_cast<std::size_t>(L.side)] = opt.c;
+        return true;
+      }
     }
-    if (!stepped) ++res.hind_steps_skipped;
+    return false;
+  };
+  // After front step j: the same-side hind decision, then the catch-up decision (both always
+  // succeed: "no step" is among their options).
+  auto pushCatchUp = [&](int j) {
+    levels.push_back(makeLevel(Kind::kCatchUp, j, 1 - fronts[static_cast<std::size_t>(j)].side));
+    advance(levels.back());
+  };
+
+  Level init{Kind::kStart, -1, -1, 0, hind_at, {}, 0, {}};
+  for (std::size_t k = 0; k < starts.size(); ++k) init.options.push_back({static_cast<int>(k), false});
+  levels.push_back(init);
+  if (starts.empty()) {
+    record(-1, 0, {Leg::kRearLeft, "initial stance: no hind footholds behind the front feet that "
+                                   "keep min_foot_separation"});
+  }
+  bool ok = advance(levels.back());
+  if (!ok) levels.clear();
+  std::size_t j = 0;
+  int backtracks = 0;
+  while (ok && j < fronts.size()) {
+    const FrontStep& fs = fronts[j];
+    const Leg front = fs.side == 0 ? Leg::kFrontLeft : Leg::kFrontRight;
+    Stance next;
+    Failure why;
+    const bool stepped = pb.step(res.stances.back(), front, fs.foothold, next, why, false) ||
+                         pb.step(res.stances.back(), front, fs.foothold, next, why, true);
+    if (stepped) {
+      res.stances.push_back(next);
+      levels.push_back(makeLevel(Kind::kSameSide, static_cast<int>(j), fs.side));
+      advance(levels.back());
+      pushCatchUp(static_cast<int>(j));
+      ++j;
+      continue;
+    }
+    record(static_cast<int>(j), fs.plan_step, Failure{front, why.reason});
+    // Backtrack to the latest decision with an untried option.
+    ok = false;
+    while (!levels.empty() && backtracks < options.max_backtracks) {
+      ++backtracks;
+      Level& L = levels.back();
+      if (advance(L)) {
+        const int lj = L.j;
+        if (L.kind == Kind::kSameSide) pushCatchUp(lj);
+        j = static_cast<std::size_t>(lj + 1);
+        ok = true;
+        break;
+      }
+      levels.pop_back();
+    }
+  }
+  res.backtracks = backtracks;
+  if (!ok) {
+    res.status = GaitStatus::kUnreachable;
+    res.stances = std::move(deepest_stances);
+    res.failed_plan_step = deepest_step;
+    res.failed_leg = deepest_why.leg;
+    res.message = "plan step " + std::to_string(deepest_step) +
+                  (deepest_why.leg ? ", " + std::string(legName(*deepest_why.leg)) : std::string()) +
+                  ": " + deepest_why.reason;
+    return res;
+  }
+  res.hind_steps_skipped = 0;
+  res.catch_up_steps = 0;
+  for (const Level& L : levels) {
+    const int chosen = L.options[L.next - 1].c;
+    if (L.kind == Kind::kSameSide && chosen < 0) ++res.hind_steps_skipped;
+    if (L.kind == Kind::kCatchUp && chosen >= 0) ++res.catch_up_steps;
   }
   res.status = GaitStatus::kSuccess;
   return res;

@@ -177,13 +177,15 @@ std::string gaitToJson(const Model& model, const GaitResult& gait) {
     st["body"] = pose(s.body);
     st["q"] = vec(s.q);
     st["com"] = vec(s.com);
+    st["body_adjusted"] = s.body_adjusted;
     if (s.support) {
       st["support"] = {{"body", pose(s.support->body)},
                        {"q_liftoff", vec(s.support->q_liftoff)},
                        {"q_touchdown", vec(s.support->q_touchdown)},
                        {"com_liftoff", vec(s.support->com_liftoff)},
                        {"com_touchdown", vec(s.support->com_touchdown)},
-                       {"margin", s.support->margin}};
+                       {"margin", s.support->margin},
+                       {"leg_margin", s.support->leg_margin}};
     } else {
       st["support"] = nullptr;
     }
@@ -191,6 +193,8 @@ std::string gaitToJson(const Model& model, const GaitResult& gait) {
   }
   out["stances"] = stances;
   out["hind_steps_skipped"] = gait.hind_steps_skipped;
+  out["backtracks"] = gait.backtracks;
+  out["catch_up_steps"] = gait.catch_up_steps;
   if (!gait.is_success()) {
     out["error"] = {{"plan_step", gait.failed_plan_step},
                     {"foot", gait.failed_leg ? json(std::string(legName(*gait.failed_leg)))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace spot_kinematics {
@@ -9,7 +10,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// (-pi, pi]; the arguments are sums of two angles, so the reduction is rarely needed.
 double wrap(double a) {
+  if (a > -kPi && a <= kPi) return a;
   a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
   return a <= -kPi ? a + 2.0 * kPi : a;
 }
@@ -62,7 +65,7 @@ LegIkResult legInverseKinematics(const Model& model, Leg leg, const Eigen::Vecto
   const LegGeometry& g = model.leg(leg);
   // 1. hip_x: bring the target into the leg plane y_hip = L1.
   const Eigen::Vector3d p = foot_in_body - g.hip_x_origin;
-  const double l1 = g.hip_y_origin.y() + g.knee_origin.y() + g.foot_offset.y();
+  const double l1 = g.l1;
   const double r = std::hypot(p.y(), p.z());
   if (r < std::abs(l1) || r == 0.0) {
     res.status = IkStatus::kInsideHipOffset;
@@ -76,8 +79,8 @@ LegIkResult legInverseKinematics(const Model& model, Leg leg, const Eigen::Vecto
   const double sz = hz - g.hip_y_origin.z();
   const double kx = g.knee_origin.x(), kz = g.knee_origin.z();
   const double fx = g.foot_offset.x(), fz = g.foot_offset.z();
-  const double lk2 = kx * kx + kz * kz, lf2 = fx * fx + fz * fz;
-  double d = (sx * sx + sz * sz - lk2 - lf2) / (2.0 * std::sqrt(lk2 * lf2));
+  const double lk2 = g.l2 * g.l2, lf2 = g.l3 * g.l3;
+  double d = (sx * sx + sz * sz - lk2 - lf2) / (2.0 * g.l2 * g.l3);
   constexpr double kSlack = 1e-12;  // round-off at the exact workspace boundary
   if (d > 1.0 + kSlack) {
     res.status = IkStatus::kTooFar;
@@ -88,7 +91,7 @@ LegIkResult legInverseKinematics(const Model& model, Leg leg, const Eigen::Vecto
     return res;
   }
   d = std::clamp(d, -1.0, 1.0);
-  const double offset = sagittalAngle(kx, kz) - sagittalAngle(fx, fz);  // -delta for Spot
+  const double offset = g.knee_angle_offset;  // -delta for Spot
   const double bend = std::acos(d);
   const double q3 = wrap(branch == KneeBranch::kBackward ? offset - bend : offset + bend);
   // 3. hip_y: angle of the target minus angle of the two-link vector at q3.
@@ -110,6 +113,50 @@ LegIkResult legInverseKinematics(const Model& model, Leg leg, const Eigen::Vecto
   }
   res.status = IkStatus::kSuccess;
   return res;
+}
+
+double legWorkspaceMargin(const Model& model, Leg leg, const Eigen::Vector3d& foot_in_body,
+                          KneeBranch branch, Eigen::Vector3d* q_out) {
+  if (!foot_in_body.allFinite()) {
+    if (q_out != nullptr) q_out->setZero();
+    return -std::numeric_limits<double>::infinity();
+  }
+  const LegGeometry& g = model.leg(leg);
+  const Eigen::Vector3d p = foot_in_body - g.hip_x_origin;
+  const double l1 = g.l1;
+  const double r = std::hypot(p.y(), p.z());
+  // Inside the hip_x offset cylinder: the relative depth, and the tangent solution (acos(+-1)).
+  const double hip_excess = r > 0.0 ? std::max(0.0, (std::abs(l1) - r) / std::abs(l1)) : 1.0;
+  const double ratio = r > 0.0 ? std::clamp(l1 / r, -1.0, 1.0) : 1.0;
+  const double q1 = wrap(std::atan2(p.z(), p.y()) + std::acos(ratio));
+  const double hz = -std::sin(q1) * p.y() + std::cos(q1) * p.z();
+  const double sx = p.x() - g.hip_y_origin.x();
+  const double sz = hz - g.hip_y_origin.z();
+  const double kx = g.knee_origin.x(), kz = g.knee_origin.z();
+  const double fx = g.foot_offset.x(), fz = g.foot_offset.z();
+  const double lk2 = g.l2 * g.l2, lf2 = g.l3 * g.l3;
+  const double d = (sx * sx + sz * sz - lk2 - lf2) / (2.0 * g.l2 * g.l3);
+  const double reach_excess = std::max(0.0, std::abs(d) - 1.0);
+  const double offset = g.knee_angle_offset;
+  const double bend = std::acos(std::clamp(d, -1.0, 1.0));
+  const double q3 = wrap(branch == KneeBranch::kBackward ? offset - bend : offset + bend);
+  const double c3 = std::cos(q3), s3 = std::sin(q3);
+  const double wx = kx + c3 * fx + s3 * fz;
+  const double wz = kz - s3 * fx + c3 * fz;
+  const double q2 = wrap(sagittalAngle(sx, sz) - sagittalAngle(wx, wz));
+  const Eigen::Vector3d q(q1, q2, q3);
+  if (q_out != nullptr) *q_out = q;
+  const int base = 3 * legIndex(leg);
+  double margin = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    margin = std::min({margin, q(k) - model.q_lower(base + k), model.q_upper(base + k) - q(k)});
+  }
+  // Outside the geometric workspace the angles are those of the nearest boundary solution;
+  // subtracting the excess keeps the margin negative there even if those angles are in limits.
+  if (hip_excess > 0.0 || reach_excess > 0.0) {
+    margin = std::min(margin, 0.0) - hip_excess - reach_excess;
+  }
+  return margin;
 }
 
 std::string IkResult::message(const Model& model) const {

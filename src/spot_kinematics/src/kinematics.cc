@@ -1,5 +1,6 @@
 #include "spot_kinematics/kinematics.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,21 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d s;
   s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
   return s;
+}
+
+/// Rotation by `angle` about the unit axis `a`; the coordinate axes (all of Spot's joints) skip
+/// the general Rodrigues formula.
+inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Eigen::Matrix3d r;
+  if (a.y() == 0.0 && a.z() == 0.0 && a.x() == 1.0) {
+    r << 1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c;
+  } else if (a.x() == 0.0 && a.z() == 0.0 && a.y() == 1.0) {
+    r << c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c;
+  } else {
+    r = Eigen::AngleAxisd(angle, a).toRotationMatrix();
+  }
+  return r;
 }
 
 }  // namespace
@@ -44,7 +60,7 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Isometry3d& 
     Eigen::Isometry3d& pose = data.body_pose[i];
     pose.translation() = parent * b.placement.translation();
     const Eigen::Matrix3d joint_frame = parent.linear() * b.placement.linear();
-    pose.linear() = joint_frame * Eigen::AngleAxisd(q(b.q_index), b.axis).toRotationMatrix();
+    pose.linear() = joint_frame * axisRotation(b.axis, q(b.q_index));
     data.axis_world[i] = joint_frame * b.axis;
     data.com_world[i] = pose * b.com;
   }

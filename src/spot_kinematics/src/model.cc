@@ -211,6 +211,14 @@ Model parseModel(const std::string& urdf_xml) {
       throw UrdfError("joint '" + fj + "' origin must have rpy = 0");
     }
     geom.foot_offset = toEigen(foot_joint->parent_to_joint_origin_transform.position);
+    geom.l1 = geom.hip_y_origin.y() + geom.knee_origin.y() + geom.foot_offset.y();
+    geom.l2 = std::hypot(geom.knee_origin.x(), geom.knee_origin.z());
+    geom.l3 = std::hypot(geom.foot_offset.x(), geom.foot_offset.z());
+    if (!(geom.l2 > 0.0) || !(geom.l3 > 0.0)) {
+      throw UrdfError("leg '" + prefix + "': knee origin and foot offset need sagittal length");
+    }
+    geom.knee_angle_offset = std::atan2(geom.knee_origin.x(), geom.knee_origin.z()) -
+                             std::atan2(geom.foot_offset.x(), geom.foot_offset.z());
     auto foot = urdf->getLink(fl);
     if (!foot) throw UrdfError("URDF is missing link '" + fl + "'");
     if (foot->inertial && foot->inertial->mass != 0.0) {

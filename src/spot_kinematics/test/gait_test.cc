@@ -1,4 +1,8 @@
+#include <cctype>
+#include <cstdio>
+#include <iterator>
 #include <cstdlib>
+#include <fstream>
 #include <regex>
 
 #include <gtest/gtest.h>
@@ -7,6 +11,7 @@
 #include "spot_kinematics/data.h"
 #include "spot_kinematics/gait.h"
 #include "spot_kinematics/kinematics.h"
+#include "gait_checks.h"
 #include "test_util.h"
 
 namespace spot_kinematics {
@@ -121,6 +126,116 @@ TEST_F(GaitFromPlan, StancesAreIkFeasibleAndStaticallyStable) {
   }
 }
 
+TEST_F(GaitFromPlan, PassesEveryGaitCheck) {
+  EXPECT_TRUE(test::validGait(spotModel(), plan_, terrain_, gait_));
+}
+
+// Plans written by footstep_plan (test/data, regenerate with the commands in README.md).
+struct PlannerCase {
+  const char* terrain;
+  const char* plan;
+};
+
+void PrintTo(const PlannerCase& c, std::ostream* os) { *os << c.terrain << " + " << c.plan; }
+
+class GaitFromPlanner : public ::testing::TestWithParam<PlannerCase> {};
+
+TEST_P(GaitFromPlanner, BuildsAValidGait) {
+  const Terrain t = loadTerrain(kData + "/" + GetParam().terrain);
+  const PairPlan p = loadPlan(kData + "/" + GetParam().plan, &t);
+  const GaitResult g = buildGait(spotModel(), p, t);
+  ASSERT_TRUE(g.is_success()) << g.message;
+  EXPECT_TRUE(test::validGait(spotModel(), p, t, g));
+  // The hind feet keep up: at most a third of the front steps go without a hind step.
+  EXPECT_LE(3 * g.hind_steps_skipped, static_cast<int>(p.steps.size()) - 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Planner, GaitFromPlanner,
+    ::testing::Values(
+        // The pipeline's options (README.md): --step 0.4 --sprawl-x 0.3 --sprawl-y 0.4
+        // --lr-margin 0.3 --heading +x, on the built-in default terrain and a jittered grid.
+        PlannerCase{"default_terrain.json", "default_plan_recommended.json"},
+        PlannerCase{"grid_terrain.json", "grid_plan_recommended.json"},
+        // The second reproduction (planner defaults + --lr-margin 0.2 --heading +x): it
+        // used to fail at plan step 5 with "front_right: target out of reach".
+        PlannerCase{"default_terrain.json", "default_plan_lr_margin_0.2.json"}),
+    [](const ::testing::TestParamInfo<PlannerCase>& param_info) {
+      std::string name = param_info.param.plan;
+      name = name.substr(0, name.find(".json"));
+      for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return name;
+    });
+
+// The first reproduction: the planner's defaults allow the front feet to meet and cross
+// (no left-right margin), which no crawl can walk; the gait reports it instead of building one.
+TEST(Gait, PlannerDefaultsWithoutLrMarginAreReported) {
+  const Terrain t = loadTerrain(kData + "/default_terrain.json");
+  const GaitResult g =
+      buildGait(spotModel(), loadPlan(kData + "/default_plan_planner_defaults.json", &t), t);
+  ASSERT_FALSE(g.is_success());
+  EXPECT_EQ(g.failed_plan_step, 2);
+  EXPECT_TRUE(std::regex_search(g.message, std::regex("front_left and front_right footholds closer than")))
+      << g.message;
+  EXPECT_FALSE(g.stances.empty());  // the partial gait up to the failure
+}
+
+// The checker itself: each corruption of a valid gait must be caught.
+TEST(GaitChecks, DetectCorruptedGaits) {
+  const Terrain t = loadTerrain(kData + "/default_terrain.json");
+  const PairPlan p = loadPlan(kData + "/default_plan_recommended.json", &t);
+  const GaitResult good = buildGait(spotModel(), p, t);
+  ASSERT_TRUE(test::validGait(spotModel(), p, t, good));
+  std::size_t hind = 0, front = 0;
+  for (std::size_t k = 1; k < good.stances.size(); ++k) {
+    if (!isFrontLeg(*good.stances[k].swing) && hind == 0) hind = k;
+    if (isFrontLeg(*good.stances[k].swing) && front == 0) front = k;
+  }
+  ASSERT_GT(hind, 0u);
+  ASSERT_GT(front, 0u);
+  auto expectCaught = [&](const char* what, auto corrupt) {
+    GaitResult g = good;
+    corrupt(g);
+    EXPECT_FALSE(test::validGait(spotModel(), p, t, g)) << what;
+  };
+  expectCaught("hind foot off the front footholds", [&](GaitResult& g) {
+    const int l = legIndex(*g.stances[hind].swing);
+    for (std::size_t k = hind; k < g.stances.size() && g.stances[k].feet[l] == good.stances[hind].feet[l]; ++k) {
+      g.stances[k].feet[l].x() += 0.05;
+    }
+  });
+  expectCaught("two feet move", [&](GaitResult& g) { g.stances[front].feet[2].x() += 0.01; });
+  expectCaught("wrong joint angle", [&](GaitResult& g) { g.stances[front].q(4) += 0.01; });
+  expectCaught("support pose off", [&](GaitResult& g) { g.stances[front].support->body.xyz.x() += 0.3; });
+  expectCaught("CoM margin", [&](GaitResult& g) {
+    // Keep the IK consistent at a shifted support pose so only the CoM condition can fail.
+    SupportPhase& sp = *g.stances[front].support;
+    sp.body.xyz.head<2>() = good.stances[front - 1].body.xyz.head<2>();
+    std::array<Eigen::Vector3d, 4> t0, t1;
+    for (int l = 0; l < 4; ++l) {
+      t0[l] = footTargetFromContact(spotModel(), good.stances[front - 1].feet[l]);
+      t1[l] = footTargetFromContact(spotModel(), good.stances[front].feet[l]);
+    }
+    const IkResult a = inverseKinematics(spotModel(), sp.body.transform(), t0);
+    const IkResult b = inverseKinematics(spotModel(), sp.body.transform(), t1);
+    ASSERT_TRUE(a.is_success() && b.is_success());
+    sp.q_liftoff = a.q;
+    sp.q_touchdown = b.q;
+  });
+  expectCaught("a plan step missing", [&](GaitResult& g) { g.stances.resize(front); });
+  expectCaught("body not the paper's", [&](GaitResult& g) {
+    for (Stance& s : g.stances) {
+      if (!s.body_adjusted) {
+        s.body.yaw += 1e-6;
+        break;
+      }
+    }
+  });
+  expectCaught("failed status", [&](GaitResult& g) { g.status = GaitStatus::kUnreachable; });
+}
+
 TEST(Gait, UnreachableStepIsReported) {
   const Terrain t = loadTerrain(kData + "/terrain.json");
   const GaitResult g = buildGait(spotModel(), loadPlan(kData + "/plan_unreachable.json", &t), t);
@@ -129,6 +244,38 @@ TEST(Gait, UnreachableStepIsReported) {
   ASSERT_TRUE(g.failed_leg.has_value());
   EXPECT_EQ(*g.failed_leg, Leg::kFrontLeft);
   EXPECT_TRUE(std::regex_search(g.message, std::regex("front_left.*out of reach"))) << g.message;
+  EXPECT_GE(g.stances.size(), 2u);  // the partial gait: the start and the first step at least
+  const std::string json = gaitToJson(spotModel(), g);
+  EXPECT_NE(json.find("\"error\""), std::string::npos);
+  EXPECT_NE(json.find("\"unreachable\""), std::string::npos);
+}
+
+TEST(Gait, SvgShowsEveryStance) {
+  const Terrain t = loadTerrain(kData + "/default_terrain.json");
+  const PairPlan p = loadPlan(kData + "/default_plan_recommended.json", &t);
+  const GaitResult g = buildGait(spotModel(), p, t);
+  ASSERT_TRUE(g.is_success()) << g.message;
+  const std::string svg = gaitToSvg(spotModel(), g, t);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto pos = svg.find(what); pos != std::string::npos; pos = svg.find(what, pos + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(svg.rfind("<svg xmlns", 0), 0u);
+  EXPECT_EQ(count("<svg"), g.stances.size() + 2);  // document + overview + one per stance
+  EXPECT_EQ(count("<svg"), count("</svg>"));
+  EXPECT_EQ(count("fill=\"#fff2a8\""), g.stances.size() - 1);  // a support triangle per swing
+  // Every stance is labelled with its index and swing foot.
+  const std::regex label(">[0-9]+: (front|rear)_(left|right)");
+  EXPECT_EQ(static_cast<std::size_t>(std::distance(
+                std::sregex_iterator(svg.begin(), svg.end(), label), std::sregex_iterator())),
+            g.stances.size() - 1);
+  // A failed gait still draws, with the reason in the title (escaped: "<" and ">").
+  const Terrain t0 = loadTerrain(kData + "/terrain.json");
+  const GaitResult bad =
+      buildGait(spotModel(), loadPlan(kData + "/plan_unreachable.json", &t0), t0);
+  const std::string bad_svg = gaitToSvg(spotModel(), bad, t0);
+  EXPECT_NE(bad_svg.find("FAILED: plan step 2"), std::string::npos);
 }
 
 TEST(Gait, MalformedPlanAndTerrain) {
@@ -167,6 +314,18 @@ TEST(Gait, CliExitCodes) {
   EXPECT_EQ(run("plan.json"), 0);
   EXPECT_EQ(run("plan_unreachable.json"), 3);
   EXPECT_EQ(run("plan_malformed.json"), 2);
+  // --svg is written on success and on failure.
+  const std::string svg = ::testing::TempDir() + "/spot_gait_test.svg";
+  for (const char* plan : {"plan.json", "plan_unreachable.json"}) {
+    std::remove(svg.c_str());
+    const std::string cmd = exe + " --plan " + kData + "/" + plan + " --terrain " + kData +
+                            "/terrain.json --out " + out + " --svg " + svg + " > /dev/null 2>&1";
+    (void)std::system(cmd.c_str());
+    std::ifstream in(svg);
+    std::string first;
+    std::getline(in, first);
+    EXPECT_EQ(first.rfind("<svg", 0), 0u) << plan;
+  }
 }
 
 }  // namespace

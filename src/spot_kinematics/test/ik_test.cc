@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -113,6 +114,54 @@ TEST(LegIk, UnreachableTargetsGiveErrorValues) {
   EXPECT_EQ(f.status, IkStatus::kJointLimit);
   EXPECT_EQ(f.joint, 2);
   EXPECT_TRUE(f.upper);
+}
+
+// legWorkspaceMargin >= 0 exactly when the IK (limit_tol 0) succeeds, with the same angles; it
+// decreases continuously outside. Targets: uniform in a 1.6 m cube around each hip, which covers
+// the in-limit workspace, the joint-limit band, the folded core and the far outside.
+TEST(LegIk, WorkspaceMarginAgreesWithIk) {
+  const Model& m = spotModel();
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-0.8, 0.8);
+  for (Leg leg : kAllLegs) {
+    int inside = 0, outside = 0;
+    for (int i = 0; i < kSamplesPerLeg; ++i) {
+      const Eigen::Vector3d p = m.leg(leg).hip_x_origin + Eigen::Vector3d(u(rng), u(rng), u(rng));
+      Eigen::Vector3d q;
+      const double margin = legWorkspaceMargin(m, leg, p, KneeBranch::kBackward, &q);
+      ASSERT_TRUE(std::isfinite(margin) && q.allFinite());
+      const LegIkResult r = legInverseKinematics(m, leg, p, KneeBranch::kBackward, 0.0);
+      if (std::abs(margin) < 1e-9) continue;  // round-off at the boundary
+      ASSERT_EQ(margin > 0.0, r.is_success()) << legName(leg) << " p = " << p.transpose()
+                                              << " margin " << margin << " " << r.message(m, leg);
+      if (r.is_success()) {
+        ++inside;
+        EXPECT_LT((q - r.q).cwiseAbs().maxCoeff(), 1e-12);
+        // The margin is the distance of the nearest joint to its limit.
+        double slack = 1e9;
+        for (int k = 0; k < 3; ++k) {
+          slack = std::min({slack, r.q(k) - m.q_lower(3 * legIndex(leg) + k),
+                            m.q_upper(3 * legIndex(leg) + k) - r.q(k)});
+        }
+        EXPECT_NEAR(margin, slack, 1e-12);
+      } else {
+        ++outside;
+      }
+    }
+    EXPECT_GT(inside, kSamplesPerLeg / 50) << legName(leg);
+    EXPECT_GT(outside, kSamplesPerLeg / 2) << legName(leg);
+  }
+  // Beyond the stretched leg the margin keeps falling with the distance (a search can climb it).
+  const Leg leg = Leg::kFrontLeft;
+  const Eigen::Vector3d down = m.leg(leg).hip_x_origin + Eigen::Vector3d(0.0, 0.111, 0.0);
+  double last = legWorkspaceMargin(m, leg, down + Eigen::Vector3d(0, 0, -0.5));
+  for (double depth = 0.7; depth < 1.5; depth += 0.1) {
+    const double now = legWorkspaceMargin(m, leg, down + Eigen::Vector3d(0, 0, -depth));
+    EXPECT_LT(now, last) << depth;
+    last = now;
+  }
+  EXPECT_EQ(legWorkspaceMargin(m, leg, Eigen::Vector3d(NAN, 0, 0)),
+            -std::numeric_limits<double>::infinity());
 }
 
 TEST(LegIk, KneeOffsetAndFootRadiusCorrection) {

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -57,6 +58,16 @@ TEST(Model, LoadsSpotFromUrdf) {
   EXPECT_NEAR(m.q_upper(m.jointIndex("rear_left_knee")), -0.267153, 1e-15);
   EXPECT_NEAR(m.effort_limit(2), 115.0, 1e-15);
   EXPECT_NEAR(m.velocity_limit(0), 17.647, 1e-15);
+  // The IK constants derived at load (SPOT_NOTES sec. 6).
+  for (Leg leg : kAllLegs) {
+    const LegGeometry& g = m.leg(leg);
+    EXPECT_NEAR(std::abs(g.l1), 0.110945, 1e-15);
+    EXPECT_EQ(g.l1 > 0.0, isLeftLeg(leg));
+    EXPECT_NEAR(g.l2, std::hypot(0.025, 0.3205), 1e-15);
+    EXPECT_NEAR(g.l3, 0.3365, 1e-15);
+    EXPECT_NEAR(g.knee_angle_offset, -std::atan2(0.025, 0.3205), 1e-15);
+    EXPECT_NEAR(g.knee_angle_offset, -0.0779, 1e-4);
+  }
 }
 
 TEST(Model, LegNames) {
@@ -88,6 +99,12 @@ TEST(Model, BadInertia) {
   // Not positive definite.
   expectUrdfError(mutated("ixx=\"0.13143999874591827\"", "ixx=\"-0.1\""),
                   "body.*bad inertia.*positive definite");
+}
+
+TEST(Model, DegenerateLegLength) {
+  // A knee origin on the hip_y axis leaves the IK without an upper-leg length.
+  expectUrdfError(mutated("<origin xyz=\"0.025 0 -0.3205\"", "<origin xyz=\"0 0 0\""),
+                  "front_left.*sagittal length");
 }
 
 TEST(Model, WrongAxisAndMissingFoot) {

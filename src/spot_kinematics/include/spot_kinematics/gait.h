@@ -4,13 +4,28 @@
 /// front-foot footholds), with IK-feasible stances and a statically stable swing phase.
 ///
 /// Conventions: "feet" are ground CONTACT points (stone surface); the IK targets the foot
-/// sphere centre model.foot_radius above them. Stance k's body pose follows the paper
-/// (bodyPoseFromFootholds: mean of the feet, 0.45 m up, yaw from the feet). Because the mean of
-/// four feet lies on (or beyond) the diagonal of every support triangle, a crawl needs a body
-/// shift while a foot swings: each stance k >= 1 carries the `support` phase that led into it, a
-/// body pose (shifted in x-y only) at which the three stance feet keep the CoM inside their
-/// triangle by at least GaitOptions::com_margin, both at lift-off and at touch-down of the swing
-/// foot, with every leg IK-feasible.
+/// sphere centre model.foot_radius above them.
+///
+/// Motion between stance k-1 and stance k (k >= 1), all with roll = pitch = 0:
+///  1. the body shifts (four feet planted) from stance k-1's pose to the `support` pose;
+///  2. the swing foot lifts off, moves and touches down, the body held at the support pose, at
+///     which the CoM is >= GaitOptions::com_margin inside the three stance feet's triangle at
+///     lift-off and at touch-down, every leg in reach and inside its joint limits;
+///  3. the body shifts (four feet planted) to stance k's pose.
+/// The body shifts are checked at 1/4, 1/2, 3/4 of the straight-line interpolation (IK; the CoM
+/// inside the four feet's hull at 1/2). Stance k's pose is the paper's (bodyPoseFromFootholds: mean of
+/// the feet, 0.45 m up, yaw from the feet) whenever that is feasible (IK, CoM in the hull, shift
+/// from the support pose); otherwise (Stance::body_adjusted) the x, y, yaw found by the search
+/// below, z unchanged. The paper's pose alone cannot carry a crawl: the mean of four feet lies on
+/// the diagonal of every support triangle, and with 0.4 m front steps the swing foot is out of
+/// reach from a support pose that is merely shifted toward the triangle.
+///
+/// Support poses are searched, not fixed: x, y, yaw and z (0.45 m above the mean foothold
+/// height of the phase, lowered by up to GaitOptions::max_crouch when a far foot needs it)
+/// maximise min(leg workspace margins (legWorkspaceMargin, at lift-off, touch-down and halfway
+/// through the shift), 4 rad/m x (CoM triangle margin - com_margin)) by a compass search from two
+/// CoM-based starts, with a grid fallback, and stop at 0.05. Hind footholds are chosen by a
+/// depth-first search with backtracking over the plan (see buildGait()).
 
 #include <array>
 #include <optional>
@@ -69,8 +84,16 @@ struct Terrain {
 struct GaitOptions {
   BodyPoseOptions body;            ///< stance body height (default 0.45 m, paper)
   double com_margin = 0.02;        ///< m, CoM distance inside the support triangle when swinging
-  double min_foot_separation = 0.2;  ///< m, no two footholds closer than this in x-y
-  int max_shift_iterations = 12;   ///< body-shift iterations per support phase
+  /// m, no two footholds closer than this in x-y: two foot spheres (2 x 0.036 m) plus ~5 cm for
+  /// the swing foot to pass (terrain_gen grids start with the front feet 0.15 m apart).
+  double min_foot_separation = 0.12;
+  int max_shift_iterations = 30;   ///< compass-search polls per body-pose search
+  /// m: a support pose may lower the body by up to this much below body.height to reach a far
+  /// foot (stances keep the paper's height). 0 disables crouching.
+  double max_crouch = 0.07;
+  /// Revisits of earlier hind-foot choices (and of the initial hind spacing) allowed before the
+  /// gait is declared unbuildable.
+  int max_backtracks = 128;
 };
 
 /// The body pose held while a foot swings into a stance.
@@ -81,6 +104,7 @@ struct SupportPhase {
   Eigen::Vector3d com_liftoff = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_touchdown = Eigen::Vector3d::Zero();
   double margin = 0.0;  ///< min signed distance of both CoMs inside the triangle (m)
+  double leg_margin = 0.0;  ///< min legWorkspaceMargin of all legs at lift-off / touch-down (rad)
 };
 
 struct Stance {
@@ -90,6 +114,9 @@ struct Stance {
   Vector12d q = Vector12d::Zero();
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   std::optional<SupportPhase> support;  ///< set iff swing is set
+  /// false: body is bodyPoseFromFootholds(feet); true: that pose was infeasible and body is the
+  /// searched pose (same z).
+  bool body_adjusted = false;
 };
 
 enum class GaitStatus { kSuccess, kUnreachable };
@@ -101,16 +128,43 @@ struct GaitResult {
   std::optional<Leg> failed_leg;
   std::string message;          ///< foot and reason on failure
   int hind_steps_skipped = 0;   ///< front steps not followed by a hind step (none reachable)
+  int backtracks = 0;           ///< earlier hind-foot choices revisited by the search
+  int catch_up_steps = 0;       ///< hind steps of the side opposite the front step (see buildGait)
   [[nodiscard]] bool is_success() const { return status == GaitStatus::kSuccess; }
 };
 
-/// Builds the crawl gait. The initial hind feet stand on the start stones one hip spacing
-/// (front hip_x.x - rear hip_x.x, from the model) behind the front feet, along the plan's overall
-/// heading. Each front step is followed, when some earlier front foothold of the same side keeps
-/// the stance and its swing phase feasible, by the hind foot of that side stepping into the most
-/// advanced such foothold.
+/// Builds the crawl gait.
+///
+/// Start: the plan's front feet; the hind feet on the start stones about one hip spacing (front
+/// hip_x.x - rear hip_x.x, from the model; 0.55 to 1.15 spacings are tried) behind the front feet
+/// along the plan's overall heading (nearest stone points, centroids or vertices; behind the
+/// front foot of their side, left hind left of right hind, min_foot_separation from every foot,
+/// support triangles for the first front swings that hold the CoM margin).
+///
+/// Then every front step of the plan, in order (zero steps dropped), each followed by two
+/// decisions: (1) the hind foot of the same side steps into an earlier front foothold of that side
+/// (the paper; "no step" is the last option); (2) the other hind foot may take a catch-up step
+/// into an earlier front foothold of its own side (first option only if it lags more than the hip
+/// spacing behind its front foot, else last). Candidates are ahead of the hind foot, vacated by the
+/// front foot and at least half the hip spacing behind it; they are tried nearest first to a
+/// front-hind distance of (hip spacing - front step length / 2), which centres that distance on
+/// the hip spacing, candidates that stagger the hind pair by more than 0.35 m last. A front step
+/// that turns out infeasible backtracks to the latest decision with untried options (depth
+/// first, up to GaitOptions::max_backtracks revisits), so a greedy choice cannot strand the gait.
+///
+/// On failure the result names the deepest plan step reached, its swing foot and the reason, and
+/// keeps the stances built on the way there.
 [[nodiscard]] GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
                                    const GaitOptions& options = {});
+
+/// SVG picture of the gait: an overview (stones, every foothold, the body path) and one panel
+/// per stance around its body: the stones, four feet (front_left red, front_right blue,
+/// rear_left orange, rear_right purple), the body outline (the rectangle through the four hips'
+/// leg planes, from the model), the CoM; for a swing, the support triangle, the support pose's
+/// outline (dashed), the touch-down CoM and the swing foot's move. A failed gait shows the
+/// stances built and the reason in the title.
+[[nodiscard]] std::string gaitToSvg(const Model& model, const GaitResult& gait,
+                                    const Terrain& terrain);
 
 /// Gait JSON (keys of issue 3 plus "support" per stance and "status").
 [[nodiscard]] std::string gaitToJson(const Model& model, const GaitResult& gait);

@@ -60,6 +60,21 @@ struct LegIkResult {
                                                KneeBranch branch = KneeBranch::kBackward,
                                                double limit_tol = 1e-12);
 
+/// Signed margin of a leg target inside the in-limit workspace (radian-like; positive inside):
+/// the smallest distance (rad) of the closed-form solution's three joint angles to their limits,
+/// lowered further by how far the target lies outside the geometric workspace (the excess of the
+/// cosine-law value |D| - 1 beyond the stretched / folded leg, the relative depth inside the
+/// hip_x offset cylinder). It is continuous across the workspace boundary, so a search can climb
+/// it. margin >= 0 exactly when legInverseKinematics(model, leg, p, branch, 0) succeeds (up to
+/// round-off at the boundary; checked by test). Same cost as one IK.
+/// @param q_out if not null, receives the solution without limit clamping (always finite for a
+/// finite target; only meaningful as a configuration when the margin is >= 0).
+/// @returns -infinity for a non-finite target.
+[[nodiscard]] double legWorkspaceMargin(const Model& model, Leg leg,
+                                        const Eigen::Vector3d& foot_in_body,
+                                        KneeBranch branch = KneeBranch::kBackward,
+                                        Eigen::Vector3d* q_out = nullptr);
+
 /// Leg FK in the body frame (sphere centre), the chain the IK inverts; no Data needed.
 /// @param q_leg (hip_x, hip_y, knee).
 [[nodiscard]] Eigen::Vector3d legForwardKinematics(const Model& model, Leg leg,

@@ -68,6 +68,13 @@ struct LegGeometry {
   Eigen::Vector3d knee_origin;   ///< knee joint origin in the upper-leg frame
   Eigen::Vector3d foot_offset;   ///< foot (sphere centre) in the lower-leg frame
   std::array<int, 3> bodies{};   ///< indices of hip, upper-leg, lower-leg bodies
+  // Derived once at load from the four origins above (the IK's constants, SPOT_NOTES sec. 6):
+  double l1 = 0.0;  ///< leg-plane offset hip_y_origin.y + knee_origin.y + foot_offset.y (m)
+  double l2 = 0.0;  ///< |knee_origin| in the sagittal plane, 0.32147 m for Spot
+  double l3 = 0.0;  ///< |foot_offset| in the sagittal plane, 0.3365 m for Spot
+  /// atan2(knee.x, knee.z) - atan2(foot.x, foot.z): the knee angle of the stretched leg,
+  /// -delta = -0.0779 rad for Spot.
+  double knee_angle_offset = 0.0;
 };
 
 /// The constant description of Spot. Build it with loadModel() / parseModel().
