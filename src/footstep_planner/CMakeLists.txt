@@ -29,6 +29,9 @@ if(BUILD_TESTING)
   spot_add_gtest(footstep_planner_test
     SOURCES test/planner_test.cc
     LIBS footstep_planner)
+  spot_add_gtest(octomap_terrain_test
+    SOURCES test/octomap_terrain_test.cc
+    LIBS footstep_planner terrain_io::terrain_io)
   # CLI exit codes (exact values), run against the built executable.
   set(_cli $<TARGET_FILE:footstep_plan>)
   set(_d ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
