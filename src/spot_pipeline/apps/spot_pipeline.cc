@@ -1,0 +1,139 @@
+// spot_pipeline: terrain -> footstep plan -> crawl gait -> WBC (or gait) reference -> Bullet
+// simulation, in one process through the libraries.
+//   spot_pipeline [--terrain T.json] --out run/ [--tracker wbc|gait] [--step --sprawl-x
+//     --sprawl-y --lr-margin --no-lr-margin --heading --time-limit] [--knots --duration --mu]
+//     [--kp --kd --rate] [--urdf F] [--quiet]
+// Without --terrain: terrain_io::DefaultTerrain(). Writes run/plan.json, plan.svg, gait.json,
+// gait.svg, traj.json (wbc), sim.csv, summary.json (atomically).
+// Exit codes: 0 Spot arrived; 3 a stage failed (no plan, gait cannot be built, a WBC step
+// failed, Spot fell or did not arrive; the last line says which); 2 bad input (arguments,
+// terrain file: nothing is written); 1 internal error.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <terrain_io/terrain_error.h>
+#include <terrain_io/terrain_file.h>
+#include <terrain_io/terrain_generator.h>
+
+#include "spot_pipeline/pipeline.h"
+
+namespace {
+constexpr int kArrived = 0, kInternal = 1, kBadInput = 2, kStageFailed = 3;
+}
+
+int main(int argc, char** argv) {
+  using namespace spot_pipeline;
+  CLI::App app{"spot_pipeline: plan, gait, whole-body trajectory and simulation of Spot on stepping stones"};
+  PipelineOptions o;
+  std::string terrain_path, out_dir, heading = footstep_planner::ToString(o.planner.heading);
+  double lr_margin = o.planner.lr_margin.value_or(0.3), time_limit = 0.0;
+  bool no_lr_margin = false, quiet = false;
+  app.add_option("--terrain", terrain_path, "terrain JSON (default: the built-in default terrain)");
+  app.add_option("--out", out_dir, "output directory (created if missing)")->required();
+  app.add_option("--tracker", o.tracker, "wbc (spot_wbc trajectory) or gait (spot_sim's reference from the gait, no WBC)")
+      ->check(CLI::IsMember({"wbc", "gait"}))
+      ->capture_default_str();
+  app.add_option("--step", o.planner.step, "planner: max |dx|, |dy| per step [m]")->capture_default_str();
+  app.add_option("--sprawl-x", o.planner.sprawl_x, "planner: max |x_l - x_r| [m]")->capture_default_str();
+  app.add_option("--sprawl-y", o.planner.sprawl_y, "planner: max |y_l - y_r| [m]")->capture_default_str();
+  app.add_option("--lr-margin", lr_margin, "planner: left-right margin along --heading [m]")->capture_default_str();
+  app.add_flag("--no-lr-margin", no_lr_margin, "planner: no left-right margin (the gait then usually fails)");
+  app.add_option("--heading", heading, "planner: +x, -x, +y or -y")->capture_default_str();
+  app.add_option("--time-limit", time_limit, "planner: time limit [s] (default: none)");
+  app.add_option("--knots", o.wbc.knots, "wbc: knots per step (>= 4)")->capture_default_str();
+  app.add_option("--duration", o.wbc.duration, "wbc: nominal step duration [s]")->capture_default_str();
+  app.add_option("--mu", o.wbc.mu, "wbc: friction pyramid coefficient")->capture_default_str();
+  app.add_option("--kp", o.sim.controller.kp, "sim: joint PD stiffness [N m/rad]")->capture_default_str();
+  app.add_option("--kd", o.sim.controller.kd, "sim: joint PD damping [N m s/rad]")->capture_default_str();
+  app.add_option("--rate", o.sim.controller.rate, "sim: reference update rate [Hz]")->capture_default_str();
+  app.add_option("--urdf", o.urdf_path, "Spot URDF (default: spot_kinematics' installed one)");
+  app.add_flag("--quiet", quiet, "only the stage lines and the result");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  const auto h = footstep_planner::ParseHeading(heading);
+  if (!h) {
+    std::cerr << "spot_pipeline: --heading must be +x, -x, +y or -y, got \"" << heading << "\"\n";
+    return kBadInput;
+  }
+  o.planner.heading = *h;
+  if (no_lr_margin) {
+    o.planner.lr_margin.reset();
+  } else {
+    o.planner.lr_margin = lr_margin;
+  }
+  if (app.count("--time-limit") > 0) o.planner.solve.time_limit = time_limit;
+
+  terrain_io::Terrain terrain;
+  try {
+    CheckPipelineOptions(o);
+    if (terrain_path.empty()) {
+      terrain = terrain_io::DefaultTerrain();
+    } else {
+      terrain = terrain_io::LoadTerrainFile(terrain_path);
+      o.terrain_source = terrain_path;
+    }
+  } catch (const terrain_io::TerrainError& e) {
+    std::cerr << "spot_pipeline: bad terrain: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "spot_pipeline: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "spot_pipeline: " << e.what() << "\n";
+    return kBadInput;
+  }
+
+  std::cout << "spot_pipeline: terrain " << o.terrain_source << " (" << terrain.stones.size()
+            << " stones), tracker " << o.tracker << ", output " << out_dir << "\n"
+            << std::flush;
+  int stage_no = 0;
+  const auto progress = [&](const ProgressEvent& e) {
+    switch (e.kind) {
+      case ProgressEvent::Kind::kStageStarted:
+        ++stage_no;
+        break;
+      case ProgressEvent::Kind::kStageFinished: {
+        const std::string name = e.stage == "trajectory" ? "trajectory [" + o.tracker + "]" : e.stage;
+        std::printf("[%d/4] %-18s %-6s %9.0f ms  %s\n", stage_no, name.c_str(),
+                    ToString(e.result->status), e.result->ms, e.result->message.c_str());
+        std::fflush(stdout);
+        break;
+      }
+      case ProgressEvent::Kind::kDetail:
+        if (!quiet) {
+          std::printf("      %s: %s\n", e.stage.c_str(), e.text.c_str());
+          std::fflush(stdout);
+        }
+        break;
+    }
+  };
+  try {
+    const PipelineResult r = RunPipeline(terrain, o, out_dir, progress);
+    std::printf("spot_pipeline: %.0f ms in all; files in %s\n", r.total_ms, out_dir.c_str());
+    if (r.arrived) {
+      std::printf("spot_pipeline: Spot ARRIVED (tracker %s, %d plan steps, %d stances, median "
+                  "landing error %.3f m, real-time factor %.1f)\n",
+                  o.tracker.c_str(), r.plan_steps, r.gait_stances, r.median_landing_error,
+                  r.real_time_factor);
+      return kArrived;
+    }
+    std::printf("spot_pipeline: Spot did NOT arrive: stage '%s' failed: %s\n",
+                r.failed_stage.c_str(), r.failure.c_str());
+    return kStageFailed;
+  } catch (const PipelineInputError& e) {
+    std::cerr << "spot_pipeline: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "spot_pipeline: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}

@@ -1,0 +1,144 @@
+#pragma once
+/// @file
+/// The whole pipeline in one process: terrain -> GCS footstep plan (footstep_planner) -> crawl
+/// gait (spot_kinematics) -> reference trajectory (spot_wbc's whole-body trajectory, or
+/// spot_sim's trajectory straight from the gait) -> Bullet simulation (spot_sim), with the files
+/// of every stage written into one directory.
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <footstep_planner/planner_options.h>
+#include <spot_kinematics/gait.h>
+#include <spot_sim/gait_trajectory.h>
+#include <spot_sim/runner.h>
+#include <spot_sim/sim_options.h>
+#include <spot_wbc/wbc_options.h>
+#include <terrain_io/terrain.h>
+
+namespace spot_pipeline {
+
+/// Bad options (the message names the option); thrown before anything is written.
+class PipelineInputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// spot_kinematics/README.md "Planner options for the pipeline": step 0.4, sprawl-x 0.3,
+/// sprawl-y 0.4, lr-margin 0.3 heading +x (no meeting/crossing front feet, reachable swings; every
+/// other field is footstep_planner's default).
+[[nodiscard]] footstep_planner::PlannerOptions RecommendedPlannerOptions();
+
+/// spot_sim's SimOptions with controller.feedforward = true (as the spot_sim CLI).
+[[nodiscard]] spot_sim::SimOptions DefaultPipelineSimOptions();
+
+/// Every default documented; the defaults are those of each package's CLI pipeline.
+struct PipelineOptions {
+  /// Footstep planner: RecommendedPlannerOptions() (step 0.4, sprawl 0.3 x 0.4, lr_margin 0.3,
+  /// heading +x), as spot_kinematics recommends for gaits.
+  footstep_planner::PlannerOptions planner = RecommendedPlannerOptions();
+  /// Crawl gait: spot_kinematics' defaults (body height 0.45 m, CoM margin 0.02 m, ...).
+  spot_kinematics::GaitOptions gait;
+  /// "wbc" (default): spot_wbc's per-step whole-body trajectory, resampled at `wbc_rate_hz`, is
+  /// tracked. "gait": spot_sim::trajectoryFromGait (no WBC; seconds instead of ~1.5 s per step).
+  std::string tracker = "wbc";
+  /// spot_wbc's defaults (10 knots, 1.5 s per step, mu 1, partial Hessian, warm start).
+  spot_wbc::WbcOptions wbc;
+  double wbc_rate_hz = 1000.0;  ///< dense resampling of the WBC trajectory (spot_wbc CLI default)
+  /// Reference from the gait (tracker "gait"): spot_sim's defaults.
+  spot_sim::GaitTrajectoryOptions gait_trajectory;
+  /// Bullet world, contacts and PD: spot_sim's defaults (Kp 2000, Kd 100, 1 kHz, mu 0.8) with
+  /// controller.feedforward = true (as the spot_sim CLI: gravity compensation - J^T f of the
+  /// reference's contact forces).
+  spot_sim::SimOptions sim = DefaultPipelineSimOptions();
+  /// Runner (settling, fall limits, landing metrics); goal_polygon and on_progress are set by
+  /// RunPipeline (the terrain's goal; progress through the callback).
+  spot_sim::RunOptions run;
+  std::string urdf_path;  ///< empty: spot_kinematics::defaultUrdfPath() (also for the simulator)
+  /// Written into summary.json as the terrain's source (a file name).
+  std::string terrain_source = "<built-in default terrain>";
+};
+
+/// Throws PipelineInputError naming the first bad option (tracker, planner, WBC, rate, sim).
+void CheckPipelineOptions(const PipelineOptions& options);
+
+enum class StageStatus { kNotRun, kOk, kFailed };
+[[nodiscard]] const char* ToString(StageStatus status);
+
+/// The stages, in order: "plan", "gait", "trajectory" ("wbc" or "gait reference"), "sim".
+struct StageResult {
+  std::string name;
+  StageStatus status = StageStatus::kNotRun;
+  double ms = 0.0;        ///< wall time of the stage (its file writes included)
+  std::string message;    ///< one line: what it produced, or why it failed
+};
+
+struct PipelineResult {
+  std::vector<StageResult> stages;  ///< plan, gait, trajectory, sim (kNotRun after a failure)
+  /// The first failed stage's name and reason; empty if Spot arrived.
+  std::string failed_stage, failure;
+  std::vector<std::string> files;   ///< files written, in order (full paths)
+  double total_ms = 0.0;
+
+  // plan
+  std::string plan_status;          ///< gcs status: optimal, feasible, infeasible, ...
+  int plan_steps = 0;               ///< footsteps (plan steps after the start)
+  double plan_cost = 0.0, plan_lower_bound = 0.0, plan_gap = 0.0;
+  std::vector<std::string> plan_violations;  ///< footstep_planner::ValidatePlan (empty = valid)
+  // gait
+  int gait_stances = 0;
+  std::string gait_message;         ///< buildGait's reason on failure
+  // trajectory
+  std::string tracker;              ///< "wbc" | "gait"
+  int wbc_steps = 0, wbc_converged = 0, wbc_failed = 0;
+  int first_failed_wbc_step = -1;   ///< 0-based step index
+  double trajectory_duration = 0.0; ///< s of reference
+  int trajectory_knots = 0;
+  // sim
+  bool sim_ran = false;
+  std::string sim_status;           ///< "arrived" | "fell" | "failed" (spot_sim::RunStatus)
+  bool arrived = false, fell = false;
+  std::optional<double> fall_time, failure_time;  ///< trajectory time (s)
+  std::string sim_failure_reason;
+  double sim_time = 0.0;            ///< s simulated (settling included)
+  double real_time_factor = 0.0;
+  int footholds_measured = 0;
+  double median_landing_error = 0.0, max_landing_error = 0.0;  ///< m (0 if none measured)
+
+  [[nodiscard]] bool success() const { return arrived; }
+  [[nodiscard]] const StageResult* stage(const std::string& name) const;
+};
+
+/// What the progress callback is told.
+struct ProgressEvent {
+  enum class Kind {
+    kStageStarted,   ///< stage = the stage about to run
+    kStageFinished,  ///< result = its StageResult
+    kDetail,         ///< text = one line of a running stage (a WBC step, sim progress)
+  };
+  Kind kind = Kind::kDetail;
+  std::string stage;
+  std::string text;
+  const StageResult* result = nullptr;
+};
+using ProgressCallback = std::function<void(const ProgressEvent&)>;
+
+/// Runs every stage in order and stops at the first that fails (the result says which and why).
+/// Files in out_dir (created if missing), each written atomically with its package's writer:
+/// plan.json, plan.svg (when a plan exists), gait.json, gait.svg (also a partial gait on
+/// failure: its "error" names step, foot, reason), traj.json (tracker "wbc", only when every
+/// step converged, as spot_wbc's CLI), sim.csv and summary.json (always, once the plan stage
+/// ran): spot_sim's summary (docs/formats.md) with a "pipeline" object added (stages, timings,
+/// key numbers, options), or, when the simulation did not run, {"status": "failed", "success":
+/// false, "failure_reason": "<stage>: <reason>", "pipeline": {...}}.
+/// @throws PipelineInputError for bad options (nothing written); std::runtime_error and others
+///   for internal errors (unwritable out_dir, URDF problems).
+[[nodiscard]] PipelineResult RunPipeline(const terrain_io::Terrain& terrain,
+                                         const PipelineOptions& options,
+                                         const std::string& out_dir,
+                                         const ProgressCallback& progress = {});
+
+}  // namespace spot_pipeline

@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// spot_wbc's whole-body trajectory (the dense 1 kHz resampling plus the per-step knots) as the
+/// reference spot_sim tracks (spot_sim::JointTrajectory). spot_sim has no such conversion yet
+/// (its README: "TODO: --traj traj.json"), so it lives here.
+
+#include <vector>
+
+#include <spot_sim/joint_trajectory.h>
+#include <spot_wbc/trajectory.h>
+
+namespace spot_pipeline {
+
+/// One knot of the result per dense sample, in order:
+///  - t = sample.t, q = sample.joints, v = the joint part of sample.v (v[6..17]), copied exactly;
+///  - base = Isometry(sample.position, sample.orientation) (the planned base pose, which the
+///    runner uses for the start pose and the height-error fall check);
+///  - contact_force: the knot forces of the step containing t, linear in time between its knots
+///    (force ON the foot, world: spot_wbc's contact forces);
+///  - in_contact: the contact flags of the step's knot at or before t;
+///  - footholds: per step k, its swing leg lands on specs[k].end.feet[leg] at
+///    step_start[k] + the step's duration (stance index k + 1);
+///  - final_feet: the last step's end stance feet.
+/// The step containing t is the last one with step_start <= t (a junction sample belongs to the
+/// step that starts there).
+/// @throws std::invalid_argument if dense is empty, plan has no steps, or specs, steps and
+///   step_start differ in size.
+[[nodiscard]] spot_sim::JointTrajectory jointTrajectoryFromWbc(
+    const spot_wbc::GaitPlanResult& plan, const std::vector<spot_wbc::DenseSample>& dense);
+
+}  // namespace spot_pipeline

@@ -1,0 +1,398 @@
+#include "spot_pipeline/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include <footstep_planner/plan_file.h>
+#include <footstep_planner/plan_validator.h>
+#include <footstep_planner/planner.h>
+#include <spot_kinematics/model.h>
+#include <spot_sim/sim_io.h>
+#include <spot_sim/simulator.h>
+#include <spot_wbc/gait_input.h>
+#include <spot_wbc/trajectory.h>
+
+#include "spot_pipeline/wbc_to_sim.h"
+
+namespace spot_pipeline {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+footstep_planner::PlannerOptions RecommendedPlannerOptions() {
+  footstep_planner::PlannerOptions o;
+  o.step = 0.4;
+  o.sprawl_x = 0.3;
+  o.sprawl_y = 0.4;
+  o.lr_margin = 0.3;
+  o.heading = footstep_planner::Heading::kPlusX;
+  return o;
+}
+
+spot_sim::SimOptions DefaultPipelineSimOptions() {
+  spot_sim::SimOptions s;
+  s.controller.feedforward = true;
+  return s;
+}
+
+const char* ToString(StageStatus status) {
+  switch (status) {
+    case StageStatus::kNotRun: return "not_run";
+    case StageStatus::kOk: return "ok";
+    case StageStatus::kFailed: return "failed";
+  }
+  return "?";
+}
+
+const StageResult* PipelineResult::stage(const std::string& name) const {
+  for (const StageResult& s : stages) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+void CheckPipelineOptions(const PipelineOptions& o) {
+  auto bad = [](const std::string& what) { throw PipelineInputError(what); };
+  if (o.tracker != "wbc" && o.tracker != "gait") {
+    bad("tracker must be \"wbc\" or \"gait\", got \"" + o.tracker + "\"");
+  }
+  try {
+    footstep_planner::CheckPlannerOptions(o.planner);
+  } catch (const std::invalid_argument& e) {
+    bad(std::string("planner: ") + e.what());
+  }
+  if (!(o.gait.body.height > 0) || !(o.gait.com_margin >= 0)) {
+    bad("gait: body height must be > 0 and com_margin >= 0");
+  }
+  if (o.wbc.knots < 4) bad("wbc: knots must be >= 4, got " + std::to_string(o.wbc.knots));
+  if (!(o.wbc.duration > 0) || !std::isfinite(o.wbc.duration)) bad("wbc: duration must be > 0");
+  if (!(o.wbc.mu >= 0) || !std::isfinite(o.wbc.mu)) bad("wbc: mu must be >= 0");
+  if (!(o.wbc.com_margin >= 0)) bad("wbc: com_margin must be >= 0");
+  if (!(o.wbc_rate_hz > 0) || !std::isfinite(o.wbc_rate_hz)) bad("wbc: rate must be > 0");
+  const auto& c = o.sim.controller;
+  if (!(c.kp >= 0) || !std::isfinite(c.kp)) bad("sim: kp must be >= 0");
+  if (!(c.kd >= 0) || !std::isfinite(c.kd)) bad("sim: kd must be >= 0");
+  if (!(c.rate > 0) || !std::isfinite(c.rate)) bad("sim: rate must be > 0");
+  if (!(o.sim.contact.friction >= 0)) bad("sim: friction must be >= 0");
+  if (o.sim.world.solver_iterations < 1) bad("sim: solver_iterations must be >= 1");
+  if (!(o.sim.world.time_step > 0)) bad("sim: time_step must be > 0");
+}
+
+namespace {
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+spot_kinematics::Terrain toKinematicsTerrain(const terrain_io::Terrain& t) {
+  spot_kinematics::Terrain out;
+  for (const terrain_io::Stone& s : t.stones) {
+    out.stones.push_back({s.name(), s.vertices(), s.z()});
+  }
+  return out;
+}
+
+double median(std::vector<double> x) {
+  if (x.empty()) return 0.0;
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+
+json optionalNumber(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+
+json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
+  json stages = json::array();
+  for (const StageResult& s : r.stages) {
+    stages.push_back({{"name", s.name}, {"status", ToString(s.status)}, {"ms", s.ms},
+                      {"message", s.message}});
+  }
+  json j;
+  j["tracker"] = o.tracker;
+  j["arrived"] = r.arrived;
+  j["failed_stage"] = r.failed_stage.empty() ? json(nullptr) : json(r.failed_stage);
+  j["failure"] = r.failure.empty() ? json(nullptr) : json(r.failure);
+  j["total_ms"] = r.total_ms;
+  j["stages"] = stages;
+  j["plan"] = {{"status", r.plan_status}, {"steps", r.plan_steps}, {"cost", r.plan_cost},
+               {"lower_bound", r.plan_lower_bound}, {"gap", r.plan_gap},
+               {"violations", r.plan_violations}};
+  j["gait"] = {{"stances", r.gait_stances},
+               {"message", r.gait_message.empty() ? json(nullptr) : json(r.gait_message)}};
+  j["trajectory"] = {{"tracker", r.tracker}, {"wbc_steps", r.wbc_steps},
+                     {"wbc_converged", r.wbc_converged}, {"wbc_failed", r.wbc_failed},
+                     {"first_failed_wbc_step", r.first_failed_wbc_step < 0
+                                                   ? json(nullptr) : json(r.first_failed_wbc_step)},
+                     {"duration", r.trajectory_duration}, {"knots", r.trajectory_knots}};
+  j["sim"] = {{"ran", r.sim_ran}, {"status", r.sim_ran ? json(r.sim_status) : json(nullptr)},
+              {"arrived", r.arrived}, {"fell", r.fell}, {"fall_time", optionalNumber(r.fall_time)},
+              {"failure_time", optionalNumber(r.failure_time)},
+              {"failure_reason", r.sim_failure_reason.empty() ? json(nullptr) : json(r.sim_failure_reason)},
+              {"sim_time", r.sim_time}, {"real_time_factor", r.real_time_factor},
+              {"footholds_measured", r.footholds_measured},
+              {"median_landing_error", r.median_landing_error},
+              {"max_landing_error", r.max_landing_error}};
+  j["options"] = {
+      {"terrain", o.terrain_source},
+      {"planner", {{"step", o.planner.step}, {"sprawl_x", o.planner.sprawl_x},
+                   {"sprawl_y", o.planner.sprawl_y},
+                   {"lr_margin", o.planner.lr_margin ? json(*o.planner.lr_margin) : json(nullptr)},
+                   {"heading", footstep_planner::ToString(o.planner.heading)},
+                   {"time_limit", std::isfinite(o.planner.solve.time_limit)
+                                      ? json(o.planner.solve.time_limit) : json(nullptr)}}},
+      {"gait", {{"height", o.gait.body.height}, {"com_margin", o.gait.com_margin}}},
+      {"wbc", {{"knots", o.wbc.knots}, {"duration", o.wbc.duration}, {"mu", o.wbc.mu},
+               {"rate_hz", o.wbc_rate_hz}}},
+      {"sim", {{"kp", o.sim.controller.kp}, {"kd", o.sim.controller.kd},
+               {"rate", o.sim.controller.rate}, {"feedforward", o.sim.controller.feedforward}}}};
+  // Files written so far (summary.json itself is added by the caller's list).
+  json files = json::array();
+  for (const std::string& f : r.files) files.push_back(fs::path(f).filename().string());
+  files.push_back("summary.json");
+  j["files"] = files;
+  return j;
+}
+
+}  // namespace
+
+PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOptions& options,
+                           const std::string& out_dir, const ProgressCallback& progress) {
+  CheckPipelineOptions(options);
+  if (out_dir.empty()) throw PipelineInputError("output directory is empty");
+  const Clock::time_point t_total = Clock::now();
+  PipelineResult r;
+  r.tracker = options.tracker;
+  for (const char* name : {"plan", "gait", "trajectory", "sim"}) {
+    StageResult s;
+    s.name = name;
+    r.stages.push_back(s);
+  }
+  const fs::path dir(out_dir);
+  fs::create_directories(dir);
+
+  auto emit = [&](ProgressEvent::Kind kind, const std::string& stage, const std::string& text,
+                  const StageResult* result) {
+    if (!progress) return;
+    ProgressEvent e;
+    e.kind = kind;
+    e.stage = stage;
+    e.text = text;
+    e.result = result;
+    progress(e);
+  };
+  auto detail = [&](const std::string& stage, const std::string& text) {
+    emit(ProgressEvent::Kind::kDetail, stage, text, nullptr);
+  };
+  Clock::time_point t_stage;
+  std::size_t current = 0;
+  auto begin = [&](std::size_t i) {
+    current = i;
+    t_stage = Clock::now();
+    emit(ProgressEvent::Kind::kStageStarted, r.stages[i].name, "", nullptr);
+  };
+  // Ends the current stage; returns ok so callers can `if (!finish(...)) return`.
+  auto finish = [&](bool ok, const std::string& message) {
+    StageResult& s = r.stages[current];
+    s.status = ok ? StageStatus::kOk : StageStatus::kFailed;
+    s.ms = msSince(t_stage);
+    s.message = message;
+    if (!ok) {
+      r.failed_stage = s.name;
+      r.failure = message;
+    }
+    emit(ProgressEvent::Kind::kStageFinished, s.name, message, &s);
+    return ok;
+  };
+  auto add = [&](const fs::path& p) { r.files.push_back(p.string()); };
+
+  // summary.json is written on every exit path once the directory exists.
+  nlohmann::json sim_summary;  // spot_sim's summary, if the simulation ran
+  auto write_summary = [&]() {
+    r.total_ms = msSince(t_total);
+    json j;
+    if (r.sim_ran) {
+      j = sim_summary;
+    } else {
+      j = {{"status", "failed"}, {"success", false},
+           {"failure_reason", r.failed_stage + ": " + r.failure}};
+    }
+    j["pipeline"] = pipelineJson(r, options);
+    const fs::path p = dir / "summary.json";
+    spot_sim::writeFileAtomically(p.string(), j.dump(1) + "\n");
+    add(p);
+  };
+
+  // ---- plan
+  begin(0);
+  const footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(terrain, options.planner);
+  r.plan_status = gcs::ToString(plan.status);
+  if (!plan.is_success()) {
+    finish(false, "no plan: " + r.plan_status + (plan.message.empty() ? "" : " (" + plan.message + ")"));
+    write_summary();
+    return r;
+  }
+  r.plan_steps = static_cast<int>(plan.steps.size()) - 1;
+  r.plan_cost = plan.cost;
+  r.plan_lower_bound = plan.lower_bound;
+  r.plan_gap = plan.gap;
+  r.plan_violations = footstep_planner::ValidatePlan(terrain, plan, options.planner);
+  const std::string plan_json = footstep_planner::PlanToJson(plan, terrain, options.planner);
+  footstep_planner::WriteFileAtomically((dir / "plan.json").string(), plan_json);
+  add(dir / "plan.json");
+  footstep_planner::WriteFileAtomically((dir / "plan.svg").string(),
+                                        footstep_planner::PlanToSvg(plan, terrain));
+  add(dir / "plan.svg");
+  if (!r.plan_violations.empty()) {
+    finish(false, "the plan fails validation: " + r.plan_violations.front());
+    write_summary();
+    return r;
+  }
+  if (!finish(true, std::to_string(r.plan_steps) + " steps, " + r.plan_status + ", cost " +
+                        fmt("%g", r.plan_cost) + ", gap " + fmt("%g", r.plan_gap))) {
+    return r;
+  }
+
+  // ---- gait
+  begin(1);
+  const spot_kinematics::Model model = options.urdf_path.empty()
+                                           ? spot_kinematics::loadDefaultModel()
+                                           : spot_kinematics::loadModel(options.urdf_path);
+  const spot_kinematics::Terrain kterrain = toKinematicsTerrain(terrain);
+  const spot_kinematics::PairPlan pair = spot_kinematics::parsePlan(plan_json, &kterrain);
+  const spot_kinematics::GaitResult gait =
+      spot_kinematics::buildGait(model, pair, kterrain, options.gait);
+  r.gait_stances = static_cast<int>(gait.stances.size());
+  // spot_kinematics has no atomic writer (spot_gait uses an ofstream): spot_sim's is used.
+  spot_sim::writeFileAtomically((dir / "gait.json").string(),
+                                spot_kinematics::gaitToJson(model, gait) + "\n");
+  add(dir / "gait.json");
+  spot_sim::writeFileAtomically((dir / "gait.svg").string(),
+                                spot_kinematics::gaitToSvg(model, gait, kterrain));
+  add(dir / "gait.svg");
+  if (!gait.is_success()) {
+    r.gait_message = gait.message;
+    finish(false, "gait cannot be built: " + gait.message);
+    write_summary();
+    return r;
+  }
+  finish(true, std::to_string(r.gait_stances) + " stances (" +
+                   std::to_string(gait.hind_steps_skipped) + " hind steps skipped, " +
+                   std::to_string(gait.catch_up_steps) + " catch-up steps)");
+
+  // ---- trajectory
+  begin(2);
+  spot_sim::JointTrajectory traj;
+  spot_sim::GaitTrajectoryStats gt_stats;
+  if (options.tracker == "wbc") {
+    const std::vector<spot_wbc::StepSpec> specs = spot_wbc::stepsFromStances(gait.stances);
+    r.wbc_steps = static_cast<int>(specs.size());
+    const spot_wbc::GaitPlanResult wbc = spot_wbc::planGaitTrajectory(
+        model, specs, options.wbc, [&](int k, int n, const spot_wbc::StepResult& s) {
+          const std::string leg(spot_kinematics::legName(specs[static_cast<std::size_t>(k)].swing));
+          detail("trajectory", "wbc step " + std::to_string(k + 1) + "/" + std::to_string(n) + " " +
+                                   leg + ": " + (s.is_success() ? "success" : s.message()) + ", " +
+                                   std::to_string(s.iterations) + " iterations, " +
+                                   fmt("%.0f", s.total_ms) + " ms");
+        });
+    for (std::size_t k = 0; k < wbc.steps.size(); ++k) {
+      if (wbc.steps[k].is_success()) {
+        ++r.wbc_converged;
+      } else {
+        ++r.wbc_failed;
+        if (r.first_failed_wbc_step < 0) r.first_failed_wbc_step = static_cast<int>(k);
+      }
+    }
+    if (!wbc.all_success()) {
+      const auto k = static_cast<std::size_t>(r.first_failed_wbc_step);
+      finish(false, "WBC failed on " + std::to_string(r.wbc_failed) + " of " +
+                        std::to_string(r.wbc_steps) + " steps; first: step " +
+                        std::to_string(k + 1) + " (" +
+                        std::string(spot_kinematics::legName(specs[k].swing)) + "): " +
+                        wbc.steps[k].message());
+      write_summary();
+      return r;
+    }
+    const std::vector<spot_wbc::DenseSample> dense = spot_wbc::resampleTrajectory(wbc, options.wbc_rate_hz);
+    spot_wbc::writeFileAtomically((dir / "traj.json").string(),
+                                  spot_wbc::trajectoryToJson(model, wbc, options.wbc, dense,
+                                                             options.wbc_rate_hz));
+    add(dir / "traj.json");
+    traj = jointTrajectoryFromWbc(wbc, dense);
+  } else {
+    traj = spot_sim::trajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats);
+  }
+  traj.validate();
+  r.trajectory_duration = traj.endTime() - traj.startTime();
+  r.trajectory_knots = static_cast<int>(traj.size());
+  finish(true, options.tracker + ": " + fmt("%.2f", r.trajectory_duration) + " s, " +
+                   std::to_string(r.trajectory_knots) + " knots" +
+                   (options.tracker == "wbc" ? ", " + std::to_string(r.wbc_converged) + "/" +
+                                                   std::to_string(r.wbc_steps) + " steps converged"
+                                             : ""));
+
+  // ---- sim
+  begin(3);
+  spot_sim::SimOptions so = options.sim;
+  if (so.urdf_path.empty()) so.urdf_path = options.urdf_path;
+  spot_sim::Simulator sim(terrain.stones, so);
+  spot_sim::RunOptions ro = options.run;
+  ro.goal_polygon = terrain.goal;
+  if (progress) {
+    ro.on_progress = [&](double t, double t_end) {
+      detail("sim", "t = " + fmt("%.1f", t) + " / " + fmt("%.1f", t_end) + " s");
+    };
+  }
+  const spot_sim::RunResult run = spot_sim::runTrajectory(sim, traj, ro);
+  r.sim_ran = true;
+  r.sim_status = spot_sim::toString(run.status);
+  r.arrived = run.is_success();
+  r.fell = run.status == spot_sim::RunStatus::kFell;
+  r.fall_time = run.fall_time;
+  r.failure_time = run.failure_time;
+  r.sim_failure_reason = run.failure_reason;
+  r.sim_time = run.sim_time;
+  r.real_time_factor = run.real_time_factor;
+  r.footholds_measured = static_cast<int>(run.footholds.size());
+  std::vector<double> errors;
+  for (const auto& f : run.footholds) errors.push_back(f.error);
+  r.median_landing_error = median(errors);
+  r.max_landing_error = run.max_landing_error;
+  spot_sim::writeFileAtomically((dir / "sim.csv").string(), spot_sim::logToCsv(run, sim.model()));
+  add(dir / "sim.csv");
+  spot_sim::RunSummaryInput in;
+  in.gait_file = (dir / "gait.json").string();
+  in.terrain_file = options.terrain_source;
+  in.stances = r.gait_stances;
+  in.gait_trajectory = options.gait_trajectory;
+  in.gait_trajectory_stats = gt_stats;
+  sim_summary = json::parse(spot_sim::summaryToJson(run, so, ro, in, sim.model()));
+  const std::string numbers = "median landing error " + fmt("%.3f", r.median_landing_error) +
+                              " m, real-time factor " + fmt("%.1f", r.real_time_factor);
+  if (r.arrived) {
+    finish(true, "arrived, " + numbers);
+  } else if (r.fell) {
+    finish(false, "Spot fell at t = " + fmt("%.2f", run.fall_time.value_or(0.0)) + " s: " +
+                      run.failure_reason + " (" + numbers + ")");
+  } else {
+    finish(false, "Spot did not arrive" +
+                      (run.failure_time ? " (t = " + fmt("%.2f", *run.failure_time) + " s)" : std::string()) +
+                      ": " + run.failure_reason + " (" + numbers + ")");
+  }
+  write_summary();
+  return r;
+}
+
+}  // namespace spot_pipeline

@@ -1,0 +1,259 @@
+// RunPipeline end to end with the gait tracker (no WBC) on the small grid, and its failure paths.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "spot_pipeline/pipeline.h"
+#include "test_terrain.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using spot_pipeline::StageStatus;
+
+namespace {
+
+std::string outDir(const std::string& name) {
+  const fs::path p = fs::path(SPOT_PIPELINE_TEST_OUT) / name;
+  fs::remove_all(p);
+  return p.string();
+}
+
+json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  EXPECT_TRUE(in.good()) << p;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return json::parse(ss.str());  // throws (test error) if it does not parse
+}
+
+TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
+  const std::string dir = outDir("gait_tracker");
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "gait";
+  std::vector<std::string> started, finished;
+  int details = 0;
+  const auto r = spot_pipeline::RunPipeline(
+      spot_pipeline_test::SmallGrid(), o, dir, [&](const spot_pipeline::ProgressEvent& e) {
+        using K = spot_pipeline::ProgressEvent::Kind;
+        if (e.kind == K::kStageStarted) started.push_back(e.stage);
+        if (e.kind == K::kStageFinished) {
+          ASSERT_NE(e.result, nullptr);
+          finished.push_back(e.stage);
+        }
+        if (e.kind == K::kDetail) ++details;
+      });
+  const std::vector<std::string> stages = {"plan", "gait", "trajectory", "sim"};
+  EXPECT_EQ(started, stages);
+  EXPECT_EQ(finished, stages);
+  EXPECT_GT(details, 0);  // sim progress
+  ASSERT_EQ(r.stages.size(), 4u);
+  // Every stage ran; plan, gait and trajectory succeed. Whether Spot arrives is the simulation's
+  // business (spot_sim README, known issues: flat spot_gait gaits can tip over); both outcomes
+  // must be reported consistently.
+  for (const auto& s : r.stages) {
+    EXPECT_NE(s.status, StageStatus::kNotRun) << s.name;
+    EXPECT_GT(s.ms, 0.0) << s.name;
+    EXPECT_FALSE(s.message.empty()) << s.name;
+    if (s.name != "sim") {
+      EXPECT_EQ(s.status, StageStatus::kOk) << s.name << ": " << s.message;
+    }
+  }
+  std::cout << "[ info     ] sim: " << r.stage("sim")->message << "\n";
+  EXPECT_GT(r.plan_steps, 0);
+  EXPECT_EQ(r.plan_status, "optimal");
+  EXPECT_TRUE(r.plan_violations.empty());
+  EXPECT_GT(r.gait_stances, r.plan_steps);  // front and hind swings
+  EXPECT_EQ(r.tracker, "gait");
+  EXPECT_EQ(r.wbc_steps, 0);
+  EXPECT_GT(r.trajectory_duration, 1.0);
+  EXPECT_TRUE(r.sim_ran);
+  EXPECT_GT(r.sim_time, 0.0);
+  EXPECT_GT(r.real_time_factor, 0.0);
+  EXPECT_LE(r.median_landing_error, r.max_landing_error);
+  if (r.arrived) {
+    EXPECT_EQ(r.stage("sim")->status, StageStatus::kOk);
+    EXPECT_TRUE(r.failed_stage.empty());
+    EXPECT_EQ(r.sim_status, "arrived");
+    EXPECT_GT(r.footholds_measured, 0);
+    EXPECT_LT(r.median_landing_error, 0.05);
+  } else {
+    EXPECT_EQ(r.stage("sim")->status, StageStatus::kFailed);
+    EXPECT_EQ(r.failed_stage, "sim");
+    EXPECT_NE(r.sim_status, "arrived");
+    EXPECT_EQ(r.fell, r.sim_status == "fell");
+    EXPECT_EQ(r.fell, r.fall_time.has_value());
+    const std::string want = r.fell ? "Spot fell at t = " : "Spot did not arrive";
+    EXPECT_EQ(r.failure.rfind(want, 0), 0u) << r.failure;
+  }
+
+  for (const char* f : {"plan.json", "gait.json", "summary.json"}) {
+    SCOPED_TRACE(f);
+    EXPECT_NO_THROW((void)readJson(fs::path(dir) / f));
+  }
+  for (const char* f : {"plan.svg", "gait.svg", "sim.csv"}) {
+    EXPECT_GT(fs::file_size(fs::path(dir) / f), 100u) << f;
+  }
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "traj.json"));  // gait tracker: no WBC file
+  std::ifstream csv(fs::path(dir) / "sim.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,x,y,z,qw,qx,qy,qz", 0), 0u) << header;
+  EXPECT_EQ(r.files.size(), 6u);
+
+  const json plan = readJson(fs::path(dir) / "plan.json");
+  EXPECT_EQ(plan["steps"].size(), static_cast<std::size_t>(r.plan_steps + 1));
+  const json gait = readJson(fs::path(dir) / "gait.json");
+  EXPECT_EQ(gait["stances"].size(), static_cast<std::size_t>(r.gait_stances));
+
+  const json s = readJson(fs::path(dir) / "summary.json");
+  for (const char* k : {"status", "success", "fall_time", "failure_time", "failure_reason",
+                        "final_stance_reached", "goal_reached", "final_feet", "footholds",
+                        "real_time_factor", "pipeline"}) {
+    EXPECT_TRUE(s.contains(k)) << k;
+  }
+  EXPECT_EQ(s["status"], r.sim_status);
+  EXPECT_EQ(s["success"], r.arrived);
+  const json& p = s["pipeline"];
+  for (const char* k : {"tracker", "arrived", "failed_stage", "failure", "total_ms", "stages",
+                        "plan", "gait", "trajectory", "sim", "options", "files"}) {
+    EXPECT_TRUE(p.contains(k)) << k;
+  }
+  EXPECT_EQ(p["tracker"], "gait");
+  EXPECT_EQ(p["arrived"], r.arrived);
+  ASSERT_EQ(p["stages"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(p["stages"][i]["name"], r.stages[i].name);
+    EXPECT_EQ(p["stages"][i]["status"], spot_pipeline::ToString(r.stages[i].status));
+    EXPECT_TRUE(p["stages"][i].contains("ms"));
+  }
+  EXPECT_EQ(p["files"].size(), 6u);
+  EXPECT_EQ(p["plan"]["steps"], r.plan_steps);
+  EXPECT_EQ(p["gait"]["stances"], r.gait_stances);
+  EXPECT_EQ(p["sim"]["arrived"], r.arrived);
+  EXPECT_EQ(p["sim"]["status"], r.sim_status);
+  for (const char* k : {"median_landing_error", "max_landing_error", "real_time_factor",
+                        "sim_time", "fell", "fall_time"}) {
+    EXPECT_TRUE(p["sim"].contains(k)) << k;
+  }
+  EXPECT_EQ(p["options"]["planner"]["lr_margin"], 0.3);
+}
+
+TEST(Pipeline, NoPlanStopsAtThePlanStage) {
+  const std::string dir = outDir("no_plan");
+  terrain_io::GridTerrainOptions g;
+  g.rows = 2;
+  g.cols = 3;
+  g.stone_size = 0.3;
+  g.gap = 0.6;  // wider than a 0.4 m step
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "gait";
+  const auto r = spot_pipeline::RunPipeline(terrain_io::GenerateGridTerrain(g), o, dir);
+  EXPECT_FALSE(r.arrived);
+  EXPECT_EQ(r.failed_stage, "plan");
+  EXPECT_EQ(r.stage("plan")->status, StageStatus::kFailed);
+  EXPECT_EQ(r.stage("gait")->status, StageStatus::kNotRun);
+  EXPECT_EQ(r.stage("sim")->status, StageStatus::kNotRun);
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "plan.json"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "sim.csv"));
+  const json s = readJson(fs::path(dir) / "summary.json");
+  EXPECT_EQ(s["status"], "failed");
+  EXPECT_EQ(s["success"], false);
+  EXPECT_EQ(s["pipeline"]["failed_stage"], "plan");
+}
+
+TEST(Pipeline, GaitFailureIsReported) {
+  // Without the left-right margin the planner lets the front feet meet: no crawl walks that
+  // (spot_kinematics README); the default terrain's plan fails at the gait stage.
+  const std::string dir = outDir("no_lr_margin");
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "gait";
+  o.planner = footstep_planner::PlannerOptions{};
+  const auto r = spot_pipeline::RunPipeline(terrain_io::DefaultTerrain(), o, dir);
+  EXPECT_FALSE(r.arrived);
+  EXPECT_EQ(r.failed_stage, "gait") << r.failure;
+  EXPECT_NE(r.failure.find("gait cannot be built"), std::string::npos) << r.failure;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "plan.json"));
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "gait.json"));  // the partial gait with its error
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "sim.csv"));
+  const json s = readJson(fs::path(dir) / "summary.json");
+  EXPECT_EQ(s["pipeline"]["failed_stage"], "gait");
+}
+
+TEST(Pipeline, BadOptionsThrowAndWriteNothing) {
+  const std::string dir = outDir("bad_options");
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "wcb";
+  EXPECT_THROW((void)spot_pipeline::RunPipeline(spot_pipeline_test::SmallGrid(), o, dir),
+               spot_pipeline::PipelineInputError);
+  o.tracker = "wbc";
+  o.wbc.knots = 2;
+  EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
+  o = {};
+  o.planner.step = -1;
+  EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
+  o = {};
+  o.sim.controller.rate = 0;
+  EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_NO_THROW(spot_pipeline::CheckPipelineOptions(spot_pipeline::PipelineOptions{}));
+}
+
+}  // namespace
+
+namespace {
+
+// The WBC tracker on the shortest gait (2 x 2 grid: 2 footsteps, 4 stances, 3 WBC steps).
+// Either every step converges (then traj.json is written and the simulation runs) or the
+// failure is reported at the trajectory stage with nothing of the trajectory written
+// (2026-12-12: spot_kinematics' turned stances violate spot_wbc's 0.1 rad orientation bound on
+// grids, "end_state:orientation", so this checks the failure path today).
+TEST(Pipeline, WbcTrackerOnAShortGait) {
+  const std::string dir = outDir("wbc_short");
+  terrain_io::GridTerrainOptions g;
+  g.rows = 2;
+  g.cols = 2;
+  g.stone_size = 0.3;
+  g.gap = 0.06;
+  spot_pipeline::PipelineOptions o;  // tracker "wbc" is the default
+  EXPECT_EQ(o.tracker, "wbc");
+  std::vector<std::string> details;
+  const auto r = spot_pipeline::RunPipeline(
+      terrain_io::GenerateGridTerrain(g), o, dir, [&](const spot_pipeline::ProgressEvent& e) {
+        if (e.kind == spot_pipeline::ProgressEvent::Kind::kDetail && e.stage == "trajectory") {
+          details.push_back(e.text);
+        }
+      });
+  ASSERT_EQ(r.stage("plan")->status, StageStatus::kOk) << r.failure;
+  ASSERT_EQ(r.stage("gait")->status, StageStatus::kOk) << r.failure;
+  EXPECT_NE(r.stage("trajectory")->status, StageStatus::kNotRun);
+  EXPECT_GT(r.wbc_steps, 0);
+  EXPECT_LE(r.wbc_steps, 4);
+  EXPECT_EQ(r.wbc_converged + r.wbc_failed, r.wbc_steps);
+  EXPECT_EQ(details.size(), static_cast<std::size_t>(r.wbc_steps));  // one line per WBC step
+  const json s = readJson(fs::path(dir) / "summary.json");
+  EXPECT_EQ(s["pipeline"]["trajectory"]["wbc_steps"], r.wbc_steps);
+  EXPECT_EQ(s["pipeline"]["trajectory"]["wbc_converged"], r.wbc_converged);
+  std::cout << "[ info     ] trajectory: " << r.stage("trajectory")->message << "\n";
+  if (r.wbc_failed > 0) {
+    EXPECT_EQ(r.failed_stage, "trajectory");
+    EXPECT_EQ(r.failure.rfind("WBC failed on ", 0), 0u) << r.failure;
+    EXPECT_GE(r.first_failed_wbc_step, 0);
+    EXPECT_FALSE(fs::exists(fs::path(dir) / "traj.json"));
+    EXPECT_FALSE(fs::exists(fs::path(dir) / "sim.csv"));
+    EXPECT_FALSE(r.sim_ran);
+    EXPECT_EQ(s["pipeline"]["failed_stage"], "trajectory");
+  } else {
+    EXPECT_EQ(r.stage("trajectory")->status, StageStatus::kOk);
+    const json traj = readJson(fs::path(dir) / "traj.json");
+    EXPECT_EQ(traj["format"], "spot_wbc_trajectory");
+    EXPECT_EQ(traj["status"], "ok");
+    EXPECT_TRUE(r.sim_ran);
+    EXPECT_TRUE(fs::exists(fs::path(dir) / "sim.csv"));
+  }
+}
+
+}  // namespace

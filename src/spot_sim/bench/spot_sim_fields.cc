@@ -1,0 +1,459 @@
+// spot_sim_fields: the success benchmark. For each seed, a random stepping-stone field
+// (terrain_io::GenerateGridTerrain), a GCS footstep plan (footstep_planner::PlanFootsteps), a
+// crawl gait (spot_kinematics::buildGait), the gait trajectory (spot_sim::trajectoryFromGait) and
+// a Bullet run (spot_sim::runTrajectory) on the full-size stones; prints one line per field and
+// the success rate, the median landing error and the real-time factor (simulated time per CPU
+// second of this thread, i.e. on one core).
+//   spot_sim_fields [--seeds 1..30] [--rows 2 --cols 6 --stone-size 0.3 --gap 0.08
+//                   --rotation-deg 10 --jitter 0.1] [--plan-shrink 0.05] [--lr-margin 0.2]
+//                   [--iterations N --mode implicit|explicit --no-balance ...] [-v]
+//   spot_sim_fields --flat 8 --step 0.2   # a straight walk on flat ground instead
+// Exit code 0 if every target is met (success >= 90 %, median landing error <= 3 cm,
+// real-time factor >= 20), 3 otherwise, 2 on bad arguments.
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <footstep_planner/planner.h>
+#include <spot_kinematics/data.h>
+#include <spot_kinematics/gait.h>
+#include <spot_kinematics/kinematics.h>
+#include <terrain_io/terrain.h>
+#include <terrain_io/terrain_generator.h>
+
+#include "spot_sim/gait_trajectory.h"
+#include "spot_sim/runner.h"
+#include "spot_sim/simulator.h"
+
+namespace {
+
+using namespace spot_sim;
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+spot_kinematics::Terrain toKinematics(const terrain_io::Terrain& t) {
+  spot_kinematics::Terrain k;
+  for (const auto& s : t.stones) k.stones.push_back({s.name(), s.vertices(), s.z()});
+  return k;
+}
+
+/// The planner's front-foot stances as spot_kinematics' pair plan (stone names, heights).
+spot_kinematics::PairPlan toPairPlan(const footstep_planner::FootstepPlan& p,
+                                     const terrain_io::Terrain& t) {
+  spot_kinematics::PairPlan plan;
+  plan.status = p.status == gcs::SolveStatus::kOptimal ? "optimal" : "feasible";
+  plan.cost = p.cost;
+  for (const auto& s : p.steps) {
+    spot_kinematics::PlanStep st;
+    const auto& ls = t.stones[static_cast<std::size_t>(s.left_stone)];
+    const auto& rs = t.stones[static_cast<std::size_t>(s.right_stone)];
+    st.left = Eigen::Vector3d(s.left.x(), s.left.y(), ls.z());
+    st.right = Eigen::Vector3d(s.right.x(), s.right.y(), rs.z());
+    st.left_stone = ls.name();
+    st.right_stone = rs.name();
+    if (s.moved == footstep_planner::Moved::kLeft) st.moved = spot_kinematics::Side::kLeft;
+    if (s.moved == footstep_planner::Moved::kRight) st.moved = spot_kinematics::Side::kRight;
+    plan.steps.push_back(st);
+  }
+  return plan;
+}
+
+spot_kinematics::PairPlan flatPlan(int n, double step) {
+  spot_kinematics::PairPlan p;
+  p.status = "optimal";
+  spot_kinematics::PlanStep s;
+  s.left = Eigen::Vector3d(0.3, 0.17, 0.0);
+  s.right = Eigen::Vector3d(0.3, -0.17, 0.0);
+  s.left_stone = s.right_stone = "ground";
+  p.steps.push_back(s);
+  for (int i = 0; i < n; ++i) {
+    (i % 2 == 0 ? s.left : s.right).x() += step;
+    s.moved = i % 2 == 0 ? spot_kinematics::Side::kLeft : spot_kinematics::Side::kRight;
+    p.steps.push_back(s);
+  }
+  return p;
+}
+
+/// Column 0 of a grid (the stones around x = 0) replaced by one rectangle spanning its cells in y
+/// and reaching `length` further back: Spot is 1.1 m long, and a grid's first column (one
+/// 0.3 m stone per row) has room for the front feet only. The front feet start on it at
+/// (x_front, +-0.165), the nominal stance width.
+terrain_io::Terrain withStartPlatform(const terrain_io::Terrain& t, double length) {
+  double x_max = -1e9, x_min = 1e9, y_min = 1e9, y_max = -1e9;
+  std::vector<terrain_io::Stone> rest;
+  for (const auto& s : t.stones) {
+    double cx = 0.0;
+    for (const auto& v : s.vertices()) cx += v.x() / static_cast<double>(s.vertices().size());
+    if (cx > 0.05) {
+      rest.push_back(s);
+      continue;
+    }
+    for (const auto& v : s.vertices()) {
+      x_max = std::max(x_max, v.x());
+      x_min = std::min(x_min, v.x());
+      y_min = std::min(y_min, v.y());
+      y_max = std::max(y_max, v.y());
+    }
+  }
+  terrain_io::Terrain out = t;
+  out.stones.clear();
+  const double x0 = x_min - length;
+  out.stones.emplace_back("start", std::vector<Eigen::Vector2d>{{x0, y_min}, {x_max, y_min},
+                                                                {x_max, y_max}, {x0, y_max}},
+                          0.0);
+  out.stones.insert(out.stones.end(), rest.begin(), rest.end());
+  const double xf = x_max - 0.1;
+  out.start.left = Eigen::Vector2d(xf, 0.165);
+  out.start.right = Eigen::Vector2d(xf, -0.165);
+  return out;
+}
+
+struct FieldReport {
+  int kind = 0;  // 0 no plan, 1 no gait, 2 simulated
+  int arrived = 0;
+  double sim_time = 0.0, cpu_time = 0.0;
+  int n_errors = 0;
+};
+
+bool readAll(int fd, void* buf, std::size_t n) {
+  auto* p = static_cast<char*>(buf);
+  while (n > 0) {
+    const ssize_t k = read(fd, p, n);
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+void writeAll(int fd, const void* buf, std::size_t n) {
+  const auto* p = static_cast<const char*>(buf);
+  while (n > 0) {
+    const ssize_t k = write(fd, p, n);
+    if (k <= 0) return;
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+}
+
+bool parseSeeds(const std::string& text, std::vector<std::uint64_t>* seeds) {
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto dots = item.find("..");
+    try {
+      if (dots == std::string::npos) {
+        seeds->push_back(std::stoull(item));
+      } else {
+        const auto a = std::stoull(item.substr(0, dots)), b = std::stoull(item.substr(dots + 2));
+        for (auto s = a; s <= b; ++s) seeds->push_back(s);
+      }
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return !seeds->empty();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"spot_sim success benchmark on random stepping-stone fields"};
+  std::string seeds_text = "1..30", mode = "implicit";
+  terrain_io::GridTerrainOptions grid;
+  grid.rows = 2;
+  grid.cols = 6;
+  grid.stone_size = 0.3;
+  grid.gap = 0.08;
+  grid.max_rotation_deg = 10.0;
+  grid.size_jitter = 0.1;
+  double plan_shrink = 0.05, lr_margin = 0.3;
+  double platform = 0.75;
+  int flat_steps = 0;
+  double flat_step = 0.2;
+  footstep_planner::PlannerOptions po;
+  spot_kinematics::GaitOptions gopt;
+  GaitTrajectoryOptions to;
+  SimOptions so;
+  so.controller.feedforward = true;
+  RunOptions ro;
+  bool verbose = false;
+  double trace_dt = 0.0;
+  app.add_option("--seeds", seeds_text, "seeds: a list and ranges, e.g. 1..30 or 1,4,7..9")
+      ->capture_default_str();
+  app.add_option("--rows", grid.rows)->capture_default_str();
+  app.add_option("--cols", grid.cols)->capture_default_str();
+  app.add_option("--stone-size", grid.stone_size)->capture_default_str();
+  app.add_option("--gap", grid.gap)->capture_default_str();
+  app.add_option("--rotation-deg", grid.max_rotation_deg)->capture_default_str();
+  app.add_option("--jitter", grid.size_jitter)->capture_default_str();
+  app.add_option("--missing", grid.missing_probability)->capture_default_str();
+  app.add_option("--plan-shrink", plan_shrink,
+                 "m: plan and gait on the stones shrunk by this (terrain_io::ShrinkTerrain), "
+                 "simulate on the full stones")
+      ->capture_default_str();
+  app.add_option("--start-platform", platform,
+                 "m: column 0 becomes one start stone this much longer to the back (room for the "
+                 "hind feet), the front feet start on it at y = +-0.165; 0: the raw grid")
+      ->capture_default_str();
+  app.add_option("--lr-margin", lr_margin, "planner left-right margin (heading +x), <0: off")
+      ->capture_default_str();
+  app.add_option("--step", po.step, "planner max step (and --flat step length)")->capture_default_str();
+  app.add_option("--com-margin", gopt.com_margin, "gait CoM margin in the support triangle (m)")
+      ->capture_default_str();
+  app.add_option("--flat", flat_steps, "instead of fields: one straight walk of N steps on flat ground");
+  app.add_option("--flat-step", flat_step, "step length of --flat (m)")->capture_default_str();
+  app.add_option("--iterations", so.world.solver_iterations)->capture_default_str();
+  app.add_flag("--posture,!--no-posture", ro.posture_feedback, "body-posture feedback")->capture_default_str();
+  app.add_option("--posture-gain", ro.posture_gain)->capture_default_str();
+  app.add_flag("--search-support,!--no-search-support", to.search_support, "support pose search")->capture_default_str();
+  app.add_option("--support-com-margin", to.support_com_margin)->capture_default_str();
+  app.add_option("--dt", so.world.time_step, "physics time step (s)")->capture_default_str();
+  app.add_option("--warmstarting", so.world.warmstarting)->capture_default_str();
+  app.add_option("--articulated-warmstarting", so.world.articulated_warmstarting)->capture_default_str();
+  app.add_option("--contact-erp", so.world.contact_erp)->capture_default_str();
+  app.add_option("--residual", so.world.residual_threshold)->capture_default_str();
+  app.add_option("--mode", mode, "PD integration: implicit | explicit")->capture_default_str();
+  app.add_option("--kp", so.controller.kp)->capture_default_str();
+  app.add_option("--kd", so.controller.kd)->capture_default_str();
+  app.add_flag("-v,--verbose", verbose, "one line per foothold too");
+  app.add_option("--trace", trace_dt, "print the state every this many seconds (diagnostics)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  std::vector<std::uint64_t> seeds;
+  if (flat_steps > 0) {
+    seeds = {0};
+  } else if (!parseSeeds(seeds_text, &seeds)) {
+    std::cerr << "spot_sim_fields: bad --seeds '" << seeds_text << "'\n";
+    return 2;
+  }
+  if (mode != "implicit" && mode != "explicit") {
+    std::cerr << "spot_sim_fields: --mode must be implicit or explicit\n";
+    return 2;
+  }
+  so.controller.mode = mode == "implicit" ? PdMode::kImplicit : PdMode::kExplicit;
+  if (lr_margin >= 0) po.lr_margin = lr_margin;
+  po.heading = footstep_planner::Heading::kPlusX;
+  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+
+  int simulated = 0, arrived = 0, no_plan = 0, no_gait = 0;
+  std::vector<double> landing, field_medians;
+  double sim_total = 0.0, cpu_total = 0.0;
+  std::printf("%6s %5s %7s %-8s %8s %8s %6s  %s\n", "seed", "steps", "stances", "status",
+              "med_err", "max_err", "rtf", "reason");
+  for (const std::uint64_t seed : seeds) {
+    // Each field runs in a child process: footstep_planner::PlanFootsteps is not reproducible
+    // within one process (the plan of a seed depends on the fields planned before it, measured),
+    // so a fresh process per field makes every line reproducible by itself (--seeds N).
+    std::fflush(stdout);
+    int fds[2];
+    if (pipe(fds) != 0) return 1;
+    const pid_t pid = fork();
+    if (pid < 0) return 1;
+    if (pid > 0) {
+      close(fds[1]);
+      FieldReport rep;
+      std::vector<double> errs;
+      const bool ok = readAll(fds[0], &rep, sizeof rep);
+      if (ok && rep.n_errors > 0) {
+        errs.resize(static_cast<std::size_t>(rep.n_errors));
+        (void)readAll(fds[0], errs.data(), errs.size() * sizeof(double));
+      }
+      close(fds[0]);
+      int wstatus = 0;
+      waitpid(pid, &wstatus, 0);
+      if (!ok) {
+        std::printf("%6llu crashed (status %d)\n", static_cast<unsigned long long>(seed), wstatus);
+        ++no_gait;
+        continue;
+      }
+      if (rep.kind == 0) ++no_plan;
+      if (rep.kind == 1) ++no_gait;
+      if (rep.kind == 2) {
+        ++simulated;
+        arrived += rep.arrived;
+        sim_total += rep.sim_time;
+        cpu_total += rep.cpu_time;
+        landing.insert(landing.end(), errs.begin(), errs.end());
+      }
+      continue;
+    }
+    close(fds[0]);
+    auto finish = [&](int kind, int ok, double sim_time, double cpu_time, const std::vector<double>& errs) {
+      std::fflush(stdout);
+      FieldReport rep{kind, ok, sim_time, cpu_time, static_cast<int>(errs.size())};
+      writeAll(fds[1], &rep, sizeof rep);
+      if (!errs.empty()) writeAll(fds[1], errs.data(), errs.size() * sizeof(double));
+      close(fds[1]);
+      _exit(0);
+    };
+    terrain_io::Terrain terrain, plan_terrain;
+    spot_kinematics::PairPlan plan;
+    if (flat_steps > 0) {
+      terrain.stones.emplace_back("ground", std::vector<Eigen::Vector2d>{{-1.5, -1.0}, {6.0, -1.0},
+                                                                         {6.0, 1.0}, {-1.5, 1.0}},
+                                  0.0);
+      plan_terrain = terrain;
+      plan = flatPlan(flat_steps, flat_step);
+    } else {
+      grid.seed = seed;
+      try {
+        terrain = terrain_io::GenerateGridTerrain(grid);
+        if (platform > 0) terrain = withStartPlatform(terrain, platform);
+        plan_terrain = plan_shrink > 0 ? terrain_io::ShrinkTerrain(terrain, plan_shrink) : terrain;
+      } catch (const std::exception& e) {
+        std::printf("%6llu terrain: %s\n", static_cast<unsigned long long>(seed), e.what());
+        finish(0, 0, 0, 0, {});
+      }
+      const footstep_planner::FootstepPlan fp = footstep_planner::PlanFootsteps(plan_terrain, po);
+      if (!fp.is_success()) {
+        std::printf("%6llu no plan: %s\n", static_cast<unsigned long long>(seed), fp.message.c_str());
+        finish(0, 0, 0, 0, {});
+      }
+      plan = toPairPlan(fp, plan_terrain);
+    }
+    const auto gait = spot_kinematics::buildGait(model, plan, toKinematics(plan_terrain), gopt);
+    if (!gait.is_success()) {
+      std::printf("%6llu %5zu no gait: %s\n", static_cast<unsigned long long>(seed),
+                  plan.steps.size() - 1, gait.message.c_str());
+      finish(1, 0, 0, 0, {});
+    }
+    if (verbose) {
+      for (const auto& st : gait.stances) {
+        std::printf("   %-12s", st.swing ? std::string(spot_kinematics::legName(*st.swing)).c_str() : "start");
+        for (const auto& f : st.feet) std::printf(" (%.3f %.3f)", f.x(), f.y());
+        if (st.support) std::printf(" body (%.3f %.3f) margin %.3f", st.support->body.xyz.x(), st.support->body.xyz.y(), st.support->margin);
+        std::printf("\n");
+      }
+    }
+    double min_margin = 1.0;
+    for (const auto& st : gait.stances) {
+      if (st.support) min_margin = std::min(min_margin, st.support->margin);
+    }
+    GaitTrajectoryStats tstats;
+    const JointTrajectory traj = trajectoryFromGait(model, gait.stances, to, &tstats);
+    if (verbose) {
+      std::printf("   support poses: min CoM margin %.3f m, min leg margin %.3f rad, max torque ratio %.2f\n",
+                  tstats.min_support_com_margin, tstats.min_support_leg_margin, tstats.max_support_torque_ratio);
+      double worst = 0.0, t_worst = 0.0;
+      for (std::size_t i = 0; i < traj.size(); ++i) {
+        const Vector12d ff = feedforwardTorque(model, traj.base[i], traj.q[i], &traj.contact_force[i], 9.81);
+        const double rr = ff.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff();
+        if (rr > worst) { worst = rr; t_worst = traj.t[i]; }
+      }
+      std::printf("   planned static torque: max ratio %.2f at t %.2f\n", worst, t_worst);
+      {
+        const TrajectorySample smp = traj.sample(t_worst);
+        const Vector12d ff = feedforwardTorque(model, *smp.base, smp.q, &*smp.contact_force, 9.81);
+        spot_kinematics::Data d(model);
+        const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, *smp.base, smp.q);
+        const auto& fp = spot_kinematics::footPositions(model, d, *smp.base, smp.q);
+        std::printf("     com (%.3f %.3f %.3f)\n", com.x(), com.y(), com.z());
+        for (int l = 0; l < 4; ++l) {
+          const auto& f = (*smp.contact_force)[static_cast<std::size_t>(l)];
+          std::printf("     leg %d foot (%.3f %.3f %.3f) f (%.1f %.1f %.1f) tau (%.1f %.1f %.1f)\n", l, fp[l].x(), fp[l].y(), fp[l].z(), f.x(), f.y(), f.z(), ff(3*l), ff(3*l+1), ff(3*l+2));
+        }
+      }
+      for (const auto& f : traj.footholds) std::printf("     touchdown %s at %.2f\n", std::string(spot_kinematics::legName(f.leg)).c_str(), f.touchdown_time);
+    }
+    if (verbose) {
+      double h = 0.0;
+      for (std::size_t i = 0; i < traj.size(); ++i) {
+        h += traj.q[i].sum() * static_cast<double>(i % 97) + traj.contact_force[i][0].sum() + traj.contact_force[i][3].sum();
+      }
+      double hp = 0.0, hg = 0.0;
+      for (const auto& st : plan.steps) hp += st.left.sum() * 3 + st.right.sum();
+      for (const auto& st : gait.stances) {
+        hg += st.q.sum() + st.body.xyz.sum();
+        if (st.support) hg += st.support->body.xyz.sum() + st.support->q_liftoff.sum();
+      }
+      std::printf("   plan checksum %.12g gait checksum %.12g trajectory checksum %.12g\n", hp, hg, h);
+    }
+    Simulator sim(terrain.stones, so);
+    RunOptions run = ro;
+    run.goal_polygon = flat_steps > 0 ? std::vector<Eigen::Vector2d>{} : terrain.goal;
+    const double c0 = threadCpuSeconds();
+    const RunResult r = runTrajectory(sim, traj, run);
+    const double cpu = threadCpuSeconds() - c0;
+    std::vector<double> errs;
+    for (const auto& f : r.footholds) errs.push_back(f.error);
+    std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f tau %.2f %s (gait margin %.3f)\n",
+                static_cast<unsigned long long>(seed), plan.steps.size() - 1, gait.stances.size(),
+                toString(r.status), median(errs), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
+                r.failure_reason.c_str(), min_margin);
+    if (trace_dt > 0) {
+      spot_kinematics::Data d(model);
+      const long every = std::max(1L, std::lround(trace_dt * 100));
+      for (std::size_t i = 0; i < r.log.size(); i += static_cast<std::size_t>(every)) {
+        const LogRow& row = r.log[i];
+        const TrajectorySample ref = traj.sample(row.t);
+        const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, row.base, row.q);
+        const Eigen::Vector3d com_ref = spot_kinematics::centerOfMass(model, d, *ref.base, ref.q);
+        const Eigen::Vector3d e = row.base.translation() - ref.base->translation();
+        const Eigen::Vector3d rpy = row.base.linear().eulerAngles(2, 1, 0);
+        std::printf("  t %5.2f contact %d%d%d%d ref %d%d%d%d base err (%+.3f %+.3f %+.3f) ypr (%+.3f %+.3f %+.3f) com (%.3f %.3f) ref (%.3f %.3f)\n",
+                    row.t, row.contact[0], row.contact[1], row.contact[2], row.contact[3],
+                    (*ref.in_contact)[0], (*ref.in_contact)[1], (*ref.in_contact)[2], (*ref.in_contact)[3],
+                    e.x(), e.y(), e.z(), rpy.x(), rpy.y(), rpy.z(), com.x(), com.y(), com_ref.x(), com_ref.y());
+        const Vector12d ff = feedforwardTorque(model, row.base, row.q, &*ref.contact_force, 9.81);
+        int jm = 0;
+        double rm = 0;
+        for (int j = 0; j < 12; ++j) {
+          const double rr = std::abs(ff(j)) / model.effort_limit(j);
+          if (rr > rm) { rm = rr; jm = j; }
+        }
+        std::printf("         ff max %.2f at %s", rm, model.joint_names[static_cast<std::size_t>(jm)].c_str());
+        const Vector12d qe = ref.q - row.q;
+        int je = 0;
+        qe.cwiseAbs().maxCoeff(&je);
+        std::printf(" q err %+.3f at %s", qe(je), model.joint_names[static_cast<std::size_t>(je)].c_str());
+        std::printf("         feet");
+        for (int l = 0; l < 4; ++l) std::printf(" (%.3f %.3f %.3f)", row.feet[l].x(), row.feet[l].y(), row.feet[l].z());
+        std::printf("\n");
+      }
+    }
+    if (verbose) {
+      for (const auto& f : r.footholds) {
+        std::printf("        stance %2d %-12s err %.4f (xy %.4f) planned (%.3f %.3f) t %.2f%s\n",
+                    f.stance_index, std::string(spot_kinematics::legName(f.leg)).c_str(), f.error, f.error_xy,
+                    f.planned.x(), f.planned.y(), f.planned_time, f.in_contact ? "" : " NO CONTACT");
+      }
+    }
+    finish(2, r.is_success() ? 1 : 0, r.sim_time, cpu, errs);
+  }
+  const double rate = simulated > 0 ? static_cast<double>(arrived) / simulated : 0.0;
+  const double fields = static_cast<double>(seeds.size());
+  const double med = median(landing);
+  const double rtf = cpu_total > 0 ? sim_total / cpu_total : 0.0;
+  std::printf(
+      "fields %zu: planned+gait %d (no plan %d, no gait %d); arrived %d / %d simulated (%.1f %%; "
+      "%.1f %% of all fields)\nmedian landing error %.4f m over %zu footholds; real-time factor "
+      "%.1f (%.1f s simulated in %.1f s CPU)\n",
+      seeds.size(), simulated, no_plan, no_gait, arrived, simulated, 100.0 * rate,
+      100.0 * arrived / fields, med, landing.size(), rtf, sim_total, cpu_total);
+  return (rate >= 0.9 && med <= 0.03 && rtf >= 20.0) ? 0 : 3;
+}

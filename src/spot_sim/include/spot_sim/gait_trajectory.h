@@ -1,0 +1,135 @@
+#pragma once
+/// @file
+/// A reference trajectory straight from a crawl gait (spot_kinematics::buildGait stances),
+/// without the WBC: the fallback path and the test path of the simulator.
+///
+/// Phases, each with min-jerk timing s(u) = 10u^3 - 15u^4 + 6u^5 (zero velocity and
+/// acceleration at both ends):
+///   hold      initial_hold at stance 0
+///   per stance k >= 1 (its swing leg L and support phase):
+///     shift   >= shift_duration (see zmp_excursion): body from the previous body pose to
+///             support(k).body (x, y, z, yaw by s(u)), all four feet fixed on their footholds;
+///             then pre_swing_hold at that pose
+///     swing   swing_duration: body at support(k).body; foot L from its old to its new foothold,
+///             horizontally by s(u), vertically lifted by swing_height * 64 u^3 (1-u)^3 (apex at
+///             mid-swing, zero slope at lift-off and touch-down)
+///   final     final_shift_duration to the last stance's body pose, then final_hold
+/// q at every knot (knot_dt apart) is the analytic IK of the four foot targets (sphere centres)
+/// at the body pose, so stance feet do not slide; if a leg's IK fails at a knot, that leg is
+/// interpolated in joint space between the phase's end configurations (counted in the stats).
+/// Stance feet roll: their sphere centres move by r (dtheta_y, -dtheta_x) when the lower leg
+/// turns by dtheta in world (rolling without slipping, horizontal stone), and the reference
+/// follows (rolling_compensation); a foot lifts from where it rolled to.
+/// v is the central difference of q. The quasi-static contact forces (sum = m g, zero moment
+/// about the CoM in x-y, weighted least squares) unload a foot during the shift before its swing
+/// and load it back during the shift after.
+
+#include <limits>
+#include <vector>
+
+#include <spot_kinematics/data.h>
+#include <spot_kinematics/gait.h>
+#include <spot_kinematics/model.h>
+
+#include "spot_sim/joint_trajectory.h"
+
+namespace spot_sim {
+
+struct GaitTrajectoryOptions {
+  double initial_hold = 0.2;          ///< s at stance 0
+  double shift_duration = 0.8;        ///< s, minimum body shift duration before each swing
+  /// m: each shift is slowed until its peak min-jerk acceleration a = 5.77 D / T^2 (D the shift
+  /// distance) moves the zero-moment point by at most this: (h / g) a <= zmp_excursion, i.e.
+  /// T >= sqrt(5.77 D h / (g zmp_excursion)), h the body height. A 28 cm shift (a hind step of
+  /// spot_gait's first stance) takes 1.9 s, a 12 cm one 1.3 s. 0 disables the rule.
+  double zmp_excursion = 0.02;
+  double pre_swing_hold = 0.2;        ///< s at the support pose before the foot lifts
+  double swing_duration = 0.6;        ///< s, each swing
+  double swing_height = 0.08;         ///< m, foot lift at mid-swing (plus any height difference)
+  double final_shift_duration = 0.5;  ///< s
+  double final_hold = 0.5;            ///< s
+  double knot_dt = 0.005;             ///< s between knots
+  double gravity = 9.81;              ///< m/s^2 for the contact forces
+  /// Follow the rolling of the stance feet's spheres (see the file comment). Off: the sphere
+  /// centres stay fixed, which the rigid sphere can only do by sliding.
+  bool rolling_compensation = true;
+  /// Add internal forces (torqueAwareContactForces) to the quasi-static contact forces so the
+  /// feed-forward torques stay within the effort limits: with spot_macro's 50 kg the vertical
+  /// forces alone ask 1.1-1.7x the 45 N m hip_y limit of a front leg whose foot is 0.26 m behind
+  /// its hip while a hind foot swings (measured, flat 0.25 m steps), and the leg yields.
+  bool torque_aware_forces = true;
+  double force_friction = 0.5;  ///< friction pyramid of those forces (the sim's mu is 0.8)
+  /// Replace each support pose of the gait (the body pose held while a foot swings) by the pose
+  /// found by searchSupportPose(): the gait's poses keep the CoM only 2 cm inside the support
+  /// triangle and ignore the effort limits (see torque_aware_forces).
+  bool search_support = true;
+  double support_com_margin = 0.05;    ///< m, wanted CoM margin in the support triangle
+  double support_leg_margin = 0.05;    ///< rad, wanted legWorkspaceMargin of every leg
+  double support_torque_ratio = 0.85;  ///< wanted max |tau_ff| / effort of the static torques
+  double support_search_radius = 0.25; ///< m, x-y search box half-width around the gait's pose
+};
+
+struct GaitTrajectoryStats {
+  int knots = 0;
+  int ik_fallbacks = 0;  ///< leg-knots interpolated in joint space because IK failed
+  /// Over the support poses used (with search_support): the smallest CoM margin in the support
+  /// triangle (m), the smallest leg workspace margin (rad), the largest static torque ratio.
+  double min_support_com_margin = std::numeric_limits<double>::infinity();
+  double min_support_leg_margin = std::numeric_limits<double>::infinity();
+  double max_support_torque_ratio = 0.0;
+};
+
+/// How well a body pose supports a swing (at lift-off and at touch-down of the swing foot).
+struct SupportPoseScore {
+  double com_margin = 0.0;    ///< m, min CoM distance inside the three stance feet's triangle
+  double leg_margin = 0.0;    ///< rad, min spot_kinematics::legWorkspaceMargin of the four legs
+  double torque_ratio = 0.0;  ///< max |tau| / effort of the static torques with the
+                              ///< torqueAwareContactForces of the three stance feet
+};
+
+/// @throws std::invalid_argument if stances is empty, a stance k >= 1 has no swing or support
+///   phase, or an option is not positive (holds may be 0).
+[[nodiscard]] JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
+                                                 const std::vector<spot_kinematics::Stance>& stances,
+                                                 const GaitTrajectoryOptions& options = {},
+                                                 GaitTrajectoryStats* stats = nullptr);
+
+/// Min-jerk progress s(u), u clamped to [0, 1].
+[[nodiscard]] double minJerk(double u);
+
+/// Quasi-static contact forces (vertical, on the feet) that hold mass*g at the CoM with the feet
+/// of weight w > 0 (weighted least-norm: f_i = w_i (a + b.(p_i - c))); feet with w = 0 carry
+/// nothing. Negative solutions are clipped to 0 and the rest rescaled to sum m g.
+[[nodiscard]] std::array<Eigen::Vector3d, 4> staticContactForces(
+    const std::array<Eigen::Vector3d, 4>& feet, const std::array<double, 4>& weight,
+    const Eigen::Vector3d& com, double weight_force);
+
+/// Contact forces with the same net force and moment about data.com as f0 (vertical forces, e.g.
+/// staticContactForces) plus internal forces between the loaded feet (weight > 0) that minimise
+/// sum_j (tau_j / effort_j)^2 (reweighted `reweighting_iterations` times toward the largest
+/// ratios), tau = gravity compensation - J^T f, regularised by 1e-6 |df_i|^2 / weight_i; the
+/// correction is scaled down until every loaded foot is inside the friction pyramid `friction`.
+/// @pre spot_kinematics::computeKinematics(model, data, base, q) ran at the configuration.
+[[nodiscard]] std::array<Eigen::Vector3d, 4> torqueAwareContactForces(
+    const spot_kinematics::Model& model, spot_kinematics::Data& data,
+    const std::array<Eigen::Vector3d, 4>& f0, const std::array<double, 4>& weight, double gravity,
+    double friction, int reweighting_iterations = 3);
+
+/// Scores a support pose for the swing of `swing` from feet_liftoff to feet_touchdown (contact
+/// points). q_out, if given, receives the IK of both configurations (unclamped where out of reach).
+[[nodiscard]] SupportPoseScore scoreSupportPose(
+    const spot_kinematics::Model& model, spot_kinematics::Data& data,
+    const spot_kinematics::BodyPose& body, const std::array<Eigen::Vector3d, 4>& feet_liftoff,
+    const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing, double gravity,
+    double friction, std::array<spot_kinematics::Vector12d, 2>* q_out = nullptr);
+
+/// The support pose (x, y, yaw; z kept) that maximises min((leg margin - support_leg_margin) /
+/// 0.1 rad, (CoM margin - support_com_margin) / 3 cm, (support_torque_ratio - torque ratio) /
+/// 0.15): a 13 x 13 grid of +-support_search_radius around `start`, then a compass search.
+[[nodiscard]] spot_kinematics::BodyPose searchSupportPose(
+    const spot_kinematics::Model& model, spot_kinematics::Data& data,
+    const spot_kinematics::BodyPose& start, const std::array<Eigen::Vector3d, 4>& feet_liftoff,
+    const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing,
+    const GaitTrajectoryOptions& options, SupportPoseScore* score = nullptr);
+
+}  // namespace spot_sim

@@ -1,0 +1,258 @@
+#include "spot_sim/sim_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+namespace spot_sim {
+namespace {
+
+using json = nlohmann::json;
+using spot_kinematics::BodyPose;
+using spot_kinematics::Vector12d;
+
+struct Ctx {
+  std::string file;
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw SimInputError(file + ": " + where + ": " + what);
+  }
+  const json& field(const json& j, const char* key, const std::string& where) const {
+    if (!j.is_object() || !j.contains(key)) fail(where, std::string("missing \"") + key + "\"");
+    return j[key];
+  }
+  double number(const json& j, const std::string& where) const {
+    if (!j.is_number()) fail(where, "expected a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(where, "not finite");
+    return v;
+  }
+  Eigen::Vector3d vec3(const json& j, const std::string& where) const {
+    if (!j.is_array() || j.size() != 3) fail(where, "expected [x, y, z]");
+    return {number(j[0], where + "/0"), number(j[1], where + "/1"), number(j[2], where + "/2")};
+  }
+  Vector12d vec12(const json& j, const std::string& where) const {
+    if (!j.is_array() || j.size() != 12) fail(where, "expected 12 joint angles");
+    Vector12d q;
+    for (int i = 0; i < 12; ++i) q(i) = number(j[static_cast<std::size_t>(i)], where + "/" + std::to_string(i));
+    return q;
+  }
+  BodyPose pose(const json& j, const std::string& where) const {
+    BodyPose p;
+    p.xyz = vec3(field(j, "xyz", where), where + "/xyz");
+    p.yaw = number(field(j, "yaw", where), where + "/yaw");
+    return p;
+  }
+};
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << std::setprecision(9) << v;
+  return s.str();
+}
+
+json vecJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json optJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+}  // namespace
+
+std::vector<spot_kinematics::Stance> parseGaitJson(const std::string& text,
+                                                   const spot_kinematics::Model& model,
+                                                   const std::string& file) {
+  const Ctx c{file};
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SimInputError(file + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) c.fail("", "expected an object");
+  if (j.contains("status") && j["status"] != "ok") {
+    c.fail("/status", "gait status is " + j["status"].dump() + " (a partial gait), expected \"ok\"");
+  }
+  if (j.contains("joint_names")) {
+    const json& names = j["joint_names"];
+    if (!names.is_array() || names.size() != 12) c.fail("/joint_names", "expected 12 names");
+    for (std::size_t i = 0; i < 12; ++i) {
+      if (!names[i].is_string() || names[i].get<std::string>() != model.joint_names[i]) {
+        c.fail("/joint_names/" + std::to_string(i), "expected \"" + model.joint_names[i] + "\"");
+      }
+    }
+  }
+  const json& stances = c.field(j, "stances", "");
+  if (!stances.is_array() || stances.empty()) c.fail("/stances", "expected a non-empty array");
+  std::vector<spot_kinematics::Stance> out;
+  for (std::size_t k = 0; k < stances.size(); ++k) {
+    const std::string w = "/stances/" + std::to_string(k);
+    const json& s = stances[k];
+    spot_kinematics::Stance st;
+    const json& feet = c.field(s, "feet", w);
+    for (spot_kinematics::Leg leg : spot_kinematics::kAllLegs) {
+      const std::string name(spot_kinematics::legName(leg));
+      st.feet[static_cast<std::size_t>(spot_kinematics::legIndex(leg))] =
+          c.vec3(c.field(feet, name.c_str(), w + "/feet"), w + "/feet/" + name);
+    }
+    if (s.contains("swing") && !s["swing"].is_null()) {
+      if (!s["swing"].is_string()) c.fail(w + "/swing", "expected a leg name or null");
+      try {
+        st.swing = spot_kinematics::legFromName(s["swing"].get<std::string>());
+      } catch (const std::invalid_argument&) {
+        c.fail(w + "/swing", "unknown leg " + s["swing"].dump());
+      }
+    }
+    st.body = c.pose(c.field(s, "body", w), w + "/body");
+    st.q = c.vec12(c.field(s, "q", w), w + "/q");
+    if (s.contains("com")) st.com = c.vec3(s["com"], w + "/com");
+    if (s.contains("support") && !s["support"].is_null()) {
+      const json& sp = s["support"];
+      const std::string ws = w + "/support";
+      spot_kinematics::SupportPhase p;
+      p.body = c.pose(c.field(sp, "body", ws), ws + "/body");
+      p.q_liftoff = c.vec12(c.field(sp, "q_liftoff", ws), ws + "/q_liftoff");
+      p.q_touchdown = c.vec12(c.field(sp, "q_touchdown", ws), ws + "/q_touchdown");
+      if (sp.contains("com_liftoff")) p.com_liftoff = c.vec3(sp["com_liftoff"], ws + "/com_liftoff");
+      if (sp.contains("com_touchdown")) p.com_touchdown = c.vec3(sp["com_touchdown"], ws + "/com_touchdown");
+      if (sp.contains("margin")) p.margin = c.number(sp["margin"], ws + "/margin");
+      st.support = p;
+    }
+    if (k > 0 && (!st.swing || !st.support)) c.fail(w, "stances after the first need \"swing\" and \"support\"");
+    if (k == 0 && st.swing) c.fail(w + "/swing", "the first stance has no swing leg");
+    out.push_back(st);
+  }
+  return out;
+}
+
+std::vector<spot_kinematics::Stance> loadGaitFile(const std::string& path,
+                                                  const spot_kinematics::Model& model) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SimInputError(path + ": cannot read the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parseGaitJson(ss.str(), model, path);
+}
+
+std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
+  std::ostringstream o;
+  o << "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw";
+  for (const auto& n : model.joint_names) o << "," << n;
+  for (auto leg : spot_kinematics::kAllLegs) o << ",contact_" << spot_kinematics::legName(leg);
+  o << "\n";
+  for (const LogRow& row : r.log) {
+    const Eigen::Quaterniond q(row.base.linear());
+    const Eigen::Matrix3d R = row.base.linear();
+    const double roll = std::atan2(R(2, 1), R(2, 2));
+    const double pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    const Eigen::Vector3d p = row.base.translation();
+    o << num(row.t) << "," << num(p.x()) << "," << num(p.y()) << "," << num(p.z()) << ","
+      << num(q.w()) << "," << num(q.x()) << "," << num(q.y()) << "," << num(q.z()) << ","
+      << num(roll) << "," << num(pitch) << "," << num(yaw);
+    for (int i = 0; i < 12; ++i) o << "," << num(row.q(i));
+    for (bool c : row.contact) o << "," << (c ? 1 : 0);
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOptions& run,
+                          const RunSummaryInput& in, const spot_kinematics::Model& model) {
+  json j;
+  j["status"] = toString(r.status);
+  j["success"] = r.is_success();
+  j["fall_time"] = optJson(r.fall_time);
+  j["failure_time"] = optJson(r.failure_time);
+  j["failure_reason"] = r.failure_reason.empty() ? json(nullptr) : json(r.failure_reason);
+  j["final_stance_reached"] = r.final_stance_reached;
+  j["goal_reached"] = r.goal_reached;
+  json ff = json::object();
+  for (auto leg : spot_kinematics::kAllLegs) {
+    ff[std::string(spot_kinematics::legName(leg))] =
+        vecJson(r.final_feet[static_cast<std::size_t>(spot_kinematics::legIndex(leg))]);
+  }
+  j["final_feet"] = ff;
+  json fh = json::array();
+  for (const FootholdResult& f : r.footholds) {
+    fh.push_back({{"leg", std::string(spot_kinematics::legName(f.leg))},
+                  {"stance", f.stance_index},
+                  {"planned_time", f.planned_time},
+                  {"measured_time", f.measured_time},
+                  {"touchdown_time", optJson(f.touchdown_time)},
+                  {"planned", vecJson(f.planned)},
+                  {"actual", vecJson(f.actual)},
+                  {"error", f.error},
+                  {"error_xy", f.error_xy},
+                  {"in_contact", f.in_contact},
+                  {"planned_stone", f.planned_stone},
+                  {"stone", f.stone}});
+  }
+  j["footholds"] = fh;
+  j["max_landing_error"] = r.max_landing_error;
+  j["max_tracking_error"] = r.max_tracking_error;
+  j["max_tracking_joint"] =
+      r.max_tracking_joint >= 0 ? json(model.joint_names[static_cast<std::size_t>(r.max_tracking_joint)])
+                                : json(nullptr);
+  j["max_tracking_error_per_joint"] = std::vector<double>(
+      r.max_tracking_error_per_joint.data(), r.max_tracking_error_per_joint.data() + 12);
+  j["max_roll_pitch"] = r.max_roll_pitch;
+  j["max_height_error"] = r.max_height_error;
+  j["max_torque_ratio"] = r.max_torque_ratio;
+  j["sim_time"] = r.sim_time;
+  j["wall_time"] = r.wall_time;
+  j["real_time_factor"] = r.real_time_factor;
+  j["steps"] = r.steps;
+  j["inputs"] = {{"gait", in.gait_file}, {"terrain", in.terrain_file}, {"stances", in.stances}};
+  const auto& w = sim.world;
+  const auto& c = sim.contact;
+  const auto& k = sim.controller;
+  j["options"] = {
+      {"world", {{"gravity", w.gravity}, {"time_step", w.time_step}, {"pit_floor_z", w.pit_floor_z},
+                 {"solver_iterations", w.solver_iterations}, {"contact_erp", w.contact_erp},
+                 {"friction_erp", w.friction_erp}, {"joint_limit_erp", w.joint_limit_erp},
+                 {"linear_slop", w.linear_slop}, {"warmstarting", w.warmstarting},
+                 {"residual_threshold", w.residual_threshold}}},
+      {"contact", {{"friction", c.friction}, {"restitution", c.restitution},
+                   {"cone_friction", c.cone_friction}, {"stone_margin", c.stone_margin},
+                   {"contact_distance", c.contact_distance}, {"foot_tolerance", c.foot_tolerance}}},
+      {"controller", {{"kp", k.kp}, {"kd", k.kd}, {"rate", k.rate}, {"feedforward", k.feedforward},
+                      {"mode", toString(k.mode)}, {"joint_damping", k.joint_damping}}},
+      {"run", {{"settle_time", run.settle_time}, {"log_rate", run.log_rate},
+               {"max_roll_pitch", run.max_roll_pitch}, {"max_height_error", run.max_height_error},
+               {"min_body_height", run.min_body_height}, {"landing_delay", run.landing_delay},
+               {"final_foot_tolerance", run.final_foot_tolerance},
+               {"post_failure_time", run.post_failure_time}}},
+      {"trajectory", {{"initial_hold", in.gait_trajectory.initial_hold},
+                      {"shift_duration", in.gait_trajectory.shift_duration},
+                      {"swing_duration", in.gait_trajectory.swing_duration},
+                      {"swing_height", in.gait_trajectory.swing_height},
+                      {"final_shift_duration", in.gait_trajectory.final_shift_duration},
+                      {"final_hold", in.gait_trajectory.final_hold},
+                      {"knot_dt", in.gait_trajectory.knot_dt},
+                      {"knots", in.gait_trajectory_stats.knots},
+                      {"ik_fallbacks", in.gait_trajectory_stats.ik_fallbacks}}}};
+  return j.dump(2) + "\n";
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write '" + path + "'");
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write '" + path + "'");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename the temporary file onto '" + path + "'");
+  }
+}
+
+}  // namespace spot_sim

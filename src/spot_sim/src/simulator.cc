@@ -1,0 +1,403 @@
+#include "spot_sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <spot_kinematics/data.h>
+#include <spot_kinematics/kinematics.h>
+
+#include "multibody_builder.h"
+#include "pd_joint_constraint.h"
+
+namespace spot_sim {
+
+using internal::fromBt;
+using internal::toBt;
+using spot_kinematics::Leg;
+
+const char* toString(PdMode mode) {
+  return mode == PdMode::kImplicit ? "implicit" : "explicit";
+}
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read URDF '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+constexpr int kStoneTag = 1;
+constexpr int kFloorTag = 2;
+
+}  // namespace
+
+struct Simulator::Impl {
+  SimOptions opt;
+  std::vector<terrain_io::Stone> stones;
+  spot_kinematics::Model model;
+  spot_kinematics::Data data;
+  std::unique_ptr<internal::BuiltMultiBody> robot;
+
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> static_objects;
+  std::vector<std::unique_ptr<internal::PdJointConstraint>> pd;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+
+  Vector12d q_ref = Vector12d::Zero(), v_ref = Vector12d::Zero(), tau_ff = Vector12d::Zero();
+  Vector12d explicit_tau = Vector12d::Zero();
+  RobotState state;
+  std::vector<ForbiddenContact> forbidden;
+  std::array<int, kNumLegs> foot_link{};  // Bullet link carrying each foot sphere
+
+  Impl(const std::vector<terrain_io::Stone>& s, const SimOptions& o)
+      : opt(o),
+        stones(s),
+        model(spot_kinematics::loadModel(o.urdf_path.empty() ? spot_kinematics::defaultUrdfPath()
+                                                             : o.urdf_path)),
+        data(model) {
+    if (!(opt.world.time_step > 0.0) || !(opt.controller.rate > 0.0)) {
+      throw std::invalid_argument("time step and controller rate must be positive");
+    }
+    if (opt.controller.kp < 0.0 || opt.controller.kd < 0.0 || opt.controller.joint_damping < 0.0) {
+      throw std::invalid_argument("PD gains and damping must be non-negative");
+    }
+    const std::string urdf = readFile(opt.urdf_path.empty() ? spot_kinematics::defaultUrdfPath()
+                                                            : opt.urdf_path);
+    std::vector<std::string> order(model.joint_names.begin(), model.joint_names.end());
+    robot = internal::buildMultiBody(internal::describeUrdf(urdf, order));
+    for (Leg leg : spot_kinematics::kAllLegs) {
+      const int body = model.leg(leg).bodies[2];
+      foot_link[spot_kinematics::legIndex(leg)] = model.bodies[static_cast<std::size_t>(body)].q_index;
+    }
+
+    config = std::make_unique<btDefaultCollisionConfiguration>();
+    dispatcher = std::make_unique<btCollisionDispatcher>(config.get());
+    broadphase = std::make_unique<btDbvtBroadphase>();
+    solver = std::make_unique<btMultiBodyConstraintSolver>();
+    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                       solver.get(), config.get());
+    world->setGravity(btVector3(0, 0, -opt.world.gravity));
+    btContactSolverInfo& si = world->getSolverInfo();
+    si.m_numIterations = opt.world.solver_iterations;
+    si.m_erp = opt.world.joint_limit_erp;
+    si.m_erp2 = opt.world.contact_erp;
+    si.m_frictionERP = opt.world.friction_erp;
+    si.m_linearSlop = opt.world.linear_slop;
+    si.m_warmstartingFactor = opt.world.warmstarting;
+    si.m_leastSquaresResidualThreshold = opt.world.residual_threshold;
+    si.m_restitution = opt.contact.restitution;
+    si.m_articulatedWarmstartingFactor = opt.world.articulated_warmstarting;
+    si.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS;
+    if (opt.world.articulated_warmstarting > 0) si.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+    if (!opt.contact.cone_friction) si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+
+    // Stones: convex prisms from the polygon down to the pit floor; the floor plane below.
+    for (std::size_t i = 0; i < stones.size(); ++i) {
+      const terrain_io::Stone& st = stones[i];
+      const double m = opt.contact.stone_margin;
+      const double top = st.z() - m, bottom = std::min(opt.world.pit_floor_z, st.z() - 0.5) + m;
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Eigen::Vector2d& p : st.vertices()) {
+        hull->addPoint(btVector3(p.x(), p.y(), top), false);
+        hull->addPoint(btVector3(p.x(), p.y(), bottom), false);
+      }
+      hull->recalcLocalAabb();
+      hull->setMargin(m);
+      hull->initializePolyhedralFeatures();
+      auto obj = std::make_unique<btCollisionObject>();
+      obj->setCollisionShape(hull.get());
+      obj->setFriction(opt.contact.friction);
+      obj->setRestitution(opt.contact.restitution);
+      obj->setUserIndex(static_cast<int>(i));
+      obj->setUserIndex2(kStoneTag);
+      world->addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+      static_shapes.push_back(std::move(hull));
+      static_objects.push_back(std::move(obj));
+    }
+    {
+      auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), opt.world.pit_floor_z);
+      auto obj = std::make_unique<btCollisionObject>();
+      obj->setCollisionShape(plane.get());
+      obj->setFriction(opt.contact.friction);
+      obj->setUserIndex(-1);
+      obj->setUserIndex2(kFloorTag);
+      world->addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+      static_shapes.push_back(std::move(plane));
+      static_objects.push_back(std::move(obj));
+    }
+
+    // The robot: no link damping (btMultiBody's default is 0.04), no self collision, no sleep.
+    btMultiBody* mb = robot->body.get();
+    mb->setLinearDamping(0.0);
+    mb->setAngularDamping(0.0);
+    mb->setHasSelfCollision(false);
+    mb->setUseGyroTerm(true);
+    mb->setCanSleep(false);
+    world->addMultiBody(mb, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
+    auto addCollider = [&](btMultiBodyLinkCollider* c) {
+      if (c == nullptr) return;
+      c->setFriction(1.0);
+      c->setRestitution(opt.contact.restitution);
+      c->setActivationState(DISABLE_DEACTIVATION);
+      world->addCollisionObject(c, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
+    };
+    addCollider(robot->base_collider.get());
+    for (auto& c : robot->link_colliders) addCollider(c.get());
+    limit_active.assign(robot->limits.size(), false);
+    updateLimits();
+    if (opt.controller.mode == PdMode::kImplicit) {
+      for (int i = 0; i < kNumJoints; ++i) {
+        pd.push_back(std::make_unique<internal::PdJointConstraint>(mb, i, model.effort_limit(i)));
+        pd.back()->finalizeMultiDof();
+        world->addMultiBodyConstraint(pd.back().get());
+      }
+    }
+    reset(Eigen::Isometry3d::Identity(), Vector12d::Zero(), Vector12d::Zero());
+  }
+
+  ~Impl() {
+    for (auto& c : pd) world->removeMultiBodyConstraint(c.get());
+    for (std::size_t i = 0; i < robot->limits.size(); ++i) {
+      if (limit_active[i]) world->removeMultiBodyConstraint(robot->limits[i].get());
+    }
+    if (robot->base_collider) world->removeCollisionObject(robot->base_collider.get());
+    for (auto& c : robot->link_colliders) {
+      if (c) world->removeCollisionObject(c.get());
+    }
+    world->removeMultiBody(robot->body.get());
+    for (auto& o : static_objects) world->removeCollisionObject(o.get());
+  }
+
+  // A joint-limit constraint (2 solver rows) is in the world only while its joint is within
+  // kLimitBand of a limit: far from the limits the rows are inactive anyway, but they would cost
+  // a third of the solver time.
+  static constexpr double kLimitBand = 0.05;  // rad; 17.6 rad/s x 1 ms = 0.018 rad per step at most
+  std::vector<bool> limit_active;
+  void updateLimits() {
+    const btMultiBody* mb = robot->body.get();
+    for (int i = 0; i < kNumJoints; ++i) {
+      const auto I = static_cast<std::size_t>(i);
+      const double q = mb->getJointPos(i);
+      const bool near = q < model.q_lower(i) + kLimitBand || q > model.q_upper(i) - kLimitBand;
+      if (near && !limit_active[I]) world->addMultiBodyConstraint(robot->limits[I].get());
+      if (!near && limit_active[I]) world->removeMultiBodyConstraint(robot->limits[I].get());
+      limit_active[I] = near;
+    }
+  }
+
+  void syncTransforms() {
+    btMultiBody* mb = robot->body.get();
+    scratch_q.resize(mb->getNumLinks() + 1);
+    scratch_m.resize(mb->getNumLinks() + 1);
+    mb->forwardKinematics(scratch_q, scratch_m);
+    mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+  }
+
+  void reset(const Eigen::Isometry3d& base, const Vector12d& q, const Vector12d& v) {
+    if (!base.matrix().allFinite() || !q.allFinite() || !v.allFinite()) {
+      throw std::invalid_argument("reset: non-finite state");
+    }
+    btMultiBody* mb = robot->body.get();
+    mb->setBaseWorldTransform(toBt(base) * robot->base_inertial);
+    mb->setBaseVel(btVector3(0, 0, 0));
+    mb->setBaseOmega(btVector3(0, 0, 0));
+    for (int i = 0; i < kNumJoints; ++i) {
+      mb->setJointPos(i, q(i));
+      mb->setJointVel(i, v(i));
+    }
+    syncTransforms();
+    if (!limit_active.empty()) updateLimits();
+    // Forget contacts of the previous placement (warm-starting impulses, cached manifolds).
+    for (auto& c : robot->link_colliders) {
+      if (c) world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+          c->getBroadphaseHandle(), dispatcher.get());
+    }
+    if (robot->base_collider) {
+      world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+          robot->base_collider->getBroadphaseHandle(), dispatcher.get());
+    }
+    world->updateAabbs();
+    q_ref = q;
+    v_ref = v;
+    tau_ff.setZero();
+    state = RobotState();
+    forbidden.clear();
+    readState(0.0);
+  }
+
+  void applyControl() {
+    btMultiBody* mb = robot->body.get();
+    const ControllerOptions& c = opt.controller;
+    for (int i = 0; i < kNumJoints; ++i) {
+      const double q = mb->getJointPos(i), v = mb->getJointVel(i);
+      double extra = -c.joint_damping * v;
+      if (c.mode == PdMode::kExplicit) {
+        const double lim = model.effort_limit(i);
+        const double tau =
+            std::clamp(c.kp * (q_ref(i) - q) + c.kd * (v_ref(i) - v) + tau_ff(i), -lim, lim);
+        extra += tau;
+      } else {
+        pd[static_cast<std::size_t>(i)]->setTarget(q_ref(i), v_ref(i), tau_ff(i), c.kp, c.kd);
+        explicit_tau(i) = 0.0;
+      }
+      explicit_tau(i) = extra;
+      if (extra != 0.0) mb->addJointTorque(i, extra);
+    }
+  }
+
+  void step() {
+    updateLimits();
+    applyControl();
+    world->stepSimulation(opt.world.time_step, 0, opt.world.time_step);
+    readState(state.time + opt.world.time_step);
+  }
+
+  void readState(double t) {
+    btMultiBody* mb = robot->body.get();
+    state.time = t;
+    const btTransform bi = mb->getBaseWorldTransform();
+    state.base = fromBt(bi * robot->base_inertial.inverse());
+    const Eigen::Vector3d w = fromBt(mb->getBaseOmega());
+    const Eigen::Vector3d v_com = fromBt(mb->getBaseVel());
+    state.base_angular_velocity = w;
+    state.base_linear_velocity = v_com + w.cross(state.base.translation() - fromBt(bi.getOrigin()));
+    for (int i = 0; i < kNumJoints; ++i) {
+      state.q(i) = mb->getJointPos(i);
+      state.v(i) = mb->getJointVel(i);
+      state.tau(i) = explicit_tau(i) + (pd.empty() || t == 0.0 ? 0.0
+                                         : pd[static_cast<std::size_t>(i)]->appliedTorque(opt.world.time_step));
+    }
+    const auto& feet = spot_kinematics::footPositions(model, data, state.base, state.q);
+    for (int l = 0; l < kNumLegs; ++l) {
+      state.foot_position[static_cast<std::size_t>(l)] = feet[static_cast<std::size_t>(l)];
+      state.foot_contact[static_cast<std::size_t>(l)] = false;
+      state.foot_stone[static_cast<std::size_t>(l)] = -1;
+      state.foot_force[static_cast<std::size_t>(l)].setZero();
+    }
+    forbidden.clear();
+    if (t == 0.0) return;
+    const double dt = opt.world.time_step;
+    const int n = dispatcher->getNumManifolds();
+    for (int m = 0; m < n; ++m) {
+      const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
+      const btCollisionObject* a = man->getBody0();
+      const btCollisionObject* b = man->getBody1();
+      const btMultiBodyLinkCollider* ra = btMultiBodyLinkCollider::upcast(a);
+      const btMultiBodyLinkCollider* rb = btMultiBodyLinkCollider::upcast(b);
+      if ((ra == nullptr) == (rb == nullptr)) continue;  // robot-robot or static-static
+      const bool robot_is_a = ra != nullptr;
+      const btMultiBodyLinkCollider* rc = robot_is_a ? ra : rb;
+      const btCollisionObject* other = robot_is_a ? b : a;
+      const bool floor = other->getUserIndex2() == kFloorTag;
+      const int stone = floor ? -1 : other->getUserIndex();
+      for (int p = 0; p < man->getNumContacts(); ++p) {
+        const btManifoldPoint& pt = man->getContactPoint(p);
+        const Eigen::Vector3d on_robot =
+            fromBt(robot_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+        int leg = -1;
+        for (int l = 0; l < kNumLegs; ++l) {
+          if (rc->m_link == foot_link[static_cast<std::size_t>(l)] &&
+              (on_robot - state.foot_position[static_cast<std::size_t>(l)]).norm() <=
+                  model.foot_radius + opt.contact.foot_tolerance) {
+            leg = l;
+          }
+        }
+        const bool touching = pt.getDistance() <= 0.0 || pt.getAppliedImpulse() > 0.0;
+        if (leg >= 0 && !floor) {
+          if (pt.getDistance() > opt.contact.contact_distance) continue;
+          const auto L = static_cast<std::size_t>(leg);
+          // normalWorldOnB points from B to A.
+          const Eigen::Vector3d nrm = fromBt(pt.m_normalWorldOnB) * (robot_is_a ? 1.0 : -1.0);
+          const Eigen::Vector3d t1 = fromBt(pt.m_lateralFrictionDir1) * (robot_is_a ? 1.0 : -1.0);
+          const Eigen::Vector3d t2 = fromBt(pt.m_lateralFrictionDir2) * (robot_is_a ? 1.0 : -1.0);
+          state.foot_force[L] += (pt.getAppliedImpulse() * nrm + pt.m_appliedImpulseLateral1 * t1 +
+                                  pt.m_appliedImpulseLateral2 * t2) / dt;
+          state.foot_contact[L] = true;
+          state.foot_stone[L] = stone;
+        } else if (touching) {
+          ForbiddenContact f;
+          f.link = leg >= 0 ? "foot of " + std::string(spot_kinematics::legName(spot_kinematics::kAllLegs[static_cast<std::size_t>(leg)]))
+                            : (rc->m_link < 0 ? robot->info.base.name
+                                              : robot->info.links[static_cast<std::size_t>(rc->m_link)].name);
+          f.stone = stone;
+          f.point = on_robot;
+          forbidden.push_back(std::move(f));
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] btTransform bulletFrame(int link) const {
+    const btMultiBody* mb = robot->body.get();
+    if (link < 0) return mb->getBaseWorldTransform();
+    return mb->getLink(link).m_cachedWorldTransform;
+  }
+};
+
+Simulator::Simulator(const std::vector<terrain_io::Stone>& stones, const SimOptions& options)
+    : impl_(std::make_unique<Impl>(stones, options)) {}
+Simulator::~Simulator() = default;
+
+void Simulator::reset(const Eigen::Isometry3d& base, const Vector12d& q, const Vector12d& v) {
+  impl_->reset(base, q, v);
+}
+
+void Simulator::setReference(const Vector12d& q_ref, const Vector12d& v_ref,
+                             const Vector12d& tau_ff) {
+  if (!q_ref.allFinite() || !v_ref.allFinite() || !tau_ff.allFinite()) {
+    throw std::invalid_argument("setReference: non-finite reference");
+  }
+  impl_->q_ref = q_ref;
+  impl_->v_ref = v_ref;
+  impl_->tau_ff = tau_ff;
+}
+
+void Simulator::step() { impl_->step(); }
+const RobotState& Simulator::state() const { return impl_->state; }
+const std::vector<ForbiddenContact>& Simulator::forbiddenContacts() const { return impl_->forbidden; }
+const spot_kinematics::Model& Simulator::model() const { return impl_->model; }
+const RobotInfo& Simulator::robotInfo() const { return impl_->robot->info; }
+const SimOptions& Simulator::options() const { return impl_->opt; }
+const std::vector<terrain_io::Stone>& Simulator::stones() const { return impl_->stones; }
+
+Eigen::Isometry3d Simulator::bulletLinkPose(int link) const {
+  const btTransform inertial =
+      link < 0 ? impl_->robot->base_inertial
+               : impl_->robot->link_inertial.at(static_cast<std::size_t>(link));
+  return fromBt(impl_->bulletFrame(link) * inertial.inverse());
+}
+
+double Simulator::bulletLinkMass(int link) const {
+  const btMultiBody* mb = impl_->robot->body.get();
+  return link < 0 ? mb->getBaseMass() : mb->getLinkMass(link);
+}
+
+Eigen::Matrix3d Simulator::bulletLinkInertiaWorld(int link) const {
+  const btMultiBody* mb = impl_->robot->body.get();
+  const Eigen::Vector3d d = fromBt(link < 0 ? mb->getBaseInertia() : mb->getLinkInertia(link));
+  const Eigen::Matrix3d R = fromBt(impl_->bulletFrame(link)).linear();
+  return R * d.asDiagonal() * R.transpose();
+}
+
+Eigen::Vector3d Simulator::bulletLinkCom(int link) const {
+  return fromBt(impl_->bulletFrame(link).getOrigin());
+}
+
+}  // namespace spot_sim

@@ -1,0 +1,195 @@
+// gait.json parsing, sim.csv / summary.json, and the spot_sim CLI (exit codes, atomic outputs).
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <spot_kinematics/gait.h>
+#include <terrain_io/terrain_file.h>
+
+#include "spot_sim/sim_io.h"
+#include "test_util.h"
+
+namespace spot_sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const spot_kinematics::Model& model() {
+  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
+  return m;
+}
+
+spot_kinematics::GaitResult flatGait(int n, double step) {
+  return spot_kinematics::buildGait(model(), test::straightPlan(n, step), test::flatKinematicsTerrain());
+}
+
+TEST(GaitJson, RoundTripsSpotGaitOutput) {
+  const auto g = flatGait(2, 0.15);
+  ASSERT_TRUE(g.is_success());
+  const auto st = parseGaitJson(spot_kinematics::gaitToJson(model(), g), model());
+  ASSERT_EQ(st.size(), g.stances.size());
+  for (std::size_t k = 0; k < st.size(); ++k) {
+    EXPECT_LT((st[k].q - g.stances[k].q).norm(), 1e-12);
+    EXPECT_LT((st[k].body.xyz - g.stances[k].body.xyz).norm(), 1e-12);
+    EXPECT_EQ(st[k].swing.has_value(), g.stances[k].swing.has_value());
+    for (int l = 0; l < 4; ++l) EXPECT_LT((st[k].feet[l] - g.stances[k].feet[l]).norm(), 1e-12);
+    if (k > 0) {
+      EXPECT_LT((st[k].support->q_liftoff - g.stances[k].support->q_liftoff).norm(), 1e-12);
+      EXPECT_LT((st[k].support->body.xyz - g.stances[k].support->body.xyz).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(GaitJson, RejectsMalformedInputNamingTheField) {
+  const auto g = flatGait(1, 0.15);
+  nlohmann::json j = nlohmann::json::parse(spot_kinematics::gaitToJson(model(), g));
+  auto expectError = [&](const nlohmann::json& bad, const std::string& needle) {
+    try {
+      (void)parseGaitJson(bad.dump(), model(), "g.json");
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const SimInputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  EXPECT_THROW((void)parseGaitJson("{", model()), SimInputError);
+  auto bad = j;
+  bad["stances"][1]["q"].erase(0);
+  expectError(bad, "/stances/1/q");
+  bad = j;
+  bad["status"] = "unreachable";
+  expectError(bad, "/status");
+  bad = j;
+  bad["joint_names"][0] = "x";
+  expectError(bad, "/joint_names/0");
+  bad = j;
+  bad["stances"][1]["support"] = nullptr;
+  expectError(bad, "/stances/1");
+  bad = j;
+  bad["stances"][0]["feet"]["rear_left"] = {1, "a", 2};
+  expectError(bad, "/stances/0/feet/rear_left/1");
+}
+
+TEST(SimOutputs, CsvAndSummary) {
+  RunResult r;
+  r.status = RunStatus::kFell;
+  r.fall_time = 1.25;
+  r.failure_time = 1.25;
+  r.failure_reason = "roll";
+  LogRow row;
+  row.base = Eigen::Isometry3d::Identity();
+  row.q.setZero();
+  for (auto& f : row.feet) f.setZero();
+  row.q(2) = -1.5;
+  row.contact = {true, false, true, true};
+  r.log = {row, row};
+  r.log[1].t = 0.01;
+  const std::string csv = logToCsv(r, model());
+  std::istringstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,front_left_hip_x,", 0), 0u) << header;
+  EXPECT_NE(header.find(",contact_rear_right"), std::string::npos);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(header.begin(), header.end(), ','));
+  }
+  EXPECT_EQ(rows, 2);
+  const auto j = nlohmann::json::parse(summaryToJson(r, SimOptions{}, RunOptions{}, RunSummaryInput{}, model()));
+  EXPECT_EQ(j["status"], "fell");
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["fall_time"], 1.25);
+  EXPECT_EQ(j["options"]["controller"]["kp"], 2000.0);
+  EXPECT_EQ(j["options"]["controller"]["kd"], 100.0);
+  EXPECT_EQ(j["options"]["contact"]["friction"], 0.8);
+  EXPECT_EQ(j["options"]["world"]["time_step"], 0.001);
+}
+
+// ---- CLI ----
+
+struct Cli {
+  fs::path dir;
+  explicit Cli(const std::string& name) : dir(fs::path(SPOT_SIM_TEST_DIR) / name) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  int run(const std::string& args) const {
+    const std::string cmd = std::string(SPOT_SIM_EXE) + " " + args + " --quiet > " +
+                            (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  }
+  void write(const std::string& file, const std::string& text) const {
+    std::ofstream(dir / file) << text;
+  }
+  nlohmann::json summary() const {
+    std::ifstream in(dir / "out" / "summary.json");
+    return nlohmann::json::parse(in);
+  }
+};
+
+terrain_io::Terrain terrainWith(std::vector<terrain_io::Stone> stones, double goal_x0) {
+  terrain_io::Terrain t;
+  t.stones = std::move(stones);
+  t.start.left = Eigen::Vector2d(0.3, 0.17);
+  t.start.right = Eigen::Vector2d(0.3, -0.17);
+  t.goal = {{goal_x0, -0.6}, {2.0, -0.6}, {2.0, 0.6}, {goal_x0, 0.6}};
+  return t;
+}
+
+TEST(Cli, WalksAGaitFileAndWritesBothOutputs) {
+  const Cli c("ok");
+  // One front step (plus the hind step that may follow): multi-step spot_gait gaits can tip over
+  // at the first front-right swing (README, known issues).
+  c.write("gait.json", spot_kinematics::gaitToJson(model(), flatGait(1, 0.15)));
+  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
+                              (c.dir / "t.json").string());
+  const std::string d = c.dir.string();
+  ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 0);
+  const auto j = c.summary();
+  EXPECT_EQ(j["status"], "arrived");
+  EXPECT_GE(j["footholds"].size(), 1u);
+  EXPECT_LE(j["max_landing_error"].get<double>(), 0.02);
+  EXPECT_GT(j["real_time_factor"].get<double>(), 0.0);
+  std::ifstream csv(c.dir / "out" / "sim.csv");
+  const int lines = static_cast<int>(std::count(std::istreambuf_iterator<char>(csv), {}, '\n'));
+  // 100 Hz over the trajectory (plus the header).
+  EXPECT_NEAR(lines, 100.0 * j["sim_time"].get<double>() - 100 * 0.5, 3.0);
+  for (const auto& e : fs::directory_iterator(c.dir / "out")) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+TEST(Cli, FootOffAStoneExitsThreeWithTheFallTime) {
+  const Cli c("fall");
+  c.write("gait.json", spot_kinematics::gaitToJson(model(), flatGait(1, 0.20)));
+  terrain_io::SaveTerrainFile(
+      terrainWith({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)}, 0.8),
+      (c.dir / "t.json").string());
+  const std::string d = c.dir.string();
+  ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 3);
+  const auto j = c.summary();
+  EXPECT_EQ(j["status"], "fell");
+  EXPECT_TRUE(j["fall_time"].is_number());
+}
+
+TEST(Cli, BadInputExitsTwoAndWritesNothing) {
+  const Cli c("bad");
+  const std::string d = c.dir.string();
+  c.write("gait.json", "{\"stances\": []}");
+  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.35),
+                              (c.dir / "t.json").string());
+  EXPECT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 2);
+  EXPECT_EQ(c.run("--gait " + d + "/missing.json --terrain " + d + "/t.json --out " + d + "/out"), 2);
+  EXPECT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/nope.json --out " + d + "/out"), 2);
+  EXPECT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out --rate 0"), 2);
+  EXPECT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out --mode fast"), 2);
+  EXPECT_EQ(c.run("--terrain " + d + "/t.json --out " + d + "/out"), 2);
+  EXPECT_FALSE(fs::exists(c.dir / "out" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace spot_sim

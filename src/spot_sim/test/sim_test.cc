@@ -1,0 +1,175 @@
+// Closed-loop checks of the issue: standing, one step, a foot off a stone, the paper's 32 Hz.
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <spot_kinematics/gait.h>
+
+#include "spot_sim/gait_trajectory.h"
+#include "spot_sim/runner.h"
+#include "spot_sim/simulator.h"
+#include "test_util.h"
+
+namespace spot_sim {
+namespace {
+
+const spot_kinematics::Model& model() {
+  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
+  return m;
+}
+
+/// Crawl gait on flat ground (spot_kinematics::buildGait) for a straight plan.
+std::vector<spot_kinematics::Stance> flatGait(int n_steps, double step) {
+  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(n_steps, step),
+                                            test::flatKinematicsTerrain());
+  EXPECT_TRUE(g.is_success()) << g.message;
+  return g.stances;
+}
+
+double maxBaseDrift(const RunResult& r) {
+  double d = 0.0;
+  for (const auto& row : r.log) {
+    d = std::max(d, (row.base.translation() - r.log.front().base.translation()).norm());
+  }
+  return d;
+}
+
+double maxFootDrift(const RunResult& r) {
+  double d = 0.0;
+  for (const auto& row : r.log) {
+    for (int l = 0; l < 4; ++l) d = std::max(d, (row.feet[l] - r.log.front().feet[l]).norm());
+  }
+  return d;
+}
+
+// Issue check "Standing": Spot under PD holds its nominal stance 5 s without drifting > 1 cm.
+TEST(Sim, StandingHoldsNominalStanceFiveSeconds) {
+  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
+  GaitTrajectoryOptions go;
+  go.initial_hold = 0.0;
+  go.final_hold = 5.0;
+  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(0, 0.15), go);
+  const RunResult r = runTrajectory(sim, traj);
+  ASSERT_TRUE(r.is_success()) << r.failure_reason;
+  EXPECT_NEAR(r.log.back().t - r.log.front().t, 5.0, 0.011);
+  EXPECT_LT(maxBaseDrift(r), 0.01);
+  EXPECT_LT(maxFootDrift(r), 0.01);
+  EXPECT_LT(r.max_height_error, 0.01);  // the PD sag without feed-forward: ~4 mm measured
+  EXPECT_LT(r.max_roll_pitch, 0.02);
+  for (const auto& row : r.log) {
+    EXPECT_TRUE(row.contact[0] && row.contact[1] && row.contact[2] && row.contact[3]) << row.t;
+  }
+  // No chatter: standing torques far below the effort limits (the explicit PD hits +-45 N m).
+  EXPECT_LT(r.max_torque_ratio, 0.6);
+}
+
+// Issue check "One step": a single step executes with landing error <= 2 cm.
+TEST(Sim, OneStepLandsWithinTwoCentimetres) {
+  SimOptions so;
+  so.controller.feedforward = true;
+  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, so);
+  const auto stances = flatGait(1, 0.15);
+  const JointTrajectory traj = trajectoryFromGait(model(), stances);
+  ASSERT_GE(traj.footholds.size(), 1u);
+  const RunResult r = runTrajectory(sim, traj);
+  ASSERT_TRUE(r.is_success()) << r.failure_reason;
+  ASSERT_EQ(r.footholds.size(), traj.footholds.size());
+  const FootholdResult& f = r.footholds.front();
+  EXPECT_EQ(f.leg, Leg::kFrontLeft);
+  EXPECT_NEAR(f.planned.x(), 0.45, 1e-12);
+  EXPECT_LE(f.error, 0.02);
+  EXPECT_TRUE(f.in_contact);
+  ASSERT_TRUE(f.touchdown_time.has_value());  // the foot left the ground and came back
+  EXPECT_NEAR(*f.touchdown_time, f.planned_time, 0.1);
+  EXPECT_TRUE(r.final_stance_reached);
+}
+
+// Without the feed-forward (the issue's default controller) the step still lands <= 2 cm.
+TEST(Sim, OneStepWithoutFeedforward) {
+  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
+  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.15));
+  const RunResult r = runTrajectory(sim, traj);
+  ASSERT_TRUE(r.is_success()) << r.failure_reason;
+  EXPECT_LE(r.max_landing_error, 0.02);
+}
+
+// Issue check "Failure is detected": the front-left foot is planned onto x = 0.50, but the start
+// stone ends at x = 0.42 and the next one starts at x = 0.75: the foot steps into the pit.
+TEST(Sim, FootOffTheStoneFallsAndTheTimeIsReported) {
+  SimOptions so;
+  so.controller.feedforward = true;
+  Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)},
+                so);
+  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.20));
+  ASSERT_GE(traj.footholds.size(), 1u);
+  ASSERT_EQ(traj.footholds[0].leg, Leg::kFrontLeft);
+  const double touchdown = traj.footholds[0].touchdown_time;
+  const RunResult r = runTrajectory(sim, traj);
+  EXPECT_EQ(r.status, RunStatus::kFell) << r.failure_reason;
+  ASSERT_TRUE(r.fall_time.has_value());
+  // The foot finds no stone at touchdown (it hangs over the pit, the leg fully planned), and
+  // Spot tips over once the final body shift puts weight on it: after the swing started, within
+  // 2 s of the planned touchdown.
+  const double swing_start = touchdown - GaitTrajectoryOptions{}.swing_duration;
+  EXPECT_GT(*r.fall_time, swing_start);
+  EXPECT_LT(*r.fall_time, touchdown + 2.0);
+  EXPECT_FALSE(r.failure_reason.empty());
+  std::printf("fall at %.3f s (touchdown planned %.3f s): %s\n", *r.fall_time, touchdown,
+              r.failure_reason.c_str());
+  ASSERT_GE(r.footholds.size(), 1u);  // measured before the fall stopped the run
+  EXPECT_FALSE(r.footholds[0].in_contact);
+  EXPECT_EQ(r.footholds[0].stone, -1);
+  EXPECT_EQ(r.footholds[0].planned_stone, -1);
+  EXPECT_FALSE(r.final_stance_reached);
+  // The run stopped post_failure_time after the fall.
+  EXPECT_NEAR(r.log.back().t, *r.fall_time + RunOptions{}.post_failure_time, 0.02);
+}
+
+// The same gait on stones that carry the foot arrives (so the test above fails for the pit).
+TEST(Sim, FootOnTheNextStoneArrives) {
+  SimOptions so;
+  so.controller.feedforward = true;
+  Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("next", 0.47, 2.0, -1.0, 1.0)},
+                so);
+  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.20));
+  const RunResult r = runTrajectory(sim, traj);
+  ASSERT_TRUE(r.is_success()) << r.failure_reason;
+  ASSERT_EQ(r.footholds.size(), traj.footholds.size());
+  EXPECT_EQ(r.footholds[0].stone, 1);  // front left onto "next"
+  EXPECT_EQ(r.footholds[0].planned_stone, 1);
+  EXPECT_LE(r.max_landing_error, 0.02);
+}
+
+// The paper's PD "tracks the positions and velocities at 32 Hz": references held for 1/32 s.
+TEST(Sim, ReferencesAtThirtyTwoHertzStillStand) {
+  SimOptions so;
+  so.controller.rate = 32.0;
+  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, so);
+  GaitTrajectoryOptions go;
+  go.final_hold = 1.0;
+  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(0, 0.15), go);
+  const RunResult r = runTrajectory(sim, traj);
+  ASSERT_TRUE(r.is_success()) << r.failure_reason;
+  EXPECT_LT(maxBaseDrift(r), 0.01);
+}
+
+TEST(Sim, RejectsBadOptionsAndReferences) {
+  SimOptions so;
+  so.world.time_step = 0.0;
+  EXPECT_THROW(Simulator({test::square("g", 0, 1, 0, 1)}, so), std::invalid_argument);
+  so = SimOptions();
+  so.controller.kd = -1.0;
+  EXPECT_THROW(Simulator({test::square("g", 0, 1, 0, 1)}, so), std::invalid_argument);
+  Simulator sim({test::square("g", 0, 1, 0, 1)});
+  Vector12d bad = Vector12d::Zero();
+  bad(3) = std::nan("");
+  EXPECT_THROW(sim.setReference(bad, Vector12d::Zero()), std::invalid_argument);
+  JointTrajectory t;  // no knots
+  EXPECT_THROW((void)runTrajectory(sim, t), std::invalid_argument);
+  t.t = {0.0};
+  t.q = {Vector12d::Zero()};
+  t.v = {Vector12d::Zero()};
+  EXPECT_THROW((void)runTrajectory(sim, t), std::invalid_argument);  // no start base pose
+}
+
+}  // namespace
+}  // namespace spot_sim

@@ -1,0 +1,51 @@
+#pragma once
+// Shared helpers of the spot_sim tests: flat terrains and hand-made straight-walk gaits.
+#include <vector>
+
+#include <spot_kinematics/gait.h>
+#include <terrain_io/stone.h>
+
+#include "spot_sim/gait_trajectory.h"
+
+namespace spot_sim::test {
+
+/// One big square stone centred at (cx, 0), side `side`, at height z.
+inline terrain_io::Stone square(const std::string& name, double x0, double x1, double y0,
+                                double y1, double z = 0.0) {
+  return terrain_io::Stone(name, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, z);
+}
+
+/// A straight front-foot pair plan: the front feet start at x = 0.3, y = +-0.17 and alternate
+/// steps of `step` (left first), `n_steps` steps in total.
+inline spot_kinematics::PairPlan straightPlan(int n_steps, double step, double y = 0.17) {
+  spot_kinematics::PairPlan plan;
+  plan.status = "optimal";
+  spot_kinematics::PlanStep s;
+  s.left = Eigen::Vector3d(0.3, y, 0.0);
+  s.right = Eigen::Vector3d(0.3, -y, 0.0);
+  s.left_stone = s.right_stone = "ground";
+  plan.steps.push_back(s);
+  for (int i = 0; i < n_steps; ++i) {
+    if (i % 2 == 0) {
+      s.left.x() += step;
+      s.moved = spot_kinematics::Side::kLeft;
+    } else {
+      s.right.x() += step;
+      s.moved = spot_kinematics::Side::kRight;
+    }
+    plan.steps.push_back(s);
+  }
+  return plan;
+}
+
+/// spot_kinematics terrain of one big flat stone for buildGait.
+inline spot_kinematics::Terrain flatKinematicsTerrain(double x0 = -1.5, double x1 = 3.0) {
+  spot_kinematics::Terrain t;
+  spot_kinematics::Stone s;
+  s.name = "ground";
+  s.polygon = {{x0, -1.0}, {x1, -1.0}, {x1, 1.0}, {x0, 1.0}};
+  t.stones.push_back(s);
+  return t;
+}
+
+}  // namespace spot_sim::test

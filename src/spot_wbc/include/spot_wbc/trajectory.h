@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// The whole gait: one step NLP after the other (each warm-started), the joined knot
+/// trajectory, its dense cubic-Hermite resampling for control, and the trajectory file
+/// (docs/formats.md, "Whole-body trajectory").
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "spot_kinematics/model.h"
+#include "spot_wbc/step_problem.h"
+
+namespace spot_wbc {
+
+struct GaitPlanResult {
+  std::vector<StepSpec> specs;
+  std::vector<StepResult> steps;
+  std::vector<double> step_start;  ///< global time of each step's knot 0 (s)
+  [[nodiscard]] bool all_success() const;
+  [[nodiscard]] int failures() const;
+  [[nodiscard]] double duration() const;
+};
+
+/// Called after every step: (step index, number of steps, result).
+using StepCallback = std::function<void(int, int, const StepResult&)>;
+
+/// Solves every step in order. A failed step does not stop the plan: the next step starts from
+/// the fixed end state anyway (the stance's IK configuration), and the failure stays reported.
+[[nodiscard]] GaitPlanResult planGaitTrajectory(const spot_kinematics::Model& model,
+                                                const std::vector<StepSpec>& steps,
+                                                const WbcOptions& options,
+                                                const StepCallback& callback = {});
+
+struct DenseSample {
+  double t = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  spot_kinematics::Vector12d joints = spot_kinematics::Vector12d::Zero();
+  spot_kinematics::Vector18d v = spot_kinematics::Vector18d::Zero();  ///< derivative of the spline
+};
+
+/// Cubic Hermite in (p, phi, joints) per step (phi in the step's heading frame), knot slopes by
+/// central differences over the neighbouring knots (across step junctions too, so the curve is
+/// C1 there), zero at the very first and last knot. Samples t = 0, 1/rate, ... <= duration.
+/// @throws std::invalid_argument if rate_hz <= 0 or the plan is empty.
+[[nodiscard]] std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan,
+                                                          double rate_hz = 1000.0);
+
+/// The trajectory file's JSON text (docs/formats.md).
+[[nodiscard]] std::string trajectoryToJson(const spot_kinematics::Model& model,
+                                           const GaitPlanResult& plan, const WbcOptions& options,
+                                           const std::vector<DenseSample>& dense, double rate_hz);
+
+/// Writes content to path.tmp.<pid> in the same directory, then renames it onto path.
+/// @throws std::runtime_error (and removes the temporary file) if anything fails.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+/// SO(3) left Jacobian: d/dt Exp(phi) = [J_l(phi) phi_dot]x Exp(phi).
+[[nodiscard]] Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& phi);
+
+}  // namespace spot_wbc

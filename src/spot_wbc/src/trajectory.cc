@@ -1,0 +1,258 @@
+#include "spot_wbc/trajectory.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "spot_wbc/rotation.h"
+
+namespace spot_wbc {
+namespace {
+
+using Vector18 = Eigen::Matrix<double, 18, 1>;
+
+/// (p, phi relative to heading, joints) of a knot.
+Vector18 coords(const KnotState& k, const Eigen::Matrix3d& heading) {
+  Vector18 y;
+  y.head<3>() = k.position;
+  y.segment<3>(3) = rotationLog(heading.transpose() * k.orientation.toRotationMatrix());
+  y.tail<12>() = k.joints;
+  return y;
+}
+
+std::string num(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+template <class V>
+std::string arr(const V& v) {
+  std::string s = "[";
+  for (int i = 0; i < static_cast<int>(v.size()); ++i) {
+    if (i) s += ", ";
+    s += num(v(i));
+  }
+  return s + "]";
+}
+
+std::string qVector(const Eigen::Vector3d& p, const Eigen::Quaterniond& o,
+                    const spot_kinematics::Vector12d& j) {
+  Eigen::Matrix<double, 19, 1> q;
+  q << p, o.w(), o.x(), o.y(), o.z(), j;
+  return arr(q);
+}
+
+std::string quote(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    o += c;
+  }
+  return o + "\"";
+}
+
+}  // namespace
+
+bool GaitPlanResult::all_success() const { return failures() == 0; }
+
+int GaitPlanResult::failures() const {
+  int n = 0;
+  for (const auto& s : steps) n += s.is_success() ? 0 : 1;
+  return n;
+}
+
+double GaitPlanResult::duration() const {
+  return steps.empty() ? 0.0 : step_start.back() + steps.back().solution.duration();
+}
+
+GaitPlanResult planGaitTrajectory(const spot_kinematics::Model& model,
+                                  const std::vector<StepSpec>& steps, const WbcOptions& options,
+                                  const StepCallback& callback) {
+  const CentroidalChain chain(model);
+  GaitPlanResult out;
+  out.specs = steps;
+  std::map<int, WarmStart> warm;  // last successful step per swing leg
+  double t = 0.0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const int leg = spot_kinematics::legIndex(steps[k].swing);
+    const auto it = warm.find(leg);
+    std::shared_ptr<const StepProblem> built;
+    StepResult r = solveStep(model, chain, steps[k], options,
+                             it != warm.end() ? &it->second : nullptr, &built);
+    if (r.is_success()) warm[leg] = WarmStart{built, r.x};
+    out.step_start.push_back(t);
+    t += r.solution.duration();
+    out.steps.push_back(std::move(r));
+    if (callback) callback(static_cast<int>(k), static_cast<int>(steps.size()), out.steps.back());
+  }
+  return out;
+}
+
+Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& phi) {
+  const double t2 = phi.squaredNorm();
+  const Eigen::Matrix3d k = skew<double>(phi);
+  double a, b;
+  if (t2 < 1e-8) {
+    a = 0.5 - t2 / 24.0;
+    b = 1.0 / 6.0 - t2 / 120.0;
+  } else {
+    const double t = std::sqrt(t2);
+    a = (1.0 - std::cos(t)) / t2;
+    b = (t - std::sin(t)) / (t2 * t);
+  }
+  return Eigen::Matrix3d::Identity() + a * k + b * k * k;
+}
+
+std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan, double rate_hz) {
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("resampleTrajectory: rate must be > 0");
+  if (plan.steps.empty()) throw std::invalid_argument("resampleTrajectory: empty plan");
+  const std::size_t S = plan.steps.size();
+  // Per step: knot times (global), coordinates and slopes.
+  struct Spline {
+    Eigen::Matrix3d heading;
+    std::vector<double> t;
+    std::vector<Vector18> y, m;
+  };
+  std::vector<Spline> sp(S);
+  for (std::size_t k = 0; k < S; ++k) {
+    const StepSolution& s = plan.steps[k].solution;
+    sp[k].heading = yawRotation(s.heading);
+    for (const KnotState& kn : s.knots) {
+      sp[k].t.push_back(plan.step_start[k] + kn.t);
+      sp[k].y.push_back(coords(kn, sp[k].heading));
+    }
+  }
+  for (std::size_t k = 0; k < S; ++k) {
+    Spline& c = sp[k];
+    const std::size_t N = c.y.size();
+    c.m.assign(N, Vector18::Zero());
+    for (std::size_t n = 1; n + 1 < N; ++n) c.m[n] = (c.y[n + 1] - c.y[n - 1]) / (c.t[n + 1] - c.t[n - 1]);
+    if (k > 0) {
+      const StepSolution& prev = plan.steps[k - 1].solution;
+      const KnotState& kp = prev.knots[prev.knots.size() - 2];
+      const double tp = plan.step_start[k - 1] + kp.t;
+      c.m[0] = (c.y[1] - coords(kp, c.heading)) / (c.t[1] - tp);
+    }
+    if (k + 1 < S) {
+      const KnotState& kn = plan.steps[k + 1].solution.knots[1];
+      const double tn = plan.step_start[k + 1] + kn.t;
+      c.m[N - 1] = (coords(kn, c.heading) - c.y[N - 2]) / (tn - c.t[N - 2]);
+    }
+  }
+  const double T = plan.duration();
+  const auto count = static_cast<std::size_t>(std::floor(T * rate_hz + 1e-9)) + 1;
+  std::vector<DenseSample> out;
+  out.reserve(count);
+  std::size_t k = 0, n = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double t = static_cast<double>(j) / rate_hz;
+    while (k + 1 < S && t >= sp[k + 1].t.front()) {
+      ++k;
+      n = 0;
+    }
+    const Spline& c = sp[k];
+    while (n + 2 < c.t.size() && t >= c.t[n + 1]) ++n;
+    const double dt = c.t[n + 1] - c.t[n];
+    const double s = std::clamp((t - c.t[n]) / dt, 0.0, 1.0);
+    const double s2 = s * s, s3 = s2 * s;
+    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+    const double d00 = (6 * s2 - 6 * s) / dt, d10 = 3 * s2 - 4 * s + 1, d01 = (-6 * s2 + 6 * s) / dt, d11 = 3 * s2 - 2 * s;
+    const Vector18 y = h00 * c.y[n] + h10 * dt * c.m[n] + h01 * c.y[n + 1] + h11 * dt * c.m[n + 1];
+    const Vector18 yd = d00 * c.y[n] + d10 * c.m[n] + d01 * c.y[n + 1] + d11 * c.m[n + 1];
+    DenseSample d;
+    d.t = t;
+    d.position = y.head<3>();
+    const Eigen::Vector3d phi = y.segment<3>(3);
+    d.orientation = Eigen::Quaterniond(c.heading * rotationExp<double>(phi)).normalized();
+    d.joints = y.tail<12>();
+    d.v.head<3>() = yd.head<3>();
+    d.v.segment<3>(3) = c.heading * leftJacobian(phi) * yd.segment<3>(3);
+    d.v.tail<12>() = yd.tail<12>();
+    out.push_back(d);
+  }
+  return out;
+}
+
+std::string trajectoryToJson(const spot_kinematics::Model& model, const GaitPlanResult& plan,
+                             const WbcOptions& o, const std::vector<DenseSample>& dense,
+                             double rate_hz) {
+  std::ostringstream os;
+  os << "{\n\"format\": \"spot_wbc_trajectory\", \"version\": 1,\n";
+  os << "\"status\": " << quote(plan.all_success() ? "ok" : "failed") << ",\n";
+  os << "\"joint_names\": [";
+  for (std::size_t i = 0; i < model.joint_names.size(); ++i) os << (i ? ", " : "") << quote(model.joint_names[i]);
+  os << "],\n";
+  os << "\"options\": {\"knots\": " << o.knots << ", \"duration\": " << num(o.duration)
+     << ", \"mu\": " << num(o.mu) << ", \"com_margin\": " << num(o.com_margin)
+     << ", \"orientation_bound\": " << num(o.orientation_bound)
+     << ", \"exact_hessian\": " << (o.ipopt.exact_hessian ? "true" : "false") << "},\n";
+  os << "\"duration\": " << num(plan.duration()) << ",\n\"steps\": [\n";
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const StepResult& r = plan.steps[k];
+    os << "{\"index\": " << k << ", \"swing\": " << quote(std::string(spot_kinematics::legName(plan.specs[k].swing)))
+       << ", \"status\": " << quote(toString(r.status)) << ", \"ipopt_status\": " << quote(r.ipopt_status)
+       << ", \"iterations\": " << r.iterations << ", \"solve_ms\": " << num(r.solve_ms)
+       << ", \"constraint_violation\": " << num(r.constraint_violation)
+       << ", \"objective\": " << num(r.objective) << ", \"t_start\": " << num(plan.step_start[k])
+       << ", \"heading\": " << num(r.solution.heading) << ",\n \"violated\": [";
+    for (std::size_t i = 0; i < r.violated.size(); ++i) {
+      os << (i ? ", " : "") << "{\"group\": " << quote(r.violated[i].group)
+         << ", \"violation\": " << num(r.violated[i].violation) << ", \"row\": " << r.violated[i].row << "}";
+    }
+    os << "],\n \"knots\": [\n";
+    for (std::size_t n = 0; n < r.solution.knots.size(); ++n) {
+      const KnotState& kn = r.solution.knots[n];
+      os << "  {\"t\": " << num(plan.step_start[k] + kn.t) << ", \"q\": " << qVector(kn.position, kn.orientation, kn.joints)
+         << ", \"v\": " << arr(kn.v) << ", \"forces\": {";
+      for (int l = 0; l < kNumLegs; ++l) {
+        os << (l ? ", " : "") << quote(std::string(spot_kinematics::legName(static_cast<Leg>(l)))) << ": "
+           << arr(kn.force[static_cast<std::size_t>(l)]);
+      }
+      os << "}, \"contact\": [";
+      for (int l = 0; l < kNumLegs; ++l) os << (l ? ", " : "") << (kn.contact[static_cast<std::size_t>(l)] ? "true" : "false");
+      os << "], \"com\": " << arr(kn.com) << ", \"com_velocity\": " << arr(kn.com_velocity)
+         << ", \"angular_momentum\": " << arr(kn.angular_momentum) << "}"
+         << (n + 1 < r.solution.knots.size() ? ",\n" : "\n");
+    }
+    os << " ]}" << (k + 1 < plan.steps.size() ? ",\n" : "\n");
+  }
+  os << "],\n\"dense\": {\"rate_hz\": " << num(rate_hz) << ", \"count\": " << dense.size()
+     << ", \"t0\": 0,\n \"q\": [\n";
+  for (std::size_t j = 0; j < dense.size(); ++j) {
+    os << "  " << qVector(dense[j].position, dense[j].orientation, dense[j].joints) << (j + 1 < dense.size() ? ",\n" : "\n");
+  }
+  os << " ],\n \"v\": [\n";
+  for (std::size_t j = 0; j < dense.size(); ++j) {
+    os << "  " << arr(dense[j].v) << (j + 1 < dense.size() ? ",\n" : "\n");
+  }
+  os << " ]}\n}\n";
+  return os.str();
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << content;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write " + tmp);
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  }
+}
+
+}  // namespace spot_wbc
