@@ -50,6 +50,22 @@ CoinPackedMatrix Matrix(const LinearProgram& lp) {
   return m;
 }
 
+// Appends sparse rows to a Clp model.
+void AppendRows(const std::vector<SparseRow>& rows, ClpSimplex* model) {
+  if (rows.empty()) return;
+  std::vector<double> lo, hi, el;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> cols;
+  for (const auto& r : rows) {
+    lo.push_back(ClpBound(r.lo));
+    hi.push_back(ClpBound(r.hi));
+    cols.insert(cols.end(), r.cols.begin(), r.cols.end());
+    el.insert(el.end(), r.vals.begin(), r.vals.end());
+    starts.push_back(static_cast<CoinBigIndex>(cols.size()));
+  }
+  model->addRows(static_cast<int>(rows.size()), lo.data(), hi.data(), starts.data(), cols.data(), el.data());
+}
+
 }  // namespace
 
 struct LpSolver::Impl {
@@ -80,21 +96,7 @@ void LpSolver::SetBarrier(bool barrier) { impl_->barrier = barrier; }
 
 int LpSolver::num_rows() const { return impl_->model.numberRows(); }
 
-void LpSolver::AddRows(const std::vector<SparseRow>& rows) {
-  if (rows.empty()) return;
-  std::vector<double> lo, hi, el;
-  std::vector<CoinBigIndex> starts{0};
-  std::vector<int> cols;
-  for (const auto& r : rows) {
-    lo.push_back(ClpBound(r.lo));
-    hi.push_back(ClpBound(r.hi));
-    cols.insert(cols.end(), r.cols.begin(), r.cols.end());
-    el.insert(el.end(), r.vals.begin(), r.vals.end());
-    starts.push_back(static_cast<CoinBigIndex>(cols.size()));
-  }
-  impl_->model.addRows(static_cast<int>(rows.size()), lo.data(), hi.data(), starts.data(),
-                       cols.data(), el.data());
-}
+void LpSolver::AddRows(const std::vector<SparseRow>& rows) { AppendRows(rows, &impl_->model); }
 
 LpSolution LpSolver::Solve(double time_limit_s) {
   ClpSimplex& model = impl_->model;
@@ -160,21 +162,7 @@ int IncrementalLp::AddColumns(int n, double lo, double hi) {
   return first;
 }
 
-void IncrementalLp::AddRows(const std::vector<SparseRow>& rows) {
-  if (rows.empty()) return;
-  std::vector<double> lo, hi, el;
-  std::vector<CoinBigIndex> starts{0};
-  std::vector<int> cols;
-  for (const auto& r : rows) {
-    lo.push_back(ClpBound(r.lo));
-    hi.push_back(ClpBound(r.hi));
-    cols.insert(cols.end(), r.cols.begin(), r.cols.end());
-    el.insert(el.end(), r.vals.begin(), r.vals.end());
-    starts.push_back(static_cast<CoinBigIndex>(cols.size()));
-  }
-  impl_->model.addRows(static_cast<int>(rows.size()), lo.data(), hi.data(), starts.data(),
-                       cols.data(), el.data());
-}
+void IncrementalLp::AddRows(const std::vector<SparseRow>& rows) { AppendRows(rows, &impl_->model); }
 
 void IncrementalLp::Truncate(int num_rows, int num_cols) {
   ClpSimplex& m = impl_->model;

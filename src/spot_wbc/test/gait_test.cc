@@ -144,14 +144,21 @@ TEST(Trajectory, AtomicWriteLeavesNoTemporary) {
 }  // namespace spot_wbc
 namespace spot_wbc {
 TEST(Gait, TestFixtureIsACrawl) {
-  // The hand-made flat gait used by the other tests: every foot steps once per front pair.
+  // The hand-made flat gait used by the other tests: one foot swings per step, each front foot
+  // once per front pair, each hind foot at least once (spot_kinematics' gait skips a hind step
+  // when the hind foot can stay), never the same foot twice in a row.
   const auto steps = test::straightSteps(2, 0.2);
-  ASSERT_EQ(steps.size(), 8u);
+  ASSERT_GE(steps.size(), 6u);
+  ASSERT_LE(steps.size(), 8u);
   std::array<int, 4> count{};
   for (std::size_t k = 0; k < steps.size(); ++k) {
     ++count[static_cast<std::size_t>(spot_kinematics::legIndex(steps[k].swing))];
     if (k > 0) EXPECT_NE(steps[k].swing, steps[k - 1].swing);
   }
-  for (int c : count) EXPECT_EQ(c, 2);
+  using spot_kinematics::Leg;
+  EXPECT_EQ(count[spot_kinematics::legIndex(Leg::kFrontLeft)], 2);
+  EXPECT_EQ(count[spot_kinematics::legIndex(Leg::kFrontRight)], 2);
+  EXPECT_GE(count[spot_kinematics::legIndex(Leg::kRearLeft)], 1);
+  EXPECT_GE(count[spot_kinematics::legIndex(Leg::kRearRight)], 1);
 }
 }  // namespace spot_wbc
