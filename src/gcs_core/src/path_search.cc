@@ -86,6 +86,17 @@ struct Node {
   Eigen::VectorXd lo, hi; // a box containing every feasible head point of the prefix
 };
 
+Node MakeNode(int parent, EdgeId edge, VertexId head, int depth, double g, double f) {
+  Node n;
+  n.parent = parent;
+  n.edge = edge;
+  n.head = head;
+  n.depth = depth;
+  n.g = g;
+  n.f = f;
+  return n;
+}
+
 // Bound propagation on the rows of X_v and of edge e over z = [x_u; x_v], tightening both boxes.
 // Returns false if a box becomes empty, which proves that no x_u in the u-box and x_v satisfy
 // the rows: the prefix is infeasible.
@@ -238,7 +249,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
   };
   SearchOutcome out;
   std::vector<Node> nodes;
-  nodes.push_back({-1, -1, s, 0, 0.0, h[s]});
+  nodes.push_back(MakeNode(-1, -1, s, 0, 0.0, h[s]));
   // Open prefixes: smallest f first; ties: the larger g (nearer the target), then the newest
   // (depth-first among equals, which also keeps the LP stack short).
   auto worse = [&](int a, int b) {
@@ -297,7 +308,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
         const VertexId v = g.edge(e).v;
         if (!active[e] || on_chain[v] || !std::isfinite(h[v])) continue;
         const double gc = nodes[n].g + std::max(0.0, EdgeCostLowerBound(g, e));
-        nodes.push_back({n, e, v, nodes[n].depth + 1, gc, gc + h[v]});
+        nodes.push_back(MakeNode(n, e, v, nodes[n].depth + 1, gc, gc + h[v]));
         frontier.push(static_cast<int>(nodes.size()) - 1);
       }
       for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
@@ -340,7 +351,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
         pruned_min = std::min(pruned_min, f);
         continue;
       }
-      nodes.push_back({n, e, v, node.depth + 1, gc, f});
+      nodes.push_back(MakeNode(n, e, v, node.depth + 1, gc, f));
       open.push(static_cast<int>(nodes.size()) - 1);
     }
     for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
