@@ -189,6 +189,38 @@ TEST(PlannerTest, HeightLimitsOnTwoAndAHalfDTerrain) {
   EXPECT_EQ(PlanFootsteps(t, strict).status, gcs::SolveStatus::kInfeasible);
 }
 
+TEST(PlannerTest, PlansDoNotDependOnEarlierPlans) {
+  // The same terrain planned before and after another gives the same footholds, bit for bit
+  // (no solver state carries over from one plan to the next).
+  auto field = [](std::uint64_t seed) {
+    terrain_io::GridTerrainOptions g;
+    g.rows = 2;
+    g.cols = 6;
+    g.stone_size = 0.3;
+    g.gap = 0.08;
+    g.max_rotation_deg = 10;
+    g.size_jitter = 0.1;
+    g.seed = seed;
+    return terrain_io::GenerateGridTerrain(g);
+  };
+  PlannerOptions o;
+  o.lr_margin = 0.3;
+  o.sprawl_x = 0.3;
+  o.sprawl_y = 0.4;
+  for (std::uint64_t seed : {6u, 7u, 8u}) {
+    const Terrain a = field(seed), b = field(seed + 10);
+    const FootstepPlan first = PlanFootsteps(a, o);
+    (void)PlanFootsteps(b, o);
+    const FootstepPlan again = PlanFootsteps(a, o);
+    ASSERT_EQ(first.status, again.status) << "seed " << seed;
+    ASSERT_EQ(first.steps.size(), again.steps.size()) << "seed " << seed;
+    for (size_t i = 0; i < first.steps.size(); ++i) {
+      EXPECT_EQ(first.steps[i].left, again.steps[i].left) << "seed " << seed << " step " << i;
+      EXPECT_EQ(first.steps[i].right, again.steps[i].right) << "seed " << seed << " step " << i;
+    }
+  }
+}
+
 TEST(PlannerTest, VertexCopiesAllowSteppingWithinOneStone) {
   // One long stone: without copies no plan exists (the swing foot must change stone);
   // with copies the feet shuffle along it (paper Fig. 8).

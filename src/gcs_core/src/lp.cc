@@ -208,10 +208,12 @@ std::vector<double> IncrementalLp::solution() const {
 
 LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
   if (lp.num_rows() <= kSmallRows && !verbose) {
-    // Small LPs come by the thousand (emptiness tests, restrictions, path checks): one Clp model
-    // per thread, reloaded each time, avoids re-allocating its work areas (which dominated: the
-    // allocator returned and re-mapped them on every solve).
-    thread_local ClpSimplex model;
+    // Small LPs come by the thousand (emptiness tests, restrictions, path checks): no presolve,
+    // the primal simplex from the slack basis. A fresh model each time: a reused one carries
+    // state (scaling, factorization) from the last problem, so the same LP could get another of
+    // its optimal vertices depending on what was solved before (a plan then depended on the
+    // plans made earlier in the process).
+    ClpSimplex model;
     model.setLogLevel(0);
     const CoinPackedMatrix m = Matrix(lp);
     const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
