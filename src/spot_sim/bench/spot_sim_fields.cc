@@ -226,6 +226,7 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", so.world.solver_iterations)->capture_default_str();
   app.add_flag("--posture,!--no-posture", ro.posture_feedback, "body-posture feedback")->capture_default_str();
   app.add_option("--posture-gain", ro.posture_gain)->capture_default_str();
+  app.add_flag("--posture-swing,!--no-posture-swing", ro.posture_swing)->capture_default_str();
   app.add_flag("--search-support,!--no-search-support", to.search_support, "support pose search")->capture_default_str();
   app.add_option("--support-com-margin", to.support_com_margin)->capture_default_str();
   app.add_option("--dt", so.world.time_step, "physics time step (s)")->capture_default_str();

@@ -106,8 +106,11 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       const Eigen::AngleAxisd ea(s.base->linear() * st.base.linear().transpose());
       const Eigen::Vector3d er = ea.angle() * ea.axis();
       const double a = std::clamp(dt * control_every_steps / o.posture_filter_time, 0.0, 1.0);
-      err_p += a * (ep - err_p);
-      err_r += a * (er - err_r);
+      // Horizontal position and yaw only: a height or tilt overshoot lifts a foot that has just
+      // touched down and carries no load yet (measured: 2-4 mm above the stone 0.1 s after
+      // touchdown), and the stance legs' PD already holds height and tilt.
+      err_p += a * (Eigen::Vector3d(ep.x(), ep.y(), 0.0) - err_p);
+      err_r += a * (Eigen::Vector3d(0.0, 0.0, er.z()) - err_r);
       // Stance legs: joint targets of the reference feet (world) from a body pose that
       // overshoots the measured error by posture_gain, so the legs' compliance settles nearer to
       // the planned pose. Swing legs: the reference foot (world) from the measured body pose, so
@@ -124,7 +127,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       for (int l = 0; l < kNumLegs; ++l) {
         const auto L = static_cast<std::size_t>(l);
         const bool stance = !s.in_contact || (*s.in_contact)[L];
-        const Eigen::Vector3d target = (stance ? cmd_inv : meas_inv) * feet[L];
+        const Eigen::Vector3d target = (stance ? cmd_inv : (o.posture_swing ? meas_inv : s.base->inverse())) * feet[L];
         const auto r = spot_kinematics::legInverseKinematics(model, spot_kinematics::kAllLegs[L], target);
         if (r.is_success()) s.q.segment<3>(3 * l) = r.q;
       }
@@ -260,6 +263,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   }
   const RobotState& st = sim.state();
   // Final stance.
+  std::string final_detail;
   bool reached = traj.final_feet.has_value();
   for (int l = 0; l < kNumLegs; ++l) {
     const auto L = static_cast<std::size_t>(l);
@@ -267,8 +271,15 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     if (traj.final_feet) {
       const Eigen::Vector3d& want = (*traj.final_feet)[L];
       const int stone = stoneAt(sim.stones(), want);
-      if ((res.final_feet[L] - want).norm() > o.final_foot_tolerance || !st.foot_contact[L] ||
-          st.foot_stone[L] != stone) {
+      const double d = (res.final_feet[L] - want).norm();
+      if (d > o.final_foot_tolerance || !st.foot_contact[L] || st.foot_stone[L] != stone) {
+        if (reached) {
+          final_detail = std::string(spot_kinematics::legName(spot_kinematics::kAllLegs[L])) +
+                         " is " + std::to_string(d) + " m from its final foothold, " +
+                         (st.foot_contact[L] ? "on stone " + std::to_string(st.foot_stone[L])
+                                             : std::string("not in contact")) +
+                         ", planned stone " + std::to_string(stone);
+        }
         reached = false;
       }
     }
@@ -286,7 +297,8 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     if (!res.final_stance_reached) {
       fail(RunStatus::kFailed, st.time - t_offset,
            traj.final_feet ? "final stance not reached (a foot is off its planned foothold by more than " +
-                                 std::to_string(o.final_foot_tolerance) + " m or not on its stone)"
+                                 std::to_string(o.final_foot_tolerance) + " m or not on its stone): " +
+                                 final_detail
                            : "the trajectory has no final stance");
     } else if (!res.goal_reached) {
       fail(RunStatus::kFailed, st.time - t_offset, "front feet not in the goal region");

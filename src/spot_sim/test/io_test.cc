@@ -105,7 +105,7 @@ TEST(SimOutputs, CsvAndSummary) {
   EXPECT_EQ(j["options"]["controller"]["kp"], 2000.0);
   EXPECT_EQ(j["options"]["controller"]["kd"], 100.0);
   EXPECT_EQ(j["options"]["contact"]["friction"], 0.8);
-  EXPECT_EQ(j["options"]["world"]["time_step"], 0.001);
+  EXPECT_EQ(j["options"]["world"]["time_step"], 0.002);
 }
 
 // ---- CLI ----

@@ -38,6 +38,7 @@ struct RunOptions {
   /// planned world foothold even when the body is off.
   bool posture_feedback = true;
   double posture_gain = 0.5;         ///< stance overshoot per unit of body pose error
+  bool posture_swing = true;         ///< swing legs from the measured body pose (see above)
   double posture_filter_time = 0.02; ///< s, first-order low-pass of the measured pose error
   double progress_interval = 1.0;  ///< s of simulated time between on_progress calls
   std::function<void(double t, double t_end)> on_progress;

@@ -11,7 +11,11 @@ namespace spot_sim {
 /// The Bullet world (btMultiBodyDynamicsWorld + btMultiBodyConstraintSolver, sequential impulse).
 struct WorldOptions {
   double gravity = 9.81;        ///< m/s^2, along -z
-  double time_step = 1e-3;      ///< s, one stepSimulation(time_step, 0): fixed step, no substeps
+  /// s, one stepSimulation(time_step, 0): fixed step, no substeps. 2 ms (MuJoCo's default):
+  /// the implicit PD is stable at any step, and 2 ms halves the cost of 1 ms (23x instead of 12x
+  /// real time on one core) with the same success and landing errors on the field benchmark
+  /// (docs/benchmarks_spot_sim.md).
+  double time_step = 2e-3;
   double pit_floor_z = -1.0;    ///< m, a static plane far below the stones; a foot or body on it
                                 ///< means Spot fell into the pit
   int solver_iterations = 50;   ///< PGS iterations per step (pybullet's default). The PD rows
