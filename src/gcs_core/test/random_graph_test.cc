@@ -123,14 +123,18 @@ TEST_P(RandomGraphTest, BoundExactRoundedAndBruteForceAgree) {
       ASSERT_TRUE(other->is_success()) << "seed " << seed << ": " << other->message;
       EXPECT_LE(other->lower_bound, brute + tol) << "seed " << seed << ": " << other->message;
       EXPECT_GE(other->cost, brute - tol) << "seed " << seed;
-      if (other->status == SolveStatus::kOptimal) EXPECT_NEAR(other->cost, brute, tol) << "seed " << seed;
+      if (other->status == SolveStatus::kOptimal) {
+        EXPECT_NEAR(other->cost, brute, tol) << "seed " << seed;
+      }
     }
     // Unit step costs (kind 2): the search alone proves the optimum.
     if (kind == 2) {
       EXPECT_EQ(relax.status, SolveStatus::kOptimal) << "seed " << seed << ": " << relax.message;
       EXPECT_NEAR(relax.cost, brute, tol) << "seed " << seed;
     }
-    if (relax.status == SolveStatus::kOptimal) EXPECT_NEAR(relax.cost, brute, tol) << "seed " << seed;
+    if (relax.status == SolveStatus::kOptimal) {
+      EXPECT_NEAR(relax.cost, brute, tol) << "seed " << seed;
+    }
     // Every returned point lies in its set and every edge constraint holds.
     for (size_t i = 0; i < relax.path.size(); ++i)
       EXPECT_TRUE(p.g.vertex(relax.path[i]).set.Contains(relax.points[i], 1e-6));

@@ -153,7 +153,9 @@ TEST(Gait, TestFixtureIsACrawl) {
   std::array<int, 4> count{};
   for (std::size_t k = 0; k < steps.size(); ++k) {
     ++count[static_cast<std::size_t>(spot_kinematics::legIndex(steps[k].swing))];
-    if (k > 0) EXPECT_NE(steps[k].swing, steps[k - 1].swing);
+    if (k > 0) {
+      EXPECT_NE(steps[k].swing, steps[k - 1].swing);
+    }
   }
   using spot_kinematics::Leg;
   EXPECT_EQ(count[spot_kinematics::legIndex(Leg::kFrontLeft)], 2);

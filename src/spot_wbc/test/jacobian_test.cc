@@ -208,7 +208,9 @@ TEST(BlockDerivatives, PartialHessianLeavesOutOnlyTheKinematicChain) {
                              ca[i]->name() == "stance_feet" || ca[i]->name() == "swing_clearance";
     EXPECT_EQ(cb[i]->hessian_enabled(), !chain_block);
     EXPECT_EQ(cb[i]->HessianNonZeros(), chain_block ? 0 : ca[i]->HessianNonZeros());
-    if (chain_block) EXPECT_GT(ca[i]->HessianNonZeros(), 0);
+    if (chain_block) {
+      EXPECT_GT(ca[i]->HessianNonZeros(), 0);
+    }
     // Values and Jacobians are the same in both models.
     std::vector<double> ga(static_cast<std::size_t>(ca[i]->rows())), gb(ga.size());
     ca[i]->Evaluate(x.data(), ga.data());
