@@ -192,7 +192,12 @@ class Builder {
     Eigen::Vector4d cc;
     cc << t_.stones[a].Centroid(), t_.stones[b].Centroid();
     if (set.Contains(cc, -1e-3)) centre = Eigen::VectorXd(cc);  // with a 1 mm margin
-    else centre = set.FeasiblePoint();
+    else {
+      Eigen::VectorXd lo(4), hi(4);  // each foot within its stone's bounding box
+      lo << ba.min, bb.min;
+      hi << ba.max, bb.max;
+      centre = set.FeasiblePointInBox(lo, hi);
+    }
     if (!centre) {
       empty_pairs_.insert({{a, b}, true});
       return std::nullopt;

@@ -209,11 +209,13 @@ std::vector<double> IncrementalLp::solution() const {
 LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
   if (lp.num_rows() <= kSmallRows && !verbose) {
     // Small LPs come by the thousand (emptiness tests, restrictions, path checks): no presolve,
-    // the primal simplex from the slack basis. A fresh model each time: a reused one carries
-    // state (scaling, factorization) from the last problem, so the same LP could get another of
-    // its optimal vertices depending on what was solved before (a plan then depended on the
-    // plans made earlier in the process).
-    ClpSimplex model;
+    // the primal simplex from the slack basis, on one model per thread (constructing a
+    // ClpSimplex builds its message tables: a fifth of the footstep graph's build time). Its
+    // random generator (perturbations) is reseeded for every problem: otherwise it runs on from
+    // the last solve and the same LP can end at another of its optimal vertices, so a plan
+    // depended on the plans made before it in the process.
+    thread_local ClpSimplex model;
+    model.setRandomSeed(1234567);
     model.setLogLevel(0);
     const CoinPackedMatrix m = Matrix(lp);
     const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
