@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--com-margin", opt.com_margin, "CoM margin inside the support triangle (m)")
       ->capture_default_str();
+  app.add_option("--max-yaw-change", opt.max_yaw_change,
+                 "max body-yaw change between consecutive body poses (rad)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "spot_kinematics/data.h"
@@ -97,6 +98,49 @@ BodyPose interpolate(const BodyPose& a, const BodyPose& b, double t) {
 
 double meanZ(const Feet& f) { return (f[0].z() + f[1].z() + f[2].z() + f[3].z()) / 4.0; }
 
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+/// The body yaws a pose search may use: [lo, hi] (unwrapped, hi - lo < 2 pi; unlimited by
+/// default). A yaw is mapped onto its 2 pi copy nearest the window's middle, then clamped.
+struct YawWindow {
+  double lo = -kInf, hi = kInf;
+  /// Within `limit` of every yaw in `refs` (the intersection; empty if they are too far apart).
+  static YawWindow around(std::initializer_list<double> refs, double limit) {
+    YawWindow w;
+    if (!(limit < kInf) || refs.size() == 0) return w;
+    const double r0 = *refs.begin();
+    w.lo = -kInf;
+    w.hi = kInf;
+    for (double r : refs) {
+      const double u = r0 + std::remainder(r - r0, kTwoPi);
+      w.lo = std::max(w.lo, u - limit);
+      w.hi = std::min(w.hi, u + limit);
+    }
+    return w;
+  }
+  [[nodiscard]] bool limited() const { return lo > -kInf || hi < kInf; }
+  [[nodiscard]] bool empty() const { return lo > hi; }
+  [[nodiscard]] double clamp(double yaw) const {
+    if (!limited()) return yaw;
+    const double mid = 0.5 * (lo + hi);
+    return std::clamp(mid + std::remainder(yaw - mid, kTwoPi), lo, hi);
+  }
+  /// True if yaw lies within the window (tolerance tol).
+  [[nodiscard]] bool contains(double yaw, double tol = 1e-9) const {
+    if (!limited()) return true;
+    const double mid = 0.5 * (lo + hi);
+    const double u = mid + std::remainder(yaw - mid, kTwoPi);
+    return u >= lo - tol && u <= hi + tol;
+  }
+  /// True if yaw sits on an edge of a limited window (the limit was binding).
+  [[nodiscard]] bool atEdge(double yaw) const {
+    if (!limited()) return false;
+    const double mid = 0.5 * (lo + hi);
+    const double u = mid + std::remainder(yaw - mid, kTwoPi);
+    return std::abs(u - lo) < 1e-9 || std::abs(u - hi) < 1e-9;
+  }
+};
+
 /// Why a phase could not be built.
 struct Failure {
   std::optional<Leg> leg;
@@ -186,11 +230,13 @@ class PhaseBuilder {
   }
 
   /// Pattern (compass) search over (x, y, yaw) maximising score(pose), and over z in
-  /// [z_lo, z_hi] if that range is not empty (a crouch; otherwise z is kept). Stops at
+  /// [z_lo, z_hi] if that range is not empty (a crouch; otherwise z is kept); yaw stays inside
+  /// `yaws` (GaitOptions::max_yaw_change; pose.yaw must already be inside). Stops at
   /// `target`, when the x-y step falls below 4 mm, or after max_shift_iterations polls.
   template <typename Score>
   std::pair<BodyPose, double> climb(BodyPose pose, double s, Score&& score, double target,
-                                    double z_lo = kInf, double z_hi = -kInf) {
+                                    double z_lo = kInf, double z_hi = -kInf,
+                                    const YawWindow& yaws = {}) {
     double step_xy = 0.04, step_yaw = 0.08, step_z = 0.02;
     const int dirs = z_lo < z_hi ? 8 : 6;
     for (int it = 0; it < std::max(1, opt_.max_shift_iterations) && s < target; ++it) {
@@ -201,9 +247,10 @@ class PhaseBuilder {
         const double sign = (d % 2 == 0) ? 1.0 : -1.0;
         if (d < 2) c.xyz.x() += sign * step_xy;
         else if (d < 4) c.xyz.y() += sign * step_xy;
-        else if (d < 6) c.yaw += sign * step_yaw;
+        else if (d < 6) c.yaw = yaws.clamp(c.yaw + sign * step_yaw);
         else c.xyz.z() = std::clamp(c.xyz.z() - sign * step_z, z_lo, z_hi);
         if (d >= 6 && c.xyz.z() == pose.xyz.z()) continue;
+        if (d >= 4 && d < 6 && c.yaw == pose.yaw) continue;
         const double cs = score(c, best_s);
         if (cs > best_s) {
           best_s = cs;
@@ -225,14 +272,24 @@ class PhaseBuilder {
 
   /// Grid over x-y (+-0.3 m, 6 cm) and three yaws around `centre`'s, and three around the plan's
   /// heading if that differs, at centre's z and at z_lo if lower: the fallback when the climb from the heuristic start ends
-  /// infeasible (separate feasible islands, ridges of the min).
+  /// infeasible (separate feasible islands, ridges of the min). Yaws outside `window` are
+  /// clamped into it (duplicates dropped).
   template <typename Score>
-  std::pair<BodyPose, double> grid(const BodyPose& centre, Score&& score, double z_lo = kInf) {
+  std::pair<BodyPose, double> grid(const BodyPose& centre, Score&& score, double z_lo = kInf,
+                                   const YawWindow& window = {}) {
     BodyPose best = centre;
     double best_s = -kInf;
-    std::vector<double> yaws = {centre.yaw, centre.yaw - 0.25, centre.yaw + 0.25};
-    if (std::abs(std::remainder(ref_yaw_ - centre.yaw, 2.0 * 3.14159265358979323846)) > 0.2) {
-      yaws.insert(yaws.end(), {ref_yaw_, ref_yaw_ - 0.25, ref_yaw_ + 0.25});
+    std::vector<double> raw = {centre.yaw, centre.yaw - 0.25, centre.yaw + 0.25};
+    if (std::abs(std::remainder(ref_yaw_ - centre.yaw, kTwoPi)) > 0.2) {
+      raw.insert(raw.end(), {ref_yaw_, ref_yaw_ - 0.25, ref_yaw_ + 0.25});
+    }
+    std::vector<double> yaws;
+    for (double y : raw) {
+      const double c = window.clamp(y);
+      if (std::none_of(yaws.begin(), yaws.end(),
+                       [&](double o) { return std::abs(std::remainder(o - c, kTwoPi)) < 1e-9; })) {
+        yaws.push_back(c);
+      }
     }
     std::vector<double> zs = {centre.xyz.z()};
     if (z_lo < centre.xyz.z()) zs.push_back(z_lo);
@@ -311,6 +368,9 @@ class PhaseBuilder {
     // legs planted at roughly 0.85.
     BodyPose start = from;
     start.xyz.z() = z;
+    // The body may turn at most max_yaw_change from the previous stance (spot_wbc bounds the body
+    // orientation around the mid-yaw of consecutive stances).
+    const YawWindow yaws = YawWindow::around({from.yaw}, opt_.max_yaw_change);
     const Eigen::Vector2d c = from_com.head<2>();
     const double la = (tri[1] - tri[2]).norm(), lb = (tri[2] - tri[0]).norm(),
                  lc = (tri[0] - tri[1]).norm();
@@ -336,12 +396,18 @@ class PhaseBuilder {
       }
     }
     const double z_lo = z - opt_.max_crouch;
-    std::tie(best, best_s) = climb(best, best_s, score, kTargetScore, z_lo, z);
+    std::tie(best, best_s) = climb(best, best_s, score, kTargetScore, z_lo, z, yaws);
     if (best_s < 0.0 && thorough) {
       BodyPose centre = start;
       centre.xyz.head<2>() += (incentre - c) / 0.85;
-      auto [g, gs] = grid(centre, score, z_lo);
-      std::tie(best, best_s) = climb(g, gs, score, kTargetScore, z_lo, z);
+      auto [g, gs] = grid(centre, score, z_lo, yaws);
+      std::tie(best, best_s) = climb(g, gs, score, kTargetScore, z_lo, z, yaws);
+    }
+    // The yaw limit, when it bounds the chosen pose, is part of any failure's reason.
+    const std::string yaw_note = yaws.atEdge(best.yaw) ? yawNote() : std::string();
+    if (!yaws.contains(best.yaw)) {  // cannot happen: the search clamps; kept as the definitive check
+      why = {swing, "support pose turns the body more than max_yaw_change"};
+      return false;
     }
     // Definitive checks at the chosen pose: IK of both configurations, CoM margins, the shift.
     SupportPhase sp;
@@ -359,11 +425,11 @@ class PhaseBuilder {
       lm1 = last.c1.leg_margin;
     } else {
       if (auto e = solve(before, best, sp.q_liftoff, sp.com_liftoff, bad, &lm0); !e.empty()) {
-        why = {bad, e + " (swing lift-off)"};
+        why = {bad, e + " (swing lift-off)" + yaw_note};
         return false;
       }
       if (auto e = solve(after, best, sp.q_touchdown, sp.com_touchdown, bad, &lm1); !e.empty()) {
-        why = {bad, e + " (swing touch-down)"};
+        why = {bad, e + " (swing touch-down)" + yaw_note};
         return false;
       }
     }
@@ -371,11 +437,11 @@ class PhaseBuilder {
                          triangleMargin(sp.com_touchdown.head<2>(), tri[0], tri[1], tri[2]));
     if (sp.margin < opt_.com_margin) {
       why = {swing, "no body pose keeps the CoM " + std::to_string(opt_.com_margin) +
-                        " m inside the support triangle with every leg in reach"};
+                        " m inside the support triangle with every leg in reach" + yaw_note};
       return false;
     }
     if (auto e = transition(before, from, best, bad); !e.empty()) {
-      why = {bad, e + " (body shift to the support pose)"};
+      why = {bad, e + " (body shift to the support pose)" + yaw_note};
       return false;
     }
     sp.leg_margin = std::min(lm0, lm1);
@@ -384,9 +450,16 @@ class PhaseBuilder {
   }
 
   /// The stance on `feet`, reached from the support pose `from`: the paper's body pose when it is
-  /// feasible, else the pose found by the search (Stance::body_adjusted).
+  /// feasible, else the pose found by the search (Stance::body_adjusted). The body yaw stays
+  /// inside `yaws` (within max_yaw_change of the previous stance and of `from`); a paper pose
+  /// outside it counts as infeasible and the search starts from it with the yaw clamped.
   bool stance(const Feet& feet, const std::optional<BodyPose>& from, Stance& out, Failure& why,
-              bool thorough = true) {
+              bool thorough = true, const YawWindow& yaws = {}) {
+    if (yaws.empty()) {
+      why = {std::nullopt, "no body yaw within max_yaw_change of both the previous stance and "
+                           "the support pose"};
+      return false;
+    }
     std::optional<Leg> bad;
     if (auto e = separation(feet, bad); !e.empty()) {
       why = {bad, e};
@@ -409,14 +482,22 @@ class PhaseBuilder {
       return std::min(legs, kComWeight * hullMargin(last.com.head<2>(), feet));
     };
     BodyPose best = paper;
-    double best_s = score(paper, -kInf);
-    out.body_adjusted = best_s < 0.0;
-    if (out.body_adjusted) {
-      std::tie(best, best_s) = climb(best, best_s, score, kTargetScore);
+    best.yaw = yaws.clamp(paper.yaw);
+    double best_s = score(best, -kInf);
+    out.body_adjusted = best_s < 0.0 || best.yaw != paper.yaw;
+    if (best_s < 0.0) {
+      std::tie(best, best_s) = climb(best, best_s, score, kTargetScore, kInf, -kInf, yaws);
       if (best_s < 0.0 && thorough) {
-        auto [g, gs] = grid(paper, score);
-        std::tie(best, best_s) = climb(g, gs, score, kTargetScore);
+        BodyPose centre = paper;
+        centre.yaw = yaws.clamp(paper.yaw);
+        auto [g, gs] = grid(centre, score, kInf, yaws);
+        std::tie(best, best_s) = climb(g, gs, score, kTargetScore, kInf, -kInf, yaws);
       }
+    }
+    const std::string yaw_note = yaws.atEdge(best.yaw) ? yawNote() : std::string();
+    if (!yaws.contains(best.yaw)) {  // cannot happen: the search clamps; the definitive check
+      why = {std::nullopt, "stance turns the body more than max_yaw_change"};
+      return false;
     }
     out.feet = feet;
     out.body = best;
@@ -425,16 +506,16 @@ class PhaseBuilder {
       out.q = last.c.q;
       out.com = last.com;
     } else if (auto e = solve(feet, best, out.q, out.com, bad); !e.empty()) {
-      why = {bad, e};
+      why = {bad, e + yaw_note};
       return false;
     }
     if (!insideConvexHull(out.com.head<2>(), feet, 0.0)) {
-      why = {std::nullopt, "CoM outside the stance support polygon"};
+      why = {std::nullopt, "CoM outside the stance support polygon" + yaw_note};
       return false;
     }
     if (from) {
       if (auto e = transition(feet, *from, best, bad); !e.empty()) {
-        why = {bad, e + " (body shift after touch-down)"};
+        why = {bad, e + " (body shift after touch-down)" + yaw_note};
         return false;
       }
     }
@@ -454,10 +535,19 @@ class PhaseBuilder {
     }
     SupportPhase sp;
     if (!support(prev.feet, after, swing, prev.body, prev.com, sp, why, thorough)) return false;
-    if (!stance(after, sp.body, next, why, thorough)) return false;
+    if (!stance(after, sp.body, next, why, thorough,
+                YawWindow::around({prev.body.yaw, sp.body.yaw}, opt_.max_yaw_change))) {
+      return false;
+    }
     next.swing = swing;
     next.support = sp;
     return true;
+  }
+
+  /// Appended to a failure's reason when max_yaw_change bounded the pose that failed.
+  std::string yawNote() const {
+    return " (body yaw held within max_yaw_change = " + std::to_string(opt_.max_yaw_change) +
+           " rad of the previous pose)";
   }
 
   /// Weight of the CoM margin against the legs' angular margins in the search (rad per m).

@@ -173,6 +173,20 @@ inline ::testing::AssertionResult validGait(const Model& m, const PairPlan& plan
     if (sp.body.xyz.z() > zs + 1e-12 || sp.body.xyz.z() < zs - opt.max_crouch - 1e-12) {
       return fail(k, "support pose height outside [height - max_crouch, height]");
     }
+    // Body yaw: at most max_yaw_change from pose to pose (previous stance -> support pose ->
+    // stance) and from stance to stance (spot_wbc's heading window).
+    auto turn = [](const BodyPose& a, const BodyPose& b) {
+      return std::abs(std::remainder(b.yaw - a.yaw, 2.0 * 3.14159265358979323846));
+    };
+    if (turn(p.body, sp.body) > opt.max_yaw_change + 1e-9) {
+      return fail(k, "support pose turns the body more than max_yaw_change");
+    }
+    if (turn(sp.body, s.body) > opt.max_yaw_change + 1e-9) {
+      return fail(k, "stance turns the body more than max_yaw_change from the support pose");
+    }
+    if (turn(p.body, s.body) > opt.max_yaw_change + 1e-9) {
+      return fail(k, "consecutive stances' body yaws differ by more than max_yaw_change");
+    }
     if (!shiftOk(p.feet, p.body, sp.body)) return fail(k, "body shift to the support pose");
     if (!shiftOk(s.feet, sp.body, s.body)) return fail(k, "body shift after touch-down");
   }

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <iterator>
 #include <cstdlib>
@@ -234,6 +236,59 @@ TEST(GaitChecks, DetectCorruptedGaits) {
     }
   });
   expectCaught("failed status", [&](GaitResult& g) { g.status = GaitStatus::kUnreachable; });
+  expectCaught("stance turned beyond max_yaw_change", [&](GaitResult& g) {
+    g.stances[front].body.yaw += 0.25;
+    g.stances[front].body_adjusted = true;
+  });
+}
+
+// Max |wrapped yaw difference| over consecutive stances (and stance -> support -> stance).
+double maxYawChange(const GaitResult& g) {
+  auto turn = [](double a, double b) { return std::abs(std::remainder(b - a, 2.0 * 3.14159265358979323846)); };
+  double worst = 0.0;
+  for (std::size_t k = 1; k < g.stances.size(); ++k) {
+    const Stance& p = g.stances[k - 1];
+    const Stance& s = g.stances[k];
+    worst = std::max(worst, turn(p.body.yaw, s.body.yaw));
+    if (s.support) {
+      worst = std::max({worst, turn(p.body.yaw, s.support->body.yaw),
+                        turn(s.support->body.yaw, s.body.yaw)});
+    }
+  }
+  return worst;
+}
+
+// spot_wbc bounds the body orientation within 0.1 rad of the mid-yaw of consecutive stances, end
+// states included: consecutive stances may differ by at most 0.2 rad. On this 2 x 4 grid
+// (terrain_gen --rows 2 --cols 4 --stone-size 0.3 --gap 0.06 --seed 1; footstep_plan --sprawl-x
+// 0.3 --sprawl-y 0.4 --lr-margin 0.3 --heading +x) the unlimited support-pose search turned the
+// body by 0.295 rad between stances; every consecutive pair now stays within max_yaw_change.
+TEST(Gait, ConsecutiveBodyYawsStayWithinMaxYawChange) {
+  EXPECT_DOUBLE_EQ(GaitOptions{}.max_yaw_change, 0.18);
+  EXPECT_LT(GaitOptions{}.max_yaw_change, 2 * 0.1);  // below spot_wbc's 2 x orientation_bound
+  for (const auto& [terrain, plan] :
+       {std::pair{"grid_2x4_terrain.json", "grid_2x4_plan_recommended.json"},
+        std::pair{"grid_terrain.json", "grid_plan_recommended.json"},
+        std::pair{"default_terrain.json", "default_plan_recommended.json"}}) {
+    const Terrain t = loadTerrain(kData + "/" + terrain);
+    const PairPlan p = loadPlan(kData + "/" + plan, &t);
+    const GaitResult g = buildGait(spotModel(), p, t);
+    ASSERT_TRUE(g.is_success()) << plan << ": " << g.message;
+    EXPECT_TRUE(test::validGait(spotModel(), p, t, g)) << plan;
+    EXPECT_LE(maxYawChange(g), GaitOptions{}.max_yaw_change + 1e-9) << plan;
+  }
+  // A tighter limit is honoured too (or the gait says it cannot be built).
+  const Terrain t = loadTerrain(kData + "/grid_2x4_terrain.json");
+  const PairPlan p = loadPlan(kData + "/grid_2x4_plan_recommended.json", &t);
+  GaitOptions tight;
+  tight.max_yaw_change = 0.12;
+  const GaitResult g = buildGait(spotModel(), p, t, tight);
+  if (g.is_success()) {
+    EXPECT_TRUE(test::validGait(spotModel(), p, t, g, tight));
+    EXPECT_LE(maxYawChange(g), 0.12 + 1e-9);
+  } else {
+    EXPECT_FALSE(g.message.empty());
+  }
 }
 
 TEST(Gait, UnreachableStepIsReported) {

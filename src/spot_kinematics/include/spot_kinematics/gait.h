@@ -91,6 +91,14 @@ struct GaitOptions {
   /// m: a support pose may lower the body by up to this much below body.height to reach a far
   /// foot (stances keep the paper's height). 0 disables crouching.
   double max_crouch = 0.07;
+  /// rad: the most the body yaw may change from one pose to the next: previous stance -> support
+  /// pose -> stance, and previous stance -> stance. spot_wbc bounds the body orientation within
+  /// its orientation_bound (0.1 rad) of the mid-yaw of consecutive stances at every knot, end
+  /// states included, so two stances more than 2 x 0.1 rad apart cannot be joined; 0.18 leaves
+  /// margin. Support poses and adjusted stances are searched inside this window; a paper pose
+  /// outside it is adjusted (Stance::body_adjusted). A step the limit makes infeasible fails
+  /// (or backtracks) like any other, its reason naming the limit. Infinity disables it.
+  double max_yaw_change = 0.18;
   /// Revisits of earlier hind-foot choices (and of the initial hind spacing) allowed before the
   /// gait is declared unbuildable.
   int max_backtracks = 128;
