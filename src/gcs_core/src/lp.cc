@@ -66,6 +66,32 @@ void AppendRows(const std::vector<SparseRow>& rows, ClpSimplex* model) {
   model->addRows(static_cast<int>(rows.size()), lo.data(), hi.data(), starts.data(), cols.data(), el.data());
 }
 
+// Clp's outcome as an LpStatus.
+LpStatus StatusOf(const ClpSimplex& m) {
+  if (m.isProvenOptimal()) return LpStatus::kOptimal;
+  if (m.status() == 1 || m.isProvenPrimalInfeasible()) return LpStatus::kInfeasible;
+  if (m.status() == 2 || m.isProvenDualInfeasible()) return LpStatus::kUnbounded;
+  if (m.status() == 3) return LpStatus::kTimeLimit;
+  return LpStatus::kError;
+}
+
+// Status, and at an optimum the point, value and (with_duals) the reduced costs.
+LpSolution SolutionOf(const ClpSimplex& m, bool with_duals) {
+  LpSolution sol;
+  sol.status = StatusOf(m);
+  if (sol.status != LpStatus::kOptimal) return sol;
+  const double* x = m.primalColumnSolution();
+  sol.x.assign(x, x + m.numberColumns());
+  sol.objective = m.objectiveValue();
+  sol.has_solution = true;
+  if (with_duals) {
+    const double* dj = m.dualColumnSolution();
+    sol.reduced_costs.assign(dj, dj + m.numberColumns());
+    sol.dual_infeasibility = m.sumDualInfeasibilities();
+  }
+  return sol;
+}
+
 }  // namespace
 
 struct LpSolver::Impl {
@@ -103,12 +129,7 @@ LpSolution LpSolver::Solve(double time_limit_s) {
   if (std::isfinite(time_limit_s)) model.setMaximumSeconds(std::max(time_limit_s, 1e-3));
   // The barrier re-solves from scratch: on the degenerate perspective LPs that beats a dual
   // simplex warm start by orders of magnitude (docs/benchmarks.md).
-  if (!impl_->solved_once && !impl_->barrier && model.numberRows() <= kSmallRows) {
-    // Small programs (restrictions, emptiness tests): Clp's presolve costs ~8x the solve
-    // (165 vs 20 us on a 40 x 8 LP), so go straight to the primal simplex.
-    model.primal(0);
-    impl_->solved_once = true;
-  } else if (!impl_->solved_once || impl_->barrier) {
+  if (!impl_->solved_once || impl_->barrier) {
     ClpSolve how;
     how.setSolveType(impl_->barrier ? ClpSolve::useBarrier : ClpSolve::useDual);
     how.setPresolveType(ClpSolve::presolveOn);
@@ -117,29 +138,7 @@ LpSolution LpSolver::Solve(double time_limit_s) {
   } else {
     model.dual(0);  // warm start: rows were added, the basis stays dual feasible
   }
-  LpSolution sol;
-  const int st = model.status();
-  if (model.isProvenOptimal()) {
-    sol.status = LpStatus::kOptimal;
-  } else if (st == 1 || model.isProvenPrimalInfeasible()) {
-    sol.status = LpStatus::kInfeasible;
-  } else if (st == 2 || model.isProvenDualInfeasible()) {
-    sol.status = LpStatus::kUnbounded;
-  } else if (st == 3) {
-    sol.status = LpStatus::kTimeLimit;
-  } else {
-    sol.status = LpStatus::kError;
-  }
-  if (sol.status == LpStatus::kOptimal) {
-    const double* x = model.primalColumnSolution();
-    sol.x.assign(x, x + model.numberColumns());
-    sol.objective = model.objectiveValue();
-    sol.has_solution = true;
-    const double* dj = model.dualColumnSolution();
-    sol.reduced_costs.assign(dj, dj + model.numberColumns());
-    sol.dual_infeasibility = model.sumDualInfeasibilities();
-  }
-  return sol;
+  return SolutionOf(model, /*with_duals=*/true);
 }
 
 struct IncrementalLp::Impl {
@@ -182,21 +181,15 @@ LpStatus IncrementalLp::Solve(double time_limit_s) {
   ClpSimplex& m = impl_->model;
   if (m.numberRows() == 0) return LpStatus::kOptimal;
   if (std::isfinite(time_limit_s)) m.setMaximumSeconds(std::max(time_limit_s, 1e-3));
-  auto status = [&]() {
-    if (m.isProvenOptimal()) return LpStatus::kOptimal;
-    if (m.status() == 1 || m.isProvenPrimalInfeasible()) return LpStatus::kInfeasible;
-    if (m.status() == 3) return LpStatus::kTimeLimit;
-    return LpStatus::kError;
-  };
   // Zero objective: phase 1 of the primal simplex from the last basis. (The dual simplex, natural
   // here since every basis is dual feasible, wrongly reports infeasibility with the free,
   // nonbasic new columns: measured on footstep graphs.)
   m.primal(0);
-  LpStatus st = status();
+  LpStatus st = StatusOf(m);
   if (st == LpStatus::kError) {  // numerical trouble: once more from scratch
     m.allSlackBasis(true);
     m.primal(0);
-    st = status();
+    st = StatusOf(m);
   }
   return st;
 }
@@ -207,16 +200,17 @@ std::vector<double> IncrementalLp::solution() const {
 }
 
 LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
-  if (lp.num_rows() <= kSmallRows && !verbose) {
-    // Small LPs come by the thousand (emptiness tests, restrictions, path checks): no presolve,
-    // the primal simplex from the slack basis, on one model per thread (constructing a
+  if (lp.num_rows() <= kSmallRows) {
+    // Small LPs come by the thousand (emptiness tests, restrictions, path checks): no presolve
+    // (it costs ~8x the solve: 165 vs 20 us on a 40 x 8 LP), the primal simplex from the slack
+    // basis, on one model per thread (constructing a
     // ClpSimplex builds its message tables: a fifth of the footstep graph's build time). Its
     // random generator (perturbations) is reseeded for every problem: otherwise it runs on from
     // the last solve and the same LP can end at another of its optimal vertices, so a plan
     // depended on the plans made before it in the process.
     thread_local ClpSimplex model;
     model.setRandomSeed(1234567);
-    model.setLogLevel(0);
+    model.setLogLevel(verbose ? 1 : 0);  // logs only: verbose solves the same way
     const CoinPackedMatrix m = Matrix(lp);
     const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
     const auto rl = Bounds(lp.row_lo), ru = Bounds(lp.row_hi);
@@ -225,23 +219,7 @@ LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
     model.setMaximumSeconds(std::isfinite(time_limit_s) ? std::max(time_limit_s, 1e-3) : -1.0);
     model.allSlackBasis(true);
     model.primal(0);
-    LpSolution sol;
-    if (model.isProvenOptimal()) {
-      sol.status = LpStatus::kOptimal;
-      const double* x = model.primalColumnSolution();
-      sol.x.assign(x, x + model.numberColumns());
-      sol.objective = model.objectiveValue();
-      sol.has_solution = true;
-    } else if (model.status() == 1 || model.isProvenPrimalInfeasible()) {
-      sol.status = LpStatus::kInfeasible;
-    } else if (model.status() == 2 || model.isProvenDualInfeasible()) {
-      sol.status = LpStatus::kUnbounded;
-    } else if (model.status() == 3) {
-      sol.status = LpStatus::kTimeLimit;
-    } else {
-      sol.status = LpStatus::kError;
-    }
-    return sol;
+    return SolutionOf(model, /*with_duals=*/false);
   }
   LpSolver solver;
   solver.SetVerbose(verbose);

@@ -29,8 +29,15 @@ double EdgeCostLowerBound(const GraphOfConvexSets& g, EdgeId e) {
   return lb;
 }
 
+std::vector<double> EdgeCostLowerBounds(const GraphOfConvexSets& g) {
+  std::vector<double> lb(g.num_edges());
+  for (EdgeId e = 0; e < g.num_edges(); ++e) lb[e] = EdgeCostLowerBound(g, e);
+  return lb;
+}
+
 std::vector<double> BoundDistances(const GraphOfConvexSets& g, VertexId root,
-                                   const std::vector<bool>& active, bool forward) {
+                                   const std::vector<bool>& active,
+                                   const std::vector<double>& lower_bounds, bool forward) {
   std::vector<double> d(g.num_vertices(), kInf);
   using Item = std::pair<double, VertexId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
@@ -42,7 +49,7 @@ std::vector<double> BoundDistances(const GraphOfConvexSets& g, VertexId root,
     if (dv > d[v]) continue;
     for (EdgeId e : forward ? g.vertex(v).out : g.vertex(v).in) {
       if (!active[e]) continue;
-      const double c = std::max(0.0, EdgeCostLowerBound(g, e));
+      const double c = std::max(0.0, lower_bounds[e]);
       const VertexId w = forward ? g.edge(e).v : g.edge(e).u;
       if (dv + c < d[w]) {
         d[w] = dv + c;
@@ -77,7 +84,6 @@ struct Node {
   int parent = -1;
   EdgeId edge = -1;  // edge from the parent's head (-1 at the root)
   VertexId head = -1;
-  int depth = 0;
   double g = 0.0;    // lower bound of the prefix's cost
   double f = 0.0;    // g + h(head)
   int first_col = 0; // the head's point in the LP while the node is on the LP stack
@@ -86,12 +92,11 @@ struct Node {
   Eigen::VectorXd lo, hi; // a box containing every feasible head point of the prefix
 };
 
-Node MakeNode(int parent, EdgeId edge, VertexId head, int depth, double g, double f) {
+Node MakeNode(int parent, EdgeId edge, VertexId head, double g, double f) {
   Node n;
   n.parent = parent;
   n.edge = edge;
   n.head = head;
-  n.depth = depth;
   n.g = g;
   n.f = f;
   return n;
@@ -241,15 +246,16 @@ class PrefixLp {
 }  // namespace
 
 SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
-                          const std::vector<bool>& active, const std::vector<double>& h,
-                          const SolveOptions& o, int max_checks, double time_limit_s) {
+                          const std::vector<bool>& active, const std::vector<double>& lower_bounds,
+                          const std::vector<double>& h, const SolveOptions& o, int max_checks,
+                          double time_limit_s) {
   const auto start = Clock::now();
   auto remaining = [&] {
     return time_limit_s - std::chrono::duration<double>(Clock::now() - start).count();
   };
   SearchOutcome out;
   std::vector<Node> nodes;
-  nodes.push_back(MakeNode(-1, -1, s, 0, 0.0, h[s]));
+  nodes.push_back(MakeNode(-1, -1, s, 0.0, h[s]));
   // Open prefixes: smallest f first; ties: the larger g (nearer the target), then the newest
   // (depth-first among equals, which also keeps the LP stack short).
   auto worse = [&](int a, int b) {
@@ -260,7 +266,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
   PrefixLp lp(g, &nodes);
   double best = kInf;       // cost of the best path found
   double pruned_min = kInf; // smallest f of the prefixes dropped for not beating `best`
-  auto cutoff = [&] { return best - o.optimality_gap * std::max(std::abs(best), 1e-9); };
+  auto cutoff = [&] { return Cutoff(best, o); };
   bool stopped = false;
   std::vector<bool> on_chain(g.num_vertices(), false);
   auto path_of = [&](int n) {
@@ -283,6 +289,22 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
     }
     return false;
   };
+  // Appends a node for every child of prefix n that may lead to the target without revisiting a
+  // vertex and hands each to add(child), which may drop it again (it is the last node). The
+  // nodes vector grows: hold no reference into it across the call.
+  auto expand = [&](int n, auto&& add) {
+    const VertexId head = nodes[n].head;
+    const double g0 = nodes[n].g;
+    for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = true;
+    for (EdgeId e : g.vertex(head).out) {
+      const VertexId v = g.edge(e).v;
+      if (!active[e] || on_chain[v] || !std::isfinite(h[v])) continue;
+      const double gc = g0 + std::max(0.0, lower_bounds[e]);
+      nodes.push_back(MakeNode(n, e, v, gc, gc + h[v]));
+      add(static_cast<int>(nodes.size()) - 1);
+    }
+    for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
+  };
 
   // 1. A greedy search for a first path (an upper bound that lets A* and the caller prune):
   // weighted A* (key g + 3 h), which goes for the target but, unlike a depth-first dive, resumes
@@ -303,19 +325,11 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
         try_complete(n);
         continue;
       }
-      for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = true;
-      for (EdgeId e : g.vertex(nodes[n].head).out) {
-        const VertexId v = g.edge(e).v;
-        if (!active[e] || on_chain[v] || !std::isfinite(h[v])) continue;
-        const double gc = nodes[n].g + std::max(0.0, EdgeCostLowerBound(g, e));
-        nodes.push_back(MakeNode(n, e, v, nodes[n].depth + 1, gc, gc + h[v]));
-        frontier.push(static_cast<int>(nodes.size()) - 1);
-      }
-      for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
+      expand(n, [&](int c) { frontier.push(c); });
     }
   }
 
-  // 2. A* over prefixes, pruned by the dive's cost.
+  // 2. A* over prefixes, pruned by the greedy search's cost.
   open.push(0);
   while (!open.empty()) {
     const int n = open.top();
@@ -334,27 +348,19 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
       break;
     }
     if (st != LpStatus::kOptimal) continue;  // infeasible prefix: the whole subtree is gone
-    const Node node = nodes[n];
-    if (node.head == t) {
+    if (nodes[n].head == t) {
       try_complete(n);
       continue;
     }
     ++out.expanded;
-    for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = true;
-    for (EdgeId e : g.vertex(node.head).out) {
-      if (!active[e]) continue;
-      const VertexId v = g.edge(e).v;
-      if (on_chain[v] || !std::isfinite(h[v])) continue;
-      const double gc = node.g + std::max(0.0, EdgeCostLowerBound(g, e));
-      const double f = gc + h[v];
-      if (f >= cutoff()) {
-        pruned_min = std::min(pruned_min, f);
-        continue;
+    expand(n, [&](int c) {
+      if (nodes[c].f >= cutoff()) {  // cannot beat the best path: dropped, its bound kept
+        pruned_min = std::min(pruned_min, nodes[c].f);
+        nodes.pop_back();
+      } else {
+        open.push(c);
       }
-      nodes.push_back(MakeNode(n, e, v, node.depth + 1, gc, f));
-      open.push(static_cast<int>(nodes.size()) - 1);
-    }
-    for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
+    });
   }
   out.extended = lp.cheap;
   out.bounded = lp.pruned;

@@ -13,6 +13,8 @@
 // This is the forward-search idea of GCS* (Chia et al. 2024) with only sound pruning (no
 // sampled domination checks), so every bound it reports is a proof.
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "gcs_core/graph_of_convex_sets.h"
@@ -25,10 +27,20 @@ namespace gcs::internal {
 /// contribute their constant only when `a` is zero; otherwise the bound is unknown: -inf).
 double EdgeCostLowerBound(const GraphOfConvexSets& g, EdgeId e);
 
-/// Dijkstra distances with EdgeCostLowerBound over the active edges: from s (forward) or to t
-/// (backward). Unreachable vertices get +inf.
+/// Paths must cost less than this to improve on `best` by more than the optimality gap.
+inline double Cutoff(double best, const SolveOptions& o) {
+  return best - o.optimality_gap * std::max(std::abs(best), 1e-9);
+}
+
+/// EdgeCostLowerBound of every edge, indexed by edge id.
+std::vector<double> EdgeCostLowerBounds(const GraphOfConvexSets& g);
+
+/// Dijkstra distances over the active edges with edge lengths max(0, lower_bounds[e]) (from
+/// EdgeCostLowerBounds): from root along the edges (forward) or against them (to root).
+/// Unreachable vertices get +inf.
 std::vector<double> BoundDistances(const GraphOfConvexSets& g, VertexId root,
-                                   const std::vector<bool>& active, bool forward);
+                                   const std::vector<bool>& active,
+                                   const std::vector<double>& lower_bounds, bool forward);
 
 struct SearchOutcome {
   bool found = false;              ///< a feasible path (restriction solved, non-convex met)
@@ -43,8 +55,10 @@ struct SearchOutcome {
 };
 
 /// A* over path prefixes (see the file comment) with at most `max_checks` feasibility LPs.
+/// `lower_bounds` from EdgeCostLowerBounds (all finite), `h` the BoundDistances to t.
 SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
-                          const std::vector<bool>& active, const std::vector<double>& h,
-                          const SolveOptions& o, int max_checks, double time_limit_s);
+                          const std::vector<bool>& active, const std::vector<double>& lower_bounds,
+                          const std::vector<double>& h, const SolveOptions& o, int max_checks,
+                          double time_limit_s);
 
 }  // namespace gcs::internal

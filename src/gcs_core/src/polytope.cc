@@ -105,13 +105,45 @@ bool Polytope::Contains(const Eigen::Ref<const Eigen::VectorXd>& x, double tol) 
 
 std::optional<Eigen::VectorXd> Polytope::FeasiblePoint() const { return FeasiblePointImpl(nullptr, nullptr); }
 
+namespace {
+
+// Tightens the box [l, h] around the set by bound propagation; false if that proves the set has
+// no point in the box.
+bool TightenBox(const Polytope& set, Eigen::VectorXd* l, Eigen::VectorXd* h) {
+  for (int sweep = 0; sweep < 4; ++sweep)
+    if (!internal::PropagateSet(set, 0, l, h)) return false;
+  return true;
+}
+
+// The set's rows (inequalities, then equalities) over columns 0..dim-1 bounded by lo/hi (free
+// where null). With `margin`, a last column r in [0, 1] of cost -1 that every inequality must
+// keep as slack, scaled by its row norm: A_i x + r ||A_i|| <= b_i.
+internal::LinearProgram SetProgram(const Polytope& set, const Eigen::VectorXd* lo,
+                                   const Eigen::VectorXd* hi, bool margin) {
+  internal::LinearProgram lp;
+  for (int j = 0; j < set.dim(); ++j)
+    lp.AddVariable(lo ? (*lo)(j) : -internal::kInf, hi ? (*hi)(j) : internal::kInf);
+  const int r = margin ? lp.AddVariable(0.0, 1.0, -1.0) : -1;
+  for (int i = 0; i < set.num_inequalities(); ++i) {
+    const int row = lp.AddRow(-internal::kInf, set.b()(i));
+    for (int j = 0; j < set.dim(); ++j) lp.Add(row, j, set.A()(i, j));
+    if (margin) lp.Add(row, r, set.A().row(i).norm());
+  }
+  for (int i = 0; i < set.num_equalities(); ++i) {
+    const int row = lp.AddRow(set.d()(i), set.d()(i));
+    for (int j = 0; j < set.dim(); ++j) lp.Add(row, j, set.C()(i, j));
+  }
+  return lp;
+}
+
+}  // namespace
+
 std::optional<Eigen::VectorXd> Polytope::FeasiblePointInBox(const Eigen::VectorXd& lo,
                                                             const Eigen::VectorXd& hi) const {
   if (lo.size() != dim_ || hi.size() != dim_)
     throw std::invalid_argument(Expected("Polytope::FeasiblePointInBox: size of the box", dim_, lo.size()));
   Eigen::VectorXd l = lo, h = hi;
-  for (int sweep = 0; sweep < 4; ++sweep)
-    if (!internal::PropagateSet(*this, 0, &l, &h)) return std::nullopt;
+  if (!TightenBox(*this, &l, &h)) return std::nullopt;
   return FeasiblePointImpl(&l, &h);
 }
 
@@ -119,38 +151,15 @@ bool Polytope::IsEmptyInBox(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi
   if (lo.size() != dim_ || hi.size() != dim_)
     throw std::invalid_argument(Expected("Polytope::IsEmptyInBox: size of the box", dim_, lo.size()));
   Eigen::VectorXd l = lo, h = hi;
-  for (int sweep = 0; sweep < 4; ++sweep)
-    if (!internal::PropagateSet(*this, 0, &l, &h)) return true;
-  internal::LinearProgram lp;
-  for (int j = 0; j < dim_; ++j) lp.AddVariable(l(j), h(j));
-  for (int i = 0; i < num_inequalities(); ++i) {
-    const int row = lp.AddRow(-internal::kInf, b_(i));
-    for (int j = 0; j < dim_; ++j) lp.Add(row, j, A_(i, j));
-  }
-  for (int i = 0; i < num_equalities(); ++i) {
-    const int row = lp.AddRow(d_(i), d_(i));
-    for (int j = 0; j < dim_; ++j) lp.Add(row, j, C_(i, j));
-  }
+  if (!TightenBox(*this, &l, &h)) return true;
+  const internal::LinearProgram lp = SetProgram(*this, &l, &h, /*margin=*/false);
   if (lp.num_rows() == 0) return false;
   return internal::SolveLp(lp).status == internal::LpStatus::kInfeasible;
 }
 
 std::optional<Eigen::VectorXd> Polytope::FeasiblePointImpl(const Eigen::VectorXd* lo, const Eigen::VectorXd* hi) const {
   // max r  s.t.  A_i x + r ||A_i|| <= b_i,  C x = d,  0 <= r <= 1 (r bounded keeps it finite).
-  using internal::LinearProgram;
-  LinearProgram lp;
-  for (int j = 0; j < dim_; ++j)
-    lp.AddVariable(lo ? (*lo)(j) : -internal::kInf, hi ? (*hi)(j) : internal::kInf);
-  const int r = lp.AddVariable(0.0, 1.0, -1.0);
-  for (int i = 0; i < num_inequalities(); ++i) {
-    const int row = lp.AddRow(-internal::kInf, b_(i));
-    for (int j = 0; j < dim_; ++j) lp.Add(row, j, A_(i, j));
-    lp.Add(row, r, A_.row(i).norm());
-  }
-  for (int i = 0; i < num_equalities(); ++i) {
-    const int row = lp.AddRow(d_(i), d_(i));
-    for (int j = 0; j < dim_; ++j) lp.Add(row, j, C_(i, j));
-  }
+  const internal::LinearProgram lp = SetProgram(*this, lo, hi, /*margin=*/true);
   if (lp.num_rows() == 0 && lo == nullptr) return Eigen::VectorXd::Zero(dim_);
   // Allow a point on the boundary: r >= 0 only.
   const auto sol = internal::SolveLp(lp);

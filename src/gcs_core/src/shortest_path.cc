@@ -430,7 +430,7 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
       }
     }
     if (p.norm_terms.empty() || mip.status == internal::LpStatus::kTimeLimit || dl.expired()) break;
-    if (r.is_success() && r.cost - bound <= o.optimality_gap * std::max(std::abs(r.cost), 1e-9)) break;
+    if (r.is_success() && bound >= internal::Cutoff(r.cost, o)) break;
     double shortfall = 0;
     auto more = internal::ViolatedCuts(g, p, mip.x, o.cut_tolerance, &shortfall);
     if (more.empty()) break;
@@ -484,26 +484,28 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
     const bool integral = o.integral_cost_bound && IntegralCosts(g, active);
     // 1. The path search: certifies alone, or gives a path and a bound that prune the graph.
     bool bounded = o.max_search_checks > 0;
+    std::vector<double> cost_lb;  // point-independent lower bound of every edge's cost
+    if (bounded) cost_lb = internal::EdgeCostLowerBounds(g);
     for (EdgeId e = 0; bounded && e < g.num_edges(); ++e)
-      if (active[e] && !std::isfinite(internal::EdgeCostLowerBound(g, e))) bounded = false;
+      if (active[e] && !std::isfinite(cost_lb[e])) bounded = false;
     internal::SearchOutcome so;
     std::vector<bool> rest = active;
     std::vector<double> h, from_s;
+    // The least cost of any s-t path through edge e.
+    auto through = [&](EdgeId e) { return from_s[g.edge(e).u] + std::max(0.0, cost_lb[e]) + h[g.edge(e).v]; };
     if (bounded) {
       const auto t0 = Clock::now();
-      h = internal::BoundDistances(g, t, active, /*forward=*/false);
-      from_s = internal::BoundDistances(g, s, active, /*forward=*/true);
-      so = internal::SearchPaths(g, s, t, active, h, o, o.max_search_checks, dl.remaining());
+      h = internal::BoundDistances(g, t, active, cost_lb, /*forward=*/false);
+      from_s = internal::BoundDistances(g, s, active, cost_lb, /*forward=*/true);
+      so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining());
       search_stats.search_checks = so.checks;
       search_stats.search_expanded = so.expanded;
       if (so.found && !so.settled) {
         // Edges on which every path costs at least the cutoff cannot lead to a better path.
-        const double best = so.restriction.cost;
-        const double cutoff = best - o.optimality_gap * std::max(std::abs(best), 1e-9);
+        const double cutoff = internal::Cutoff(so.restriction.cost, o);
         for (EdgeId e = 0; e < g.num_edges(); ++e) {
           if (!rest[e]) continue;
-          const double through = from_s[g.edge(e).u] + std::max(0.0, internal::EdgeCostLowerBound(g, e)) + h[g.edge(e).v];
-          if (!(through < cutoff)) {
+          if (!(through(e) < cutoff)) {
             rest[e] = false;
             ++search_stats.edges_pruned;
           }
@@ -573,7 +575,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
       std::vector<bool> current = rest;
       for (int round = 0; bounded && round < 3 && r.status == SolveStatus::kFeasible && !dl.expired(); ++round) {
         const double best = r.cost;
-        const double cutoff = best - o.optimality_gap * std::max(std::abs(best), 1e-9);
+        const double cutoff = internal::Cutoff(best, o);
         // Keep an edge only if a path through it may cost <= keep (integral costs: C - 1).
         const double keep = integral ? best - 1.0 : cutoff;
         const bool use_rc = rc.size() == static_cast<size_t>(g.num_edges()) && std::isfinite(rc_value);
@@ -583,10 +585,9 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         for (EdgeId e = 0; e < g.num_edges(); ++e) {
           if (!tight[e]) continue;
           ++before;
-          const double through = from_s[g.edge(e).u] + std::max(0.0, internal::EdgeCostLowerBound(g, e)) + h[g.edge(e).v];
           // Reduced-cost fixing: every path through e has relaxation value >= rc_value + rc[e].
           const bool rc_out = use_rc && rc_value + rc[e] > keep + margin;
-          if (!(through < cutoff) || rc_out) tight[e] = false;
+          if (!(through(e) < cutoff) || rc_out) tight[e] = false;
           else ++kept;
         }
         if (kept > 0.5 * before) break;  // too little gone to change the relaxation much
