@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -193,9 +194,8 @@ class Builder {
     cc << t_.stones[a].Centroid(), t_.stones[b].Centroid();
     if (set.Contains(cc, -1e-3)) centre = Eigen::VectorXd(cc);  // with a 1 mm margin
     else {
-      Eigen::VectorXd lo(4), hi(4);  // each foot within its stone's bounding box
-      lo << ba.min, bb.min;
-      hi << ba.max, bb.max;
+      Eigen::VectorXd lo, hi;  // each foot within its stone's bounding box
+      StoneBoxes({a, b}, &lo, &hi);
       centre = set.FeasiblePointInBox(lo, hi);
     }
     if (!centre) {
@@ -253,16 +253,23 @@ class Builder {
                                    .Intersect(step_constraints_[static_cast<int>(moved)]);
         // Each foot lies in its stone's bounding box: interval propagation over that box proves
         // most empty steps without an LP.
-        Eigen::VectorXd lo(8), hi(8);
-        int k = 0;
-        for (int stone : {a, b, na, nb}) {
-          lo.segment<2>(k) = boxes_[stone].min;
-          hi.segment<2>(k) = boxes_[stone].max;
-          k += 2;
-        }
+        Eigen::VectorXd lo, hi;
+        StoneBoxes({a, b, na, nb}, &lo, &hi);
         if (joint.IsEmptyInBox(lo, hi)) continue;
         AddEdge(u, *v, moved, true);
       }
+    }
+  }
+
+  // The box of stacked 2-D points, each in its stone's bounding box (in the order given).
+  void StoneBoxes(std::initializer_list<int> stones, Eigen::VectorXd* lo, Eigen::VectorXd* hi) const {
+    lo->resize(2 * static_cast<int>(stones.size()));
+    hi->resize(lo->size());
+    int k = 0;
+    for (int stone : stones) {
+      lo->segment<2>(k) = boxes_[stone].min;
+      hi->segment<2>(k) = boxes_[stone].max;
+      k += 2;
     }
   }
 
