@@ -7,6 +7,7 @@
 #include "spot_sim/gait_trajectory.h"
 #include "spot_sim/runner.h"
 #include "spot_sim/simulator.h"
+#include "test_util.h"  // straightPlan, shared with the tests
 
 namespace {
 
@@ -17,26 +18,11 @@ const spot_kinematics::Model& model() {
   return m;
 }
 
-spot_kinematics::PairPlan plan(int n, double step) {
-  spot_kinematics::PairPlan p;
-  p.status = "optimal";
-  spot_kinematics::PlanStep s;
-  s.left = Eigen::Vector3d(0.3, 0.17, 0.0);
-  s.right = Eigen::Vector3d(0.3, -0.17, 0.0);
-  s.left_stone = s.right_stone = "ground";
-  p.steps.push_back(s);
-  for (int i = 0; i < n; ++i) {
-    (i % 2 == 0 ? s.left : s.right).x() += step;
-    s.moved = i % 2 == 0 ? spot_kinematics::Side::kLeft : spot_kinematics::Side::kRight;
-    p.steps.push_back(s);
-  }
-  return p;
-}
 
 void run(benchmark::State& state, PdMode mode, int iterations, int steps, bool feedforward) {
   spot_kinematics::Terrain kt;
   kt.stones.push_back({"ground", {{-1.5, -1.0}, {3.0, -1.0}, {3.0, 1.0}, {-1.5, 1.0}}, 0.0});
-  const auto gait = spot_kinematics::buildGait(model(), plan(steps, 0.15), kt);
+  const auto gait = spot_kinematics::buildGait(model(), test::straightPlan(steps, 0.15), kt);
   if (!gait.is_success()) {
     state.SkipWithError("gait failed");
     return;

@@ -33,6 +33,7 @@
 #include "spot_sim/gait_trajectory.h"
 #include "spot_sim/runner.h"
 #include "spot_sim/simulator.h"
+#include "test_util.h"  // straightPlan, shared with the tests
 
 namespace {
 
@@ -78,21 +79,6 @@ spot_kinematics::PairPlan toPairPlan(const footstep_planner::FootstepPlan& p,
   return plan;
 }
 
-spot_kinematics::PairPlan flatPlan(int n, double step) {
-  spot_kinematics::PairPlan p;
-  p.status = "optimal";
-  spot_kinematics::PlanStep s;
-  s.left = Eigen::Vector3d(0.3, 0.17, 0.0);
-  s.right = Eigen::Vector3d(0.3, -0.17, 0.0);
-  s.left_stone = s.right_stone = "ground";
-  p.steps.push_back(s);
-  for (int i = 0; i < n; ++i) {
-    (i % 2 == 0 ? s.left : s.right).x() += step;
-    s.moved = i % 2 == 0 ? spot_kinematics::Side::kLeft : spot_kinematics::Side::kRight;
-    p.steps.push_back(s);
-  }
-  return p;
-}
 
 /// Column 0 of a grid (the stones around x = 0) replaced by one rectangle spanning its cells in y
 /// and reaching `length` further back: Spot is 1.1 m long, and a grid's first column (one
@@ -319,7 +305,7 @@ int main(int argc, char** argv) {
                                                                          {6.0, 1.0}, {-1.5, 1.0}},
                                   0.0);
       plan_terrain = terrain;
-      plan = flatPlan(flat_steps, flat_step);
+      plan = test::straightPlan(flat_steps, flat_step);
     } else {
       grid.seed = seed;
       try {
