@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "rounding seed")->capture_default_str();
   app.add_flag("--preprocess", preprocess, "remove edges no s-t path can use first");
   app.add_flag("--no-two-cycle-cuts", no_cycle_cuts, "leave the two-cycle cuts out of the relaxation");
+  bool cbc_only = false;
+  app.add_flag("--cbc-only", cbc_only, "with --mode exact: Cbc alone, no path search and no relaxation + rounding first (the plain MICP, for comparisons)");
   app.add_option("--time-limit", time_limit, "time limit [s] (default: none)");
   app.add_flag("-v,--verbose", verbose, "print solver progress");
   try {
@@ -73,6 +75,11 @@ int main(int argc, char** argv) {
     o.solve.rounding_seed = seed;
     o.solve.preprocessing = preprocess;
     o.solve.two_cycle_cuts = !no_cycle_cuts;
+    if (cbc_only) {
+      if (mode != "exact") { std::cerr << "error: --cbc-only needs --mode exact\n"; return kBadInput; }
+      o.solve.exact_warm_start = false;
+      o.solve.max_search_checks = 0;
+    }
     o.solve.verbose = verbose;
     if (app.count("--time-limit") > 0) o.solve.time_limit = time_limit;
     fp::CheckPlannerOptions(o);

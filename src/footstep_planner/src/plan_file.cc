@@ -61,6 +61,8 @@ std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terr
                 {"paths_tried", g.paths_tried},
                 {"paths_distinct", g.paths_distinct},
                 {"paths_feasible", g.paths_feasible},
+                {"restrictions_solved", g.restrictions_solved},
+                {"redundant_rows", g.redundant_rows},
                 {"cut_rounds", g.cut_rounds},
                 {"mip_nodes", g.mip_nodes}};
   j["options"] = {{"step", o.step},

@@ -94,11 +94,44 @@ LpSolution SolutionOf(const ClpSimplex& m, bool with_duals) {
 
 }  // namespace
 
+// Weak duality with Clp's row duals y at the solution: for any y, every x in the column bounds
+// with A x in the row bounds has c'x >= sum_j min_{x_j in bounds} (c - A'y)_j x_j +
+// sum_i min_{s_i in row bounds} y_i s_i. So this is a lower bound of the LP whatever the solver's
+// tolerances, except that reduced costs below 1e-9 on an infinite bound (free columns at
+// an interior point) are read as zero.
+double LagrangianBound(const ClpSimplex& m) {
+  const int nr = m.numberRows(), nc = m.numberColumns();
+  const double* y = m.dualRowSolution();
+  const double* c = m.objective();
+  const double *cl = m.columnLower(), *cu = m.columnUpper();
+  const double *rl = m.rowLower(), *ru = m.rowUpper();
+  const CoinPackedMatrix* a = m.matrix();  // column-ordered
+  const double* el = a->getElements();
+  const int* row = a->getIndices();
+  const CoinBigIndex* start = a->getVectorStarts();
+  const int* len = a->getVectorLengths();
+  constexpr double kZero = 1e-9;
+  auto term = [&](double coef, double lo, double hi) {
+    if (coef > 0) return lo > -1e30 ? coef * lo : (coef < kZero ? 0.0 : -kInf);
+    if (coef < 0) return hi < 1e30 ? coef * hi : (coef > -kZero ? 0.0 : -kInf);
+    return 0.0;
+  };
+  double bound = 0.0;
+  for (int j = 0; j < nc; ++j) {
+    double rc = c[j];
+    for (CoinBigIndex k = start[j]; k < start[j] + len[j]; ++k) rc -= el[k] * y[row[k]];
+    bound += term(rc, cl[j], cu[j]);
+  }
+  for (int i = 0; i < nr; ++i) bound += term(y[i], rl[i], ru[i]);
+  return std::isnan(bound) ? -kInf : bound;
+}
+
 struct LpSolver::Impl {
   ClpSimplex model;
   bool solved_once = false;
   bool verbose = false;
   bool barrier = false;
+  bool crossover = true;
 };
 
 LpSolver::LpSolver() : impl_(std::make_unique<Impl>()) { impl_->model.setLogLevel(0); }
@@ -119,6 +152,7 @@ void LpSolver::Load(const LinearProgram& lp) {
 }
 
 void LpSolver::SetBarrier(bool barrier) { impl_->barrier = barrier; }
+void LpSolver::SetCrossover(bool crossover) { impl_->crossover = crossover; }
 
 int LpSolver::num_rows() const { return impl_->model.numberRows(); }
 
@@ -131,14 +165,25 @@ LpSolution LpSolver::Solve(double time_limit_s) {
   // simplex warm start by orders of magnitude (docs/benchmarks.md).
   if (!impl_->solved_once || impl_->barrier) {
     ClpSolve how;
-    how.setSolveType(impl_->barrier ? ClpSolve::useBarrier : ClpSolve::useDual);
+    const bool interior = impl_->barrier && !impl_->crossover;
+    how.setSolveType(!impl_->barrier ? ClpSolve::useDual
+                                     : interior ? ClpSolve::useBarrierNoCross : ClpSolve::useBarrier);
     how.setPresolveType(ClpSolve::presolveOn);
     model.initialSolve(how);
-    impl_->solved_once = true;
-  } else {
-    model.dual(0);  // warm start: rows were added, the basis stays dual feasible
+    if (interior && !model.isProvenOptimal() && StatusOf(model) == LpStatus::kError) {
+      // The barrier stopped short of its tolerances: finish by crossover and the simplex.
+      how.setSolveType(ClpSolve::useBarrier);
+      model.initialSolve(how);
+    }
+    impl_->solved_once = !interior;  // an interior point is no basis to warm-start from
+    LpSolution sol = SolutionOf(model, /*with_duals=*/true);
+    if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model);
+    return sol;
   }
-  return SolutionOf(model, /*with_duals=*/true);
+  model.dual(0);  // warm start: rows were added, the basis stays dual feasible
+  LpSolution sol = SolutionOf(model, /*with_duals=*/true);
+  if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model);
+  return sol;
 }
 
 struct IncrementalLp::Impl {

@@ -54,6 +54,9 @@ struct LpSolution {
   bool has_solution = false;    // MILP: an incumbent exists
   std::vector<double> reduced_costs;  // LpSolver at an optimum: per column
   double dual_infeasibility = 0;      // LpSolver at an optimum: Clp's sum of dual infeasibilities
+  /// LpSolver at an optimum: the Lagrangian (weak duality) bound from the row duals; at an
+  /// interior point, where the objective is the primal value, this is the valid lower bound.
+  double dual_bound = -kInf;
 };
 
 /// A cut: lo <= sum val_i x_{col_i} <= hi.
@@ -80,6 +83,10 @@ class LpSolver {
   /// Solve the first time with Clp's barrier (plus crossover) instead of the dual simplex: much
   /// faster on the large, degenerate relaxations of footstep graphs.
   void SetBarrier(bool barrier);
+  /// With the barrier: finish by crossover to a vertex (basic) solution (default). Off: stop at
+  /// the barrier's interior point (a third to half of the time on footstep relaxations); a
+  /// later Solve after AddRows then starts over with the barrier.
+  void SetCrossover(bool crossover);
   [[nodiscard]] int num_rows() const;
 
  private:

@@ -1,8 +1,11 @@
 #include "perspective_program.h"
 
+#include "bounds.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <utility>
 
 namespace gcs::internal {
@@ -22,10 +25,13 @@ void AddScaledSet(LinearProgram& lp, const Polytope& set, int w0, int phi) {
   }
 }
 
-// Edge constraint over [y; z], y and z in separate column blocks.
-void AddScaledEdgeSet(LinearProgram& lp, const Polytope& set, int nu, int y0, int z0, int phi) {
+// Edge constraint over [y; z], y and z in separate column blocks; inequalities marked in `skip`
+// (if not empty) are left out.
+void AddScaledEdgeSet(LinearProgram& lp, const Polytope& set, int nu, int y0, int z0, int phi,
+                      const std::vector<bool>& skip) {
   auto col = [&](int j) { return j < nu ? y0 + j : z0 + (j - nu); };
   for (int i = 0; i < set.num_inequalities(); ++i) {
+    if (!skip.empty() && skip[i]) continue;
     const int row = lp.AddRow(-kInf, 0.0);
     for (int j = 0; j < set.dim(); ++j) lp.Add(row, col(j), set.A()(i, j));
     lp.Add(row, phi, -set.b()(i));
@@ -39,9 +45,69 @@ void AddScaledEdgeSet(LinearProgram& lp, const Polytope& set, int nu, int y0, in
 
 }  // namespace
 
+std::vector<std::vector<bool>> RedundantEdgeRows(const GraphOfConvexSets& g, EdgeId e,
+                                                 const Eigen::VectorXd& box_lo,
+                                                 const Eigen::VectorXd& box_hi) {
+  const Edge& ed = g.edge(e);
+  Eigen::VectorXd lo = box_lo, hi = box_hi;
+  // Two sweeps through the equalities only (they stay in the program), which carry bounds from
+  // one endpoint to the other. Not through the inequalities: a row must not be tested on a box
+  // it tightened itself.
+  for (int sweep = 0; sweep < 2; ++sweep)
+    for (const auto& c : ed.constraints)
+      if (!PropagateRows(c.C(), c.d(), 0, 1.0, &lo, &hi) || !PropagateRows(c.C(), c.d(), 0, -1.0, &lo, &hi)) {
+        // No point meets the rows (an edge the graph should not hold): keep everything.
+        std::vector<std::vector<bool>> none;
+        for (const auto& cc : ed.constraints) none.emplace_back(cc.num_inequalities(), false);
+        return none;
+      }
+  std::vector<std::vector<bool>> redundant;
+  for (const auto& c : ed.constraints) {
+    std::vector<bool> r(c.num_inequalities(), false);
+    for (int i = 0; i < c.num_inequalities(); ++i) {
+      double top = 0.0;  // max of A_i w over the box
+      for (int j = 0; j < c.dim() && std::isfinite(top); ++j) {
+        const double a = c.A()(i, j);
+        if (a > 0) top += a * hi(j);
+        else if (a < 0) top += a * lo(j);
+      }
+      r[i] = std::isfinite(top) && top <= c.b()(i);
+    }
+    redundant.push_back(std::move(r));
+  }
+  return redundant;
+}
+
 PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId s, VertexId t,
-                                           const std::vector<bool>& active, bool binary,
-                                           bool two_cycle_cuts, bool spatial_two_cycle_cuts) {
+                                           const std::vector<bool>& active,
+                                           const ProgramOptions& options, int* dropped_rows) {
+  const bool binary = options.binary;
+  const bool two_cycle_cuts = options.two_cycle_cuts;
+  const bool spatial_two_cycle_cuts = options.spatial_two_cycle_cuts;
+  if (dropped_rows != nullptr) *dropped_rows = 0;
+  // The vertex sets without their redundant rows (one LP per row; each set's rows then enter
+  // the program once per incident edge), and their bounding boxes for the redundant edge rows
+  // (2 dim LPs per vertex).
+  std::vector<std::optional<Polytope>> reduced(g.num_vertices());
+  auto set_of = [&](VertexId v) -> const Polytope& {
+    if (!options.drop_redundant_rows) return g.vertex(v).set;
+    if (!reduced[v]) {
+      reduced[v] = g.vertex(v).set.WithoutRedundantRows();
+      if (dropped_rows != nullptr)
+        *dropped_rows += g.vertex(v).set.num_inequalities() - reduced[v]->num_inequalities();
+    }
+    return *reduced[v];
+  };
+  std::vector<std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>>> boxes(g.num_vertices());
+  auto box = [&](VertexId v) -> const std::pair<Eigen::VectorXd, Eigen::VectorXd>& {
+    if (!boxes[v]) {
+      auto b = set_of(v).BoundingBox();
+      const int n = g.vertex(v).set.dim();
+      // An empty set: infinite box (nothing dropped; the program itself proves the emptiness).
+      boxes[v] = b ? *b : std::make_pair(Eigen::VectorXd::Constant(n, -kInf), Eigen::VectorXd::Constant(n, kInf));
+    }
+    return *boxes[v];
+  };
   PerspectiveProgram p;
   LinearProgram& lp = p.lp;
   const int E = g.num_edges();
@@ -71,9 +137,21 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
         p.norm_terms.push_back({e, k, ell});
       }
     }
-    AddScaledSet(lp, g.vertex(ed.u).set, p.y0[e], p.phi[e]);
-    AddScaledSet(lp, g.vertex(ed.v).set, p.z0[e], p.phi[e]);
-    for (const auto& c : ed.constraints) AddScaledEdgeSet(lp, c, nu, p.y0[e], p.z0[e], p.phi[e]);
+    AddScaledSet(lp, set_of(ed.u), p.y0[e], p.phi[e]);
+    AddScaledSet(lp, set_of(ed.v), p.z0[e], p.phi[e]);
+    std::vector<std::vector<bool>> skip(ed.constraints.size());
+    if (options.drop_redundant_rows && !ed.constraints.empty()) {
+      const auto& bu = box(ed.u);
+      const auto& bv = box(ed.v);
+      Eigen::VectorXd lo(nu + nv), hi(nu + nv);
+      lo << bu.first, bv.first;
+      hi << bu.second, bv.second;
+      skip = RedundantEdgeRows(g, e, lo, hi);
+      if (dropped_rows != nullptr)
+        for (const auto& r : skip) *dropped_rows += static_cast<int>(std::count(r.begin(), r.end(), true));
+    }
+    for (size_t k = 0; k < ed.constraints.size(); ++k)
+      AddScaledEdgeSet(lp, ed.constraints[k], nu, p.y0[e], p.z0[e], p.phi[e], skip[k]);
   }
 
   for (VertexId v = 0; v < g.num_vertices(); ++v) {
@@ -126,7 +204,7 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
         lp.Add(scal, p.phi[e2], -1.0);
         if (binary || !spatial_two_cycle_cuts) continue;
         // A q <= b (p_w - phi1 - phi2), q = sum y_out - y_out_e - z_in_e.
-        const Polytope& X = vx.set;
+        const Polytope& X = set_of(w);
         auto add_q = [&](int row, int j, double coef) {
           for (EdgeId e : vx.out)
             if (active[e] && e != out_e) lp.Add(row, p.y0[e] + j, coef);

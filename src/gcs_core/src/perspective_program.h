@@ -24,10 +24,29 @@ struct PerspectiveProgram {
   std::vector<NormTerm> norm_terms;
 };
 
-/// Builds the program over the edges with active[e] == true.
+struct ProgramOptions {
+  bool binary = false;                  ///< binary flows (the MIP) instead of [0, 1]
+  bool two_cycle_cuts = true;           ///< SolveOptions::two_cycle_cuts
+  bool spatial_two_cycle_cuts = false;  ///< SolveOptions::spatial_two_cycle_cuts
+  bool drop_redundant_rows = true;      ///< SolveOptions::drop_redundant_rows
+};
+
+/// Builds the program over the edges with active[e] == true. `dropped_rows`, if given, receives
+/// the number of edge-constraint rows left out as redundant.
 PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId s, VertexId t,
-                                           const std::vector<bool>& active, bool binary,
-                                           bool two_cycle_cuts, bool spatial_two_cycle_cuts);
+                                           const std::vector<bool>& active,
+                                           const ProgramOptions& options,
+                                           int* dropped_rows = nullptr);
+
+/// Which inequality rows of edge e's constraints are implied by its endpoints' bounding boxes
+/// (after bound propagation through the constraints' equalities): their largest value
+/// over the box is at most their bound. Indexed [constraint][row]. Such rows hold at every point
+/// of X_u x X_v that meets the other rows, so their perspective rows can be left out of the
+/// program without changing it: the perspective of a nonempty polytope depends only on the set,
+/// not on its description. Boxes may be infinite (nothing is dropped along them).
+std::vector<std::vector<bool>> RedundantEdgeRows(const GraphOfConvexSets& g, EdgeId e,
+                                                 const Eigen::VectorXd& box_lo,
+                                                 const Eigen::VectorXd& box_hi);
 
 /// The edge variable w_e = [y_e; z_e] from a solution vector.
 Eigen::VectorXd EdgeVariable(const GraphOfConvexSets& g, const PerspectiveProgram& p, EdgeId e,

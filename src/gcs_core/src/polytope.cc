@@ -2,9 +2,11 @@
 
 #include "bounds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "lp.h"
 
@@ -155,6 +157,58 @@ bool Polytope::IsEmptyInBox(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi
   const internal::LinearProgram lp = SetProgram(*this, &l, &h, /*margin=*/false);
   if (lp.num_rows() == 0) return false;
   return internal::SolveLp(lp).status == internal::LpStatus::kInfeasible;
+}
+
+std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> Polytope::BoundingBox() const {
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(dim_, -internal::kInf);
+  Eigen::VectorXd hi = Eigen::VectorXd::Constant(dim_, internal::kInf);
+  if (!TightenBox(*this, &lo, &hi)) return std::nullopt;
+  internal::LinearProgram lp = SetProgram(*this, &lo, &hi, /*margin=*/false);
+  if (lp.num_rows() == 0) return std::make_pair(lo, hi);
+  for (int j = 0; j < dim_; ++j) {
+    for (const double sign : {1.0, -1.0}) {  // min x_j, then max x_j
+      std::fill(lp.obj.begin(), lp.obj.end(), 0.0);
+      lp.obj[j] = sign;
+      const auto sol = internal::SolveLp(lp);
+      if (sol.status == internal::LpStatus::kInfeasible) return std::nullopt;
+      if (sol.status != internal::LpStatus::kOptimal) continue;  // unbounded: keep +-inf
+      (sign > 0 ? lo : hi)(j) = sol.x[j];
+    }
+  }
+  return std::make_pair(lo, hi);
+}
+
+Polytope Polytope::WithoutRedundantRows(double tol) const {
+  const int m = num_inequalities();
+  if (m <= 1) return *this;
+  std::vector<bool> keep(m, true);
+  for (int i = 0; i < m; ++i) {
+    internal::LinearProgram lp;
+    for (int j = 0; j < dim_; ++j) lp.AddVariable(-internal::kInf, internal::kInf, -A_(i, j));
+    for (int k = 0; k < m; ++k) {
+      if (k == i || !keep[k]) continue;
+      const int row = lp.AddRow(-internal::kInf, b_(k));
+      for (int j = 0; j < dim_; ++j) lp.Add(row, j, A_(k, j));
+    }
+    for (int k = 0; k < num_equalities(); ++k) {
+      const int row = lp.AddRow(d_(k), d_(k));
+      for (int j = 0; j < dim_; ++j) lp.Add(row, j, C_(k, j));
+    }
+    const auto sol = internal::SolveLp(lp);
+    if (sol.status == internal::LpStatus::kInfeasible) return *this;  // empty: nothing to simplify
+    // Unbounded (the others do not bound A_i x) or failed: the row stays.
+    if (sol.status == internal::LpStatus::kOptimal && -sol.objective <= b_(i) + tol * (1.0 + std::abs(b_(i))))
+      keep[i] = false;
+  }
+  const int kept = static_cast<int>(std::count(keep.begin(), keep.end(), true));
+  Eigen::MatrixXd A(kept, dim_);
+  Eigen::VectorXd b(kept);
+  for (int i = 0, r = 0; i < m; ++i)
+    if (keep[i]) {
+      A.row(r) = A_.row(i);
+      b(r++) = b_(i);
+    }
+  return Polytope(std::move(A), std::move(b), C_, d_);
 }
 
 std::optional<Eigen::VectorXd> Polytope::FeasiblePointImpl(const Eigen::VectorXd* lo, const Eigen::VectorXd* hi) const {

@@ -102,6 +102,15 @@ bool HasNonconvex(const GraphOfConvexSets& g, const std::vector<EdgeId>& path) {
   return false;
 }
 
+internal::ProgramOptions ProgramOptionsOf(const SolveOptions& o, bool binary) {
+  internal::ProgramOptions po;
+  po.binary = binary;
+  po.two_cycle_cuts = o.two_cycle_cuts;
+  po.spatial_two_cycle_cuts = o.spatial_two_cycle_cuts && !binary;
+  po.drop_redundant_rows = o.drop_redundant_rows;
+  return po;
+}
+
 void FillPath(const GraphOfConvexSets& g, const std::vector<EdgeId>& edges,
               const internal::RestrictionOutcome& r, SolveResult* out) {
   out->path_edges = edges;
@@ -127,6 +136,7 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal:
   internal::LpSolver solver;
   solver.SetVerbose(o.verbose);
   solver.SetBarrier(true);
+  solver.SetCrossover(o.relaxation_crossover);
   solver.Load(p.lp);
   // First cuts: each norm term at a point of its edge's sets, so the first LP already prices
   // the norm costs.
@@ -194,18 +204,37 @@ void AddRowsToProgram(const std::vector<internal::SparseRow>& rows, internal::Li
 // Best restriction over candidate paths; returns false if none is feasible. With non-convex
 // constraints, the candidates are tried in increasing convex cost (a lower bound of their
 // non-convex cost) until no remaining one can beat the best non-convex solution.
+// Without them, the candidates are tried in increasing order of their combinatorial lower bound
+// (sum of EdgeCostLowerBound): once that reaches the best cost found, or the best cost reaches
+// `bound` (a lower bound of every path, e.g. the relaxation's), no remaining candidate can be
+// better, so the result is the best of all candidates without solving every restriction.
 bool BestRestriction(const GraphOfConvexSets& g, const std::vector<std::vector<EdgeId>>& paths,
-                     const SolveOptions& o, const Deadline& dl, SolveResult* r) {
+                     const SolveOptions& o, const Deadline& dl, SolveResult* r,
+                     double bound = -kInf) {
   struct Candidate {
     const std::vector<EdgeId>* path;
     internal::RestrictionOutcome convex;
   };
+  bool any_nonconvex = false;
+  std::vector<double> lb(paths.size(), 0.0);
+  for (size_t k = 0; k < paths.size(); ++k) {
+    any_nonconvex = any_nonconvex || HasNonconvex(g, paths[k]);
+    for (EdgeId e : paths[k]) lb[k] += internal::EdgeCostLowerBound(g, e);
+  }
+  std::vector<size_t> order(paths.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  if (!any_nonconvex)
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return lb[a] < lb[b]; });
   std::vector<Candidate> feasible;
-  for (const auto& path : paths) {
+  double best = kInf;
+  for (size_t k : order) {
     if (dl.expired() && !feasible.empty()) break;
-    auto out = internal::SolvePathRestriction(g, path, o, false, dl.remaining());
+    if (!any_nonconvex && (lb[k] >= best - 1e-12 || best <= bound + 1e-9)) break;
+    auto out = internal::SolvePathRestriction(g, paths[k], o, false, dl.remaining());
+    ++r->stats.restrictions_solved;
     if (out.status != internal::RestrictionOutcome::Status::kSolved) continue;
-    feasible.push_back({&path, std::move(out)});
+    best = std::min(best, out.cost);
+    feasible.push_back({&paths[k], std::move(out)});
   }
   r->stats.paths_feasible = static_cast<int>(feasible.size());
   if (feasible.empty()) return false;
@@ -242,7 +271,8 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
                        std::vector<double>* phi_reduced_costs = nullptr) {
   SolveResult r;
   auto t0 = Clock::now();
-  const auto p = internal::BuildPerspectiveProgram(g, s, t, active, false, o.two_cycle_cuts, o.spatial_two_cycle_cuts);
+  const auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, false),
+                                                   &r.stats.redundant_rows);
   auto t1 = Clock::now();
   r.stats.build_ms = Ms(t0, t1);
   r.stats.lp_rows = p.lp.num_rows();
@@ -268,7 +298,14 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
     return r;
   }
   r.relaxation_cost = sol.objective;
-  r.lower_bound = sol.objective;
+  // The weak-duality bound of the duals, never above the primal value: exact at a vertex, and
+  // the certificate at the barrier's interior point, whose objective is a primal value.
+  r.lower_bound = std::isfinite(sol.dual_bound) ? std::min(sol.objective, sol.dual_bound) : sol.objective;
+  if (o.verbose) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "relaxation primal %.12g, dual bound %.12g", sol.objective, sol.dual_bound);
+    Log(o, buf);
+  }
   if (phi_reduced_costs != nullptr && sol.reduced_costs.size() == sol.x.size()) {
     // Reduced costs of the flows: a path through edge e has relaxation value at least
     // objective + rc_e (LP duality; the other columns only add, up to the dual infeasibility).
@@ -292,7 +329,8 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
   r.stats.paths_distinct = static_cast<int>(rounding.paths.size());
   Log(o, "rounding: " + std::to_string(rounding.paths.size()) + " distinct paths, " +
              std::to_string(rounding.duplicates) + " duplicates in " + std::to_string(rounding.trials) + " trials");
-  const bool ok = BestRestriction(g, rounding.paths, o, dl, &r);
+  const double bound = integral ? std::ceil(r.lower_bound - 1e-6) : r.lower_bound;
+  const bool ok = BestRestriction(g, rounding.paths, o, dl, &r, bound);
   r.stats.restriction_ms = Ms(t3, Clock::now());
   if (ok) {
     r.status = SolveStatus::kFeasible;
@@ -362,7 +400,8 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
                   const SolveOptions& o, const Deadline& dl, SolveResult seed, bool integral) {
   SolveResult r = std::move(seed);
   auto t0 = Clock::now();
-  auto p = internal::BuildPerspectiveProgram(g, s, t, active, true, o.two_cycle_cuts, false);
+  auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, true),
+                                             &r.stats.redundant_rows);
   r.stats.build_ms += Ms(t0, Clock::now());
   r.stats.lp_rows = p.lp.num_rows();
   r.stats.lp_cols = p.lp.num_cols();

@@ -68,6 +68,53 @@ TEST(PolytopeTest, EmptinessInABoxAgreesWithTheLp) {
                std::invalid_argument);
 }
 
+// The square |x| + |y| <= 1 (a 45-degree rotated box): its bounding box is [-1, 1]^2; an
+// unbounded direction stays infinite; an empty set has none.
+TEST(PolytopeTest, BoundingBox) {
+  Eigen::MatrixXd A(4, 2);
+  A << 1, 1, 1, -1, -1, 1, -1, -1;
+  const auto box = Polytope(A, Eigen::Vector4d::Ones()).BoundingBox();
+  ASSERT_TRUE(box.has_value());
+  EXPECT_TRUE(box->first.isApprox(Eigen::Vector2d(-1, -1), 1e-9)) << box->first.transpose();
+  EXPECT_TRUE(box->second.isApprox(Eigen::Vector2d(1, 1), 1e-9)) << box->second.transpose();
+  // The half-plane x <= 2 with y on a line: x unbounded below, y fixed.
+  const Polytope half(Eigen::RowVector2d(1, 0), Eigen::VectorXd::Constant(1, 2.0), Eigen::RowVector2d(0, 1),
+                      Eigen::VectorXd::Constant(1, 0.5));
+  const auto hb = half.BoundingBox();
+  ASSERT_TRUE(hb.has_value());
+  EXPECT_TRUE(std::isinf(hb->first(0)) && hb->first(0) < 0);
+  EXPECT_NEAR(hb->second(0), 2.0, 1e-9);
+  EXPECT_NEAR(hb->first(1), 0.5, 1e-9);
+  EXPECT_NEAR(hb->second(1), 0.5, 1e-9);
+  Eigen::MatrixXd E(2, 1);
+  E << 1, -1;
+  EXPECT_FALSE(Polytope(E, Eigen::Vector2d(0, -1)).BoundingBox().has_value());
+}
+
+// Redundant rows go (x + y <= 3 and a duplicate facet in the unit box), facets stay, and the set
+// is unchanged: membership agrees on random points.
+TEST(PolytopeTest, WithoutRedundantRowsKeepsTheSet) {
+  Eigen::MatrixXd A(7, 2);
+  A << 1, 0, 0, 1, -1, 0, 0, -1, 1, 1, 2, 0, 1, -1;
+  Eigen::VectorXd b(7);
+  b << 1, 1, 0, 0, 3, 2, 0.5;  // rows 4 and 5 are redundant; row 6 (x - y <= 0.5) cuts a corner
+  const Polytope set(A, b);
+  const Polytope reduced = set.WithoutRedundantRows();
+  EXPECT_EQ(reduced.num_inequalities(), 5);
+  std::srand(3);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector2d x(3.0 * std::rand() / RAND_MAX - 1.0, 3.0 * std::rand() / RAND_MAX - 1.0);
+    EXPECT_EQ(set.Contains(x), reduced.Contains(x)) << x.transpose();
+  }
+  // Equalities are kept; an empty set comes back as it was.
+  const Polytope line = set.Intersect(Polytope(Eigen::MatrixXd(0, 2), Eigen::VectorXd(0),
+                                               Eigen::RowVector2d(1, 0), Eigen::VectorXd::Constant(1, 0.2)));
+  EXPECT_EQ(line.WithoutRedundantRows().num_equalities(), 1);
+  Eigen::MatrixXd E(3, 1);
+  E << 1, -1, 1;
+  EXPECT_EQ(Polytope(E, Eigen::Vector3d(0, -1, 5)).WithoutRedundantRows().num_inequalities(), 3);
+}
+
 TEST(PolytopeTest, ProductStacksBlocks) {
   const Polytope a = Polytope::Box(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
   const Polytope b = Polytope::Point(Eigen::Vector2d(5, 6));

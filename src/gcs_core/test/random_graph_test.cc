@@ -150,5 +150,58 @@ TEST_P(RandomGraphTest, BoundExactRoundedAndBruteForceAgree) {
 
 INSTANTIATE_TEST_SUITE_P(CostKinds, RandomGraphTest, ::testing::Values(0, 1, 2));
 
+// The relaxation is one LP however it is written and solved: without the redundant rows or with
+// them, stopped at the barrier's interior point or crossed over to a vertex, its value is the
+// same (unit step costs: no tangent cuts, so nothing depends on the LP's solution path), and the
+// bounds stay below the brute-force optimum. Each vertex set also carries a redundant row
+// (x + y <= corner sum + 1) so that both kinds of dropped rows occur.
+TEST(RandomGraphFormulationTest, RedundantRowsAndCrossoverLeaveTheRelaxationUnchanged) {
+  int dropped = 0, compared = 0;
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    RandomProblem p = MakeProblem(7, 3, 2, 200 + seed);
+    GraphOfConvexSets g;
+    for (VertexId v = 0; v < p.g.num_vertices(); ++v) {
+      const Polytope& set = p.g.vertex(v).set;
+      if (set.num_inequalities() != 4) {
+        g.AddVertex(set);
+        continue;
+      }
+      Eigen::MatrixXd A(5, 2);
+      A << set.A(), Eigen::RowVector2d(1, 1);
+      Eigen::VectorXd b(5);
+      b << set.b(), set.b()(0) + set.b()(1) + 1.0;  // Box rows start with x <= hi_x, y <= hi_y
+      g.AddVertex(Polytope(A, b));
+    }
+    for (EdgeId e = 0; e < p.g.num_edges(); ++e) {
+      const Edge& ed = p.g.edge(e);
+      const EdgeId f = g.AddEdge(ed.u, ed.v);
+      for (const auto& c : ed.constraints) g.AddEdgeConstraint(f, c);
+      for (const auto& c : ed.costs) g.AddEdgeCost(f, c);
+    }
+    int feasible = 0;
+    const double brute = BruteForce({g, p.s, p.t}, &feasible);
+    if (!std::isfinite(brute)) continue;
+    SolveOptions a;  // defaults: redundant rows dropped, no crossover
+    a.max_search_checks = 0;
+    a.integral_cost_bound = false;
+    SolveOptions b = a;
+    b.drop_redundant_rows = false;
+    b.relaxation_crossover = true;
+    const SolveResult ra = SolveShortestPath(g, p.s, p.t, a);
+    const SolveResult rb = SolveShortestPath(g, p.s, p.t, b);
+    ASSERT_TRUE(ra.is_success()) << "seed " << seed << ": " << ra.message;
+    ASSERT_TRUE(rb.is_success()) << "seed " << seed << ": " << rb.message;
+    EXPECT_NEAR(ra.relaxation_cost, rb.relaxation_cost, 1e-6) << "seed " << seed;
+    EXPECT_NEAR(ra.lower_bound, rb.lower_bound, 1e-6) << "seed " << seed;
+    EXPECT_LE(ra.lower_bound, brute + 1e-9) << "seed " << seed;
+    EXPECT_LT(ra.stats.lp_rows, rb.stats.lp_rows) << "seed " << seed;
+    EXPECT_EQ(rb.stats.redundant_rows, 0);
+    dropped += ra.stats.redundant_rows;
+    ++compared;
+  }
+  EXPECT_GE(compared, 3);
+  EXPECT_GT(dropped, 0);
+}
+
 }  // namespace
 }  // namespace gcs

@@ -3,6 +3,7 @@
 /// @brief H-polytopes {x : A x <= b, C x = d}: the convex sets of gcs_core.
 
 #include <optional>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -60,6 +61,15 @@ class Polytope final {
   /// True if the set has no point in the box lo <= x <= hi: bound propagation, then a pure
   /// feasibility LP (cheaper than FeasiblePointInBox, which also centres the point).
   [[nodiscard]] bool IsEmptyInBox(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) const;
+
+  /// The smallest box {lo <= x <= hi} holding the set (2 dim() LPs with Clp; +-infinity where
+  /// the set is unbounded), or nullopt if the set is empty.
+  [[nodiscard]] std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> BoundingBox() const;
+
+  /// The same set without its redundant inequalities: each one whose largest value over the
+  /// set of the remaining rows is at most its bound (within tol (1 + |b_i|)) is dropped, in
+  /// order (one LP each, with Clp). Equalities are kept. An empty set is returned unchanged.
+  [[nodiscard]] Polytope WithoutRedundantRows(double tol = 1e-9) const;
 
   /// The intersection of this set with another of the same dimension.
   /// @throws std::invalid_argument on a dimension mismatch.

@@ -29,6 +29,12 @@ struct SolveOptions {
   /// on footstep graphs they multiply the relaxation's solve time by ~25 for little tightening
   /// (measured on the default terrain, docs/benchmarks.md).
   bool spatial_two_cycle_cuts = false;
+  /// Leave redundant rows out of the relaxation (and of the MIP): each vertex set's rows that
+  /// its other rows imply (one LP per row; the set's rows are repeated for every incident edge),
+  /// and each edge-constraint row that the bounding boxes of its two vertex sets imply (e.g. a
+  /// step limit no two points of the two stones can exceed; 2 dim LPs per vertex). The program
+  /// is the same, only smaller: 40-45 % fewer rows on footstep graphs. Default on.
+  bool drop_redundant_rows = true;
   /// Before the relaxation, a search over path prefixes: a greedy dive for a first path, then A*
   /// keyed by combinatorial lower bounds (constant cost terms, shortest-path distances to the
   /// target). Each prefix is checked by interval bound propagation (proves most infeasible
@@ -43,6 +49,11 @@ struct SolveOptions {
   /// bound already certifies the path, Cbc never runs). Off: Cbc alone, the plain MICP (for
   /// comparisons). Default on.
   bool exact_warm_start = true;
+  /// The relaxation LP is solved by Clp's barrier. Off: the barrier's interior point is used as
+  /// it is: its flows feed the rounding, and the lower bound is the weak-duality bound of its
+  /// duals (valid at any solver tolerance). On: crossover to a vertex solution first, which
+  /// costs 1.5-2x the barrier itself on footstep relaxations (docs/benchmarks.md). Default off.
+  bool relaxation_crossover = false;
   /// Restriction of a path whose cost does not depend on the points (constant costs): pick the
   /// points deepest inside their vertex sets, each vertex's margin to its set's facets maximized
   /// up to this value (in the sets' units), instead of an arbitrary vertex of the LP, which lies

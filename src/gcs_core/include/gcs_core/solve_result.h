@@ -29,11 +29,16 @@ struct SolveStats {
   int edges_used = 0;        ///< edges left after dropping edges into s / out of t and preprocessing
   int lp_rows = 0;           ///< rows of the relaxation (or MIP) program, before cuts
   int lp_cols = 0;           ///< columns of the relaxation (or MIP) program
+  int redundant_rows = 0;    ///< redundant vertex-set and edge rows left out (drop_redundant_rows)
   int cut_rounds = 0;        ///< rounds of tangent cuts (norm costs)
   int cuts = 0;              ///< tangent cuts added
   int paths_tried = 0;       ///< rounding trials run
   int paths_distinct = 0;    ///< distinct candidate paths found by rounding
-  int paths_feasible = 0;    ///< candidate paths whose restriction was feasible
+  int paths_feasible = 0;    ///< candidate paths whose restriction was feasible (of those solved)
+  /// candidate paths whose convex restriction was solved: the others could not beat the best
+  /// one found (their bound from the constant costs was no lower) or the relaxation's bound
+  /// was already reached
+  int restrictions_solved = 0;
   long mip_nodes = 0;        ///< branch-and-bound nodes (exact mode)
   int search_checks = 0;     ///< prefix feasibility LPs of the path search
   int search_expanded = 0;   ///< prefixes the path search expanded
