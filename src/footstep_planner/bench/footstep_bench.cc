@@ -17,6 +17,7 @@ struct Case {
   bool symmetric = false;
   bool exact = false;
   bool no_search = false;  ///< max_search_checks = 0: relaxation + rounding alone
+  bool cbc_only = false;   ///< the plain MICP: exact mode, no search, no warm start, 600 s limit
 };
 
 Case Make(int rows, int cols, double size, double gap, double step, double sprawl, double rot,
@@ -42,6 +43,12 @@ void Run(benchmark::State& state, Case c) {
   if (c.exact) o.solve.mode = gcs::SolveMode::kExact;
   if (c.no_search) o.solve.max_search_checks = 0;
   o.solve.time_limit = 30.0;  // a case that finds no plan in 30 s reports status 0
+  if (c.cbc_only) {
+    o.solve.mode = gcs::SolveMode::kExact;
+    o.solve.exact_warm_start = false;
+    o.solve.max_search_checks = 0;
+    o.solve.time_limit = 600.0;
+  }
   fp::FootstepPlan plan;
   for (auto _ : state) {
     plan = fp::PlanFootsteps(terrain, o);
@@ -74,6 +81,14 @@ BENCHMARK_CAPTURE(Run, paper_wide_spans, Make(2, 8, 0.3, 0.1, 0.5, 0.6, 10, 0.0,
 // The paper's method alone (no path search) on the first two, for comparison.
 BENCHMARK_CAPTURE(Run, paper_15_stones_relaxation_only, [] { auto c = Make(3, 5, 0.3, 0.08, 0.4, 0.5, 10, 0.0, 1); c.no_search = true; return c; }())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Run, paper_150v_relaxation_only, [] { auto c = Make(3, 6, 0.3, 0.08, 0.4, 0.5, 10, 0.1, 2); c.no_search = true; return c; }())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, paper_250v_relaxation_only, [] { auto c = Make(3, 8, 0.3, 0.08, 0.4, 0.5, 10, 0.1, 3); c.no_search = true; return c; }())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Run, paper_wide_spans_relaxation_only, [] { auto c = Make(2, 8, 0.3, 0.1, 0.5, 0.6, 10, 0.0, 4); c.no_search = true; return c; }())->Unit(benchmark::kMillisecond);
+// The plain MICP (Cbc alone) on the same graphs, for the relaxation + rounding vs exact ratio.
+// Minutes per iteration (one iteration each): --benchmark_filter=cbc_only.
+BENCHMARK_CAPTURE(Run, paper_15_stones_cbc_only, [] { auto c = Make(3, 5, 0.3, 0.08, 0.4, 0.5, 10, 0.0, 1); c.cbc_only = true; return c; }())->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(Run, paper_150v_cbc_only, [] { auto c = Make(3, 6, 0.3, 0.08, 0.4, 0.5, 10, 0.1, 2); c.cbc_only = true; return c; }())->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(Run, paper_250v_cbc_only, [] { auto c = Make(3, 8, 0.3, 0.08, 0.4, 0.5, 10, 0.1, 3); c.cbc_only = true; return c; }())->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(Run, paper_wide_spans_cbc_only, [] { auto c = Make(2, 8, 0.3, 0.1, 0.5, 0.6, 10, 0.0, 4); c.cbc_only = true; return c; }())->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Hard fields: column pitch 0.47-0.55 m, more than the 0.4 m step, so feet must shuffle sideways
 // to advance: long, intricate optimal plans.

@@ -63,6 +63,7 @@ std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terr
                 {"paths_feasible", g.paths_feasible},
                 {"restrictions_solved", g.restrictions_solved},
                 {"redundant_rows", g.redundant_rows},
+                {"lazy_cuts", g.lazy_cuts},
                 {"cut_rounds", g.cut_rounds},
                 {"mip_nodes", g.mip_nodes}};
   j["options"] = {{"step", o.step},

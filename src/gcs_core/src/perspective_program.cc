@@ -184,6 +184,31 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
   if (two_cycle_cuts) {
     // For each pair u->v, v->u, at each endpoint w (not s or t): the flow through w covers both,
     // and the remaining spatial flow stays in the scaled set of w.
+    // The flow through w, sum of phi over w's out-edges, is one column p_w defined by one row:
+    // each cut is then p_w - phi_1 - phi_2 >= 0, three entries instead of w's out-degree. The
+    // same LP (p_w is a projection), but the barrier's normal matrix stays sparse: with the
+    // dense form the cuts, 4 % of the rows, tripled its solve time (footstep graphs, measured).
+    std::vector<int>& through = p.through;
+    through.assign(g.num_vertices(), -1);
+    auto through_column = [&](VertexId w) {
+      if (through[w] < 0) {
+        through[w] = lp.AddVariable(0.0, kInf);
+        const int def = lp.AddRow(0.0, 0.0);
+        lp.Add(def, through[w], 1.0);
+        for (EdgeId e : g.vertex(w).out)
+          if (active[e]) lp.Add(def, p.phi[e], -1.0);
+      }
+      return through[w];
+    };
+    // Into the program, or held back for the solver to add when violated (lazy).
+    auto emit = [&](SparseRow&& row) {
+      if (options.lazy_two_cycle_cuts) {
+        p.lazy_rows.push_back(std::move(row));
+        return;
+      }
+      const int r = lp.AddRow(row.lo, row.hi);
+      for (size_t k = 0; k < row.cols.size(); ++k) lp.Add(r, row.cols[k], row.vals[k]);
+    };
     std::map<std::pair<VertexId, VertexId>, EdgeId> by_ends;
     for (EdgeId e = 0; e < E; ++e)
       if (active[e]) by_ends.emplace(std::make_pair(g.edge(e).u, g.edge(e).v), e);
@@ -197,38 +222,53 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
         const Vertex& vx = g.vertex(w);
         const EdgeId out_e = (g.edge(e1).u == w) ? e1 : e2;  // w is the tail
         const EdgeId in_e = (out_e == e1) ? e2 : e1;          // w is the head
-        const int scal = lp.AddRow(0.0, kInf);
-        for (EdgeId e : vx.out)
-          if (active[e]) lp.Add(scal, p.phi[e], 1.0);
-        lp.Add(scal, p.phi[e1], -1.0);
-        lp.Add(scal, p.phi[e2], -1.0);
+        SparseRow scal;  // p_w - phi_1 - phi_2 >= 0
+        scal.lo = 0.0;
+        scal.cols = {through_column(w), p.phi[e1], p.phi[e2]};
+        scal.vals = {1.0, -1.0, -1.0};
+        emit(std::move(scal));
         if (binary || !spatial_two_cycle_cuts) continue;
         // A q <= b (p_w - phi1 - phi2), q = sum y_out - y_out_e - z_in_e.
         const Polytope& X = set_of(w);
-        auto add_q = [&](int row, int j, double coef) {
+        auto spatial_row = [&](const Eigen::RowVectorXd& a, double rhs, bool equality) {
+          SparseRow row;
+          row.lo = equality ? 0.0 : -kInf;
+          row.hi = 0.0;
+          auto add = [&](int col, double v) {
+            if (v == 0.0) return;
+            row.cols.push_back(col);
+            row.vals.push_back(v);
+          };
+          for (int j = 0; j < X.dim(); ++j) {
+            for (EdgeId e : vx.out)
+              if (active[e] && e != out_e) add(p.y0[e] + j, a(j));
+            add(p.z0[in_e] + j, -a(j));
+          }
           for (EdgeId e : vx.out)
-            if (active[e] && e != out_e) lp.Add(row, p.y0[e] + j, coef);
-          lp.Add(row, p.z0[in_e] + j, -coef);
+            if (active[e] && e != out_e) add(p.phi[e], -rhs);
+          add(p.phi[in_e], rhs);
+          emit(std::move(row));
         };
-        auto add_scale = [&](int row, double coef) {
-          for (EdgeId e : vx.out)
-            if (active[e] && e != out_e) lp.Add(row, p.phi[e], -coef);
-          lp.Add(row, p.phi[in_e], coef);
-        };
-        for (int i = 0; i < X.num_inequalities(); ++i) {
-          const int row = lp.AddRow(-kInf, 0.0);
-          for (int j = 0; j < X.dim(); ++j) add_q(row, j, X.A()(i, j));
-          add_scale(row, X.b()(i));
-        }
-        for (int i = 0; i < X.num_equalities(); ++i) {
-          const int row = lp.AddRow(0.0, 0.0);
-          for (int j = 0; j < X.dim(); ++j) add_q(row, j, X.C()(i, j));
-          add_scale(row, X.d()(i));
-        }
+        for (int i = 0; i < X.num_inequalities(); ++i) spatial_row(X.A().row(i), X.b()(i), false);
+        for (int i = 0; i < X.num_equalities(); ++i) spatial_row(X.C().row(i), X.d()(i), true);
       }
     }
   }
   return p;
+}
+
+std::vector<SparseRow> TakeViolatedLazyRows(PerspectiveProgram* p, const std::vector<double>& x,
+                                            double tol) {
+  std::vector<SparseRow> violated, kept;
+  for (auto& row : p->lazy_rows) {
+    double v = 0.0;
+    for (size_t k = 0; k < row.cols.size(); ++k) v += row.vals[k] * x[row.cols[k]];
+    const bool bad = (std::isfinite(row.lo) && v < row.lo - tol * (1.0 + std::abs(row.lo))) ||
+                     (std::isfinite(row.hi) && v > row.hi + tol * (1.0 + std::abs(row.hi)));
+    (bad ? violated : kept).push_back(std::move(row));
+  }
+  p->lazy_rows = std::move(kept);
+  return violated;
 }
 
 Eigen::VectorXd EdgeVariable(const GraphOfConvexSets& g, const PerspectiveProgram& p, EdgeId e,

@@ -16,6 +16,12 @@ struct PerspectiveProgram {
   std::vector<int> phi;  ///< column of phi_e per edge id, -1 if the edge is not in the program
   std::vector<int> y0;   ///< first column of y_e (copy of x_u), -1 if absent
   std::vector<int> z0;   ///< first column of z_e (copy of x_v), -1 if absent
+  /// column of the flow through each vertex (sum of phi over its out-edges; defined for the
+  /// vertices with two-cycle cuts), -1 if absent
+  std::vector<int> through;
+  /// Two-cycle cuts held back from `lp` (ProgramOptions::lazy_two_cycle_cuts), to be added
+  /// when a solution violates them (LazyRowsViolated).
+  std::vector<SparseRow> lazy_rows;
   struct NormTerm {
     EdgeId edge;
     int cost;  ///< index into graph.edge(edge).costs
@@ -29,6 +35,10 @@ struct ProgramOptions {
   bool two_cycle_cuts = true;           ///< SolveOptions::two_cycle_cuts
   bool spatial_two_cycle_cuts = false;  ///< SolveOptions::spatial_two_cycle_cuts
   bool drop_redundant_rows = true;      ///< SolveOptions::drop_redundant_rows
+  /// Two-cycle cuts go to PerspectiveProgram::lazy_rows instead of the program. They tie the
+  /// two opposite edges of every two-cycle together, which fills the barrier's Cholesky factor:
+  /// 11x its flops on a 162-vertex footstep graph (measured), where few cuts are ever violated.
+  bool lazy_two_cycle_cuts = false;
 };
 
 /// Builds the program over the edges with active[e] == true. `dropped_rows`, if given, receives
@@ -47,6 +57,11 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
 std::vector<std::vector<bool>> RedundantEdgeRows(const GraphOfConvexSets& g, EdgeId e,
                                                  const Eigen::VectorXd& box_lo,
                                                  const Eigen::VectorXd& box_hi);
+
+/// Moves the lazy rows that x violates by more than tol (scaled by 1 + |bound|) out of
+/// p->lazy_rows and returns them.
+std::vector<SparseRow> TakeViolatedLazyRows(PerspectiveProgram* p, const std::vector<double>& x,
+                                            double tol);
 
 /// The edge variable w_e = [y_e; z_e] from a solution vector.
 Eigen::VectorXd EdgeVariable(const GraphOfConvexSets& g, const PerspectiveProgram& p, EdgeId e,

@@ -108,6 +108,7 @@ internal::ProgramOptions ProgramOptionsOf(const SolveOptions& o, bool binary) {
   po.two_cycle_cuts = o.two_cycle_cuts;
   po.spatial_two_cycle_cuts = o.spatial_two_cycle_cuts && !binary;
   po.drop_redundant_rows = o.drop_redundant_rows;
+  po.lazy_two_cycle_cuts = o.lazy_two_cycle_cuts && !binary;
   return po;
 }
 
@@ -131,7 +132,7 @@ void Finish(const SolveOptions& o, bool integral, SolveResult* r) {
 }
 
 // The convex relaxation with tangent cuts. Returns the LP solution (x over the program's columns).
-internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal::PerspectiveProgram& p,
+internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, internal::PerspectiveProgram& p,
                                      const SolveOptions& o, const Deadline& dl, SolveStats* stats) {
   internal::LpSolver solver;
   solver.SetVerbose(o.verbose);
@@ -157,19 +158,29 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, const internal:
     solver.AddRows(first);
   }
   internal::LpSolution sol = solver.Solve(dl.remaining());
-  for (int round = 0; round < o.max_cut_rounds && sol.status == internal::LpStatus::kOptimal; ++round) {
-    double shortfall = 0;
-    // Cut every term below its true value; stop once the total shortfall is within tolerance.
-    auto cuts = internal::ViolatedCuts(g, p, sol.x, 1e-9, &shortfall);
-    if (cuts.empty() || shortfall <= o.cut_tolerance * std::max(1.0, std::abs(sol.objective)) ||
-        dl.expired())
-      break;
-    ++stats->cut_rounds;
-    stats->cuts += static_cast<int>(cuts.size());
-    solver.AddRows(cuts);
+  // Re-solve with the lazy two-cycle cuts the solution violates and with tangent cuts for the
+  // norm terms below their true value, until neither is left (the lazy rows are finitely many)
+  // or the norm cuts are within tolerance. Every LP on the way is a relaxation of the full one,
+  // so any of their values is a valid bound.
+  for (int norm_rounds = 0; sol.status == internal::LpStatus::kOptimal && !dl.expired();) {
+    std::vector<internal::SparseRow> rows = internal::TakeViolatedLazyRows(&p, sol.x, 1e-7);
+    stats->lazy_cuts += static_cast<int>(rows.size());
+    if (norm_rounds < o.max_cut_rounds) {
+      double shortfall = 0;
+      auto cuts = internal::ViolatedCuts(g, p, sol.x, 1e-9, &shortfall);
+      if (!cuts.empty() && shortfall > o.cut_tolerance * std::max(1.0, std::abs(sol.objective))) {
+        ++norm_rounds;
+        ++stats->cut_rounds;
+        stats->cuts += static_cast<int>(cuts.size());
+        rows.insert(rows.end(), cuts.begin(), cuts.end());
+      }
+    }
+    if (rows.empty()) break;
+    solver.AddRows(rows);
     internal::LpSolution next = solver.Solve(dl.remaining());
-    // Cuts cannot make the LP infeasible (the epigraph variables are unbounded above): a failed
-    // re-solve is numerical; the last optimal value is still a valid bound.
+    // Cuts cannot make the LP infeasible (the epigraph variables are unbounded above, the
+    // two-cycle cuts hold at every path): a failed re-solve is numerical; the last optimal value
+    // is still a valid bound.
     if (next.status != internal::LpStatus::kOptimal) break;
     sol = std::move(next);
   }
@@ -185,6 +196,11 @@ std::vector<double> ProgramPoint(const GraphOfConvexSets& g, const internal::Per
     x[p.phi[e]] = 1.0;
     for (int j = 0; j < r.points[i].size(); ++j) x[p.y0[e] + j] = r.points[i](j);
     for (int j = 0; j < r.points[i + 1].size(); ++j) x[p.z0[e] + j] = r.points[i + 1](j);
+  }
+  for (VertexId w = 0; w < static_cast<VertexId>(p.through.size()); ++w) {
+    if (p.through[w] < 0) continue;
+    for (EdgeId e : g.vertex(w).out)
+      if (p.phi[e] >= 0) x[p.through[w]] += x[p.phi[e]];
   }
   for (const auto& term : p.norm_terms) {
     if (x[p.phi[term.edge]] < 0.5) continue;
@@ -271,7 +287,7 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
                        std::vector<double>* phi_reduced_costs = nullptr) {
   SolveResult r;
   auto t0 = Clock::now();
-  const auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, false),
+  auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, false),
                                                    &r.stats.redundant_rows);
   auto t1 = Clock::now();
   r.stats.build_ms = Ms(t0, t1);

@@ -151,11 +151,12 @@ TEST_P(RandomGraphTest, BoundExactRoundedAndBruteForceAgree) {
 INSTANTIATE_TEST_SUITE_P(CostKinds, RandomGraphTest, ::testing::Values(0, 1, 2));
 
 // The relaxation is one LP however it is written and solved: without the redundant rows or with
-// them, stopped at the barrier's interior point or crossed over to a vertex, its value is the
+// them, stopped at the barrier's interior point or crossed over to a vertex, with the two-cycle
+// cuts added when violated or all from the start, its value is the
 // same (unit step costs: no tangent cuts, so nothing depends on the LP's solution path), and the
 // bounds stay below the brute-force optimum. Each vertex set also carries a redundant row
 // (x + y <= corner sum + 1) so that both kinds of dropped rows occur.
-TEST(RandomGraphFormulationTest, RedundantRowsAndCrossoverLeaveTheRelaxationUnchanged) {
+TEST(RandomGraphFormulationTest, RedundantRowsCrossoverAndLazyCutsLeaveTheRelaxationUnchanged) {
   int dropped = 0, compared = 0;
   for (unsigned seed = 0; seed < 12; ++seed) {
     RandomProblem p = MakeProblem(7, 3, 2, 200 + seed);
@@ -187,6 +188,7 @@ TEST(RandomGraphFormulationTest, RedundantRowsAndCrossoverLeaveTheRelaxationUnch
     SolveOptions b = a;
     b.drop_redundant_rows = false;
     b.relaxation_crossover = true;
+    b.lazy_two_cycle_cuts = false;
     const SolveResult ra = SolveShortestPath(g, p.s, p.t, a);
     const SolveResult rb = SolveShortestPath(g, p.s, p.t, b);
     ASSERT_TRUE(ra.is_success()) << "seed " << seed << ": " << ra.message;

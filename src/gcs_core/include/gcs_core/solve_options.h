@@ -25,6 +25,11 @@ struct SolveOptions {
   /// Add the scalar two-cycle cuts (Drake PR #16397: phi_uv + phi_vu <= flow through u) to the
   /// relaxation. Default on (one row per two-cycle and endpoint).
   bool two_cycle_cuts = true;
+  /// Relaxation: hold the two-cycle cuts back and add only those the solution violates, then
+  /// re-solve, until none is violated: the same bound as with all of them, but without them the
+  /// barrier's Cholesky factor stays sparse (they tie opposite edges together: 11x its flops on
+  /// a 162-vertex footstep graph, measured), and few are ever violated. Default on.
+  bool lazy_two_cycle_cuts = true;
   /// Also add their spatial versions (one row per inequality of the endpoint's set). Default off:
   /// on footstep graphs they multiply the relaxation's solve time by ~25 for little tightening
   /// (measured on the default terrain, docs/benchmarks.md).

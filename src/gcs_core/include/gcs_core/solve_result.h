@@ -32,6 +32,7 @@ struct SolveStats {
   int redundant_rows = 0;    ///< redundant vertex-set and edge rows left out (drop_redundant_rows)
   int cut_rounds = 0;        ///< rounds of tangent cuts (norm costs)
   int cuts = 0;              ///< tangent cuts added
+  int lazy_cuts = 0;         ///< two-cycle cuts added to the relaxation because violated
   int paths_tried = 0;       ///< rounding trials run
   int paths_distinct = 0;    ///< distinct candidate paths found by rounding
   int paths_feasible = 0;    ///< candidate paths whose restriction was feasible (of those solved)
