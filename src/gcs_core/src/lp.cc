@@ -272,6 +272,40 @@ LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
   return solver.Solve(time_limit_s);
 }
 
+std::optional<std::vector<double>> MaximizeDirections(const LinearProgram& lp,
+                                                      const std::vector<std::vector<double>>& directions) {
+  thread_local ClpSimplex model;  // as in SolveLp: one model per thread, reseeded per problem
+  model.setRandomSeed(1234567);
+  model.setLogLevel(0);
+  const CoinPackedMatrix m = Matrix(lp);
+  const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
+  const auto rl = Bounds(lp.row_lo), ru = Bounds(lp.row_hi);
+  std::vector<double> zero(lp.num_cols(), 0.0);
+  model.loadProblem(m, cl.data(), cu.data(), zero.data(), rl.data(), ru.data());
+  model.setOptimizationDirection(-1.0);  // maximize
+  model.setMaximumSeconds(-1.0);
+  model.allSlackBasis(true);
+  std::vector<double> out;
+  out.reserve(directions.size());
+  for (const auto& d : directions) {
+    for (int j = 0; j < lp.num_cols(); ++j) model.setObjectiveCoefficient(j, d[j]);
+    model.primal(1);  // from the last basis (still primal feasible: only the objective changed)
+    const LpStatus st = StatusOf(model);
+    if (st == LpStatus::kInfeasible) return std::nullopt;
+    if (st == LpStatus::kUnbounded) {
+      out.push_back(kInf);
+      model.allSlackBasis(true);  // an unbounded ray is no basis to go on from
+      continue;
+    }
+    if (st != LpStatus::kOptimal) return std::nullopt;
+    double v = 0.0;
+    const double* x = model.primalColumnSolution();
+    for (int j = 0; j < lp.num_cols(); ++j) v += d[j] * x[j];
+    out.push_back(v);
+  }
+  return out;
+}
+
 LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relative_gap,
                      const std::vector<double>* incumbent, bool verbose) {
   OsiClpSolverInterface osi;

@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,13 @@ class IncrementalLp {
 
 /// One-shot LP solve with Clp.
 LpSolution SolveLp(const LinearProgram& lp, double time_limit_s = kInf, bool verbose = false);
+
+/// max d . x over the LP's feasible set (its objective ignored) for each direction d (dense,
+/// one entry per column): one Clp model, each solve warm-started by the primal simplex from the
+/// previous optimum (support functions and bounding boxes of small sets, 3-5x cheaper than
+/// separate SolveLp calls). +inf where unbounded; nullopt if the set is empty or Clp fails.
+std::optional<std::vector<double>> MaximizeDirections(const LinearProgram& lp,
+                                                      const std::vector<std::vector<double>>& directions);
 
 /// MILP with Cbc (integer columns as marked in lp.integer), optional incumbent x0.
 LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relative_gap,

@@ -163,17 +163,22 @@ std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> Polytope::BoundingBox
   Eigen::VectorXd lo = Eigen::VectorXd::Constant(dim_, -internal::kInf);
   Eigen::VectorXd hi = Eigen::VectorXd::Constant(dim_, internal::kInf);
   if (!TightenBox(*this, &lo, &hi)) return std::nullopt;
-  internal::LinearProgram lp = SetProgram(*this, &lo, &hi, /*margin=*/false);
+  const internal::LinearProgram lp = SetProgram(*this, &lo, &hi, /*margin=*/false);
   if (lp.num_rows() == 0) return std::make_pair(lo, hi);
-  for (int j = 0; j < dim_; ++j) {
-    for (const double sign : {1.0, -1.0}) {  // min x_j, then max x_j
-      std::fill(lp.obj.begin(), lp.obj.end(), 0.0);
-      lp.obj[j] = sign;
-      const auto sol = internal::SolveLp(lp);
-      if (sol.status == internal::LpStatus::kInfeasible) return std::nullopt;
-      if (sol.status != internal::LpStatus::kOptimal) continue;  // unbounded: keep +-inf
-      (sign > 0 ? lo : hi)(j) = sol.x[j];
+  std::vector<std::vector<double>> dirs;
+  for (int j = 0; j < dim_; ++j)
+    for (const double sign : {1.0, -1.0}) {
+      dirs.emplace_back(dim_, 0.0);
+      dirs.back()[j] = sign;
     }
+  const auto v = internal::MaximizeDirections(lp, dirs);
+  if (!v) {
+    if (IsEmpty()) return std::nullopt;
+    return std::make_pair(lo, hi);  // Clp failed: the propagated box is still a valid one
+  }
+  for (int j = 0; j < dim_; ++j) {
+    hi(j) = std::min(hi(j), (*v)[2 * j]);
+    lo(j) = std::max(lo(j), -(*v)[2 * j + 1]);
   }
   return std::make_pair(lo, hi);
 }
@@ -181,25 +186,19 @@ std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> Polytope::BoundingBox
 Polytope Polytope::WithoutRedundantRows(double tol) const {
   const int m = num_inequalities();
   if (m <= 1) return *this;
-  std::vector<bool> keep(m, true);
+  // A row whose largest value over the set is below its bound touches the set nowhere, so the
+  // other rows alone already keep every point inside it (a point beyond it would, by
+  // convexity, give a point of the set on it). One model, one warm-started LP per row.
+  const internal::LinearProgram lp = SetProgram(*this, nullptr, nullptr, /*margin=*/false);
+  std::vector<std::vector<double>> dirs(m);
   for (int i = 0; i < m; ++i) {
-    internal::LinearProgram lp;
-    for (int j = 0; j < dim_; ++j) lp.AddVariable(-internal::kInf, internal::kInf, -A_(i, j));
-    for (int k = 0; k < m; ++k) {
-      if (k == i || !keep[k]) continue;
-      const int row = lp.AddRow(-internal::kInf, b_(k));
-      for (int j = 0; j < dim_; ++j) lp.Add(row, j, A_(k, j));
-    }
-    for (int k = 0; k < num_equalities(); ++k) {
-      const int row = lp.AddRow(d_(k), d_(k));
-      for (int j = 0; j < dim_; ++j) lp.Add(row, j, C_(k, j));
-    }
-    const auto sol = internal::SolveLp(lp);
-    if (sol.status == internal::LpStatus::kInfeasible) return *this;  // empty: nothing to simplify
-    // Unbounded (the others do not bound A_i x) or failed: the row stays.
-    if (sol.status == internal::LpStatus::kOptimal && -sol.objective <= b_(i) + tol * (1.0 + std::abs(b_(i))))
-      keep[i] = false;
+    dirs[i].resize(dim_);
+    for (int j = 0; j < dim_; ++j) dirs[i][j] = A_(i, j);
   }
+  const auto v = internal::MaximizeDirections(lp, dirs);
+  if (!v) return *this;  // empty (or Clp failed): nothing to simplify
+  std::vector<bool> keep(m, true);
+  for (int i = 0; i < m; ++i) keep[i] = !((*v)[i] < b_(i) - tol * (1.0 + std::abs(b_(i))));
   const int kept = static_cast<int>(std::count(keep.begin(), keep.end(), true));
   Eigen::MatrixXd A(kept, dim_);
   Eigen::VectorXd b(kept);

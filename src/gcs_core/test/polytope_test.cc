@@ -91,16 +91,18 @@ TEST(PolytopeTest, BoundingBox) {
   EXPECT_FALSE(Polytope(E, Eigen::Vector2d(0, -1)).BoundingBox().has_value());
 }
 
-// Redundant rows go (x + y <= 3 and a duplicate facet in the unit box), facets stay, and the set
-// is unchanged: membership agrees on random points.
+// Rows that touch the set nowhere go (x + y <= 3, 2 x <= 2.5 in the unit box), facets stay (a
+// duplicate facet too: it touches the set), and the set is unchanged: membership agrees on
+// random points.
 TEST(PolytopeTest, WithoutRedundantRowsKeepsTheSet) {
-  Eigen::MatrixXd A(7, 2);
-  A << 1, 0, 0, 1, -1, 0, 0, -1, 1, 1, 2, 0, 1, -1;
-  Eigen::VectorXd b(7);
-  b << 1, 1, 0, 0, 3, 2, 0.5;  // rows 4 and 5 are redundant; row 6 (x - y <= 0.5) cuts a corner
+  Eigen::MatrixXd A(8, 2);
+  A << 1, 0, 0, 1, -1, 0, 0, -1, 1, 1, 2, 0, 1, -1, 0, 2;
+  Eigen::VectorXd b(8);
+  // rows 4 and 5 are slack everywhere; row 6 (x - y <= 0.5) cuts a corner; row 7 repeats y <= 1
+  b << 1, 1, 0, 0, 3, 2.5, 0.5, 2;
   const Polytope set(A, b);
   const Polytope reduced = set.WithoutRedundantRows();
-  EXPECT_EQ(reduced.num_inequalities(), 5);
+  EXPECT_EQ(reduced.num_inequalities(), 6);
   std::srand(3);
   for (int k = 0; k < 2000; ++k) {
     const Eigen::Vector2d x(3.0 * std::rand() / RAND_MAX - 1.0, 3.0 * std::rand() / RAND_MAX - 1.0);

@@ -66,9 +66,11 @@ class Polytope final {
   /// the set is unbounded), or nullopt if the set is empty.
   [[nodiscard]] std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> BoundingBox() const;
 
-  /// The same set without its redundant inequalities: each one whose largest value over the
-  /// set of the remaining rows is at most its bound (within tol (1 + |b_i|)) is dropped, in
-  /// order (one LP each, with Clp). Equalities are kept. An empty set is returned unchanged.
+  /// The same set without the inequalities that touch it nowhere: each row whose largest value
+  /// over the set is below its bound by more than tol (1 + |b_i|) is dropped (the others imply
+  /// it). Rows that touch the set but are still implied (duplicates, a row through a vertex
+  /// only) stay. One warm-started LP per row with Clp. Equalities are kept. An empty set is
+  /// returned unchanged.
   [[nodiscard]] Polytope WithoutRedundantRows(double tol = 1e-9) const;
 
   /// The intersection of this set with another of the same dimension.
