@@ -10,6 +10,7 @@
 
 #include <CbcModel.hpp>
 #include <CbcSolver.hpp>
+#include <ClpPresolve.hpp>
 #include <ClpSimplex.hpp>
 #include <ClpSolve.hpp>
 #include <CoinMessageHandler.hpp>
@@ -97,9 +98,10 @@ LpSolution SolutionOf(const ClpSimplex& m, bool with_duals) {
 // Weak duality with Clp's row duals y at the solution: for any y, every x in the column bounds
 // with A x in the row bounds has c'x >= sum_j min_{x_j in bounds} (c - A'y)_j x_j +
 // sum_i min_{s_i in row bounds} y_i s_i. So this is a lower bound of the LP whatever the solver's
-// tolerances, except that reduced costs below 1e-9 on an infinite bound (free columns at
-// an interior point) are read as zero.
-double LagrangianBound(const ClpSimplex& m) {
+// tolerances. The column bounds may be tightened by implied ones (any box holding every feasible
+// x keeps the inequality); reduced costs below 1e-9 on a bound still infinite are read as zero.
+double LagrangianBound(const ClpSimplex& m, const std::vector<double>& implied_lo,
+                       const std::vector<double>& implied_hi) {
   const int nr = m.numberRows(), nc = m.numberColumns();
   const double* y = m.dualRowSolution();
   const double* c = m.objective();
@@ -120,7 +122,10 @@ double LagrangianBound(const ClpSimplex& m) {
   for (int j = 0; j < nc; ++j) {
     double rc = c[j];
     for (CoinBigIndex k = start[j]; k < start[j] + len[j]; ++k) rc -= el[k] * y[row[k]];
-    bound += term(rc, cl[j], cu[j]);
+    const bool implied = static_cast<int>(implied_lo.size()) == nc && static_cast<int>(implied_hi.size()) == nc;
+    const double lo = implied ? std::max(cl[j], implied_lo[j]) : cl[j];
+    const double hi = implied ? std::min(cu[j], implied_hi[j]) : cu[j];
+    bound += term(rc, lo, hi);
   }
   for (int i = 0; i < nr; ++i) bound += term(y[i], rl[i], ru[i]);
   return std::isnan(bound) ? -kInf : bound;
@@ -132,6 +137,7 @@ struct LpSolver::Impl {
   bool verbose = false;
   bool barrier = false;
   bool crossover = true;
+  std::vector<double> implied_lo, implied_hi;  // LinearProgram::implied_lo/hi of the loaded LP
 };
 
 LpSolver::LpSolver() : impl_(std::make_unique<Impl>()) { impl_->model.setLogLevel(0); }
@@ -149,6 +155,8 @@ void LpSolver::Load(const LinearProgram& lp) {
   impl_->model.loadProblem(m, cl.data(), cu.data(), lp.obj.data(), rl.data(), ru.data());
   impl_->model.setOptimizationDirection(1.0);
   impl_->solved_once = false;
+  impl_->implied_lo = lp.implied_lo;
+  impl_->implied_hi = lp.implied_hi;
 }
 
 void LpSolver::SetBarrier(bool barrier) { impl_->barrier = barrier; }
@@ -158,31 +166,93 @@ int LpSolver::num_rows() const { return impl_->model.numberRows(); }
 
 void LpSolver::AddRows(const std::vector<SparseRow>& rows) { AppendRows(rows, &impl_->model); }
 
+// The barrier without crossover on Clp's presolved model, postsolved without the clean-up that
+// ClpSimplex::initialSolve runs after it: that primal simplex on the full model ("presolved
+// model was optimal, full model needs cleaning up") is a crossover in disguise and can stall
+// (20 s of degenerate values passes on a 93-vertex footstep graph whose barrier took 0.1 s).
+// The postsolved point is an interior point within the barrier's tolerances; its value is
+// certified by the Lagrangian bound of its duals, not by optimality of a basis.
+// Returns nullopt when the interior route does not apply (presolve proved the LP infeasible
+// or unbounded, or the barrier stopped short): the caller solves with crossover.
+std::optional<LpSolution> SolveInterior(ClpSimplex& model, const std::vector<double>& implied_lo,
+                                        const std::vector<double>& implied_hi) {
+  // The implied bounds go in as column bounds for the barrier: the LP is the same, and Clp's
+  // barrier, which handles free columns poorly, converges where it otherwise stops short
+  // (status -1/3 on footstep relaxations, measured). The model's own bounds come back after.
+  const int n = model.numberColumns();
+  const bool implied = static_cast<int>(implied_lo.size()) == n && static_cast<int>(implied_hi.size()) == n;
+  std::vector<double> lo(model.columnLower(), model.columnLower() + n);
+  std::vector<double> hi(model.columnUpper(), model.columnUpper() + n);
+  auto restore = [&] {
+    if (!implied) return;
+    for (int j = 0; j < n; ++j) model.setColumnBounds(j, lo[j], hi[j]);
+  };
+  if (implied)
+    for (int j = 0; j < n; ++j)
+      model.setColumnBounds(j, std::max(lo[j], ClpBound(implied_lo[j])), std::min(hi[j], ClpBound(implied_hi[j])));
+  ClpPresolve pinfo;
+  ClpSimplex* small = pinfo.presolvedModel(model, 1e-8, false, 5, true);
+  if (small == nullptr) {
+    restore();
+    return std::nullopt;
+  }
+  small->setLogLevel(model.logLevel());
+  small->setMaximumSeconds(model.maximumSeconds());
+  small->barrier(false);
+  const int status = small->status();
+  if (status != 0) {
+    delete small;
+    restore();
+    if (status == 3 && model.maximumSeconds() > 0) {  // out of time: no time for a second try
+      LpSolution sol;
+      sol.status = LpStatus::kTimeLimit;
+      return sol;
+    }
+    return std::nullopt;
+  }
+  pinfo.postsolve(true);
+  delete small;
+  LpSolution sol;
+  sol.status = LpStatus::kOptimal;
+  const double* x = model.primalColumnSolution();
+  sol.x.assign(x, x + n);
+  sol.objective = 0.0;
+  for (int j = 0; j < n; ++j) sol.objective += model.objective()[j] * x[j];
+  const double* dj = model.dualColumnSolution();
+  sol.reduced_costs.assign(dj, dj + n);
+  sol.has_solution = true;
+  sol.dual_bound = LagrangianBound(model, implied_lo, implied_hi);
+  // Dual infeasibility as the Lagrangian sees it: the value lost to the duals' slack.
+  sol.dual_infeasibility = std::isfinite(sol.dual_bound) ? std::max(0.0, sol.objective - sol.dual_bound) : 0.0;
+  restore();
+  return sol;
+}
+
 LpSolution LpSolver::Solve(double time_limit_s) {
   ClpSimplex& model = impl_->model;
   if (std::isfinite(time_limit_s)) model.setMaximumSeconds(std::max(time_limit_s, 1e-3));
+  const bool interior = impl_->barrier && !impl_->crossover;
+  if (interior) {
+    impl_->solved_once = false;  // an interior point is no basis to warm-start from
+    if (auto sol = SolveInterior(model, impl_->implied_lo, impl_->implied_hi)) return *sol;
+  }
   // The barrier re-solves from scratch: on the degenerate perspective LPs that beats a dual
   // simplex warm start by orders of magnitude (docs/benchmarks.md).
   if (!impl_->solved_once || impl_->barrier) {
+    // After a failed interior solve, the dual simplex: Clp's barrier with crossover aborts
+    // ("dual off to infinity") on some LPs where the plain barrier stopped short.
     ClpSolve how;
-    const bool interior = impl_->barrier && !impl_->crossover;
-    how.setSolveType(!impl_->barrier ? ClpSolve::useDual
-                                     : interior ? ClpSolve::useBarrierNoCross : ClpSolve::useBarrier);
+    how.setSolveType(impl_->barrier && !interior ? ClpSolve::useBarrier : ClpSolve::useDual);
     how.setPresolveType(ClpSolve::presolveOn);
     model.initialSolve(how);
-    if (interior && !model.isProvenOptimal() && StatusOf(model) == LpStatus::kError) {
-      // The barrier stopped short of its tolerances: finish by crossover and the simplex.
-      how.setSolveType(ClpSolve::useBarrier);
-      model.initialSolve(how);
-    }
-    impl_->solved_once = !interior;  // an interior point is no basis to warm-start from
+    impl_->solved_once = true;
     LpSolution sol = SolutionOf(model, /*with_duals=*/true);
-    if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model);
+    if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model, impl_->implied_lo, impl_->implied_hi);
     return sol;
   }
   model.dual(0);  // warm start: rows were added, the basis stays dual feasible
   LpSolution sol = SolutionOf(model, /*with_duals=*/true);
-  if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model);
+  if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model, impl_->implied_lo, impl_->implied_hi);
   return sol;
 }
 

@@ -20,6 +20,12 @@ struct LinearProgram {
   // Row-major triplets.
   std::vector<int> t_row, t_col;
   std::vector<double> t_val;
+  /// Optional (empty or one per column): bounds every feasible x meets anyway, implied by the
+  /// rows. The barrier without crossover solves with them as column bounds (Clp's barrier
+  /// handles free columns poorly); they also keep the Lagrangian bound of approximate duals
+  /// finite (LpSolution::dual_bound), where a free column with a reduced cost of 1e-9 would
+  /// make it -inf. The simplex paths leave them out.
+  std::vector<double> implied_lo, implied_hi;
 
   int AddVariable(double lo, double hi, double cost = 0.0, bool is_integer = false) {
     col_lo.push_back(lo);
@@ -54,7 +60,9 @@ struct LpSolution {
   double best_bound = -kInf;    // MILP only: proven bound
   bool has_solution = false;    // MILP: an incumbent exists
   std::vector<double> reduced_costs;  // LpSolver at an optimum: per column
-  double dual_infeasibility = 0;      // LpSolver at an optimum: Clp's sum of dual infeasibilities
+  // LpSolver at an optimum: Clp's sum of dual infeasibilities (at a barrier interior point: the
+  // objective minus the Lagrangian bound)
+  double dual_infeasibility = 0;
   /// LpSolver at an optimum: the Lagrangian (weak duality) bound from the row duals; at an
   /// interior point, where the objective is the primal value, this is the valid lower bound.
   double dual_bound = -kInf;

@@ -86,8 +86,8 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
   const bool spatial_two_cycle_cuts = options.spatial_two_cycle_cuts;
   if (dropped_rows != nullptr) *dropped_rows = 0;
   // The vertex sets without their redundant rows (one LP per row; each set's rows then enter
-  // the program once per incident edge), and their bounding boxes for the redundant edge rows
-  // (2 dim LPs per vertex).
+  // the program once per incident edge), and their bounding boxes for the column bounds and the
+  // redundant edge rows (2 dim LPs per vertex).
   std::vector<std::optional<Polytope>> reduced(g.num_vertices());
   auto set_of = [&](VertexId v) -> const Polytope& {
     if (!options.drop_redundant_rows) return g.vertex(v).set;
@@ -123,10 +123,24 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
     for (const auto& c : ed.costs)
       if (c.kind == EdgeCost::Kind::kConstant || c.kind == EdgeCost::Kind::kLinear) constant += c.c;
     p.phi[e] = lp.AddVariable(0.0, 1.0, constant, binary);
+    // y = phi x_u with phi in [0, 1] and x_u in its set's box: implied bounds
+    // (LinearProgram::implied_lo), for the barrier and the Lagrangian bound.
+    const auto& bu = box(ed.u);
+    const auto& bv = box(ed.v);
     p.y0[e] = lp.num_cols();
     for (int j = 0; j < nu; ++j) lp.AddVariable(-kInf, kInf);
     p.z0[e] = lp.num_cols();
     for (int j = 0; j < nv; ++j) lp.AddVariable(-kInf, kInf);
+    lp.implied_lo.resize(lp.num_cols(), -kInf);
+    lp.implied_hi.resize(lp.num_cols(), kInf);
+    for (int j = 0; j < nu; ++j) {
+      lp.implied_lo[p.y0[e] + j] = std::min(0.0, bu.first(j));
+      lp.implied_hi[p.y0[e] + j] = std::max(0.0, bu.second(j));
+    }
+    for (int j = 0; j < nv; ++j) {
+      lp.implied_lo[p.z0[e] + j] = std::min(0.0, bv.first(j));
+      lp.implied_hi[p.z0[e] + j] = std::max(0.0, bv.second(j));
+    }
     for (int k = 0; k < static_cast<int>(ed.costs.size()); ++k) {
       const EdgeCost& c = ed.costs[k];
       if (c.kind == EdgeCost::Kind::kLinear) {
@@ -141,8 +155,6 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
     AddScaledSet(lp, set_of(ed.v), p.z0[e], p.phi[e]);
     std::vector<std::vector<bool>> skip(ed.constraints.size());
     if (options.drop_redundant_rows && !ed.constraints.empty()) {
-      const auto& bu = box(ed.u);
-      const auto& bv = box(ed.v);
       Eigen::VectorXd lo(nu + nv), hi(nu + nv);
       lo << bu.first, bv.first;
       hi << bu.second, bv.second;
@@ -254,6 +266,8 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
       }
     }
   }
+  lp.implied_lo.resize(lp.num_cols(), -kInf);  // the columns added after the edges' blocks
+  lp.implied_hi.resize(lp.num_cols(), kInf);
   return p;
 }
 

@@ -137,7 +137,9 @@ internal::LpSolution SolveRelaxation(const GraphOfConvexSets& g, internal::Persp
   internal::LpSolver solver;
   solver.SetVerbose(o.verbose);
   solver.SetBarrier(true);
-  solver.SetCrossover(o.relaxation_crossover);
+  // Norm costs need rounds of tangent cuts: each re-solve is a dual simplex warm-started from
+  // the last basis, which only a crossover provides (a barrier from scratch per round is slower).
+  solver.SetCrossover(o.relaxation_crossover || !p.norm_terms.empty());
   solver.Load(p.lp);
   // First cuts: each norm term at a point of its edge's sets, so the first LP already prices
   // the norm costs.
@@ -284,7 +286,8 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
 SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
                        const std::vector<bool>& active, const SolveOptions& o, const Deadline& dl,
                        bool integral, bool fallback_to_exact,
-                       std::vector<double>* phi_reduced_costs = nullptr) {
+                       std::vector<double>* phi_reduced_costs = nullptr,
+                       double* reduced_cost_base = nullptr) {
   SolveResult r;
   auto t0 = Clock::now();
   auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, false),
@@ -324,8 +327,10 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
   }
   if (phi_reduced_costs != nullptr && sol.reduced_costs.size() == sol.x.size()) {
     // Reduced costs of the flows: a path through edge e has relaxation value at least
-    // objective + rc_e (LP duality; the other columns only add, up to the dual infeasibility).
+    // L + rc_e, L the Lagrangian bound of the same duals (weak duality with phi_e fixed at 1;
+    // up to the dual infeasibility).
     phi_reduced_costs->assign(g.num_edges(), -kInf);
+    if (reduced_cost_base != nullptr) *reduced_cost_base = r.lower_bound;
     for (EdgeId e = 0; e < g.num_edges(); ++e)
       if (p.phi[e] >= 0) (*phi_reduced_costs)[e] = sol.reduced_costs[p.phi[e]] - 10.0 * sol.dual_infeasibility;
   }
@@ -595,8 +600,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         rr.status = SolveStatus::kInfeasible;  // no better path than the search's can exist
         rr.lower_bound = kInf;
       } else if (o.mode == SolveMode::kRelaxation) {
-        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/!have, &rc);
-        rc_value = rr.relaxation_cost;
+        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/!have, &rc, &rc_value);
       } else if (!o.exact_warm_start) {
         rr = Exact(g, s, t, rest, o, dl, SolveResult{}, integral);
       } else {
@@ -649,8 +653,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         SolveResult tr;
         rc.clear();
         if (TargetReachable(g, s, t, tight)) {
-          tr = Relaxation(g, s, t, tight, o, dl, integral, /*fallback_to_exact=*/false, &rc);
-          rc_value = tr.relaxation_cost;
+          tr = Relaxation(g, s, t, tight, o, dl, integral, /*fallback_to_exact=*/false, &rc, &rc_value);
         } else {
           tr.status = SolveStatus::kInfeasible;
         }

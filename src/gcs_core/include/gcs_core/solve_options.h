@@ -57,7 +57,9 @@ struct SolveOptions {
   /// The relaxation LP is solved by Clp's barrier. Off: the barrier's interior point is used as
   /// it is: its flows feed the rounding, and the lower bound is the weak-duality bound of its
   /// duals (valid at any solver tolerance). On: crossover to a vertex solution first, which
-  /// costs 1.5-2x the barrier itself on footstep relaxations (docs/benchmarks.md). Default off.
+  /// costs 1.5-2x the barrier itself on footstep relaxations (docs/benchmarks.md). Norm costs
+  /// always cross over: their rounds of tangent cuts re-solve by a warm-started dual simplex,
+  /// which needs a basis. Default off.
   bool relaxation_crossover = false;
   /// Restriction of a path whose cost does not depend on the points (constant costs): pick the
   /// points deepest inside their vertex sets, each vertex's margin to its set's facets maximized
