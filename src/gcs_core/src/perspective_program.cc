@@ -196,10 +196,9 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
   if (two_cycle_cuts) {
     // For each pair u->v, v->u, at each endpoint w (not s or t): the flow through w covers both,
     // and the remaining spatial flow stays in the scaled set of w.
-    // The flow through w, sum of phi over w's out-edges, is one column p_w defined by one row:
-    // each cut is then p_w - phi_1 - phi_2 >= 0, three entries instead of w's out-degree. The
-    // same LP (p_w is a projection), but the barrier's normal matrix stays sparse: with the
-    // dense form the cuts, 4 % of the rows, tripled its solve time (footstep graphs, measured).
+    // Relaxation: the flow through w, sum of phi over w's out-edges, is one column p_w defined
+    // by one row; each cut is then p_w - phi_1 - phi_2 >= 0, three entries instead of w's
+    // out-degree. The same LP (p_w is a projection) with a sparser barrier normal matrix.
     std::vector<int>& through = p.through;
     through.assign(g.num_vertices(), -1);
     auto through_column = [&](VertexId w) {
@@ -236,8 +235,20 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
         const EdgeId in_e = (out_e == e1) ? e2 : e1;          // w is the head
         SparseRow scal;  // p_w - phi_1 - phi_2 >= 0
         scal.lo = 0.0;
-        scal.cols = {through_column(w), p.phi[e1], p.phi[e2]};
-        scal.vals = {1.0, -1.0, -1.0};
+        if (binary) {
+          // The MIP keeps the plain form, sum_out phi - phi_1 - phi_2 >= 0: Cbc's dual simplex
+          // does not suffer from the density, and its cuts and heuristics see the flows only.
+          for (EdgeId e : vx.out)
+            if (active[e]) {
+              scal.cols.push_back(p.phi[e]);
+              scal.vals.push_back(1.0);
+            }
+          scal.cols.insert(scal.cols.end(), {p.phi[e1], p.phi[e2]});
+          scal.vals.insert(scal.vals.end(), {-1.0, -1.0});
+        } else {
+          scal.cols = {through_column(w), p.phi[e1], p.phi[e2]};
+          scal.vals = {1.0, -1.0, -1.0};
+        }
         emit(std::move(scal));
         if (binary || !spatial_two_cycle_cuts) continue;
         // A q <= b (p_w - phi1 - phi2), q = sum y_out - y_out_e - z_in_e.
