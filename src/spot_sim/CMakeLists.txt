@@ -20,6 +20,7 @@ spot_add_library(spot_sim
   src/simulator.cc
   src/joint_trajectory.cc
   src/gait_trajectory.cc
+  src/posture_feedback.cc
   src/runner.cc
   src/sim_io.cc)
 target_link_libraries(spot_sim
@@ -37,7 +38,7 @@ spot_install_package(TARGETS spot_sim spot_sim_cli
 if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_sim_test
-    SOURCES test/builder_test.cc test/trajectory_test.cc test/sim_test.cc test/io_test.cc
+    SOURCES test/builder_test.cc test/trajectory_test.cc test/sim_test.cc test/io_test.cc test/posture_test.cc
     LIBS spot_sim)
   # The builder test reads Bullet's own state through the internal header.
   target_include_directories(spot_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

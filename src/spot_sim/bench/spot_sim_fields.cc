@@ -8,6 +8,7 @@
 //                   --rotation-deg 10 --jitter 0.1] [--plan-shrink 0.05] [--lr-margin 0.2]
 //                   [--iterations N --mode implicit|explicit --no-balance ...] [-v]
 //   spot_sim_fields --flat 8 --step 0.2   # a straight walk on flat ground instead
+//   spot_sim_fields --gait gait.json --terrain T.json -v --trace 0.04   # replay a gait file
 // Exit code 0 if every target is met (success >= 90 %, median landing error <= 3 cm,
 // real-time factor >= 20), 3 otherwise, 2 on bad arguments.
 #include <sys/wait.h>
@@ -28,10 +29,12 @@
 #include <spot_kinematics/gait.h>
 #include <spot_kinematics/kinematics.h>
 #include <terrain_io/terrain.h>
+#include <terrain_io/terrain_file.h>
 #include <terrain_io/terrain_generator.h>
 
 #include "spot_sim/gait_trajectory.h"
 #include "spot_sim/runner.h"
+#include "spot_sim/sim_io.h"
 #include "spot_sim/simulator.h"
 #include "test_util.h"  // straightPlan, shared with the tests
 
@@ -176,6 +179,7 @@ int main(int argc, char** argv) {
   double plan_shrink = 0.05, lr_margin = 0.3;
   double platform = 0.75;
   int flat_steps = 0;
+  std::string gait_file, terrain_file;
   double flat_step = 0.2;
   footstep_planner::PlannerOptions po;
   spot_kinematics::GaitOptions gopt;
@@ -209,10 +213,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--flat", flat_steps, "instead of fields: one straight walk of N steps on flat ground");
   app.add_option("--flat-step", flat_step, "step length of --flat (m)")->capture_default_str();
+  app.add_option("--gait", gait_file, "instead of fields: replay this gait.json (spot_gait / "
+                 "spot_pipeline) on --terrain (diagnostics, e.g. with -v --trace)");
+  app.add_option("--terrain", terrain_file, "terrain JSON of --gait");
   app.add_option("--iterations", so.world.solver_iterations)->capture_default_str();
   app.add_flag("--posture,!--no-posture", ro.posture_feedback, "body-posture feedback")->capture_default_str();
   app.add_option("--posture-gain", ro.posture_gain)->capture_default_str();
   app.add_flag("--posture-swing,!--no-posture-swing", ro.posture_swing)->capture_default_str();
+  app.add_option("--posture-blend", ro.posture_blend_time)->capture_default_str();
   app.add_flag("--search-support,!--no-search-support", to.search_support, "support pose search")->capture_default_str();
   app.add_option("--support-com-margin", to.support_com_margin)->capture_default_str();
   app.add_option("--dt", so.world.time_step, "physics time step (s)")->capture_default_str();
@@ -232,7 +240,11 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   std::vector<std::uint64_t> seeds;
-  if (flat_steps > 0) {
+  if (!gait_file.empty() && terrain_file.empty()) {
+    std::cerr << "spot_sim_fields: --gait needs --terrain\n";
+    return 2;
+  }
+  if (flat_steps > 0 || !gait_file.empty()) {
     seeds = {0};
   } else if (!parseSeeds(seeds_text, &seeds)) {
     std::cerr << "spot_sim_fields: bad --seeds '" << seeds_text << "'\n";
@@ -300,7 +312,9 @@ int main(int argc, char** argv) {
     };
     terrain_io::Terrain terrain, plan_terrain;
     spot_kinematics::PairPlan plan;
-    if (flat_steps > 0) {
+    if (!gait_file.empty()) {
+      // terrain and gait are read below
+    } else if (flat_steps > 0) {
       terrain.stones.emplace_back("ground", std::vector<Eigen::Vector2d>{{-1.5, -1.0}, {6.0, -1.0},
                                                                          {6.0, 1.0}, {-1.5, 1.0}},
                                   0.0);
@@ -323,10 +337,21 @@ int main(int argc, char** argv) {
       }
       plan = toPairPlan(fp, plan_terrain);
     }
-    const auto gait = spot_kinematics::buildGait(model, plan, toKinematics(plan_terrain), gopt);
+    spot_kinematics::GaitResult gait;
+    if (!gait_file.empty()) {
+      try {
+        terrain = terrain_io::LoadTerrainFile(terrain_file);
+        gait.stances = loadGaitFile(gait_file, model);
+        gait.status = spot_kinematics::GaitStatus::kSuccess;
+      } catch (const std::exception& e) {
+        gait.message = e.what();
+      }
+    } else {
+      gait = spot_kinematics::buildGait(model, plan, toKinematics(plan_terrain), gopt);
+    }
     if (!gait.is_success()) {
       std::printf("%6llu %5zu no gait: %s\n", static_cast<unsigned long long>(seed),
-                  plan.steps.size() - 1, gait.message.c_str());
+                  plan.steps.empty() ? 0 : plan.steps.size() - 1, gait.message.c_str());
       finish(1, 0, 0, 0, {});
     }
     if (verbose) {
@@ -382,14 +407,14 @@ int main(int argc, char** argv) {
     }
     Simulator sim(terrain.stones, so);
     RunOptions run = ro;
-    run.goal_polygon = flat_steps > 0 ? std::vector<Eigen::Vector2d>{} : terrain.goal;
+    run.goal_polygon = flat_steps > 0 && gait_file.empty() ? std::vector<Eigen::Vector2d>{} : terrain.goal;
     const double c0 = threadCpuSeconds();
     const RunResult r = runTrajectory(sim, traj, run);
     const double cpu = threadCpuSeconds() - c0;
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
     std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f tau %.2f %s (gait margin %.3f)\n",
-                static_cast<unsigned long long>(seed), plan.steps.size() - 1, gait.stances.size(),
+                static_cast<unsigned long long>(seed), plan.steps.empty() ? 0 : plan.steps.size() - 1, gait.stances.size(),
                 toString(r.status), median(errs), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
                 r.failure_reason.c_str(), min_margin);
     if (trace_dt > 0) {
@@ -401,7 +426,9 @@ int main(int argc, char** argv) {
         const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, row.base, row.q);
         const Eigen::Vector3d com_ref = spot_kinematics::centerOfMass(model, d, *ref.base, ref.q);
         const Eigen::Vector3d e = row.base.translation() - ref.base->translation();
-        const Eigen::Vector3d rpy = row.base.linear().eulerAngles(2, 1, 0);
+        const Eigen::Matrix3d Rb = row.base.linear();
+        const Eigen::Vector3d rpy(std::atan2(Rb(1, 0), Rb(0, 0)), -std::asin(std::clamp(Rb(2, 0), -1.0, 1.0)),
+                                  std::atan2(Rb(2, 1), Rb(2, 2)));  // yaw, pitch, roll
         std::printf("  t %5.2f contact %d%d%d%d ref %d%d%d%d base err (%+.3f %+.3f %+.3f) ypr (%+.3f %+.3f %+.3f) com (%.3f %.3f) ref (%.3f %.3f)\n",
                     row.t, row.contact[0], row.contact[1], row.contact[2], row.contact[3],
                     (*ref.in_contact)[0], (*ref.in_contact)[1], (*ref.in_contact)[2], (*ref.in_contact)[3],
@@ -418,6 +445,23 @@ int main(int argc, char** argv) {
         int je = 0;
         qe.cwiseAbs().maxCoeff(&je);
         std::printf(" q err %+.3f at %s", qe(je), model.joint_names[static_cast<std::size_t>(je)].c_str());
+        int jt = 0;
+        const double tr = row.tau.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff(&jt);
+        std::printf(" tau %.2f at %s", tr, model.joint_names[static_cast<std::size_t>(jt)].c_str());
+        if (verbose) {
+          std::printf("\n         q err");
+          for (int j = 0; j < 12; ++j) std::printf(" %+.3f", qe(j));
+          std::printf("\n         tau/eff");
+          for (int j = 0; j < 12; ++j) std::printf(" %+.2f", row.tau(j) / model.effort_limit(j));
+          std::printf("\n         force");
+          for (int l = 0; l < 4; ++l) {
+            const auto L = static_cast<std::size_t>(l);
+            std::printf(" (%+.0f %+.0f %+.0f | %+.0f %+.0f %+.0f)", row.foot_force[L].x(), row.foot_force[L].y(),
+                        row.foot_force[L].z(), (*ref.contact_force)[L].x(), (*ref.contact_force)[L].y(),
+                        (*ref.contact_force)[L].z());
+          }
+          std::printf("\n");
+        }
         std::printf("         feet");
         for (int l = 0; l < 4; ++l) std::printf(" (%.3f %.3f %.3f)", row.feet[l].x(), row.feet[l].y(), row.feet[l].z());
         std::printf("\n");

@@ -405,10 +405,14 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
   for (auto& r : roll) r.setZero();
   std::array<Eigen::Matrix3d, kNumLegs> prev_R{}, cur_R{};
   bool have_prev_R = false;
+  int swung = -1;  // the leg of the last swing phase seen
   for (int i = 0; i <= n; ++i) {
     const double tk = std::min(total, i * o.knot_dt);
     while (ph + 1 < phases.size() && tk > phases[ph].t0 + phases[ph].duration + 1e-12) ++ph;
     const Phase& p = phases[ph];
+    // A swing ends on the planned foothold: the rolling it carried (faded out below) is spent.
+    if (swung >= 0 && p.swing != swung) roll[static_cast<std::size_t>(swung)].setZero();
+    swung = p.swing;
     const double u = std::clamp((tk - p.t0) / p.duration, 0.0, 1.0);
     const double s = minJerk(u);
     const BodyPose bp = lerpBody(p.body0, p.body1, s);
@@ -428,11 +432,15 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
     // depends on the q it produces.
     Vector12d q;
     std::array<Eigen::Vector3d, kNumLegs> centre;
+    // The swing foot lifts from where its sphere rolled to and lands on the planned foothold:
+    // its rolling offset fades out by (1 - s). (Dropping it at lift-off made the reference jump
+    // by the whole offset, up to 0.14 rad at the knee after a long stance (measured): the foot
+    // was driven into the stone at the 45 N m limits and the robot fell.)
+    std::array<Eigen::Vector3d, kNumLegs> offset = roll;
+    if (p.swing >= 0) offset[static_cast<std::size_t>(p.swing)] *= 1.0 - s;
     for (int l = 0; l < kNumLegs; ++l) {
       const auto L = static_cast<std::size_t>(l);
-      const bool stance = p.swing != l;
-      if (!stance) roll[L].setZero();
-      centre[L] = spot_kinematics::footTargetFromContact(model, contact[L]) + roll[L];
+      centre[L] = spot_kinematics::footTargetFromContact(model, contact[L]) + offset[L];
     }
     std::array<Eigen::Vector3d, kNumLegs> roll_next = roll;
     const int iterations = o.rolling_compensation ? 3 : 1;
@@ -461,7 +469,8 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
           const Eigen::Vector3d th = d.angle() * d.axis();
           roll_next[L] = roll[L] + model.foot_radius * Eigen::Vector3d(th.y(), -th.x(), 0.0);
         }
-        centre[L] = spot_kinematics::footTargetFromContact(model, contact[L]) + roll_next[L];
+        centre[L] = spot_kinematics::footTargetFromContact(model, contact[L]) +
+                    (p.swing == l ? offset[L] : roll_next[L]);
         if (it + 1 == iterations) cur_R[L] = R;
       }
     }

@@ -8,8 +8,9 @@
 
 #include <Eigen/Geometry>
 #include <spot_kinematics/data.h>
-#include <spot_kinematics/inverse_kinematics.h>
 #include <spot_kinematics/kinematics.h>
+
+#include "spot_sim/posture_feedback.h"
 
 namespace spot_sim {
 
@@ -93,45 +94,10 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   RunResult res;
   const auto wall0 = std::chrono::steady_clock::now();
   sim.reset(start, traj.q.front());
-  // Posture feedback (RunOptions::posture_feedback): filtered base pose error (world position,
-  // rotation vector).
-  const bool posture = o.posture_feedback && !traj.base.empty();
-  Eigen::Vector3d err_p = Eigen::Vector3d::Zero(), err_r = Eigen::Vector3d::Zero();
-  spot_kinematics::Data ref_data(model);
+  PostureFeedback posture(model, o, dt * static_cast<double>(control_every_steps));
   auto reference = [&](double t_ref) {
     TrajectorySample s = traj.sample(t_ref);
-    if (posture && s.base) {
-      const RobotState& st = sim.state();
-      const Eigen::Vector3d ep = s.base->translation() - st.base.translation();
-      const Eigen::AngleAxisd ea(s.base->linear() * st.base.linear().transpose());
-      const Eigen::Vector3d er = ea.angle() * ea.axis();
-      const double a = std::clamp(dt * control_every_steps / o.posture_filter_time, 0.0, 1.0);
-      // Horizontal position and yaw only: a height or tilt overshoot lifts a foot that has just
-      // touched down and carries no load yet (measured: 2-4 mm above the stone 0.1 s after
-      // touchdown), and the stance legs' PD already holds height and tilt.
-      err_p += a * (Eigen::Vector3d(ep.x(), ep.y(), 0.0) - err_p);
-      err_r += a * (Eigen::Vector3d(0.0, 0.0, er.z()) - err_r);
-      // Stance legs: joint targets of the reference feet (world) from a body pose that
-      // overshoots the measured error by posture_gain, so the legs' compliance settles nearer to
-      // the planned pose. Swing legs: the reference foot (world) from the measured body pose, so
-      // the foot lands where planned even if the body is off.
-      Eigen::Isometry3d cmd = *s.base;
-      cmd.translation() += o.posture_gain * err_p;
-      cmd.linear() = Eigen::AngleAxisd(o.posture_gain * err_r.norm(),
-                                       err_r.norm() > 1e-12 ? Eigen::Vector3d(err_r.normalized())
-                                                            : Eigen::Vector3d::UnitZ())
-                         .toRotationMatrix() *
-                     s.base->linear();
-      const Eigen::Isometry3d cmd_inv = cmd.inverse(), meas_inv = st.base.inverse();
-      const auto& feet = spot_kinematics::footPositions(model, ref_data, *s.base, s.q);
-      for (int l = 0; l < kNumLegs; ++l) {
-        const auto L = static_cast<std::size_t>(l);
-        const bool stance = !s.in_contact || (*s.in_contact)[L];
-        const Eigen::Vector3d target = (stance ? cmd_inv : (o.posture_swing ? meas_inv : s.base->inverse())) * feet[L];
-        const auto r = spot_kinematics::legInverseKinematics(model, spot_kinematics::kAllLegs[L], target);
-        if (r.is_success()) s.q.segment<3>(3 * l) = r.q;
-      }
-    }
+    posture.apply(t_ref, sim.state().base, s);
     Vector12d ff = Vector12d::Zero();
     if (so.controller.feedforward) {
       const RobotState& st = sim.state();
@@ -251,6 +217,8 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       row.t = t_now;
       row.base = st.base;
       row.q = st.q;
+      row.tau = st.tau;
+      row.foot_force = st.foot_force;
       row.contact = st.foot_contact;
       for (int l = 0; l < kNumLegs; ++l) {
         const auto L = static_cast<std::size_t>(l);

@@ -153,5 +153,38 @@ TEST(GaitTrajectoryErrors, RejectsStancesWithoutSupportAndBadOptions) {
   EXPECT_THROW((void)trajectoryFromGait(model(), st), std::invalid_argument);
 }
 
+// A swing foot lifts from where its sphere rolled to during the stance (not from the planned
+// foothold: dropping the rolling offset at lift-off made the reference jump by it, up to 0.14
+// rad at a knee on the default terrain) and still lands on its planned foothold.
+TEST(GaitTrajectoryRolling, SwingStartsWhereTheStanceFootRolledTo) {
+  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(4, 0.25),
+                                            test::flatKinematicsTerrain());
+  ASSERT_TRUE(g.is_success()) << g.message;
+  const GaitTrajectoryOptions opt;
+  const JointTrajectory traj = trajectoryFromGait(model(), g.stances, opt);
+  spot_kinematics::Data data(model());
+  auto foot = [&](double t, int leg) {
+    const auto s = traj.sample(t);
+    return spot_kinematics::footPositions(model(), data, *s.base, s.q)[static_cast<std::size_t>(leg)];
+  };
+  double largest_roll = 0.0;
+  for (std::size_t k = 0; k < traj.footholds.size(); ++k) {
+    const PlannedFoothold& f = traj.footholds[k];
+    const int leg = spot_kinematics::legIndex(f.leg);
+    const double t0 = f.touchdown_time - opt.swing_duration;
+    // Lift-off: continuous within 0.5 mm over +-1 knot (min-jerk barely moves there) ...
+    const Eigen::Vector3d before = foot(t0 - opt.knot_dt, leg), after = foot(t0 + opt.knot_dt, leg);
+    EXPECT_LT((after - before).norm(), 5e-4) << "swing " << k << " at t " << t0;
+    // ... from the rolled stance position, which differs from the planned foothold ...
+    const Eigen::Vector3d planned = spot_kinematics::footTargetFromContact(
+        model(), g.stances[k].feet[static_cast<std::size_t>(leg)]);
+    largest_roll = std::max(largest_roll, (before - planned).norm());
+    // ... and touch-down on the planned foothold.
+    EXPECT_LT((foot(f.touchdown_time, leg) - spot_kinematics::footTargetFromContact(model(), f.contact)).norm(), 1e-6);
+  }
+  // The walk rolls the feet by millimetres (else the lift-off check above could not fail).
+  EXPECT_GT(largest_roll, 2e-3);
+}
+
 }  // namespace
 }  // namespace spot_sim

@@ -40,6 +40,13 @@ struct RunOptions {
   double posture_gain = 0.5;         ///< stance overshoot per unit of body pose error
   bool posture_swing = true;         ///< swing legs from the measured body pose (see above)
   double posture_filter_time = 0.02; ///< s, first-order low-pass of the measured pose error
+  /// s: after the reference switches a leg between swing and stance, its foot target (body
+  /// frame) moves by min-jerk from the old rule's to the new one's over this time; a landing
+  /// leg starts from the body pose measured at touchdown, held (PostureFeedback). Without it
+  /// the landing leg's target jumped by the body error (1-2 cm, 0.05 rad of roll after a swing,
+  /// measured): the leg kicked its corner up at the 45 N m hip_y limit and the body rolled over
+  /// the opposite legs (field benchmark 18/30 -> 30/30 with 0.4 s). 0: switch at once.
+  double posture_blend_time = 0.4;
   double progress_interval = 1.0;  ///< s of simulated time between on_progress calls
   std::function<void(double t, double t_end)> on_progress;
 };
@@ -71,8 +78,10 @@ struct LogRow {
   double t = 0.0;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   Vector12d q = Vector12d::Zero();
+  Vector12d tau = Vector12d::Zero();  ///< applied joint torques (N m, after the effort clamp)
   std::array<bool, kNumLegs> contact{};
   std::array<Eigen::Vector3d, kNumLegs> feet{};  ///< foot contact points (sphere centre - r e_z)
+  std::array<Eigen::Vector3d, kNumLegs> foot_force{};  ///< contact force on each foot (N), world
 };
 
 struct RunResult {
