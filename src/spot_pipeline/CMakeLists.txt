@@ -24,6 +24,11 @@ add_executable(spot_pipeline_cli apps/spot_pipeline.cc)
 set_target_properties(spot_pipeline_cli PROPERTIES OUTPUT_NAME spot_pipeline)
 target_link_libraries(spot_pipeline_cli PRIVATE spot_pipeline CLI11::CLI11)
 
+# The success benchmark on random fields (as spot_sim_fields), either tracker.
+add_executable(spot_pipeline_fields bench/spot_pipeline_fields.cc)
+target_link_libraries(spot_pipeline_fields PRIVATE spot_pipeline CLI11::CLI11)
+install(TARGETS spot_pipeline_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_pipeline)
 spot_install_package(TARGETS spot_pipeline spot_pipeline_cli
   DEPENDENCIES "Eigen3 3.3 NO_MODULE" "terrain_io 0.1" "footstep_planner 0.1"

@@ -40,6 +40,12 @@ void checkOptions(const WbcOptions& o) {
   if (!(o.orientation_bound > 0.0) || o.orientation_bound >= 1.0) bad("orientation_bound in (0, 1)");
   if (!(o.com_margin >= 0.0)) bad("com_margin must be >= 0");
   if (!(o.min_clearance >= 0.0) || !(o.mid_clearance >= 0.0)) bad("clearances must be >= 0");
+  if (o.liftoff_knot < 1 || o.liftoff_knot > o.knots / 2) {
+    bad("liftoff_knot must be in [1, knots / 2], got " + std::to_string(o.liftoff_knot));
+  }
+  if (o.landing_knots < 0 || o.knots - 1 - o.landing_knots <= o.knots / 2) {
+    bad("landing_knots must be in [0, knots - 2 - knots / 2], got " + std::to_string(o.landing_knots));
+  }
 }
 
 /// CPU time of the calling thread in ms (the machine is shared: wall time is noisy).
@@ -110,8 +116,9 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
   polygons_.resize(static_cast<std::size_t>(N));
   for (int n = 0; n < N; ++n) {
     auto& pts = contact_points_[static_cast<std::size_t>(n)];
-    if (n == N - 1) pts = spec_.end.feet;
-    if (n > 0 && n < N - 1) contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(sw)] = false;
+    const int touchdown = N - 1 - options_.landing_knots;  // first knot on the new foothold
+    if (n >= touchdown) pts = spec_.end.feet;
+    if (n >= options_.liftoff_knot && n < touchdown) contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(sw)] = false;
     std::vector<Eigen::Vector2d> p2;
     for (int l = 0; l < kNumLegs; ++l) {
       if (contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(l)]) p2.push_back(pts[static_cast<std::size_t>(l)].head<2>());
@@ -147,8 +154,13 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
       for (int l = 0; l < kNumLegs; ++l) {
         Eigen::Vector3d contact_pt = spec_.start.feet[static_cast<std::size_t>(l)];
         if (l == sw) {
-          contact_pt = (1.0 - s) * swing_from + s * swing_to;
-          contact_pt.z() = z_top + (options_.mid_clearance + 0.03) * std::sin(kPi * s);
+          // Arc over the air knots: u = 0 at the last contact knot, 1 at knot N-1.
+          const int k0 = options_.liftoff_knot - 1, k1 = N - 1 - options_.landing_knots;
+          const double u = std::clamp(static_cast<double>(n - k0) / (k1 - k0), 0.0, 1.0);
+          contact_pt = (1.0 - u) * swing_from + u * swing_to;
+          contact_pt.z() = z_top + (options_.mid_clearance + 0.03) * std::sin(kPi * u);
+          if (u == 0.0) contact_pt = swing_from;
+          if (u == 1.0) contact_pt = swing_to;
         }
         const Eigen::Vector3d target = spot_kinematics::footTargetFromContact(model_, contact_pt);
         const auto ik = spot_kinematics::legInverseKinematics(
@@ -168,6 +180,15 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
   for (int i = 0; i < kQSize; ++i) {
     qs.Fix(kQSize * 0 + i, reference_(layout_.q(0, i)));
     qs.Fix(kQSize * (N - 1) + i, reference_(layout_.q(N - 1, i)));
+  }
+  if (options_.rest_at_ends) {
+    auto& rds = problem_.Variables("rd");
+    auto& Hs = problem_.Variables("H");
+    for (int c = 0; c < 3; ++c) {
+      rds.Fix(c, 0.0);
+      rds.Fix(3 * (N - 1) + c, 0.0);
+      Hs.Fix(3 * (N - 1) + c, 0.0);
+    }
   }
   BuildConstraints();
   BuildCosts();
@@ -220,6 +241,13 @@ void StepProblem::BuildVariables() {
     for (int n = 0; n < N; ++n) r->SetBounds(3 * n + 2, lo, kInf);
   }
   rd->Fix(2, 0.0);  // paper constraint 9: initial CoM z velocity 0
+  if (options_.rest_at_ends) {  // WbcOptions::rest_at_ends: no free knot-(N-2) forces
+    for (int c = 0; c < 3; ++c) {
+      rd->Fix(c, 0.0);
+      rd->Fix(3 * (N - 1) + c, 0.0);
+      H->Fix(3 * (N - 1) + c, 0.0);
+    }
+  }
   for (const auto& s : {q, v, h, f, r, rd, rdd, H, Hd}) problem_.AddVariableSet(s);
   layout_.knots = N;
   layout_.q0 = q->offset();
@@ -263,7 +291,15 @@ void StepProblem::BuildConstraints() {
       FootTarget t;
       t.knot = n;
       t.leg = l;
-      if (l == sw) {
+      if (l == sw && n < options_.liftoff_knot) {
+        // Still on its old foothold (shift phase before lift-off).
+        t.position = spot_kinematics::footTargetFromContact(model_, spec_.start.feet[static_cast<std::size_t>(l)]);
+        stance.push_back(t);
+      } else if (l == sw && n >= N - 1 - options_.landing_knots) {
+        // Already on its new foothold (shift phase after touchdown).
+        t.position = spot_kinematics::footTargetFromContact(model_, spec_.end.feet[static_cast<std::size_t>(l)]);
+        stance.push_back(t);
+      } else if (l == sw) {
         t.min_sole_z = z_top + (n == N / 2 ? options_.mid_clearance : options_.min_clearance);
         swing.push_back(t);
       } else {

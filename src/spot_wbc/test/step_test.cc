@@ -48,6 +48,19 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
   EXPECT_LT((s.knots.front().orientation.toRotationMatrix() - R0).norm(), 1e-12);
   EXPECT_LT((s.knots.back().orientation.toRotationMatrix() - R1).norm(), 1e-12);
   const Eigen::Matrix3d Rh = Eigen::AngleAxisd(s.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const int touchdown = N - 1 - o.landing_knots;
+  // WbcOptions::rest_at_ends: the step starts and ends at rest (CoM velocity, final angular
+  // momentum), so the forces of knot N-2 carry the weight (sum f_z within 50 % of m g; they
+  // were ~5 % of it when rd_{N-1} was free).
+  if (o.rest_at_ends) {
+    EXPECT_LT(s.knots.front().com_velocity.norm(), 1e-9);
+    EXPECT_LT(s.knots.back().com_velocity.norm(), 1e-9);
+    EXPECT_LT(s.knots.back().angular_momentum.norm(), 1e-9);
+    double fz = 0.0;
+    for (const auto& f : s.knots[static_cast<std::size_t>(N - 2)].force) fz += f.z();
+    EXPECT_GT(fz, 0.5 * m * g);
+    EXPECT_LT(fz, 1.5 * m * g);
+  }
   for (int n = 0; n < N; ++n) {
     SCOPED_TRACE("knot " + std::to_string(n));
     const KnotState& k = s.knots[static_cast<std::size_t>(n)];
@@ -71,7 +84,8 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     // 6), 7) friction pyramid and force bounds; zero force in swing.
     for (int l = 0; l < 4; ++l) {
       const Eigen::Vector3d f = k.force[static_cast<std::size_t>(l)];
-      const bool contact = !(l == sw && n > 0 && n < N - 1);
+      // Swing foot: on its old foothold before liftoff_knot, on its new one from touchdown.
+      const bool contact = !(l == sw && n >= o.liftoff_knot && n < touchdown);
       EXPECT_EQ(k.contact[static_cast<std::size_t>(l)], contact);
       if (contact) {
         EXPECT_GE(f.z(), -kTol * m * g);
@@ -91,7 +105,7 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     Eigen::Vector3d fsum = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
     for (int l = 0; l < 4; ++l) {
       const Eigen::Vector3d& f = k.force[static_cast<std::size_t>(l)];
-      const Eigen::Vector3d c = n == N - 1 ? spec.end.feet[static_cast<std::size_t>(l)] : spec.start.feet[static_cast<std::size_t>(l)];
+      const Eigen::Vector3d c = n >= touchdown ? spec.end.feet[static_cast<std::size_t>(l)] : spec.start.feet[static_cast<std::size_t>(l)];
       fsum += f;
       moment += (c - k.com).cross(f);
     }
@@ -110,9 +124,9 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
       const Eigen::Vector3d sole = feet[static_cast<std::size_t>(l)] - Eigen::Vector3d(0, 0, model.foot_radius);
       if (l != sw) {
         EXPECT_LT((sole - spec.start.feet[static_cast<std::size_t>(l)]).norm(), kTol) << "leg " << l;
-      } else if (n == 0) {
+      } else if (n < o.liftoff_knot) {
         EXPECT_LT((sole - spec.start.feet[static_cast<std::size_t>(l)]).norm(), kTol);
-      } else if (n == N - 1) {
+      } else if (n >= touchdown) {
         EXPECT_LT((sole - spec.end.feet[static_cast<std::size_t>(l)]).norm(), kTol);
       } else {
         const double ztop = std::max(spec.start.feet[static_cast<std::size_t>(l)].z(), spec.end.feet[static_cast<std::size_t>(l)].z());
@@ -123,7 +137,7 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     std::vector<Eigen::Vector2d> pts;
     for (int l = 0; l < 4; ++l) {
       if (!k.contact[static_cast<std::size_t>(l)]) continue;
-      pts.push_back((n == N - 1 ? spec.end.feet : spec.start.feet)[static_cast<std::size_t>(l)].head<2>());
+      pts.push_back((n >= touchdown ? spec.end.feet : spec.start.feet)[static_cast<std::size_t>(l)].head<2>());
     }
     EXPECT_GE(polygonMargin(convexHull(pts), com.head<2>()), o.com_margin - kTol);
   }

@@ -16,9 +16,12 @@ struct CostWeights {
   double base_linear_velocity = 0.1;   ///< V on base linear velocity
   double base_angular_velocity = 0.1;  ///< V on base angular velocity
   double joint_velocity = 0.01;        ///< V on joint rates
-  /// Beyond the paper: a small regularization of the contact forces, on f / (m g), so that the
-  /// force distribution among the stance feet is unique. 0 disables it.
-  double force = 1e-3;
+  /// Beyond the paper: a regularization of the contact forces, on f / (m g), so that the force
+  /// distribution among the stance feet is unique and spread. Why 0.1 (was 1e-3): at 1e-3 the
+  /// NLP (no torque limits) put 330-420 N on single feet at the knots around touchdown, whose
+  /// static joint torques reached 2.9x the hip_y effort; 0.1 gives 1.4x on the default terrain
+  /// (1 and 10: 1.2x and 1.6x, but Spot fell earlier, measured). 0 disables it.
+  double force = 0.1;
 };
 
 /// Which second derivatives go into the Lagrangian Hessian (when IpoptOptions::exact_hessian).
@@ -45,6 +48,26 @@ struct WbcOptions {
   double force_max_factor = 4.0;  ///< f_z <= force_max_factor m g in stance (paper: 4)
   double orientation_bound = 0.1;  ///< rad, angle between body and step heading (paper: 0.1)
   double com_margin = 0.03;  ///< m, CoM ground projection inside the shrunk support polygon
+  /// The swing foot stays on its old foothold (in contact, may carry force) at knots
+  /// 0..liftoff_knot-1 and is in the air at knots liftoff_knot..N-2 (paper: 1, lift-off right
+  /// after knot 0). Why 3: with lift-off at knot 1 the whole weight shift into the stance
+  /// triangle happened in the first interval (0.15-0.3 s, up to 12 cm of CoM travel on the
+  /// default terrain, measured): the PD-tracked body lagged 4-5 cm, a stance foot unloaded and
+  /// Spot fell at t = 8.4 s. 1 <= liftoff_knot <= N/2 (the mid-clearance knot stays in the air).
+  int liftoff_knot = 3;
+  /// The swing foot is on its new foothold (in contact) at knots N-1-landing_knots..N-1 (paper:
+  /// 0, touchdown at knot N-1). Why 2: the end stance's fixed configuration has its CoM up to
+  /// 10 cm from the stance triangle; with touchdown at N-1 the CoM crossed that in the last
+  /// interval on three feet (forward Euler lets r jump by h rd), asking 1.9x the hip_y effort
+  /// at knot N-3 (measured). N-1-landing_knots > N/2 (the mid-clearance knot stays in the air).
+  int landing_knots = 2;
+  /// Beyond the paper: every step starts and ends at rest, CoM velocity rd_0 = rd_{N-1} = 0 and
+  /// angular momentum H_{N-1} = 0 (the paper fixes rd_0z only). Why: rd_{N-1} and H_{N-1} enter
+  /// no other constraint (forward Euler), so the forces of knot N-2 were free and the force cost
+  /// drove them to ~0: 0.2-0.3 s of planned free fall at the end of every step (sum f_z 15-40 N
+  /// instead of m g = 494 N, measured on the default terrain), which the feed-forward then
+  /// applied; and consecutive steps joined with a jump of the CoM velocity.
+  bool rest_at_ends = true;
   double mid_clearance = 0.1;   ///< m, swing foot sole above its stones at knot N/2 (paper: 0.1)
   double min_clearance = 0.02;  ///< m, swing foot sole above its stones at the other interior knots
   /// CoM height above the mean stance foothold >= this factor x its height at q_0 (the paper's
