@@ -17,10 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const spot_kinematics::Model& model() {
-  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
-  return m;
-}
+using test::model;
 
 spot_kinematics::GaitResult flatGait(int n, double step) {
   return spot_kinematics::buildGait(model(), test::straightPlan(n, step), test::flatKinematicsTerrain());

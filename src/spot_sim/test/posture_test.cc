@@ -5,15 +5,13 @@
 #include <spot_kinematics/kinematics.h>
 
 #include "spot_sim/posture_feedback.h"
+#include "test_util.h"
 
 namespace spot_sim {
 namespace {
 using spot_kinematics::Vector12d;
 
-const spot_kinematics::Model& model() {
-  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
-  return m;
-}
+using test::model;
 
 class PostureSwitch : public ::testing::Test {
  protected:

@@ -12,10 +12,7 @@
 namespace spot_sim {
 namespace {
 
-const spot_kinematics::Model& model() {
-  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
-  return m;
-}
+using test::model;
 
 /// Crawl gait on flat ground (spot_kinematics::buildGait) for a straight plan.
 std::vector<spot_kinematics::Stance> flatGait(int n_steps, double step) {

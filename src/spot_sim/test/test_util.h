@@ -3,11 +3,18 @@
 #include <vector>
 
 #include <spot_kinematics/gait.h>
+#include <spot_kinematics/model.h>
 #include <terrain_io/stone.h>
 
 #include "spot_sim/gait_trajectory.h"
 
 namespace spot_sim::test {
+
+/// The workspace's Spot model (spot_kinematics' default URDF), loaded once.
+inline const spot_kinematics::Model& model() {
+  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
+  return m;
+}
 
 /// One big square stone centred at (cx, 0), side `side`, at height z.
 inline terrain_io::Stone square(const std::string& name, double x0, double x1, double y0,

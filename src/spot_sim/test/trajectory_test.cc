@@ -11,10 +11,7 @@ namespace spot_sim {
 namespace {
 using spot_kinematics::Vector12d;
 
-const spot_kinematics::Model& model() {
-  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
-  return m;
-}
+using test::model;
 
 TEST(JointTrajectory, HermiteSamplingReproducesACubicAndHoldsTheEnds) {
   // q(t) = t^3 per joint, v = 3 t^2: cubic Hermite through (q, v) is exact for cubics.

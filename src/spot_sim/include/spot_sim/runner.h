@@ -81,7 +81,8 @@ struct LogRow {
   Vector12d tau = Vector12d::Zero();  ///< applied joint torques (N m, after the effort clamp)
   std::array<bool, kNumLegs> contact{};
   std::array<Eigen::Vector3d, kNumLegs> feet{};  ///< foot contact points (sphere centre - r e_z)
-  std::array<Eigen::Vector3d, kNumLegs> foot_force{};  ///< contact force on each foot (N), world
+  std::array<Eigen::Vector3d, kNumLegs> foot_force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                                  Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< contact force on each foot (N), world
 };
 
 struct RunResult {
