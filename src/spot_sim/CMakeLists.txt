@@ -22,7 +22,8 @@ spot_add_library(spot_sim
   src/gait_trajectory.cc
   src/posture_feedback.cc
   src/runner.cc
-  src/sim_io.cc)
+  src/sim_io.cc
+  src/benchmark_field.cc)
 target_link_libraries(spot_sim
   PUBLIC Eigen3::Eigen spot_kinematics::spot_kinematics terrain_io::terrain_io
   PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model nlohmann_json::nlohmann_json)

@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
   app.add_option("--knots", o.wbc.knots, "wbc: knots per step (>= 4)")->capture_default_str();
   app.add_option("--duration", o.wbc.duration, "wbc: nominal step duration [s]")->capture_default_str();
   app.add_option("--mu", o.wbc.mu, "wbc: friction pyramid coefficient")->capture_default_str();
+  app.add_option("--torque-limit", o.wbc.torque_limit_ratio,
+                 "wbc: stance legs' static joint torques within this x effort (<= 0: off)")->capture_default_str();
+  app.add_flag("--hold-last-forces,!--no-hold-last-forces", o.wbc_hold_last_forces,
+               "wbc: knot N-2's forces over each step's last interval")->capture_default_str();
   app.add_option("--kp", o.sim.controller.kp, "sim: joint PD stiffness [N m/rad]")->capture_default_str();
   app.add_option("--kd", o.sim.controller.kd, "sim: joint PD damping [N m s/rad]")->capture_default_str();
   app.add_option("--rate", o.sim.controller.rate, "sim: reference update rate [Hz]")->capture_default_str();

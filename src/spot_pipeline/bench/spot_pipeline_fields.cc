@@ -1,5 +1,5 @@
 // spot_pipeline_fields: the pipeline's success benchmark on random stepping-stone fields, with
-// either reference tracker. Fields exactly as spot_sim_fields (spot_sim/bench/spot_sim_fields.cc):
+// either reference tracker. Fields exactly as spot_sim_fields (both use spot_sim/benchmark_field.h):
 // terrain_io::GenerateGridTerrain, column 0 replaced by a start platform, plan and gait on the
 // stones shrunk by --plan-shrink (GCS optima lie on stone edges), the pipeline's recommended
 // planner options; then the reference (spot_wbc per step -> jointTrajectoryFromWbc, or
@@ -26,6 +26,8 @@
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/gait.h>
 #include <spot_kinematics/kinematics.h>
+#include <spot_sim/benchmark_field.h>
+#include <spot_sim/benchmark_plan.h>
 #include <spot_sim/gait_trajectory.h>
 #include <spot_sim/runner.h>
 #include <spot_sim/simulator.h>
@@ -40,77 +42,6 @@
 namespace {
 
 using spot_kinematics::Vector12d;
-
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-spot_kinematics::Terrain toKinematics(const terrain_io::Terrain& t) {
-  spot_kinematics::Terrain k;
-  for (const auto& s : t.stones) k.stones.push_back({s.name(), s.vertices(), s.z()});
-  return k;
-}
-
-spot_kinematics::PairPlan toPairPlan(const footstep_planner::FootstepPlan& p,
-                                     const terrain_io::Terrain& t) {
-  spot_kinematics::PairPlan plan;
-  plan.status = p.status == gcs::SolveStatus::kOptimal ? "optimal" : "feasible";
-  plan.cost = p.cost;
-  for (const auto& s : p.steps) {
-    spot_kinematics::PlanStep st;
-    const auto& ls = t.stones[static_cast<std::size_t>(s.left_stone)];
-    const auto& rs = t.stones[static_cast<std::size_t>(s.right_stone)];
-    st.left = Eigen::Vector3d(s.left.x(), s.left.y(), ls.z());
-    st.right = Eigen::Vector3d(s.right.x(), s.right.y(), rs.z());
-    st.left_stone = ls.name();
-    st.right_stone = rs.name();
-    if (s.moved == footstep_planner::Moved::kLeft) st.moved = spot_kinematics::Side::kLeft;
-    if (s.moved == footstep_planner::Moved::kRight) st.moved = spot_kinematics::Side::kRight;
-    plan.steps.push_back(st);
-  }
-  return plan;
-}
-
-/// As spot_sim_fields: column 0 becomes one start stone reaching `length` further back (room for
-/// the hind feet of a 1.1 m robot); the front feet start on it at y = +-0.165.
-terrain_io::Terrain withStartPlatform(const terrain_io::Terrain& t, double length) {
-  double x_max = -1e9, x_min = 1e9, y_min = 1e9, y_max = -1e9;
-  std::vector<terrain_io::Stone> rest;
-  for (const auto& s : t.stones) {
-    double cx = 0.0;
-    for (const auto& v : s.vertices()) cx += v.x() / static_cast<double>(s.vertices().size());
-    if (cx > 0.05) {
-      rest.push_back(s);
-      continue;
-    }
-    for (const auto& v : s.vertices()) {
-      x_max = std::max(x_max, v.x());
-      x_min = std::min(x_min, v.x());
-      y_min = std::min(y_min, v.y());
-      y_max = std::max(y_max, v.y());
-    }
-  }
-  terrain_io::Terrain out = t;
-  out.stones.clear();
-  const double x0 = x_min - length;
-  out.stones.emplace_back("start", std::vector<Eigen::Vector2d>{{x0, y_min}, {x_max, y_min},
-                                                                {x_max, y_max}, {x0, y_max}},
-                          0.0);
-  out.stones.insert(out.stones.end(), rest.begin(), rest.end());
-  const double xf = x_max - 0.1;
-  out.start.left = Eigen::Vector2d(xf, 0.165);
-  out.start.right = Eigen::Vector2d(xf, -0.165);
-  return out;
-}
 
 struct FieldReport {
   int kind = 0;  // 0 no plan, 1 no gait, 2 WBC failed, 3 simulated
@@ -142,25 +73,6 @@ void writeAll(int fd, const void* buf, std::size_t n) {
   }
 }
 
-bool parseSeeds(const std::string& text, std::vector<std::uint64_t>* seeds) {
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto dots = item.find("..");
-    try {
-      if (dots == std::string::npos) {
-        seeds->push_back(std::stoull(item));
-      } else {
-        const auto a = std::stoull(item.substr(0, dots)), b = std::stoull(item.substr(dots + 2));
-        for (auto s = a; s <= b; ++s) seeds->push_back(s);
-      }
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-  return !seeds->empty();
-}
-
 /// Max |tau_ff| / effort of the reference's static torques (gravity - J^T f at the planned pose).
 double plannedTorqueRatio(const spot_kinematics::Model& model, const spot_sim::JointTrajectory& traj,
                           double* t_worst, int* joint_worst) {
@@ -184,14 +96,10 @@ double plannedTorqueRatio(const spot_kinematics::Model& model, const spot_sim::J
 int main(int argc, char** argv) {
   CLI::App app{"spot_pipeline success benchmark on random stepping-stone fields"};
   std::string seeds_text = "1..30", tracker = "wbc";
-  terrain_io::GridTerrainOptions grid;
-  grid.rows = 2;
-  grid.cols = 6;
-  grid.stone_size = 0.3;
-  grid.gap = 0.08;
-  grid.max_rotation_deg = 10.0;
-  grid.size_jitter = 0.1;
-  double plan_shrink = 0.05, platform = 0.75;
+  spot_sim::BenchmarkFieldOptions field;  // the fields of spot_sim_fields (spot_sim/benchmark_field.h)
+  terrain_io::GridTerrainOptions& grid = field.grid;
+  double& plan_shrink = field.plan_shrink;
+  double& platform = field.start_platform;
   bool default_terrain = false, verbose = false;
   double trace_dt = 0.0;
   spot_pipeline::PipelineOptions po;
@@ -213,6 +121,10 @@ int main(int argc, char** argv) {
   app.add_flag("--rest-at-ends,!--no-rest-at-ends", po.wbc.rest_at_ends)->capture_default_str();
   app.add_option("--landing-knots", po.wbc.landing_knots)->capture_default_str();
   app.add_option("--force-weight", po.wbc.weights.force)->capture_default_str();
+  app.add_option("--torque-limit", po.wbc.torque_limit_ratio,
+                 "WBC: stance legs' static joint torques within this x effort (<= 0: off)")->capture_default_str();
+  app.add_flag("--hold-last-forces,!--no-hold-last-forces", po.wbc_hold_last_forces,
+               "WBC reference: knot N-2's forces over each step's last interval")->capture_default_str();
   app.add_option("--com-margin", po.wbc.com_margin, "WBC CoM margin in the support polygon")->capture_default_str();
   app.add_flag("--posture,!--no-posture", po.run.posture_feedback)->capture_default_str();
   app.add_option("--posture-blend", po.run.posture_blend_time)->capture_default_str();
@@ -234,7 +146,7 @@ int main(int argc, char** argv) {
   std::vector<std::uint64_t> seeds;
   if (default_terrain) {
     seeds = {0};
-  } else if (!parseSeeds(seeds_text, &seeds)) {
+  } else if (!spot_sim::ParseSeedList(seeds_text, &seeds)) {
     std::cerr << "spot_pipeline_fields: bad --seeds '" << seeds_text << "'\n";
     return 2;
   }
@@ -301,10 +213,9 @@ int main(int argc, char** argv) {
         terrain = terrain_io::DefaultTerrain();
         plan_terrain = terrain;
       } else {
-        grid.seed = seed;
-        terrain = terrain_io::GenerateGridTerrain(grid);
-        if (platform > 0) terrain = withStartPlatform(terrain, platform);
-        plan_terrain = plan_shrink > 0 ? terrain_io::ShrinkTerrain(terrain, plan_shrink) : terrain;
+        spot_sim::BenchmarkField f = spot_sim::MakeBenchmarkField(field, seed);
+        terrain = std::move(f.terrain);
+        plan_terrain = std::move(f.plan_terrain);
       }
     } catch (const std::exception& e) {
       std::printf("%6llu terrain: %s\n", sd, e.what());
@@ -315,9 +226,9 @@ int main(int argc, char** argv) {
       std::printf("%6llu no plan: %s\n", sd, fp.message.c_str());
       finish({}, {});
     }
-    const spot_kinematics::PairPlan plan = toPairPlan(fp, plan_terrain);
+    const spot_kinematics::PairPlan plan = spot_sim::ToPairPlan(fp, plan_terrain);
     const spot_kinematics::GaitResult gait =
-        spot_kinematics::buildGait(model, plan, toKinematics(plan_terrain), po.gait);
+        spot_kinematics::buildGait(model, plan, spot_sim::ToKinematicsTerrain(plan_terrain), po.gait);
     const std::size_t n_steps = plan.steps.empty() ? 0 : plan.steps.size() - 1;
     if (!gait.is_success()) {
       std::printf("%6llu %5zu no gait: %s\n", sd, n_steps, gait.message.c_str());
@@ -329,7 +240,7 @@ int main(int argc, char** argv) {
     spot_sim::JointTrajectory traj;
     if (tracker == "wbc") {
       const std::vector<spot_wbc::StepSpec> specs = spot_wbc::stepsFromStances(gait.stances);
-      const double c0 = threadCpuSeconds();
+      const double c0 = spot_sim::ThreadCpuSeconds();
       const spot_wbc::GaitPlanResult wbc = spot_wbc::planGaitTrajectory(
           model, specs, po.wbc, [&](int k, int n, const spot_wbc::StepResult& s) {
             if (verbose || !s.is_success()) {
@@ -338,7 +249,7 @@ int main(int argc, char** argv) {
                           s.is_success() ? "success" : s.message().c_str(), s.iterations, s.total_ms);
             }
           });
-      rep.wbc_cpu = threadCpuSeconds() - c0;
+      rep.wbc_cpu = spot_sim::ThreadCpuSeconds() - c0;
       rep.wbc_steps = static_cast<int>(specs.size());
       if (!wbc.all_success()) {
         std::printf("%6llu %5zu %7zu %-8s %d of %zu WBC steps failed\n", sd, n_steps,
@@ -365,7 +276,8 @@ int main(int argc, char** argv) {
           }
         }
       }
-      traj = spot_pipeline::jointTrajectoryFromWbc(wbc, spot_wbc::resampleTrajectory(wbc, po.wbc_rate_hz));
+      traj = spot_pipeline::jointTrajectoryFromWbc(wbc, spot_wbc::resampleTrajectory(wbc, po.wbc_rate_hz),
+                                                  po.wbc_hold_last_forces);
     } else {
       traj = spot_sim::trajectoryFromGait(model, gait.stances, po.gait_trajectory);
     }
@@ -383,16 +295,16 @@ int main(int argc, char** argv) {
     spot_sim::Simulator sim(terrain.stones, so);
     spot_sim::RunOptions run = po.run;
     run.goal_polygon = terrain.goal;
-    const double c0 = threadCpuSeconds();
+    const double c0 = spot_sim::ThreadCpuSeconds();
     const spot_sim::RunResult r = spot_sim::runTrajectory(sim, traj, run);
-    rep.sim_cpu = threadCpuSeconds() - c0;
+    rep.sim_cpu = spot_sim::ThreadCpuSeconds() - c0;
     rep.sim_time = r.sim_time;
     rep.kind = 3;
     rep.arrived = r.is_success() ? 1 : 0;
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
     std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f %7.0f %6.2f  %s\n", sd, n_steps,
-                gait.stances.size(), spot_sim::toString(r.status), median(errs), r.max_landing_error,
+                gait.stances.size(), spot_sim::toString(r.status), spot_sim::Median(errs), r.max_landing_error,
                 r.sim_time / rep.sim_cpu, rep.wbc_steps > 0 ? 1e3 * rep.wbc_cpu / rep.wbc_steps : 0.0,
                 tau_ratio, r.failure_reason.c_str());
     if (trace_dt > 0) {
@@ -425,6 +337,8 @@ int main(int argc, char** argv) {
           const auto L = static_cast<std::size_t>(l);
           std::printf(" %4.0f/%4.0f", row.foot_force[L].z(), (*ref.contact_force)[L].z());
         }
+        std::printf("\n     feet  ");
+        for (int l = 0; l < 4; ++l) std::printf(" (%.3f %.3f %.3f)", row.feet[l].x(), row.feet[l].y(), row.feet[l].z());
         std::printf("\n");
       }
     }
@@ -437,7 +351,7 @@ int main(int argc, char** argv) {
     }
     finish(rep, errs);
   }
-  const double med = median(landing);
+  const double med = spot_sim::Median(landing);
   const double rtf = sim_cpu_total > 0 ? sim_total / sim_cpu_total : 0.0;
   std::printf(
       "tracker %s, fields %zu: no plan %d, no gait %d, WBC failed %d; arrived %d / %d simulated "

@@ -155,7 +155,8 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
                                       ? json(o.planner.solve.time_limit) : json(nullptr)}}},
       {"gait", {{"height", o.gait.body.height}, {"com_margin", o.gait.com_margin}}},
       {"wbc", {{"knots", o.wbc.knots}, {"duration", o.wbc.duration}, {"mu", o.wbc.mu},
-               {"rate_hz", o.wbc_rate_hz}}},
+               {"rate_hz", o.wbc_rate_hz}, {"torque_limit_ratio", o.wbc.torque_limit_ratio},
+               {"hold_last_forces", o.wbc_hold_last_forces}}},
       {"sim", {{"kp", o.sim.controller.kp}, {"kd", o.sim.controller.kd},
                {"rate", o.sim.controller.rate}, {"feedforward", o.sim.controller.feedforward}}}};
   // Files written so far (summary.json itself is added by the caller's list).
@@ -330,7 +331,7 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
                                   spot_wbc::trajectoryToJson(model, wbc, options.wbc, dense,
                                                              options.wbc_rate_hz));
     add(dir / "traj.json");
-    traj = jointTrajectoryFromWbc(wbc, dense);
+    traj = jointTrajectoryFromWbc(wbc, dense, options.wbc_hold_last_forces);
   } else {
     traj = spot_sim::trajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats);
   }

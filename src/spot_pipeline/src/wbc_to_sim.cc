@@ -17,7 +17,8 @@ std::size_t stepAt(const std::vector<double>& step_start, double t) {
 }  // namespace
 
 spot_sim::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanResult& plan,
-                                                 const std::vector<spot_wbc::DenseSample>& dense) {
+                                                 const std::vector<spot_wbc::DenseSample>& dense,
+                                                 bool hold_last_forces) {
   if (dense.empty()) throw std::invalid_argument("jointTrajectoryFromWbc: no dense samples");
   if (plan.steps.empty()) throw std::invalid_argument("jointTrajectoryFromWbc: no steps");
   if (plan.specs.size() != plan.steps.size() || plan.step_start.size() != plan.steps.size()) {
@@ -56,7 +57,11 @@ spot_sim::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanResult&
     std::size_t i = 0;
     while (i + 1 < knots.size() && knots[i + 1].t <= local) ++i;
     std::array<Eigen::Vector3d, 4> f;
-    if (i + 1 < knots.size()) {
+    if (hold_last_forces && knots.size() >= 2 && i + 2 >= knots.size()) {
+      // Knot N-2's forces act over the last interval (forward Euler) and are kept at knot N-1
+      // (the end of the trajectory, which the runner holds afterwards).
+      f = knots[knots.size() - 2].force;
+    } else if (i + 1 < knots.size()) {
       const double dt = knots[i + 1].t - knots[i].t;
       const double a = dt > 0 ? std::clamp((local - knots[i].t) / dt, 0.0, 1.0) : 0.0;
       for (std::size_t l = 0; l < 4; ++l) f[l] = (1 - a) * knots[i].force[l] + a * knots[i + 1].force[l];

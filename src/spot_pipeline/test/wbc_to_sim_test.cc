@@ -87,6 +87,29 @@ TEST(WbcToSim, PreservesSamplesExactly) {
   expectSamplesPreserved(dense, traj);
 }
 
+// hold_last_forces: over each step's last interval (and at its last knot) the forces of knot
+// N-2; elsewhere unchanged.
+TEST(WbcToSim, HoldLastForcesUsesKnotNMinus2OverTheLastInterval) {
+  const auto plan = syntheticPlan();
+  const auto dense = randomDense(21, 10.0);
+  const auto lin = spot_pipeline::jointTrajectoryFromWbc(plan, dense, false);
+  const auto hold = spot_pipeline::jointTrajectoryFromWbc(plan, dense, true);
+  ASSERT_EQ(hold.contact_force.size(), dense.size());
+  for (std::size_t l = 0; l < 4; ++l) {
+    const double fz1 = 100.0 * static_cast<double>(l + 1) + 10.0;  // knot 1 (= N-2)
+    // t = 0.2 (first interval): linear in both.
+    EXPECT_NEAR(hold.contact_force[2][l].z(), lin.contact_force[2][l].z(), 1e-12);
+    // t = 0.7 (step 0's last interval): knot 1's forces, not the interpolation (fz1 + 4).
+    EXPECT_NEAR(hold.contact_force[7][l].z(), fz1, 1e-9);
+    EXPECT_NEAR(hold.contact_force[7][l].y(), 1.0, 1e-12);
+    EXPECT_NEAR(lin.contact_force[7][l].z(), fz1 + 4.0, 1e-9);
+    // t = 1.0: step 1's knot 0, unchanged; t = 2.0: the trajectory's end keeps knot 1's forces.
+    EXPECT_NEAR(hold.contact_force[10][l].z(), lin.contact_force[10][l].z(), 1e-12);
+    EXPECT_NEAR(hold.contact_force[20][l].z(), fz1, 1e-9);
+    EXPECT_NEAR(hold.contact_force[20][l].x(), 1.0, 1e-12);
+  }
+}
+
 TEST(WbcToSim, ForcesContactsFootholds) {
   const auto plan = syntheticPlan();
   const auto dense = randomDense(21, 10.0);

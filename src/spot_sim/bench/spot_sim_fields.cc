@@ -32,6 +32,8 @@
 #include <terrain_io/terrain_file.h>
 #include <terrain_io/terrain_generator.h>
 
+#include "spot_sim/benchmark_field.h"
+#include "spot_sim/benchmark_plan.h"
 #include "spot_sim/gait_trajectory.h"
 #include "spot_sim/runner.h"
 #include "spot_sim/sim_io.h"
@@ -41,81 +43,6 @@
 namespace {
 
 using namespace spot_sim;
-
-double threadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-spot_kinematics::Terrain toKinematics(const terrain_io::Terrain& t) {
-  spot_kinematics::Terrain k;
-  for (const auto& s : t.stones) k.stones.push_back({s.name(), s.vertices(), s.z()});
-  return k;
-}
-
-/// The planner's front-foot stances as spot_kinematics' pair plan (stone names, heights).
-spot_kinematics::PairPlan toPairPlan(const footstep_planner::FootstepPlan& p,
-                                     const terrain_io::Terrain& t) {
-  spot_kinematics::PairPlan plan;
-  plan.status = p.status == gcs::SolveStatus::kOptimal ? "optimal" : "feasible";
-  plan.cost = p.cost;
-  for (const auto& s : p.steps) {
-    spot_kinematics::PlanStep st;
-    const auto& ls = t.stones[static_cast<std::size_t>(s.left_stone)];
-    const auto& rs = t.stones[static_cast<std::size_t>(s.right_stone)];
-    st.left = Eigen::Vector3d(s.left.x(), s.left.y(), ls.z());
-    st.right = Eigen::Vector3d(s.right.x(), s.right.y(), rs.z());
-    st.left_stone = ls.name();
-    st.right_stone = rs.name();
-    if (s.moved == footstep_planner::Moved::kLeft) st.moved = spot_kinematics::Side::kLeft;
-    if (s.moved == footstep_planner::Moved::kRight) st.moved = spot_kinematics::Side::kRight;
-    plan.steps.push_back(st);
-  }
-  return plan;
-}
-
-
-/// Column 0 of a grid (the stones around x = 0) replaced by one rectangle spanning its cells in y
-/// and reaching `length` further back: Spot is 1.1 m long, and a grid's first column (one
-/// 0.3 m stone per row) has room for the front feet only. The front feet start on it at
-/// (x_front, +-0.165), the nominal stance width.
-terrain_io::Terrain withStartPlatform(const terrain_io::Terrain& t, double length) {
-  double x_max = -1e9, x_min = 1e9, y_min = 1e9, y_max = -1e9;
-  std::vector<terrain_io::Stone> rest;
-  for (const auto& s : t.stones) {
-    double cx = 0.0;
-    for (const auto& v : s.vertices()) cx += v.x() / static_cast<double>(s.vertices().size());
-    if (cx > 0.05) {
-      rest.push_back(s);
-      continue;
-    }
-    for (const auto& v : s.vertices()) {
-      x_max = std::max(x_max, v.x());
-      x_min = std::min(x_min, v.x());
-      y_min = std::min(y_min, v.y());
-      y_max = std::max(y_max, v.y());
-    }
-  }
-  terrain_io::Terrain out = t;
-  out.stones.clear();
-  const double x0 = x_min - length;
-  out.stones.emplace_back("start", std::vector<Eigen::Vector2d>{{x0, y_min}, {x_max, y_min},
-                                                                {x_max, y_max}, {x0, y_max}},
-                          0.0);
-  out.stones.insert(out.stones.end(), rest.begin(), rest.end());
-  const double xf = x_max - 0.1;
-  out.start.left = Eigen::Vector2d(xf, 0.165);
-  out.start.right = Eigen::Vector2d(xf, -0.165);
-  return out;
-}
 
 struct FieldReport {
   int kind = 0;  // 0 no plan, 1 no gait, 2 simulated
@@ -145,39 +72,16 @@ void writeAll(int fd, const void* buf, std::size_t n) {
   }
 }
 
-bool parseSeeds(const std::string& text, std::vector<std::uint64_t>* seeds) {
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto dots = item.find("..");
-    try {
-      if (dots == std::string::npos) {
-        seeds->push_back(std::stoull(item));
-      } else {
-        const auto a = std::stoull(item.substr(0, dots)), b = std::stoull(item.substr(dots + 2));
-        for (auto s = a; s <= b; ++s) seeds->push_back(s);
-      }
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-  return !seeds->empty();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"spot_sim success benchmark on random stepping-stone fields"};
   std::string seeds_text = "1..30", mode = "implicit";
-  terrain_io::GridTerrainOptions grid;
-  grid.rows = 2;
-  grid.cols = 6;
-  grid.stone_size = 0.3;
-  grid.gap = 0.08;
-  grid.max_rotation_deg = 10.0;
-  grid.size_jitter = 0.1;
-  double plan_shrink = 0.05, lr_margin = 0.3;
-  double platform = 0.75;
+  BenchmarkFieldOptions field;  // the grid, plan shrink and start platform shared with spot_pipeline_fields
+  terrain_io::GridTerrainOptions& grid = field.grid;
+  double& plan_shrink = field.plan_shrink;
+  double& platform = field.start_platform;
+  double lr_margin = 0.3;
   int flat_steps = 0;
   std::string gait_file, terrain_file;
   double flat_step = 0.2;
@@ -246,7 +150,7 @@ int main(int argc, char** argv) {
   }
   if (flat_steps > 0 || !gait_file.empty()) {
     seeds = {0};
-  } else if (!parseSeeds(seeds_text, &seeds)) {
+  } else if (!ParseSeedList(seeds_text, &seeds)) {
     std::cerr << "spot_sim_fields: bad --seeds '" << seeds_text << "'\n";
     return 2;
   }
@@ -321,11 +225,10 @@ int main(int argc, char** argv) {
       plan_terrain = terrain;
       plan = test::straightPlan(flat_steps, flat_step);
     } else {
-      grid.seed = seed;
       try {
-        terrain = terrain_io::GenerateGridTerrain(grid);
-        if (platform > 0) terrain = withStartPlatform(terrain, platform);
-        plan_terrain = plan_shrink > 0 ? terrain_io::ShrinkTerrain(terrain, plan_shrink) : terrain;
+        BenchmarkField f = MakeBenchmarkField(field, seed);
+        terrain = std::move(f.terrain);
+        plan_terrain = std::move(f.plan_terrain);
       } catch (const std::exception& e) {
         std::printf("%6llu terrain: %s\n", static_cast<unsigned long long>(seed), e.what());
         finish(0, 0, 0, 0, {});
@@ -335,7 +238,7 @@ int main(int argc, char** argv) {
         std::printf("%6llu no plan: %s\n", static_cast<unsigned long long>(seed), fp.message.c_str());
         finish(0, 0, 0, 0, {});
       }
-      plan = toPairPlan(fp, plan_terrain);
+      plan = ToPairPlan(fp, plan_terrain);
     }
     spot_kinematics::GaitResult gait;
     if (!gait_file.empty()) {
@@ -347,7 +250,7 @@ int main(int argc, char** argv) {
         gait.message = e.what();
       }
     } else {
-      gait = spot_kinematics::buildGait(model, plan, toKinematics(plan_terrain), gopt);
+      gait = spot_kinematics::buildGait(model, plan, ToKinematicsTerrain(plan_terrain), gopt);
     }
     if (!gait.is_success()) {
       std::printf("%6llu %5zu no gait: %s\n", static_cast<unsigned long long>(seed),
@@ -408,14 +311,14 @@ int main(int argc, char** argv) {
     Simulator sim(terrain.stones, so);
     RunOptions run = ro;
     run.goal_polygon = flat_steps > 0 && gait_file.empty() ? std::vector<Eigen::Vector2d>{} : terrain.goal;
-    const double c0 = threadCpuSeconds();
+    const double c0 = ThreadCpuSeconds();
     const RunResult r = runTrajectory(sim, traj, run);
-    const double cpu = threadCpuSeconds() - c0;
+    const double cpu = ThreadCpuSeconds() - c0;
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
     std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f tau %.2f %s (gait margin %.3f)\n",
                 static_cast<unsigned long long>(seed), plan.steps.empty() ? 0 : plan.steps.size() - 1, gait.stances.size(),
-                toString(r.status), median(errs), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
+                toString(r.status), Median(errs), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
                 r.failure_reason.c_str(), min_margin);
     if (trace_dt > 0) {
       spot_kinematics::Data d(model);
@@ -478,7 +381,7 @@ int main(int argc, char** argv) {
   }
   const double rate = simulated > 0 ? static_cast<double>(arrived) / simulated : 0.0;
   const double fields = static_cast<double>(seeds.size());
-  const double med = median(landing);
+  const double med = Median(landing);
   const double rtf = cpu_total > 0 ? sim_total / cpu_total : 0.0;
   std::printf(
       "fields %zu: planned+gait %d (no plan %d, no gait %d); arrived %d / %d simulated (%.1f %%; "

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", o.duration, "nominal step duration T (s)")->capture_default_str();
   app.add_option("--mu", o.mu, "friction coefficient")->capture_default_str();
   app.add_option("--com-margin", o.com_margin, "CoM margin inside the support polygon (m)")->capture_default_str();
+  app.add_option("--torque-limit", o.torque_limit_ratio,
+                 "static joint torques of the stance legs within this x effort (<= 0: off)")->capture_default_str();
   app.add_option("--max-iter", o.ipopt.max_iter, "Ipopt max_iter per step")->capture_default_str();
   app.add_option("--rate", rate, "dense resampling rate (Hz)")->capture_default_str();
   app.add_option("--urdf", urdf, "robot URDF (default: spot_kinematics' spot.urdf)");

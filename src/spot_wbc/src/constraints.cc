@@ -268,6 +268,29 @@ SwingClearanceConstraint::SwingClearanceConstraint(const StepLayout& L, const Ce
 }
 SwingClearanceConstraint::~SwingClearanceConstraint() = default;
 
+JointTorqueConstraint::JointTorqueConstraint(const StepLayout& L, const CentroidalChain& chain,
+                                             const Eigen::Matrix3d& heading,
+                                             const std::vector<TorqueTarget>& targets,
+                                             const Eigen::Matrix<double, 12, 1>& effort,
+                                             double ratio, double gravity)
+    : ElementConstraintSet("joint_torque"), chain_(chain), heading_(heading), gravity_(gravity) {
+  if (!(ratio > 0.0) || !(effort.array() > 0.0).all()) {
+    throw std::invalid_argument("joint_torque: ratio and effort limits must be > 0");
+  }
+  inv_effort_ = effort.cwiseInverse();
+  for (const TorqueTarget& t : targets) {
+    nlp::Element e;
+    e.vars = range(L.phi(t.knot, 0), 3);
+    append(e.vars, range(L.joint(t.knot, 3 * t.leg), 3));
+    append(e.vars, range(L.f(t.knot, t.leg, 0), 3));
+    if (!t.q_fixed) e.nonlinear = range(0, 6);  // affine in f once (phi, q) are fixed
+    e.knot = t.knot;
+    e.leg = t.leg;
+    AddElement(e, std::vector<double>(3, -ratio), std::vector<double>(3, ratio));
+  }
+}
+JointTorqueConstraint::~JointTorqueConstraint() = default;
+
 // --- contact ------------------------------------------------------------------------------------
 
 FrictionConeConstraint::FrictionConeConstraint(const StepLayout& L, const ContactSchedule& contact,

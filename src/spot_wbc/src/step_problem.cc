@@ -40,6 +40,7 @@ void checkOptions(const WbcOptions& o) {
   if (!(o.orientation_bound > 0.0) || o.orientation_bound >= 1.0) bad("orientation_bound in (0, 1)");
   if (!(o.com_margin >= 0.0)) bad("com_margin must be >= 0");
   if (!(o.min_clearance >= 0.0) || !(o.mid_clearance >= 0.0)) bad("clearances must be >= 0");
+  if (!std::isfinite(o.torque_limit_ratio)) bad("torque_limit_ratio must be finite");
   if (o.liftoff_knot < 1 || o.liftoff_knot > o.knots / 2) {
     bad("liftoff_knot must be in [1, knots / 2], got " + std::to_string(o.liftoff_knot));
   }
@@ -315,6 +316,20 @@ void StepProblem::BuildConstraints() {
   problem_.AddConstraintSet(stance_set);
   problem_.AddConstraintSet(swing_set);
   problem_.AddConstraintSet(std::make_shared<SupportPolygonConstraint>(layout_, polygons_, options_.com_margin));
+  if (options_.torque_limit_ratio > 0.0) {
+    std::vector<TorqueTarget> torque;
+    for (int n = 0; n < N; ++n) {
+      for (int l = 0; l < kNumLegs; ++l) {
+        if (!contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(l)]) continue;
+        torque.push_back({n, l, q_fixed[static_cast<std::size_t>(n)]});
+      }
+    }
+    auto jt = std::make_shared<JointTorqueConstraint>(
+        layout_, chain_, heading_rotation_, torque, model_.effort_limit, options_.torque_limit_ratio, kGravity);
+    // Its second derivatives are those of the kinematic chain too: left out in the partial model.
+    jt->set_hessian_enabled(chain_hessian);
+    problem_.AddConstraintSet(jt);
+  }
 }
 
 void StepProblem::BuildCosts() {

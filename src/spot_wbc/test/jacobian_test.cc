@@ -16,6 +16,8 @@
 #include <cmath>
 #include <random>
 
+#include "spot_kinematics/kinematics.h"
+
 #include "spot_wbc/constraints/dynamics_constraints.h"
 #include "spot_wbc/constraints/kinematic_constraints.h"
 #include "spot_wbc/step_problem.h"
@@ -42,6 +44,7 @@ TEST_P(BlockDerivatives, JacobianAndHessianMatchFiniteDifferences) {
   const StepSpec& spec = steps[static_cast<std::size_t>(GetParam())];  // several swing legs
   WbcOptions o;
   o.hessian = HessianModel::kExact;  // every block's second derivatives
+  o.torque_limit_ratio = 0.8;        // and the optional joint_torque block
   const StepProblem sp(model, chain, spec, o);
   const Eigen::VectorXd x = testPoint(sp, 11 + static_cast<unsigned>(GetParam()));
   const int n = static_cast<int>(x.size());
@@ -109,7 +112,7 @@ TEST_P(BlockDerivatives, JacobianAndHessianMatchFiniteDifferences) {
     }
     // Blocks whose Hessian is skipped at the fixed end knots (q fixed there) differ from the
     // differences only in rows/columns of fixed variables: compare on free variables only.
-    if (c->name() == "com_kinematics" || c->name() == "centroidal_momentum") {
+    if (c->name() == "com_kinematics" || c->name() == "centroidal_momentum" || c->name() == "joint_torque") {
       hworst = 0.0;
       Eigen::VectorXd lo(n), up(n);
       sp.problem().GetVariableBounds(lo.data(), up.data());
@@ -128,7 +131,7 @@ TEST_P(BlockDerivatives, JacobianAndHessianMatchFiniteDifferences) {
     EXPECT_LT(hworst, 1e-5);
     ++checked;
   }
-  EXPECT_EQ(checked, 11);  // every block of the step NLP
+  EXPECT_EQ(checked, 12);  // every block of the step NLP (joint_torque included)
 }
 
 INSTANTIATE_TEST_SUITE_P(SwingLegs, BlockDerivatives, ::testing::Values(0, 1, 2));
@@ -172,6 +175,7 @@ TEST(BlockDerivatives, FastHessiansMatchNestedAutoDiff) {
   for (std::size_t k : {std::size_t{0}, std::size_t{1}}) {
     WbcOptions o;
     o.hessian = HessianModel::kExact;
+    o.torque_limit_ratio = 0.8;
     const StepProblem sp(model, chain, steps[k], o);
     const Eigen::VectorXd x = testPoint(sp, 21 + static_cast<unsigned>(k));
     int sets = 0;
@@ -183,10 +187,11 @@ TEST(BlockDerivatives, FastHessiansMatchNestedAutoDiff) {
                     compareWithNestedAutoDiff<VelocityConstraint>(*c, x) +
                     compareWithNestedAutoDiff<OrientationConstraint>(*c, x) +
                     compareWithNestedAutoDiff<ComDynamicsConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<AngularMomentumDynamicsConstraint>(*c, x);
+                    compareWithNestedAutoDiff<AngularMomentumDynamicsConstraint>(*c, x) +
+                    compareWithNestedAutoDiff<JointTorqueConstraint>(*c, x);
       sets += n > 0 ? 1 : 0;
     }
-    EXPECT_EQ(sets, 8);  // every block with second derivatives
+    EXPECT_EQ(sets, 9);  // every block with second derivatives
   }
 }
 
@@ -197,6 +202,7 @@ TEST(BlockDerivatives, PartialHessianLeavesOutOnlyTheKinematicChain) {
   WbcOptions exact, partial;
   exact.hessian = HessianModel::kExact;
   partial.hessian = HessianModel::kPartial;
+  exact.torque_limit_ratio = partial.torque_limit_ratio = 0.8;  // joint_torque is a chain block too
   const StepProblem a(model, chain, steps[0], exact), b(model, chain, steps[0], partial);
   const auto& ca = a.problem().constraint_sets();
   const auto& cb = b.problem().constraint_sets();
@@ -205,7 +211,8 @@ TEST(BlockDerivatives, PartialHessianLeavesOutOnlyTheKinematicChain) {
   for (std::size_t i = 0; i < ca.size(); ++i) {
     SCOPED_TRACE(ca[i]->name());
     const bool chain_block = ca[i]->name() == "com_kinematics" || ca[i]->name() == "centroidal_momentum" ||
-                             ca[i]->name() == "stance_feet" || ca[i]->name() == "swing_clearance";
+                             ca[i]->name() == "stance_feet" || ca[i]->name() == "swing_clearance" ||
+                             ca[i]->name() == "joint_torque";
     EXPECT_EQ(cb[i]->hessian_enabled(), !chain_block);
     EXPECT_EQ(cb[i]->HessianNonZeros(), chain_block ? 0 : ca[i]->HessianNonZeros());
     if (chain_block) {
@@ -221,6 +228,53 @@ TEST(BlockDerivatives, PartialHessianLeavesOutOnlyTheKinematicChain) {
     cb[i]->JacobianValues(x.data(), jb.data());
     EXPECT_EQ(ja, jb);
   }
+}
+
+// The joint_torque rows against spot_sim's feed-forward formula computed with spot_kinematics'
+// own Jacobians (M g J_com,z - J_foot^T f per leg, divided by the effort), at random
+// configurations and forces: both are exact, so 1e-9.
+TEST(BlockDerivatives, JointTorqueMatchesSpotKinematicsStaticTorque) {
+  const auto& model = test::spotModel();
+  const CentroidalChain chain(model);
+  const auto steps = test::straightSteps(2, 0.2);
+  WbcOptions o;
+  o.torque_limit_ratio = 0.8;
+  const StepProblem sp(model, chain, steps[0], o);
+  const JointTorqueConstraint* set = nullptr;
+  for (const auto& c : sp.problem().constraint_sets()) {
+    if (const auto* t = dynamic_cast<const JointTorqueConstraint*>(c.get())) set = t;
+  }
+  ASSERT_NE(set, nullptr);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  spot_kinematics::Data data(model);
+  const Eigen::Matrix3d Rh = Eigen::AngleAxisd(sp.heading(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  int compared = 0;
+  for (const nlp::Element& e : set->elements()) {
+    // [phi, leg joints, force]: random phi within 0.1 rad, joints near the reference, forces.
+    double xl[9];
+    for (int i = 0; i < 3; ++i) xl[i] = 0.08 * u(rng);
+    const Eigen::VectorXd ref = sp.reference();
+    for (int i = 3; i < 6; ++i) xl[i] = ref(e.vars[static_cast<std::size_t>(i)]) + 0.3 * u(rng);
+    for (int i = 6; i < 9; ++i) xl[i] = (i == 8 ? 0.3 : 0.1) * u(rng) + (i == 8 ? 0.3 : 0.0);
+    double g[3];
+    set->EvalElement<double>(e, xl, g);
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation() = Eigen::Vector3d(u(rng), u(rng), 0.5);
+    base.linear() = Rh * rotationExp<double>(Eigen::Vector3d(xl[0], xl[1], xl[2]));
+    spot_kinematics::Vector12d q = ref.segment<12>(sp.layout().joint(e.knot, 0));
+    q.segment<3>(3 * e.leg) = Eigen::Vector3d(xl[3], xl[4], xl[5]);
+    spot_kinematics::computeKinematics(model, data, base, q);
+    const Eigen::Vector3d f = Eigen::Vector3d(xl[6], xl[7], xl[8]) * model.total_mass * kGravity;
+    const spot_kinematics::Vector12d tau = model.total_mass * kGravity * data.com_jacobian.row(2).tail<12>().transpose() -
+                                           data.foot_jacobian[static_cast<std::size_t>(e.leg)].rightCols<12>().transpose() * f;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(g[j], tau(3 * e.leg + j) / model.effort_limit(3 * e.leg + j), 1e-9) << "knot " << e.knot << " leg " << e.leg;
+    }
+    ++compared;
+  }
+  // Every leg in contact at every knot: 4 legs at 10 knots minus the swing leg's 10 - 3 - 2 air knots.
+  EXPECT_EQ(compared, 4 * 10 - (10 - 3 - 2 - 1));
 }
 
 TEST(BlockDerivatives, CostGradientMatchesFiniteDifferences) {

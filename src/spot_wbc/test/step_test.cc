@@ -140,6 +140,21 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
       pts.push_back((n >= touchdown ? spec.end.feet : spec.start.feet)[static_cast<std::size_t>(l)].head<2>());
     }
     EXPECT_GE(polygonMargin(convexHull(pts), com.head<2>()), o.com_margin - kTol);
+    // WbcOptions::torque_limit_ratio: the static torques of the legs in contact, as spot_sim's
+    // feed-forward computes them (M g J_com,z - sum J_foot^T f, from spot_kinematics'
+    // Jacobians), within ratio x effort (rows are tau / effort, solved to 1e-6).
+    if (o.torque_limit_ratio > 0.0) {
+      spot_kinematics::computeKinematics(model, data, basePose(k), k.joints);
+      spot_kinematics::Vector12d tau = m * g * data.com_jacobian.row(2).tail<12>().transpose();
+      for (int l = 0; l < 4; ++l) tau -= data.foot_jacobian[static_cast<std::size_t>(l)].rightCols<12>().transpose() * k.force[static_cast<std::size_t>(l)];
+      for (int l = 0; l < 4; ++l) {
+        if (!k.contact[static_cast<std::size_t>(l)]) continue;
+        for (int j = 3 * l; j < 3 * l + 3; ++j) {
+          EXPECT_LE(std::abs(tau(j)), o.torque_limit_ratio * model.effort_limit(j) + 1e-5 * model.effort_limit(j))
+              << "joint " << model.joint_names[static_cast<std::size_t>(j)];
+        }
+      }
+    }
   }
 }
 
@@ -164,6 +179,37 @@ TEST(Step, SingleStepSolvesAndSatisfiesEveryConstraint) {
       verifyStep(model, steps[k], o, r.solution);
     }
   }
+}
+
+TEST(Step, JointTorqueLimitsAreHonoured) {
+  const auto& model = test::spotModel();
+  const CentroidalChain chain(model);
+  const auto steps = test::straightSteps(2, 0.2);
+  WbcOptions o;
+  o.torque_limit_ratio = 0.5;  // binding on this walk: without it the hind legs' hip_y and knees reach more
+  double worst_off = 0.0;
+  for (std::size_t k : {std::size_t{0}, std::size_t{2}}) {
+    SCOPED_TRACE("step " + std::to_string(k));
+    const StepResult r = solveStep(model, chain, steps[k], o);
+    ASSERT_TRUE(r.is_success()) << r.message();
+    verifyStep(model, steps[k], o, r.solution);
+    WbcOptions no_limit;
+    no_limit.torque_limit_ratio = 0.0;
+    const StepResult off = solveStep(model, chain, steps[k], no_limit);
+    ASSERT_TRUE(off.is_success()) << off.message();
+    spot_kinematics::Data data(model);
+    for (const KnotState& kn : off.solution.knots) {
+      spot_kinematics::computeKinematics(model, data, basePose(kn), kn.joints);
+      spot_kinematics::Vector12d tau = model.total_mass * kGravity * data.com_jacobian.row(2).tail<12>().transpose();
+      for (int l = 0; l < 4; ++l) tau -= data.foot_jacobian[static_cast<std::size_t>(l)].rightCols<12>().transpose() * kn.force[static_cast<std::size_t>(l)];
+      for (int l = 0; l < 4; ++l) {
+        if (!kn.contact[static_cast<std::size_t>(l)]) continue;
+        for (int j = 3 * l; j < 3 * l + 3; ++j) worst_off = std::max(worst_off, std::abs(tau(j)) / model.effort_limit(j));
+      }
+    }
+  }
+  // The limit was active: without it the same steps exceed the ratio.
+  EXPECT_GT(worst_off, o.torque_limit_ratio + 0.01);
 }
 
 TEST(Step, FrictionCoefficientIsHonoured) {

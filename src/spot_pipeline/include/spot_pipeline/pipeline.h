@@ -47,6 +47,9 @@ struct PipelineOptions {
   std::string tracker = "wbc";
   /// spot_wbc's defaults (10 knots, 1.5 s per step, mu 1, partial Hessian, warm start).
   spot_wbc::WbcOptions wbc;
+  /// jointTrajectoryFromWbc's hold_last_forces (see there; measured with the WBC torque limits:
+  /// docs/benchmarks_spot_wbc.md).
+  bool wbc_hold_last_forces = true;
   double wbc_rate_hz = 1000.0;  ///< dense resampling of the WBC trajectory (spot_wbc CLI default)
   /// Reference from the gait (tracker "gait"): spot_sim's defaults.
   spot_sim::GaitTrajectoryOptions gait_trajectory;

@@ -25,7 +25,15 @@ namespace spot_pipeline {
 /// step that starts there).
 /// @throws std::invalid_argument if dense is empty, plan has no steps, or specs, steps and
 ///   step_start differ in size.
+/// @param hold_last_forces over each step's last knot interval [t_{N-2}, t_{N-1}] use the forces
+///   of knot N-2 instead of interpolating toward knot N-1's (also at knot N-1 itself, i.e. at
+///   the trajectory's last sample, which the runner holds after the end). Why: in spot_wbc's forward-Euler
+///   model the forces of knot n act over interval n, so knot N-1's forces enter no dynamics
+///   constraint and the force cost drives them to ~0; the linear interpolation then ramped the
+///   feed-forward from m g to ~0 over the last 0.15 s of every step (measured on the default
+///   terrain: 170 N instead of 494 N at t = 21.40 s), which the PD had to make up.
 [[nodiscard]] spot_sim::JointTrajectory jointTrajectoryFromWbc(
-    const spot_wbc::GaitPlanResult& plan, const std::vector<spot_wbc::DenseSample>& dense);
+    const spot_wbc::GaitPlanResult& plan, const std::vector<spot_wbc::DenseSample>& dense,
+    bool hold_last_forces = false);
 
 }  // namespace spot_pipeline

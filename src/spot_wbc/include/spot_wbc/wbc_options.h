@@ -68,6 +68,16 @@ struct WbcOptions {
   /// instead of m g = 494 N, measured on the default terrain), which the feed-forward then
   /// applied; and consecutive steps joined with a jump of the CoM velocity.
   bool rest_at_ends = true;
+  /// Beyond the paper: joint-torque limits (group "joint_torque"). > 0: at every knot, for
+  /// every leg in contact, the static torques of its joints (gravity compensation of the leg's
+  /// bodies minus J_foot^T f: the joint rows of spot_sim's feed-forward) within
+  /// ratio x the URDF effort (45 / 45 / 115 N m); <= 0: off. The dynamic terms (M qdd + C)
+  /// are left out, as in the feed-forward the simulator applies; ratio < 1 leaves them and the
+  /// PD feedback headroom. Why 0.8 (was off): planned static torques 1.3x -> 0.85-0.89x the
+  /// effort on the dense reference (the limit holds at the knots), field benchmark 28 -> 30 / 30
+  /// (with the pipeline's hold_last_forces), at ~1.3x the CPU per step (spot_wbc_bench median
+  /// 74 -> 96 ms; docs/benchmarks_spot_wbc.md).
+  double torque_limit_ratio = 0.8;
   double mid_clearance = 0.1;   ///< m, swing foot sole above its stones at knot N/2 (paper: 0.1)
   double min_clearance = 0.02;  ///< m, swing foot sole above its stones at the other interior knots
   /// CoM height above the mean stance foothold >= this factor x its height at q_0 (the paper's

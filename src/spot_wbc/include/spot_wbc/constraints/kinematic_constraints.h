@@ -133,6 +133,43 @@ class SwingClearanceConstraint final : public nlp::ElementConstraintSet<SwingCle
   Eigen::Matrix3d heading_;
 };
 
+
+/// One stance leg at one knot whose static joint torques are bounded (JointTorqueConstraint).
+struct TorqueTarget {
+  int knot = 0;
+  int leg = 0;
+  bool q_fixed = false;  ///< the knot's configuration is fixed (the element is then linear in f)
+};
+
+/// Group "joint_torque" (beyond the paper; WbcOptions::torque_limit_ratio): the static joint
+/// torques of a stance leg, the joint rows of spot_sim's feed-forward
+///   S tau = -J_com^T (m g_vec) - sum_i J_i^T f_i   (g_vec = -g e_z),
+/// restricted to that leg: for its joint j (axis a_j and origin o_j in world),
+///   tau_j = a_j . ( sum_{bodies i below j} (c_i - o_j) x (m_i g e_z) - (p_foot - o_j) x F ),
+/// F = m g f the force on the foot (sphere centre, as spot_kinematics' foot Jacobian).
+/// Rows: tau_j / effort_j in [-ratio, ratio], j = hip_x, hip_y, knee. Element variables
+/// [phi (3), the leg's joints (3), its force (3)]: independent of the base position; affine in f
+/// once (phi, q) are fixed.
+class JointTorqueConstraint final : public nlp::ElementConstraintSet<JointTorqueConstraint> {
+ public:
+  static constexpr int kJacobianVars = 9;
+  static constexpr int kHessianVars = 9;
+  static constexpr int kHessianNonlinear = 6;
+  /// @param effort the 12 joint effort limits (N m, spot_kinematics order); @param ratio > 0.
+  JointTorqueConstraint(const StepLayout& layout, const CentroidalChain& chain,
+                        const Eigen::Matrix3d& heading, const std::vector<TorqueTarget>& targets,
+                        const Eigen::Matrix<double, 12, 1>& effort, double ratio, double gravity);
+  ~JointTorqueConstraint() override;
+  template <class T>
+  void EvalElement(const nlp::Element& e, const T* x, T* g) const;
+
+ private:
+  const CentroidalChain& chain_;
+  Eigen::Matrix3d heading_;
+  Eigen::Matrix<double, 12, 1> inv_effort_;
+  double gravity_;
+};
+
 // ---------------------------------------------------------------------------------------------
 
 template <class T>
@@ -183,6 +220,40 @@ template <class T>
 void SwingClearanceConstraint::EvalElement(const nlp::Element& e, const T* x, T* g) const {
   const Vec3<T> pf = chain_.footPosition<T>(e.leg, heading_, x, x + 3, x + 6);
   g[0] = pf(2) - chain_.foot_radius;
+}
+
+
+template <class T>
+void JointTorqueConstraint::EvalElement(const nlp::Element& e, const T* x, T* g) const {
+  // [phi (3), leg joints (3), f (3, scaled by 1 / (m g))]; the base position cancels.
+  const auto leg = static_cast<std::size_t>(e.leg);
+  Mat3<T> r = heading_.template cast<T>() * rotationExp(Vec3<T>(x[0], x[1], x[2]));
+  Vec3<T> pos = Vec3<T>::Constant(constant<T>(0.0));
+  std::array<Vec3<T>, 3> o, a, c;
+  for (int k = 0; k < 3; ++k) {
+    const ChainBody& b = chain_.bodies[static_cast<std::size_t>(chain_.leg_bodies[leg][static_cast<std::size_t>(k)])];
+    pos += mulConst<T>(r, b.placement_translation);
+    r = childRotation(r, b, x[3 + k]);
+    o[static_cast<std::size_t>(k)] = pos;
+    a[static_cast<std::size_t>(k)] = mulConst<T>(r, b.axis);
+    c[static_cast<std::size_t>(k)] = pos + mulConst<T>(r, b.com);
+  }
+  const Vec3<T> foot = pos + mulConst<T>(r, chain_.foot_offset[leg]);
+  const double mg = chain_.total_mass * gravity_;
+  const Vec3<T> force(x[6] * mg, x[7] * mg, x[8] * mg);
+  for (int j = 0; j < 3; ++j) {
+    const auto J = static_cast<std::size_t>(j);
+    Vec3<T> moment = -(foot - o[J]).cross(force);
+    for (int i = j; i < 3; ++i) {
+      const ChainBody& b = chain_.bodies[static_cast<std::size_t>(chain_.leg_bodies[leg][static_cast<std::size_t>(i)])];
+      const Vec3<T> d = c[static_cast<std::size_t>(i)] - o[J];
+      const double w = b.mass * gravity_;
+      // d x (w e_z) = w (d_y, -d_x, 0)
+      moment(0) += d(1) * w;
+      moment(1) -= d(0) * w;
+    }
+    g[j] = (a[J](0) * moment(0) + a[J](1) * moment(1) + a[J](2) * moment(2)) * inv_effort_(3 * e.leg + j);
+  }
 }
 
 }  // namespace spot_wbc

@@ -1,0 +1,101 @@
+#include "spot_sim/benchmark_field.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <exception>
+#include <sstream>
+
+namespace spot_sim {
+
+terrain_io::GridTerrainOptions DefaultBenchmarkGrid() {
+  terrain_io::GridTerrainOptions grid;
+  grid.rows = 2;
+  grid.cols = 6;
+  grid.stone_size = 0.3;
+  grid.gap = 0.08;
+  grid.max_rotation_deg = 10.0;
+  grid.size_jitter = 0.1;
+  return grid;
+}
+
+BenchmarkField MakeBenchmarkField(const BenchmarkFieldOptions& options, std::uint64_t seed) {
+  terrain_io::GridTerrainOptions grid = options.grid;
+  grid.seed = seed;
+  BenchmarkField f;
+  f.terrain = terrain_io::GenerateGridTerrain(grid);
+  if (options.start_platform > 0) f.terrain = WithStartPlatform(f.terrain, options.start_platform);
+  f.plan_terrain = options.plan_shrink > 0 ? terrain_io::ShrinkTerrain(f.terrain, options.plan_shrink)
+                                           : f.terrain;
+  return f;
+}
+
+terrain_io::Terrain WithStartPlatform(const terrain_io::Terrain& t, double length) {
+  double x_max = -1e9, x_min = 1e9, y_min = 1e9, y_max = -1e9;
+  std::vector<terrain_io::Stone> rest;
+  for (const auto& s : t.stones) {
+    double cx = 0.0;
+    for (const auto& v : s.vertices()) cx += v.x() / static_cast<double>(s.vertices().size());
+    if (cx > 0.05) {
+      rest.push_back(s);
+      continue;
+    }
+    for (const auto& v : s.vertices()) {
+      x_max = std::max(x_max, v.x());
+      x_min = std::min(x_min, v.x());
+      y_min = std::min(y_min, v.y());
+      y_max = std::max(y_max, v.y());
+    }
+  }
+  terrain_io::Terrain out = t;
+  out.stones.clear();
+  const double x0 = x_min - length;
+  out.stones.emplace_back("start", std::vector<Eigen::Vector2d>{{x0, y_min}, {x_max, y_min},
+                                                                {x_max, y_max}, {x0, y_max}},
+                          0.0);
+  out.stones.insert(out.stones.end(), rest.begin(), rest.end());
+  const double xf = x_max - 0.1;
+  out.start.left = Eigen::Vector2d(xf, 0.165);
+  out.start.right = Eigen::Vector2d(xf, -0.165);
+  return out;
+}
+
+spot_kinematics::Terrain ToKinematicsTerrain(const terrain_io::Terrain& t) {
+  spot_kinematics::Terrain k;
+  for (const auto& s : t.stones) k.stones.push_back({s.name(), s.vertices(), s.z()});
+  return k;
+}
+
+bool ParseSeedList(const std::string& text, std::vector<std::uint64_t>* seeds) {
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto dots = item.find("..");
+    try {
+      if (dots == std::string::npos) {
+        seeds->push_back(std::stoull(item));
+      } else {
+        const auto a = std::stoull(item.substr(0, dots)), b = std::stoull(item.substr(dots + 2));
+        for (auto s = a; s <= b; ++s) seeds->push_back(s);
+      }
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return !seeds->empty();
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace spot_sim
