@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   app.add_option("--knots", o.wbc.knots, "wbc: knots per step (>= 4)")->capture_default_str();
   app.add_option("--duration", o.wbc.duration, "wbc: nominal step duration [s]")->capture_default_str();
   app.add_option("--mu", o.wbc.mu, "wbc: friction pyramid coefficient")->capture_default_str();
+  app.add_option("--plan-shrink", o.plan_shrink,
+                 "m: plan and gait on the stones shrunk by this, simulate on the stones themselves")
+      ->capture_default_str();
   app.add_option("--torque-limit", o.wbc.torque_limit_ratio,
                  "wbc: stance legs' static joint torques within this x effort (<= 0: off)")->capture_default_str();
   app.add_flag("--hold-last-forces,!--no-hold-last-forces", o.wbc_hold_last_forces,

@@ -17,6 +17,8 @@
 #include <spot_sim/simulator.h>
 #include <spot_wbc/gait_input.h>
 #include <spot_wbc/trajectory.h>
+#include <terrain_io/terrain.h>
+#include <terrain_io/terrain_error.h>
 
 #include "spot_pipeline/wbc_to_sim.h"
 
@@ -62,6 +64,9 @@ void CheckPipelineOptions(const PipelineOptions& o) {
   auto bad = [](const std::string& what) { throw PipelineInputError(what); };
   if (o.tracker != "wbc" && o.tracker != "gait") {
     bad("tracker must be \"wbc\" or \"gait\", got \"" + o.tracker + "\"");
+  }
+  if (!(o.plan_shrink >= 0) || !std::isfinite(o.plan_shrink)) {
+    bad("plan_shrink must be finite and >= 0, got " + std::to_string(o.plan_shrink));
   }
   try {
     footstep_planner::CheckPlannerOptions(o.planner);
@@ -147,6 +152,7 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
               {"max_landing_error", r.max_landing_error}};
   j["options"] = {
       {"terrain", o.terrain_source},
+      {"plan_shrink", o.plan_shrink},
       {"planner", {{"step", o.planner.step}, {"sprawl_x", o.planner.sprawl_x},
                    {"sprawl_y", o.planner.sprawl_y},
                    {"lr_margin", o.planner.lr_margin ? json(*o.planner.lr_margin) : json(nullptr)},
@@ -236,9 +242,17 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
     add(p);
   };
 
-  // ---- plan
+  // ---- plan (and gait) on the shrunk stones; the simulation below uses `terrain` itself
   begin(0);
-  const footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(terrain, options.planner);
+  terrain_io::Terrain plan_terrain;
+  try {
+    plan_terrain = options.plan_shrink > 0 ? terrain_io::ShrinkTerrain(terrain, options.plan_shrink) : terrain;
+  } catch (const terrain_io::TerrainError& e) {
+    finish(false, "the stones shrunk by plan_shrink " + fmt("%g", options.plan_shrink) + " m: " + e.what());
+    write_summary();
+    return r;
+  }
+  const footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(plan_terrain, options.planner);
   r.plan_status = gcs::ToString(plan.status);
   if (!plan.is_success()) {
     finish(false, "no plan: " + r.plan_status + (plan.message.empty() ? "" : " (" + plan.message + ")"));
@@ -249,12 +263,12 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   r.plan_cost = plan.cost;
   r.plan_lower_bound = plan.lower_bound;
   r.plan_gap = plan.gap;
-  r.plan_violations = footstep_planner::ValidatePlan(terrain, plan, options.planner);
-  const std::string plan_json = footstep_planner::PlanToJson(plan, terrain, options.planner);
+  r.plan_violations = footstep_planner::ValidatePlan(plan_terrain, plan, options.planner);
+  const std::string plan_json = footstep_planner::PlanToJson(plan, plan_terrain, options.planner);
   footstep_planner::WriteFileAtomically((dir / "plan.json").string(), plan_json);
   add(dir / "plan.json");
   footstep_planner::WriteFileAtomically((dir / "plan.svg").string(),
-                                        footstep_planner::PlanToSvg(plan, terrain));
+                                        footstep_planner::PlanToSvg(plan, plan_terrain));
   add(dir / "plan.svg");
   if (!r.plan_violations.empty()) {
     finish(false, "the plan fails validation: " + r.plan_violations.front());
@@ -271,7 +285,7 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   const spot_kinematics::Model model = options.urdf_path.empty()
                                            ? spot_kinematics::loadDefaultModel()
                                            : spot_kinematics::loadModel(options.urdf_path);
-  const spot_kinematics::Terrain kterrain = toKinematicsTerrain(terrain);
+  const spot_kinematics::Terrain kterrain = toKinematicsTerrain(plan_terrain);
   const spot_kinematics::PairPlan pair = spot_kinematics::parsePlan(plan_json, &kterrain);
   const spot_kinematics::GaitResult gait =
       spot_kinematics::buildGait(model, pair, kterrain, options.gait);

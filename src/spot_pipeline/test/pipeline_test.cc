@@ -142,6 +142,38 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
   EXPECT_EQ(p["options"]["planner"]["lr_margin"], 0.3);
 }
 
+// The plan is made on the stones shrunk by plan_shrink (the simulation on the stones
+// themselves): every foothold of plan.json keeps that margin to its stone's edges, which the
+// unshrunk optimum does not (GCS optima lie on edges). Too large a margin fails the plan stage
+// and names the option.
+TEST(Pipeline, PlanShrinkKeepsFootholdsOffTheStoneEdges) {
+  const terrain_io::Terrain grid = spot_pipeline_test::SmallGrid();
+  const terrain_io::Terrain inner = terrain_io::ShrinkTerrain(grid, 0.05 - 1e-6);
+  const std::string dir = outDir("plan_shrink");
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "gait";
+  o.plan_shrink = 0.05;
+  const auto r = spot_pipeline::RunPipeline(grid, o, dir);
+  ASSERT_EQ(r.stage("plan")->status, StageStatus::kOk) << r.failure;
+  const json plan = readJson(fs::path(dir) / "plan.json");
+  ASSERT_GE(plan["steps"].size(), 2u);
+  for (const auto& st : plan["steps"]) {
+    for (const char* side : {"left", "right"}) {
+      const Eigen::Vector2d p(st[side][0].get<double>(), st[side][1].get<double>());
+      EXPECT_GE(inner.FindStone(p), 0) << side << " foot at " << p.transpose() << " is within 5 cm of an edge";
+    }
+  }
+  const json s = readJson(fs::path(dir) / "summary.json");
+  EXPECT_DOUBLE_EQ(s["pipeline"]["options"]["plan_shrink"].get<double>(), 0.05);
+
+  o.plan_shrink = 1.0;  // nothing left of 0.3 m stones
+  const auto big = spot_pipeline::RunPipeline(grid, o, outDir("plan_shrink_big"));
+  EXPECT_EQ(big.failed_stage, "plan");
+  EXPECT_NE(big.failure.find("plan_shrink"), std::string::npos) << big.failure;
+  o.plan_shrink = -0.1;
+  EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
+}
+
 TEST(Pipeline, NoPlanStopsAtThePlanStage) {
   const std::string dir = outDir("no_plan");
   terrain_io::GridTerrainOptions g;

@@ -40,6 +40,12 @@ struct PipelineOptions {
   /// Footstep planner: RecommendedPlannerOptions() (step 0.4, sprawl 0.3 x 0.4, lr_margin 0.3,
   /// heading +x), as spot_kinematics recommends for gaits.
   footstep_planner::PlannerOptions planner = RecommendedPlannerOptions();
+  /// m: the plan and the gait are made on the stones shrunk by this (terrain_io::ShrinkTerrain,
+  /// the paper's conservative terrain, Fig. 3b); the simulation runs on the stones themselves.
+  /// The planner's footholds may lie near stone edges, where a WBC-tracked stance foot slid off
+  /// (default terrain: front-left 6 mm inside an edge, Spot fell at 22 s; with 0.03 it arrives,
+  /// measured). The success benchmarks use 0.05. 0: plan on the stones as they are.
+  double plan_shrink = 0.03;
   /// Crawl gait: spot_kinematics' defaults (body height 0.45 m, CoM margin 0.02 m, ...).
   spot_kinematics::GaitOptions gait;
   /// "wbc" (default): spot_wbc's per-step whole-body trajectory, resampled at `wbc_rate_hz`, is
