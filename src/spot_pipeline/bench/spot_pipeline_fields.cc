@@ -159,8 +159,10 @@ int main(int argc, char** argv) {
   std::printf("%6s %5s %7s %-8s %8s %8s %6s %7s %6s  %s\n", "seed", "steps", "stances", "status",
               "med_err", "max_err", "rtf", "wbc_ms", "tauff", "reason");
   for (const std::uint64_t seed : seeds) {
-    // One child process per field: PlanFootsteps is not reproducible within one process
-    // (spot_sim_fields, measured), so each line is reproducible on its own.
+    // One child process per field: a crash or a leak in one field (Bullet, Ipopt) cannot take
+    // the others with it, and each line is reproducible on its own (--seeds N). (It was added
+    // when PlanFootsteps depended on the plans made before it in the process; fixed since, see
+    // footstep_planner's PlansDoNotDependOnEarlierPlans test.)
     std::fflush(stdout);
     int fds[2];
     if (pipe(fds) != 0) return 1;

@@ -169,9 +169,10 @@ int main(int argc, char** argv) {
   std::printf("%6s %5s %7s %-8s %8s %8s %6s  %s\n", "seed", "steps", "stances", "status",
               "med_err", "max_err", "rtf", "reason");
   for (const std::uint64_t seed : seeds) {
-    // Each field runs in a child process: footstep_planner::PlanFootsteps is not reproducible
-    // within one process (the plan of a seed depends on the fields planned before it, measured),
-    // so a fresh process per field makes every line reproducible by itself (--seeds N).
+    // Each field runs in a child process: a crash or a leak in one field cannot take the others
+    // with it, and every line is reproducible by itself (--seeds N). (It was added when
+    // PlanFootsteps depended on the plans made before it in the process; fixed since, see
+    // footstep_planner's PlansDoNotDependOnEarlierPlans test.)
     std::fflush(stdout);
     int fds[2];
     if (pipe(fds) != 0) return 1;
