@@ -51,6 +51,27 @@ CoinPackedMatrix Matrix(const LinearProgram& lp) {
   return m;
 }
 
+// Loads lp into a Clp model (objective: lp.obj, or `obj` if given), to be minimized.
+void LoadInto(const LinearProgram& lp, ClpSimplex* model, const double* obj = nullptr) {
+  const CoinPackedMatrix m = Matrix(lp);
+  const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
+  const auto rl = Bounds(lp.row_lo), ru = Bounds(lp.row_hi);
+  model->loadProblem(m, cl.data(), cu.data(), obj != nullptr ? obj : lp.obj.data(), rl.data(), ru.data());
+  model->setOptimizationDirection(1.0);
+}
+
+// The model the small LPs are solved on: one per thread (constructing a ClpSimplex builds its
+// message tables: a fifth of the footstep graph's build time). Its random generator
+// (perturbations) is reseeded for every problem: otherwise it runs on from the last solve and
+// the same LP can end at another of its optimal vertices, so a plan depended on the plans made
+// before it in the process.
+ClpSimplex& SmallModel(bool verbose) {
+  thread_local ClpSimplex model;
+  model.setRandomSeed(1234567);
+  model.setLogLevel(verbose ? 1 : 0);  // logs only: verbose solves the same way
+  return model;
+}
+
 // Appends sparse rows to a Clp model.
 void AppendRows(const std::vector<SparseRow>& rows, ClpSimplex* model) {
   if (rows.empty()) return;
@@ -118,11 +139,11 @@ double LagrangianBound(const ClpSimplex& m, const std::vector<double>& implied_l
     if (coef < 0) return hi < 1e30 ? coef * hi : (coef > -kZero ? 0.0 : -kInf);
     return 0.0;
   };
+  const bool implied = static_cast<int>(implied_lo.size()) == nc && static_cast<int>(implied_hi.size()) == nc;
   double bound = 0.0;
   for (int j = 0; j < nc; ++j) {
     double rc = c[j];
     for (CoinBigIndex k = start[j]; k < start[j] + len[j]; ++k) rc -= el[k] * y[row[k]];
-    const bool implied = static_cast<int>(implied_lo.size()) == nc && static_cast<int>(implied_hi.size()) == nc;
     const double lo = implied ? std::max(cl[j], implied_lo[j]) : cl[j];
     const double hi = implied ? std::min(cu[j], implied_hi[j]) : cu[j];
     bound += term(rc, lo, hi);
@@ -149,11 +170,7 @@ void LpSolver::SetVerbose(bool verbose) {
 }
 
 void LpSolver::Load(const LinearProgram& lp) {
-  const CoinPackedMatrix m = Matrix(lp);
-  const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
-  const auto rl = Bounds(lp.row_lo), ru = Bounds(lp.row_hi);
-  impl_->model.loadProblem(m, cl.data(), cu.data(), lp.obj.data(), rl.data(), ru.data());
-  impl_->model.setOptimizationDirection(1.0);
+  LoadInto(lp, &impl_->model);
   impl_->solved_once = false;
   impl_->implied_lo = lp.implied_lo;
   impl_->implied_hi = lp.implied_hi;
@@ -246,11 +263,9 @@ LpSolution LpSolver::Solve(double time_limit_s) {
     how.setPresolveType(ClpSolve::presolveOn);
     model.initialSolve(how);
     impl_->solved_once = true;
-    LpSolution sol = SolutionOf(model, /*with_duals=*/true);
-    if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model, impl_->implied_lo, impl_->implied_hi);
-    return sol;
+  } else {
+    model.dual(0);  // warm start: rows were added, the basis stays dual feasible
   }
-  model.dual(0);  // warm start: rows were added, the basis stays dual feasible
   LpSolution sol = SolutionOf(model, /*with_duals=*/true);
   if (sol.status == LpStatus::kOptimal) sol.dual_bound = LagrangianBound(model, impl_->implied_lo, impl_->implied_hi);
   return sol;
@@ -318,19 +333,9 @@ LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
   if (lp.num_rows() <= kSmallRows) {
     // Small LPs come by the thousand (emptiness tests, restrictions, path checks): no presolve
     // (it costs ~8x the solve: 165 vs 20 us on a 40 x 8 LP), the primal simplex from the slack
-    // basis, on one model per thread (constructing a
-    // ClpSimplex builds its message tables: a fifth of the footstep graph's build time). Its
-    // random generator (perturbations) is reseeded for every problem: otherwise it runs on from
-    // the last solve and the same LP can end at another of its optimal vertices, so a plan
-    // depended on the plans made before it in the process.
-    thread_local ClpSimplex model;
-    model.setRandomSeed(1234567);
-    model.setLogLevel(verbose ? 1 : 0);  // logs only: verbose solves the same way
-    const CoinPackedMatrix m = Matrix(lp);
-    const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
-    const auto rl = Bounds(lp.row_lo), ru = Bounds(lp.row_hi);
-    model.loadProblem(m, cl.data(), cu.data(), lp.obj.data(), rl.data(), ru.data());
-    model.setOptimizationDirection(1.0);
+    // basis, on the thread's SmallModel.
+    ClpSimplex& model = SmallModel(verbose);
+    LoadInto(lp, &model);
     model.setMaximumSeconds(std::isfinite(time_limit_s) ? std::max(time_limit_s, 1e-3) : -1.0);
     model.allSlackBasis(true);
     model.primal(0);
@@ -344,14 +349,9 @@ LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
 
 std::optional<std::vector<double>> MaximizeDirections(const LinearProgram& lp,
                                                       const std::vector<std::vector<double>>& directions) {
-  thread_local ClpSimplex model;  // as in SolveLp: one model per thread, reseeded per problem
-  model.setRandomSeed(1234567);
-  model.setLogLevel(0);
-  const CoinPackedMatrix m = Matrix(lp);
-  const auto cl = Bounds(lp.col_lo), cu = Bounds(lp.col_hi);
-  const auto rl = Bounds(lp.row_lo), ru = Bounds(lp.row_hi);
-  std::vector<double> zero(lp.num_cols(), 0.0);
-  model.loadProblem(m, cl.data(), cu.data(), zero.data(), rl.data(), ru.data());
+  ClpSimplex& model = SmallModel(false);
+  const std::vector<double> zero(lp.num_cols(), 0.0);
+  LoadInto(lp, &model, zero.data());
   model.setOptimizationDirection(-1.0);  // maximize
   model.setMaximumSeconds(-1.0);
   model.allSlackBasis(true);

@@ -120,9 +120,14 @@ void FillPath(const GraphOfConvexSets& g, const std::vector<EdgeId>& edges,
   out->cost = r.cost;
 }
 
+// With integral path costs (SolveOptions::integral_cost_bound) a bound rounds up to the next
+// integer.
+double IntegralBound(double lower_bound, bool integral) {
+  return integral && std::isfinite(lower_bound) ? std::ceil(lower_bound - 1e-6) : lower_bound;
+}
+
 void Finish(const SolveOptions& o, bool integral, SolveResult* r) {
-  if (integral && std::isfinite(r->lower_bound))
-    r->lower_bound = std::ceil(r->lower_bound - 1e-6);
+  r->lower_bound = IntegralBound(r->lower_bound, integral);
   if (r->is_success()) {
     r->lower_bound = std::min(r->lower_bound, r->cost);
     r->gap = (r->cost - r->lower_bound) / std::max(std::abs(r->cost), 1e-9);
@@ -350,8 +355,7 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
   r.stats.paths_distinct = static_cast<int>(rounding.paths.size());
   Log(o, "rounding: " + std::to_string(rounding.paths.size()) + " distinct paths, " +
              std::to_string(rounding.duplicates) + " duplicates in " + std::to_string(rounding.trials) + " trials");
-  const double bound = integral ? std::ceil(r.lower_bound - 1e-6) : r.lower_bound;
-  const bool ok = BestRestriction(g, rounding.paths, o, dl, &r, bound);
+  const bool ok = BestRestriction(g, rounding.paths, o, dl, &r, IntegralBound(r.lower_bound, integral));
   r.stats.restriction_ms = Ms(t3, Clock::now());
   if (ok) {
     r.status = SolveStatus::kFeasible;
