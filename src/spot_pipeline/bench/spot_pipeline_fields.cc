@@ -52,27 +52,6 @@ struct FieldReport {
   int n_errors = 0;
 };
 
-bool readAll(int fd, void* buf, std::size_t n) {
-  auto* p = static_cast<char*>(buf);
-  while (n > 0) {
-    const ssize_t k = read(fd, p, n);
-    if (k <= 0) return false;
-    p += k;
-    n -= static_cast<std::size_t>(k);
-  }
-  return true;
-}
-
-void writeAll(int fd, const void* buf, std::size_t n) {
-  const auto* p = static_cast<const char*>(buf);
-  while (n > 0) {
-    const ssize_t k = write(fd, p, n);
-    if (k <= 0) return;
-    p += k;
-    n -= static_cast<std::size_t>(k);
-  }
-}
-
 /// Max |tau_ff| / effort of the reference's static torques (gravity - J^T f at the planned pose).
 double plannedTorqueRatio(const spot_kinematics::Model& model, const spot_sim::JointTrajectory& traj,
                           double* t_worst, int* joint_worst) {
@@ -172,15 +151,8 @@ int main(int argc, char** argv) {
       close(fds[1]);
       FieldReport rep;
       std::vector<double> errs;
-      const bool ok = readAll(fds[0], &rep, sizeof rep);
-      if (ok && rep.n_errors > 0) {
-        errs.resize(static_cast<std::size_t>(rep.n_errors));
-        (void)readAll(fds[0], errs.data(), errs.size() * sizeof(double));
-      }
-      close(fds[0]);
       int wstatus = 0;
-      waitpid(pid, &wstatus, 0);
-      if (!ok) {
+      if (!spot_sim::ReceiveFieldReport(fds[0], pid, &rep, &errs, &wstatus)) {
         std::printf("%6llu crashed (status %d)\n", static_cast<unsigned long long>(seed), wstatus);
         ++no_gait;
         continue;
@@ -200,13 +172,8 @@ int main(int argc, char** argv) {
       continue;
     }
     close(fds[0]);
-    auto finish = [&](FieldReport rep, const std::vector<double>& errs) {
-      std::fflush(stdout);
-      rep.n_errors = static_cast<int>(errs.size());
-      writeAll(fds[1], &rep, sizeof rep);
-      if (!errs.empty()) writeAll(fds[1], errs.data(), errs.size() * sizeof(double));
-      close(fds[1]);
-      _exit(0);
+    auto finish = [&](const FieldReport& rep, const std::vector<double>& errs) {
+      spot_sim::SendFieldReportAndExit(fds[1], rep, errs);
     };
     const auto sd = static_cast<unsigned long long>(seed);
     terrain_io::Terrain terrain, plan_terrain;

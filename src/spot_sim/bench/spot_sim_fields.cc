@@ -51,27 +51,6 @@ struct FieldReport {
   int n_errors = 0;
 };
 
-bool readAll(int fd, void* buf, std::size_t n) {
-  auto* p = static_cast<char*>(buf);
-  while (n > 0) {
-    const ssize_t k = read(fd, p, n);
-    if (k <= 0) return false;
-    p += k;
-    n -= static_cast<std::size_t>(k);
-  }
-  return true;
-}
-
-void writeAll(int fd, const void* buf, std::size_t n) {
-  const auto* p = static_cast<const char*>(buf);
-  while (n > 0) {
-    const ssize_t k = write(fd, p, n);
-    if (k <= 0) return;
-    p += k;
-    n -= static_cast<std::size_t>(k);
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,15 +161,8 @@ int main(int argc, char** argv) {
       close(fds[1]);
       FieldReport rep;
       std::vector<double> errs;
-      const bool ok = readAll(fds[0], &rep, sizeof rep);
-      if (ok && rep.n_errors > 0) {
-        errs.resize(static_cast<std::size_t>(rep.n_errors));
-        (void)readAll(fds[0], errs.data(), errs.size() * sizeof(double));
-      }
-      close(fds[0]);
       int wstatus = 0;
-      waitpid(pid, &wstatus, 0);
-      if (!ok) {
+      if (!ReceiveFieldReport(fds[0], pid, &rep, &errs, &wstatus)) {
         std::printf("%6llu crashed (status %d)\n", static_cast<unsigned long long>(seed), wstatus);
         ++no_gait;
         continue;
@@ -208,12 +180,7 @@ int main(int argc, char** argv) {
     }
     close(fds[0]);
     auto finish = [&](int kind, int ok, double sim_time, double cpu_time, const std::vector<double>& errs) {
-      std::fflush(stdout);
-      FieldReport rep{kind, ok, sim_time, cpu_time, static_cast<int>(errs.size())};
-      writeAll(fds[1], &rep, sizeof rep);
-      if (!errs.empty()) writeAll(fds[1], errs.data(), errs.size() * sizeof(double));
-      close(fds[1]);
-      _exit(0);
+      SendFieldReportAndExit(fds[1], FieldReport{kind, ok, sim_time, cpu_time, 0}, errs);
     };
     terrain_io::Terrain terrain, plan_terrain;
     spot_kinematics::PairPlan plan;

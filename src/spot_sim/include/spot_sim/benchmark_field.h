@@ -9,8 +9,15 @@
 /// The footstep plan's conversion to spot_kinematics' pair plan needs footstep_planner, which
 /// the spot_sim library does not link: it is the header-only spot_sim/benchmark_plan.h.
 
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <spot_kinematics/gait.h>
@@ -61,5 +68,42 @@ struct BenchmarkField {
 
 /// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID), s.
 [[nodiscard]] double ThreadCpuSeconds();
+
+/// The benches run each field in a forked child (a crash or a leak in one field cannot stop the
+/// others, and every line is reproducible by itself). The child sends a trivially copyable
+/// report, which has an `int n_errors`, then that many doubles (landing errors) through a pipe.
+/// read()/write() until n bytes are through; false on an error or end of file.
+[[nodiscard]] bool ReadAll(int fd, void* buf, std::size_t n);
+bool WriteAll(int fd, const void* buf, std::size_t n);
+
+/// Child side: sends `report` (its n_errors set from errors) and `errors` to fd, then _exit(0).
+template <class Report>
+[[noreturn]] void SendFieldReportAndExit(int fd, Report report, const std::vector<double>& errors) {
+  static_assert(std::is_trivially_copyable_v<Report>);
+  std::fflush(stdout);
+  report.n_errors = static_cast<int>(errors.size());
+  WriteAll(fd, &report, sizeof report);
+  if (!errors.empty()) WriteAll(fd, errors.data(), errors.size() * sizeof(double));
+  ::close(fd);
+  ::_exit(0);
+}
+
+/// Parent side: reads the child's report and errors from fd, closes it and waits for the child
+/// (its status in *wait_status). False if the child sent no whole report (it crashed).
+template <class Report>
+[[nodiscard]] bool ReceiveFieldReport(int fd, pid_t child, Report* report,
+                                      std::vector<double>* errors, int* wait_status) {
+  static_assert(std::is_trivially_copyable_v<Report>);
+  errors->clear();
+  const bool ok = ReadAll(fd, report, sizeof *report);
+  if (ok && report->n_errors > 0) {
+    errors->resize(static_cast<std::size_t>(report->n_errors));
+    if (!ReadAll(fd, errors->data(), errors->size() * sizeof(double))) errors->clear();
+  }
+  ::close(fd);
+  *wait_status = 0;
+  ::waitpid(child, wait_status, 0);
+  return ok;
+}
 
 }  // namespace spot_sim
