@@ -49,6 +49,7 @@ if(BUILD_TESTING)
   cli_test(bad_step 2 --step -1 --out ${_o}/bad_step.json)
   cli_test(bad_heading 2 --heading up --out ${_o}/bad_heading.json)
   cli_test(bad_option 2 --no-such-option --out ${_o}/bad_option.json)
+  cli_test(cbc_only_without_exact 2 --cbc-only --out ${_o}/cbc_only_without_exact.json)
 endif()
 
 find_package(benchmark QUIET)

@@ -42,7 +42,7 @@ if(BUILD_TESTING)
   target_compile_definitions(spot_pipeline_test PRIVATE
     SPOT_PIPELINE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out")
   # The CLI on bad input: exit 2, the error names the file and JSON path, nothing written.
-  foreach(_case bad_terrain missing_terrain bad_tracker)
+  foreach(_case bad_terrain missing_terrain bad_tracker bad_plan_shrink)
     add_test(NAME spot_pipeline_cli_${_case}
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:spot_pipeline_cli> -DCASE=${_case}
               -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/test/data

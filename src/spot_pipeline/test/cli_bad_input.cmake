@@ -1,5 +1,5 @@
 # spot_pipeline on bad input: exit code 2, a message naming the problem, no output directory.
-# -DEXE=spot_pipeline -DCASE=bad_terrain|missing_terrain|bad_tracker -DDATA=test/data -DOUT=dir
+# -DEXE=spot_pipeline -DCASE=bad_terrain|missing_terrain|bad_tracker|bad_plan_shrink -DDATA=test/data -DOUT=dir
 file(REMOVE_RECURSE "${OUT}")
 if(CASE STREQUAL "bad_terrain")
   set(args --terrain "${DATA}/bad_terrain.json" --out "${OUT}" --tracker gait)
@@ -10,6 +10,9 @@ elseif(CASE STREQUAL "missing_terrain")
 elseif(CASE STREQUAL "bad_tracker")
   set(args --out "${OUT}" --tracker wcb)
   set(expect "--tracker")
+elseif(CASE STREQUAL "bad_plan_shrink")
+  set(args --out "${OUT}" --tracker gait --plan-shrink -0.01)
+  set(expect "plan_shrink")
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()
