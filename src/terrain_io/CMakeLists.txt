@@ -22,7 +22,8 @@ set(TERRAIN_IO_SOURCES
   src/terrain.cc
   src/terrain_error.cc
   src/terrain_file.cc
-  src/terrain_generator.cc)
+  src/terrain_generator.cc
+  src/terrain_family.cc)
 spot_add_library(terrain_io ${TERRAIN_IO_SOURCES})
 # nlohmann_json, OctoMap and Boost.Geometry are implementation details: no public header
 # includes them.
@@ -52,7 +53,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(terrain_io_test
     SOURCES test/stone_test.cc test/terrain_test.cc test/terrain_file_test.cc
-            test/terrain_generator_test.cc test/test_utilities.cc
+            test/terrain_generator_test.cc test/terrain_family_test.cc test/test_utilities.cc
     LIBS terrain_io)
 
   # The OctoMap pipeline tests build trees with OctoMap and measure areas with Boost.Geometry.
@@ -96,6 +97,11 @@ if(BUILD_TESTING)
   terrain_gen_cli_test(heights_ok 0 "--kind|grid|--heights|0.3|--seed|3")
   terrain_gen_cli_test(heights_negative 2 "--heights|-0.1")
   terrain_gen_cli_test(symmetric_ok 0 "--kind|symmetric|--shrink|0.05")
+  terrain_gen_cli_test(family_field_ok 0 "--family|field|--seed|3")
+  terrain_gen_cli_test(family_scaled_ok 0 "--family|heights|--rows|6|--cols|12|--seed|1")
+  terrain_gen_cli_test(family_unknown 2 "--family|spiral")
+  terrain_gen_cli_test(family_with_kind 2 "--family|wide|--kind|grid")
+  terrain_gen_cli_test(family_zero_cols 2 "--family|wide|--cols|0")
   terrain_gen_cli_test(help_ok 0 "--help" NO_OUT)
   terrain_gen_cli_test(negative_gap 2 "--gap|-0.1")
   terrain_gen_cli_test(missing_above_one 2 "--missing|1.5")

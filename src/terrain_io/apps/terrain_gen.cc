@@ -1,6 +1,8 @@
 // terrain_gen: writes a stepping-stone terrain file (see terrain_io/terrain_file.h).
 //
 //   terrain_gen --out T.json [--kind grid|symmetric|default] [--rows 3] [--cols 6]
+//               [--family field|narrow|wide|symmetric|heights (replaces --kind; --seed, and
+//                --rows/--cols to scale it)]
 //               [--stone-size 0.4] [--gap 0.15] [--rotation-deg 0] [--jitter 0] [--missing 0]
 //               [--seed 0] [--shrink 0] [--heights 0]
 //
@@ -16,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "terrain_io/terrain_family.h"
 #include "terrain_io/terrain_file.h"
 #include "terrain_io/terrain_generator.h"
 
@@ -60,6 +63,11 @@ int main(int argc, char** argv) {
   app.add_option("--heights", options.max_height,
                  "grid: 2.5-D, every stone's z uniform in [0, heights], m (>= 0)")
       ->capture_default_str();
+  std::string family;
+  app.add_option("--family", family,
+                 "A benchmark family (terrain_io/terrain_family.h) instead of --kind; uses --seed, "
+                 "and --rows/--cols if given")
+      ->check(CLI::IsMember({"field", "narrow", "wide", "symmetric", "heights"}));
   double shrink = 0.0;
   app.add_option("--shrink", shrink, "Shrink every stone by this margin, m (>= 0)")
       ->capture_default_str();
@@ -73,7 +81,20 @@ int main(int argc, char** argv) {
 
   terrain_io::Terrain terrain;
   try {
-    if (kind == "grid") {
+    if (!family.empty()) {
+      if (app.count("--kind") > 0) throw std::invalid_argument("--family and --kind exclude each other");
+      terrain_io::TerrainFamilyOptions fo;
+      fo.family = *terrain_io::ParseFamilyName(family);
+      fo.seed = options.seed;
+      fo.rows = app.count("--rows") > 0 ? options.rows : 0;
+      fo.cols = app.count("--cols") > 0 ? options.cols : 0;
+      if (app.count("--rows") > 0 && options.rows < 1) throw std::invalid_argument("--rows must be >= 1");
+      if (app.count("--cols") > 0 && options.cols < 2) throw std::invalid_argument("--cols must be >= 2");
+      terrain = terrain_io::GenerateFamilyTerrain(fo);
+      if (!(shrink >= 0)) throw std::invalid_argument("--shrink must be >= 0");
+      if (shrink > 0) terrain = terrain_io::ShrinkTerrain(terrain, shrink);
+      kind = "family " + family;
+    } else if (kind == "grid") {
       options.shrink = shrink;
       terrain = terrain_io::GenerateGridTerrain(options);
     } else {
