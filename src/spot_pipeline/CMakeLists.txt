@@ -8,6 +8,7 @@ find_package(terrain_io 0.1 REQUIRED)
 find_package(footstep_planner 0.1 REQUIRED)
 find_package(spot_kinematics 0.1 REQUIRED)
 find_package(spot_wbc 0.1 REQUIRED)
+find_package(spot_control 0.1 REQUIRED)
 find_package(spot_sim 0.1 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -17,7 +18,7 @@ spot_add_library(spot_pipeline
   src/pipeline.cc)
 target_link_libraries(spot_pipeline
   PUBLIC Eigen3::Eigen terrain_io::terrain_io footstep_planner::footstep_planner
-         spot_kinematics::spot_kinematics spot_wbc::spot_wbc spot_sim::spot_sim
+         spot_kinematics::spot_kinematics spot_wbc::spot_wbc spot_control::spot_control spot_sim::spot_sim
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(spot_pipeline_cli apps/spot_pipeline.cc)
@@ -28,11 +29,15 @@ target_link_libraries(spot_pipeline_cli PRIVATE spot_pipeline CLI11::CLI11)
 add_executable(spot_pipeline_fields bench/spot_pipeline_fields.cc)
 target_link_libraries(spot_pipeline_fields PRIVATE spot_pipeline CLI11::CLI11)
 install(TARGETS spot_pipeline_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The robustness bench: terrain families x perturbations x trackers (docs/benchmarks_spot_sim.md).
+add_executable(spot_pipeline_robustness bench/spot_pipeline_robustness.cc)
+target_link_libraries(spot_pipeline_robustness PRIVATE spot_pipeline CLI11::CLI11)
+install(TARGETS spot_pipeline_robustness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_pipeline)
 spot_install_package(TARGETS spot_pipeline spot_pipeline_cli
   DEPENDENCIES "Eigen3 3.3 NO_MODULE" "terrain_io 0.1" "footstep_planner 0.1"
-               "spot_kinematics 0.1" "spot_wbc 0.1" "spot_sim 0.1")
+               "spot_kinematics 0.1" "spot_wbc 0.1" "spot_control 0.1" "spot_sim 0.1")
 
 if(BUILD_TESTING)
   enable_testing()

@@ -12,6 +12,7 @@
   <depend>footstep_planner</depend>
   <depend>spot_kinematics</depend>
   <depend>spot_wbc</depend>
+  <depend>spot_control</depend>
   <depend>spot_sim</depend>
   <depend>eigen</depend>
   <build_depend>nlohmann-json3-dev</build_depend>

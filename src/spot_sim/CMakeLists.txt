@@ -5,6 +5,7 @@ spot_package()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spot_kinematics 0.1 REQUIRED)
+find_package(spot_control 0.1 REQUIRED)
 find_package(terrain_io 0.1 REQUIRED)
 find_package(urdfdom REQUIRED)          # no version: urdfdom ships no version file
 find_package(nlohmann_json 3 REQUIRED)
@@ -18,14 +19,11 @@ spot_add_library(spot_sim
   src/multibody_builder.cc
   src/pd_joint_constraint.cc
   src/simulator.cc
-  src/joint_trajectory.cc
-  src/gait_trajectory.cc
-  src/posture_feedback.cc
   src/runner.cc
   src/sim_io.cc
   src/benchmark_field.cc)
 target_link_libraries(spot_sim
-  PUBLIC Eigen3::Eigen spot_kinematics::spot_kinematics terrain_io::terrain_io
+  PUBLIC Eigen3::Eigen spot_kinematics::spot_kinematics spot_control::spot_control terrain_io::terrain_io
   PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
 
 add_executable(spot_sim_cli apps/spot_sim.cc)
@@ -34,12 +32,12 @@ target_link_libraries(spot_sim_cli PRIVATE spot_sim CLI11::CLI11)
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_sim)
 spot_install_package(TARGETS spot_sim spot_sim_cli
-  DEPENDENCIES "Eigen3 3.3 NO_MODULE" "spot_kinematics 0.1" "terrain_io 0.1")
+  DEPENDENCIES "Eigen3 3.3 NO_MODULE" "spot_kinematics 0.1" "spot_control 0.1" "terrain_io 0.1")
 
 if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_sim_test
-    SOURCES test/builder_test.cc test/trajectory_test.cc test/sim_test.cc test/io_test.cc test/posture_test.cc
+    SOURCES test/builder_test.cc test/sim_test.cc test/io_test.cc test/robot_test.cc
     LIBS spot_sim)
   # The builder test reads Bullet's own state through the internal header.
   target_include_directories(spot_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

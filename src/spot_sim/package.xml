@@ -3,12 +3,13 @@
 <package format="3">
   <name>spot_sim</name>
   <version>0.1.0</version>
-  <description>Bullet (double precision) simulation of Spot walking on stepping stones under joint PD control: btMultiBody built from the URDF (urdfdom), stone prisms over a pit, PD tracking of a joint trajectory (from a gait, or later from spot_wbc), metrics, CSV log and summary JSON; the spot_sim CLI.</description>
+  <description>Bullet (double precision) simulation of Spot walking on stepping stones the robot only: btMultiBody built from the URDF (urdfdom), stone prisms over a pit, a joint servo (position, velocity, feed-forward torque, per-joint gains, torque limits, latency), sensors (encoders, IMU with noise and bias, foot contact switches), perturbations (payload, pushes); the closed-loop runner with spot_control's tracker, ground-truth metrics, CSV log and summary JSON; the spot_sim CLI.</description>
   <maintainer email="dev@spot-gcs.local">spot-gcs developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>spot_common</build_depend>
   <depend>spot_kinematics</depend>
+  <depend>spot_control</depend>
   <depend>terrain_io</depend>
   <!-- only bench/spot_sim_fields (plans the benchmark fields); the library does not link it -->
   <build_depend>footstep_planner</build_depend>

@@ -97,7 +97,7 @@ TEST(Model, BadInertia) {
   expectUrdfError(mutated("izz=\"0.002265435737304666\"", "izz=\"0.01\""),
                   "front_left_hip.*bad inertia.*triangle");
   // Not positive definite.
-  expectUrdfError(mutated("ixx=\"0.13143999874591827\"", "ixx=\"-0.1\""),
+  expectUrdfError(mutated("ixx=\"0.236866\"", "ixx=\"-0.1\""),
                   "body.*bad inertia.*positive definite");
 }
 

@@ -6,7 +6,9 @@
     <inertial>
       <origin xyz="0.006394396536052227 -9.812158532440662e-05 0.0009113792330026627" rpy="0 0 0"/>
       <mass value="32.86"/>
-      <inertia ixx="0.13143999874591827" ixy="0" ixz="0" iyy="0.13143999874591827" iyz="0" izz="0.13143999874591827"/>
+      <!-- a solid 0.84 x 0.24 x 0.17 m box of 32.86 kg (its collision box), m (b^2 + c^2) / 12 etc.;
+           spot_macro's isotropic 0.13144 was a placeholder (issue 11) -->
+      <inertia ixx="0.236866" ixy="0" ixz="0" iyy="2.011306" iyz="0" izz="2.089896"/>
     </inertial>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>

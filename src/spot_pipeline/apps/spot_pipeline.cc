@@ -2,7 +2,9 @@
 // simulation, in one process through the libraries.
 //   spot_pipeline [--terrain T.json] --out run/ [--tracker wbc|gait] [--step --sprawl-x
 //     --sprawl-y --lr-margin --no-lr-margin --heading --time-limit] [--knots --duration --mu]
-//     [--kp --kd --rate] [--urdf F] [--quiet]
+//     [--kp --kd --rate --[no-]feedforward --[no-]posture] [--sim-mu --command-latency
+//     --payload-mass --payload-offset --push --random-push --encoder-noise --gyro-noise ...]
+//     [--terrain-error M --terrain-error-seed S] [--urdf F] [--quiet]
 // Without --terrain: terrain_io::DefaultTerrain(). Writes run/plan.json, plan.svg, gait.json,
 // gait.svg, traj.json (wbc), sim.csv, summary.json (atomically).
 // Exit codes: 0 Spot arrived; 3 a stage failed (no plan, gait cannot be built, a WBC step
@@ -16,6 +18,7 @@
 #include <CLI/CLI.hpp>
 #include <terrain_io/terrain_error.h>
 #include <terrain_io/terrain_file.h>
+#include <spot_sim/cli_options.h>
 #include <terrain_io/terrain_generator.h>
 
 #include "spot_pipeline/pipeline.h"
@@ -45,7 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--time-limit", time_limit, "planner: time limit [s] (default: none)");
   app.add_option("--knots", o.wbc.knots, "wbc: knots per step (>= 4)")->capture_default_str();
   app.add_option("--duration", o.wbc.duration, "wbc: nominal step duration [s]")->capture_default_str();
-  app.add_option("--mu", o.wbc.mu, "wbc: friction pyramid coefficient")->capture_default_str();
+  app.add_option("--mu", o.wbc.mu, "wbc: PLANNING friction pyramid coefficient (|f_x|, |f_y| <= mu f_z)")
+      ->capture_default_str();
   app.add_option("--plan-shrink", o.plan_shrink,
                  "m: plan and gait on the stones shrunk by this, simulate on the stones themselves")
       ->capture_default_str();
@@ -53,9 +57,12 @@ int main(int argc, char** argv) {
                  "wbc: stance legs' static joint torques within this x effort (<= 0: off)")->capture_default_str();
   app.add_flag("--hold-last-forces,!--no-hold-last-forces", o.wbc_hold_last_forces,
                "wbc: knot N-2's forces over each step's last interval")->capture_default_str();
-  app.add_option("--kp", o.sim.controller.kp, "sim: joint PD stiffness [N m/rad]")->capture_default_str();
-  app.add_option("--kd", o.sim.controller.kd, "sim: joint PD damping [N m s/rad]")->capture_default_str();
-  app.add_option("--rate", o.sim.controller.rate, "sim: reference update rate [Hz]")->capture_default_str();
+  spot_sim::AddTrackerCliOptions(app, o.control);
+  spot_sim::SimCliOptions sim_cli;
+  spot_sim::AddSimCliOptions(app, o.sim, sim_cli);
+  app.add_option("--terrain-error", o.terrain_error,
+                 "m: the planner gets every stone moved by a random offset up to this")->capture_default_str();
+  app.add_option("--terrain-error-seed", o.terrain_error_seed, "seed of the terrain error")->capture_default_str();
   app.add_option("--urdf", o.urdf_path, "Spot URDF (default: spot_kinematics' installed one)");
   app.add_flag("--quiet", quiet, "only the stage lines and the result");
   try {
@@ -72,6 +79,19 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   o.planner.heading = *h;
+  {
+    // The random push is placed by RunPipeline once the walk's duration is known.
+    spot_sim::SimCliOptions no_random = sim_cli;
+    no_random.random_push_force = 0.0;
+    const std::string err = spot_sim::ApplySimCliOptions(no_random, 0.0, 0.0, &o.sim);
+    if (!err.empty()) {
+      std::cerr << "spot_pipeline: " << err << "\n";
+      return kBadInput;
+    }
+    o.random_push_force = sim_cli.random_push_force;
+    o.random_push_duration = sim_cli.random_push_duration;
+    o.random_push_seed = sim_cli.random_push_seed;
+  }
   if (no_lr_margin) {
     o.planner.lr_margin.reset();
   } else {
@@ -128,9 +148,9 @@ int main(int argc, char** argv) {
     std::printf("spot_pipeline: %.0f ms in all; files in %s\n", r.total_ms, out_dir.c_str());
     if (r.arrived) {
       std::printf("spot_pipeline: Spot ARRIVED (tracker %s, %d plan steps, %d stances, median "
-                  "landing error %.3f m, real-time factor %.1f)\n",
+                  "landing error %.3f m, speed %.3f m/s, real-time factor %.1f wall / %.1f CPU)\n",
                   o.tracker.c_str(), r.plan_steps, r.gait_stances, r.median_landing_error,
-                  r.real_time_factor);
+                  r.forward_speed, r.real_time_factor, r.real_time_factor_cpu);
       return kArrived;
     }
     std::printf("spot_pipeline: Spot did NOT arrive: stage '%s' failed: %s\n",

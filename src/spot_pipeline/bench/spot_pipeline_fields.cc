@@ -3,7 +3,7 @@
 // terrain_io::GenerateGridTerrain, column 0 replaced by a start platform, plan and gait on the
 // stones shrunk by --plan-shrink (GCS optima lie on stone edges), the pipeline's recommended
 // planner options; then the reference (spot_wbc per step -> jointTrajectoryFromWbc, or
-// spot_sim::trajectoryFromGait) and a Bullet run on the full-size stones.
+// spot_control::trajectoryFromGait) and a Bullet run on the full-size stones.
 //   spot_pipeline_fields [--tracker wbc|gait] [--seeds 1..30] [grid options as spot_sim_fields]
 //   spot_pipeline_fields --default-terrain [--tracker wbc] -v --trace 0.05   # diagnostics
 // One line per field, then: arrived N / M, median landing error, real-time factor (simulated
@@ -28,7 +28,8 @@
 #include <spot_kinematics/kinematics.h>
 #include <spot_sim/benchmark_field.h>
 #include <spot_sim/benchmark_plan.h>
-#include <spot_sim/gait_trajectory.h>
+#include <spot_control/feedforward.h>
+#include <spot_control/gait_trajectory.h>
 #include <spot_sim/runner.h>
 #include <spot_sim/simulator.h>
 #include <spot_wbc/gait_input.h>
@@ -53,11 +54,11 @@ struct FieldReport {
 };
 
 /// Max |tau_ff| / effort of the reference's static torques (gravity - J^T f at the planned pose).
-double plannedTorqueRatio(const spot_kinematics::Model& model, const spot_sim::JointTrajectory& traj,
+double plannedTorqueRatio(const spot_kinematics::Model& model, const spot_control::JointTrajectory& traj,
                           double* t_worst, int* joint_worst) {
   double worst = 0.0;
   for (std::size_t i = 0; i < traj.size(); ++i) {
-    const Vector12d ff = spot_sim::feedforwardTorque(model, traj.base[i], traj.q[i],
+    const Vector12d ff = spot_control::feedforwardTorque(model, traj.base[i], traj.q[i],
                                                      &traj.contact_force[i], 9.81);
     int j = 0;
     const double r = ff.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff(&j);
@@ -105,8 +106,8 @@ int main(int argc, char** argv) {
   app.add_flag("--hold-last-forces,!--no-hold-last-forces", po.wbc_hold_last_forces,
                "WBC reference: knot N-2's forces over each step's last interval")->capture_default_str();
   app.add_option("--com-margin", po.wbc.com_margin, "WBC CoM margin in the support polygon")->capture_default_str();
-  app.add_flag("--posture,!--no-posture", po.run.posture_feedback)->capture_default_str();
-  app.add_option("--posture-blend", po.run.posture_blend_time)->capture_default_str();
+  app.add_flag("--posture,!--no-posture", po.control.posture.enabled)->capture_default_str();
+  app.add_option("--posture-blend", po.control.posture.blend_time)->capture_default_str();
   app.add_flag("-v,--verbose", verbose, "per-step WBC lines, planned torques, footholds");
   app.add_option("--trace", trace_dt, "print the state every this many seconds");
   try {
@@ -206,7 +207,7 @@ int main(int argc, char** argv) {
       finish(rep, {});
     }
     FieldReport rep;
-    spot_sim::JointTrajectory traj;
+    spot_control::JointTrajectory traj;
     if (tracker == "wbc") {
       const std::vector<spot_wbc::StepSpec> specs = spot_wbc::stepsFromStances(gait.stances);
       const double c0 = spot_sim::ThreadCpuSeconds();
@@ -235,7 +236,7 @@ int main(int argc, char** argv) {
             Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
             base.linear() = kn.orientation.toRotationMatrix();
             base.translation() = kn.position;
-            const Vector12d ff = spot_sim::feedforwardTorque(model, base, kn.joints, &kn.force, 9.81);
+            const Vector12d ff = spot_control::feedforwardTorque(model, base, kn.joints, &kn.force, 9.81);
             int j = 0;
             const double rr = ff.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff(&j);
             std::printf("     t %.3f fz %4.0f %4.0f %4.0f %4.0f sum %4.0f tau %.2f (%s) com (%.3f %.3f %.3f)\n",
@@ -248,7 +249,7 @@ int main(int argc, char** argv) {
       traj = spot_pipeline::jointTrajectoryFromWbc(wbc, spot_wbc::resampleTrajectory(wbc, po.wbc_rate_hz),
                                                   po.wbc_hold_last_forces);
     } else {
-      traj = spot_sim::trajectoryFromGait(model, gait.stances, po.gait_trajectory);
+      traj = spot_control::trajectoryFromGait(model, gait.stances, po.gait_trajectory);
     }
     double t_worst = 0.0;
     int j_worst = 0;
@@ -265,7 +266,7 @@ int main(int argc, char** argv) {
     spot_sim::RunOptions run = po.run;
     run.goal_polygon = terrain.goal;
     const double c0 = spot_sim::ThreadCpuSeconds();
-    const spot_sim::RunResult r = spot_sim::runTrajectory(sim, traj, run);
+    const spot_sim::RunResult r = spot_sim::runTrajectory(sim, traj, run, po.control);
     rep.sim_cpu = spot_sim::ThreadCpuSeconds() - c0;
     rep.sim_time = r.sim_time;
     rep.kind = 3;
@@ -281,7 +282,7 @@ int main(int argc, char** argv) {
       const long every = std::max(1L, std::lround(trace_dt * run.log_rate));
       for (std::size_t i = 0; i < r.log.size(); i += static_cast<std::size_t>(every)) {
         const spot_sim::LogRow& row = r.log[i];
-        const spot_sim::TrajectorySample ref = traj.sample(row.t);
+        const spot_control::TrajectorySample ref = traj.sample(row.t);
         const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, row.base, row.q);
         const Eigen::Vector3d com_ref = spot_kinematics::centerOfMass(model, d, *ref.base, ref.q);
         const Eigen::Vector3d e = row.base.translation() - ref.base->translation();
@@ -293,7 +294,7 @@ int main(int argc, char** argv) {
                     e.x(), e.y(), e.z(), std::atan2(Rb(2, 1), Rb(2, 2)), -std::asin(std::clamp(Rb(2, 0), -1.0, 1.0)),
                     std::atan2(Rr(2, 1), Rr(2, 2)), -std::asin(std::clamp(Rr(2, 0), -1.0, 1.0)),
                     com.x(), com.y(), com_ref.x(), com_ref.y());
-        const Vector12d ff = spot_sim::feedforwardTorque(model, *ref.base, ref.q, &*ref.contact_force, 9.81);
+        const Vector12d ff = spot_control::feedforwardTorque(model, *ref.base, ref.q, &*ref.contact_force, 9.81);
         const Vector12d qe = ref.q - row.q;
         std::printf("     tau/eff");
         for (int j = 0; j < 12; ++j) std::printf(" %+.2f", row.tau(j) / model.effort_limit(j));

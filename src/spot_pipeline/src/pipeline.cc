@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -38,10 +39,10 @@ footstep_planner::PlannerOptions RecommendedPlannerOptions() {
   return o;
 }
 
-spot_sim::SimOptions DefaultPipelineSimOptions() {
-  spot_sim::SimOptions s;
-  s.controller.feedforward = true;
-  return s;
+spot_wbc::WbcOptions DefaultPipelineWbcOptions() {
+  spot_wbc::WbcOptions w;
+  w.mu = 0.5;
+  return w;
 }
 
 const char* ToString(StageStatus status) {
@@ -51,6 +52,22 @@ const char* ToString(StageStatus status) {
     case StageStatus::kFailed: return "failed";
   }
   return "?";
+}
+
+terrain_io::Terrain WithTerrainError(const terrain_io::Terrain& terrain, double max_offset,
+                                     unsigned long seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  terrain_io::Terrain out = terrain;
+  out.stones.clear();
+  for (const terrain_io::Stone& s : terrain.stones) {
+    const double r = max_offset * std::sqrt(u(rng)), a = 6.283185307179586 * u(rng);
+    const Eigen::Vector2d d(r * std::cos(a), r * std::sin(a));
+    std::vector<Eigen::Vector2d> v = s.vertices();
+    for (auto& p : v) p += d;
+    out.stones.emplace_back(s.name(), v, s.z());
+  }
+  return out;
 }
 
 const StageResult* PipelineResult::stage(const std::string& name) const {
@@ -81,11 +98,19 @@ void CheckPipelineOptions(const PipelineOptions& o) {
   if (!(o.wbc.mu >= 0) || !std::isfinite(o.wbc.mu)) bad("wbc: mu must be >= 0");
   if (!(o.wbc.com_margin >= 0)) bad("wbc: com_margin must be >= 0");
   if (!(o.wbc_rate_hz > 0) || !std::isfinite(o.wbc_rate_hz)) bad("wbc: rate must be > 0");
-  const auto& c = o.sim.controller;
-  if (!(c.kp >= 0) || !std::isfinite(c.kp)) bad("sim: kp must be >= 0");
-  if (!(c.kd >= 0) || !std::isfinite(c.kd)) bad("sim: kd must be >= 0");
-  if (!(c.rate > 0) || !std::isfinite(c.rate)) bad("sim: rate must be > 0");
-  if (!(o.sim.contact.friction >= 0)) bad("sim: friction must be >= 0");
+  const auto& c = o.control;
+  if (!(c.kp >= 0) || !std::isfinite(c.kp)) bad("control: kp must be >= 0");
+  if (!(c.kd >= 0) || !std::isfinite(c.kd)) bad("control: kd must be >= 0");
+  if (!(c.rate > 0) || !std::isfinite(c.rate)) bad("control: rate must be > 0");
+  if (!(o.sim.contact.friction >= 0) || !std::isfinite(o.sim.contact.friction)) {
+    bad("sim: friction (sim mu) must be >= 0");
+  }
+  if (!std::isfinite(o.random_push_force) || !(o.random_push_duration > 0)) {
+    bad("random push: force must be finite and duration > 0");
+  }
+  if (!(o.terrain_error >= 0) || !std::isfinite(o.terrain_error)) {
+    bad("terrain_error must be finite and >= 0, got " + std::to_string(o.terrain_error));
+  }
   if (o.sim.world.solver_iterations < 1) bad("sim: solver_iterations must be >= 1");
   if (!(o.sim.world.time_step > 0)) bad("sim: time_step must be > 0");
 }
@@ -147,6 +172,15 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
               {"failure_time", optionalNumber(r.failure_time)},
               {"failure_reason", r.sim_failure_reason.empty() ? json(nullptr) : json(r.sim_failure_reason)},
               {"sim_time", r.sim_time}, {"real_time_factor", r.real_time_factor},
+              {"real_time_factor_wall", r.real_time_factor},
+              {"real_time_factor_cpu", r.real_time_factor_cpu},
+              {"forward_speed", r.forward_speed},
+              {"torque_limit_fraction", r.torque_limit_fraction},
+              {"max_friction_ratio", r.max_friction_ratio},
+              {"median_slip", r.median_slip}, {"max_slip", r.max_slip},
+              {"time_two_or_fewer_feet", r.time_two_or_fewer_feet},
+              {"estimator_max_position_error", r.estimator_max_position_error},
+              {"estimator_final_position_error", r.estimator_final_position_error},
               {"footholds_measured", r.footholds_measured},
               {"median_landing_error", r.median_landing_error},
               {"max_landing_error", r.max_landing_error}};
@@ -163,8 +197,15 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
       {"wbc", {{"knots", o.wbc.knots}, {"duration", o.wbc.duration}, {"mu", o.wbc.mu},
                {"rate_hz", o.wbc_rate_hz}, {"torque_limit_ratio", o.wbc.torque_limit_ratio},
                {"hold_last_forces", o.wbc_hold_last_forces}}},
-      {"sim", {{"kp", o.sim.controller.kp}, {"kd", o.sim.controller.kd},
-               {"rate", o.sim.controller.rate}, {"feedforward", o.sim.controller.feedforward}}}};
+      {"terrain_error", o.terrain_error},
+      {"terrain_error_seed", o.terrain_error_seed},
+      {"control", {{"kp", o.control.kp}, {"kd", o.control.kd},
+                   {"rate", o.control.rate}, {"feedforward", o.control.feedforward},
+                   {"posture", o.control.posture.enabled}}},
+      {"sim", {{"mu", o.sim.contact.friction}, {"cone_friction", o.sim.contact.cone_friction},
+               {"command_latency", o.sim.servo.command_latency},
+               {"payload_mass", o.sim.perturbation.payload_mass},
+               {"pushes", o.sim.perturbation.pushes.size()}}}};
   // Files written so far (summary.json itself is added by the caller's list).
   json files = json::array();
   for (const std::string& f : r.files) files.push_back(fs::path(f).filename().string());
@@ -246,7 +287,10 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   begin(0);
   terrain_io::Terrain plan_terrain;
   try {
-    plan_terrain = options.plan_shrink > 0 ? terrain_io::ShrinkTerrain(terrain, options.plan_shrink) : terrain;
+    const terrain_io::Terrain believed =
+        options.terrain_error > 0 ? WithTerrainError(terrain, options.terrain_error, options.terrain_error_seed)
+                                  : terrain;
+    plan_terrain = options.plan_shrink > 0 ? terrain_io::ShrinkTerrain(believed, options.plan_shrink) : believed;
   } catch (const terrain_io::TerrainError& e) {
     finish(false, "the stones shrunk by plan_shrink " + fmt("%g", options.plan_shrink) + " m: " + e.what());
     write_summary();
@@ -309,8 +353,8 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
 
   // ---- trajectory
   begin(2);
-  spot_sim::JointTrajectory traj;
-  spot_sim::GaitTrajectoryStats gt_stats;
+  spot_control::JointTrajectory traj;
+  spot_control::GaitTrajectoryStats gt_stats;
   if (options.tracker == "wbc") {
     const std::vector<spot_wbc::StepSpec> specs = spot_wbc::stepsFromStances(gait.stances);
     r.wbc_steps = static_cast<int>(specs.size());
@@ -347,7 +391,7 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
     add(dir / "traj.json");
     traj = jointTrajectoryFromWbc(wbc, dense, options.wbc_hold_last_forces);
   } else {
-    traj = spot_sim::trajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats);
+    traj = spot_control::trajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats);
   }
   traj.validate();
   r.trajectory_duration = traj.endTime() - traj.startTime();
@@ -362,6 +406,12 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   begin(3);
   spot_sim::SimOptions so = options.sim;
   if (so.urdf_path.empty()) so.urdf_path = options.urdf_path;
+  if (options.random_push_force != 0.0) {
+    const double t0 = options.run.settle_time;
+    so.perturbation.pushes.push_back(spot_sim::RandomLateralPush(
+        options.random_push_force, options.random_push_duration, t0,
+        t0 + traj.endTime() - traj.startTime(), options.random_push_seed));
+  }
   spot_sim::Simulator sim(terrain.stones, so);
   spot_sim::RunOptions ro = options.run;
   ro.goal_polygon = terrain.goal;
@@ -370,7 +420,7 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
       detail("sim", "t = " + fmt("%.1f", t) + " / " + fmt("%.1f", t_end) + " s");
     };
   }
-  const spot_sim::RunResult run = spot_sim::runTrajectory(sim, traj, ro);
+  const spot_sim::RunResult run = spot_sim::runTrajectory(sim, traj, ro, options.control);
   r.sim_ran = true;
   r.sim_status = spot_sim::toString(run.status);
   r.arrived = run.is_success();
@@ -380,6 +430,15 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   r.sim_failure_reason = run.failure_reason;
   r.sim_time = run.sim_time;
   r.real_time_factor = run.real_time_factor;
+  r.real_time_factor_cpu = run.real_time_factor_cpu;
+  r.forward_speed = run.forward_speed;
+  r.torque_limit_fraction = run.torque_limit_fraction;
+  r.max_friction_ratio = run.max_friction_ratio;
+  r.median_slip = run.median_slip;
+  r.max_slip = run.max_slip;
+  r.time_two_or_fewer_feet = run.time_two_or_fewer_feet;
+  r.estimator_max_position_error = run.estimator_max_position_error;
+  r.estimator_final_position_error = run.estimator_final_position_error;
   r.footholds_measured = static_cast<int>(run.footholds.size());
   std::vector<double> errors;
   for (const auto& f : run.footholds) errors.push_back(f.error);
@@ -391,11 +450,16 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   in.gait_file = (dir / "gait.json").string();
   in.terrain_file = options.terrain_source;
   in.stances = r.gait_stances;
+  in.reference = options.tracker;
   in.gait_trajectory = options.gait_trajectory;
   in.gait_trajectory_stats = gt_stats;
+  in.tracker = options.control;
   sim_summary = json::parse(spot_sim::summaryToJson(run, so, ro, in, sim.model()));
   const std::string numbers = "median landing error " + fmt("%.3f", r.median_landing_error) +
-                              " m, real-time factor " + fmt("%.1f", r.real_time_factor);
+                              " m, speed " + fmt("%.3f", r.forward_speed) + " m/s, estimator drift " +
+                              fmt("%.3f", r.estimator_final_position_error) + " m, real-time factor " +
+                              fmt("%.1f", r.real_time_factor) + " wall / " +
+                              fmt("%.1f", r.real_time_factor_cpu) + " CPU";
   if (r.arrived) {
     finish(true, "arrived, " + numbers);
   } else if (r.fell) {

@@ -16,7 +16,7 @@ std::size_t stepAt(const std::vector<double>& step_start, double t) {
 
 }  // namespace
 
-spot_sim::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanResult& plan,
+spot_control::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanResult& plan,
                                                  const std::vector<spot_wbc::DenseSample>& dense,
                                                  bool hold_last_forces) {
   if (dense.empty()) throw std::invalid_argument("jointTrajectoryFromWbc: no dense samples");
@@ -33,7 +33,7 @@ spot_sim::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanResult&
                                   " has no knots");
     }
   }
-  spot_sim::JointTrajectory out;
+  spot_control::JointTrajectory out;
   const std::size_t n = dense.size();
   out.t.reserve(n);
   out.q.reserve(n);
@@ -72,7 +72,7 @@ spot_sim::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanResult&
     out.in_contact.push_back(knots[i].contact);
   }
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
-    spot_sim::PlannedFoothold fh;
+    spot_control::PlannedFoothold fh;
     fh.leg = plan.specs[k].swing;
     fh.touchdown_time = plan.step_start[k] + plan.steps[k].solution.duration();
     fh.contact = plan.specs[k].end.feet[static_cast<std::size_t>(fh.leg)];

@@ -215,6 +215,36 @@ TEST(Pipeline, GaitFailureIsReported) {
   EXPECT_EQ(s["pipeline"]["failed_stage"], "gait");
 }
 
+// Terrain error: every stone keeps its shape and height and moves by <= the error, the offsets
+// differ per stone and repeat with the seed; the planning mu's pyramid lies inside the
+// simulator's cone.
+TEST(Pipeline, TerrainErrorMovesEveryStoneByAtMostTheError) {
+  const terrain_io::Terrain t = spot_pipeline_test::SmallGrid();
+  const terrain_io::Terrain a = spot_pipeline::WithTerrainError(t, 0.02, 7);
+  const terrain_io::Terrain b = spot_pipeline::WithTerrainError(t, 0.02, 7);
+  const terrain_io::Terrain c = spot_pipeline::WithTerrainError(t, 0.02, 8);
+  ASSERT_EQ(a.stones.size(), t.stones.size());
+  double largest = 0.0, diff_seed = 0.0;
+  std::vector<Eigen::Vector2d> offsets;
+  for (std::size_t i = 0; i < t.stones.size(); ++i) {
+    const Eigen::Vector2d d = a.stones[i].vertices()[0] - t.stones[i].vertices()[0];
+    for (std::size_t k = 0; k < t.stones[i].vertices().size(); ++k) {
+      EXPECT_LT((a.stones[i].vertices()[k] - t.stones[i].vertices()[k] - d).norm(), 1e-12);
+      EXPECT_EQ(a.stones[i].vertices()[k], b.stones[i].vertices()[k]);
+    }
+    EXPECT_EQ(a.stones[i].z(), t.stones[i].z());
+    EXPECT_LE(d.norm(), 0.02 + 1e-12);
+    largest = std::max(largest, d.norm());
+    diff_seed = std::max(diff_seed, (c.stones[i].vertices()[0] - a.stones[i].vertices()[0]).norm());
+    offsets.push_back(d);
+  }
+  EXPECT_GT(largest, 0.01);
+  EXPECT_GT(diff_seed, 0.0);
+  EXPECT_GT((offsets.front() - offsets.back()).norm(), 1e-3);
+  const spot_pipeline::PipelineOptions o;
+  EXPECT_LE(o.wbc.mu * std::sqrt(2.0), o.sim.contact.friction);
+}
+
 TEST(Pipeline, BadOptionsThrowAndWriteNothing) {
   const std::string dir = outDir("bad_options");
   spot_pipeline::PipelineOptions o;
@@ -228,7 +258,14 @@ TEST(Pipeline, BadOptionsThrowAndWriteNothing) {
   o.planner.step = -1;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
   o = {};
-  o.sim.controller.rate = 0;
+  o.control.rate = 0;
+  EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
+  o = {};
+  o.terrain_error = -0.01;
+  EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
+  o = {};
+  o.random_push_force = 100.0;
+  o.random_push_duration = 0.0;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
   EXPECT_FALSE(fs::exists(dir));
   EXPECT_NO_THROW(spot_pipeline::CheckPipelineOptions(spot_pipeline::PipelineOptions{}));

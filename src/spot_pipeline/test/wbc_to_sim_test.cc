@@ -1,4 +1,4 @@
-// spot_wbc's dense trajectory -> spot_sim::JointTrajectory.
+// spot_wbc's dense trajectory -> spot_control::JointTrajectory.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -62,7 +62,7 @@ std::vector<spot_wbc::DenseSample> randomDense(int count, double rate) {
 }
 
 void expectSamplesPreserved(const std::vector<spot_wbc::DenseSample>& dense,
-                            const spot_sim::JointTrajectory& traj) {
+                            const spot_control::JointTrajectory& traj) {
   ASSERT_EQ(traj.size(), dense.size());
   ASSERT_EQ(traj.q.size(), dense.size());
   ASSERT_EQ(traj.v.size(), dense.size());

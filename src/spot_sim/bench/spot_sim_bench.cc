@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <spot_kinematics/gait.h>
 
-#include "spot_sim/gait_trajectory.h"
+#include <spot_control/gait_trajectory.h>
 #include "spot_sim/runner.h"
 #include "spot_sim/simulator.h"
 #include "test_util.h"  // straightPlan, shared with the tests
@@ -31,15 +31,16 @@ void run(benchmark::State& state, PdMode mode, int iterations, int steps, bool f
   if (steps == 0) go.final_hold = 5.0;
   const JointTrajectory traj = trajectoryFromGait(model(), gait.stances, go);
   SimOptions so;
-  so.controller.mode = mode;
-  so.controller.feedforward = feedforward;
+  so.servo.mode = mode;
+  spot_control::TrackerOptions to;
+  to.feedforward = feedforward;
   so.world.solver_iterations = iterations;
   Simulator sim({terrain_io::Stone("ground", {{-1.5, -1.0}, {3.0, -1.0}, {3.0, 1.0}, {-1.5, 1.0}})}, so);
   double sim_time = 0.0;
   long n_steps = 0;
   bool ok = true;
   for (auto _ : state) {
-    const RunResult r = runTrajectory(sim, traj);
+    const RunResult r = runTrajectory(sim, traj, {}, to);
     sim_time += r.sim_time;
     n_steps += r.steps;
     ok = ok && r.is_success();

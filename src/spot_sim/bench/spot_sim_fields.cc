@@ -34,7 +34,8 @@
 
 #include "spot_sim/benchmark_field.h"
 #include "spot_sim/benchmark_plan.h"
-#include "spot_sim/gait_trajectory.h"
+#include <spot_control/feedforward.h>
+#include <spot_control/gait_trajectory.h>
 #include "spot_sim/runner.h"
 #include "spot_sim/sim_io.h"
 #include "spot_sim/simulator.h"
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
   spot_kinematics::GaitOptions gopt;
   GaitTrajectoryOptions to;
   SimOptions so;
-  so.controller.feedforward = true;
+  spot_control::TrackerOptions tro;
   RunOptions ro;
   bool verbose = false;
   double trace_dt = 0.0;
@@ -100,10 +101,10 @@ int main(int argc, char** argv) {
                  "spot_pipeline) on --terrain (diagnostics, e.g. with -v --trace)");
   app.add_option("--terrain", terrain_file, "terrain JSON of --gait");
   app.add_option("--iterations", so.world.solver_iterations)->capture_default_str();
-  app.add_flag("--posture,!--no-posture", ro.posture_feedback, "body-posture feedback")->capture_default_str();
-  app.add_option("--posture-gain", ro.posture_gain)->capture_default_str();
-  app.add_flag("--posture-swing,!--no-posture-swing", ro.posture_swing)->capture_default_str();
-  app.add_option("--posture-blend", ro.posture_blend_time)->capture_default_str();
+  app.add_flag("--posture,!--no-posture", tro.posture.enabled, "body-posture feedback")->capture_default_str();
+  app.add_option("--posture-gain", tro.posture.gain)->capture_default_str();
+  app.add_flag("--posture-swing,!--no-posture-swing", tro.posture.swing)->capture_default_str();
+  app.add_option("--posture-blend", tro.posture.blend_time)->capture_default_str();
   app.add_flag("--search-support,!--no-search-support", to.search_support, "support pose search")->capture_default_str();
   app.add_option("--support-com-margin", to.support_com_margin)->capture_default_str();
   app.add_option("--dt", so.world.time_step, "physics time step (s)")->capture_default_str();
@@ -112,8 +113,8 @@ int main(int argc, char** argv) {
   app.add_option("--contact-erp", so.world.contact_erp)->capture_default_str();
   app.add_option("--residual", so.world.residual_threshold)->capture_default_str();
   app.add_option("--mode", mode, "PD integration: implicit | explicit")->capture_default_str();
-  app.add_option("--kp", so.controller.kp)->capture_default_str();
-  app.add_option("--kd", so.controller.kd)->capture_default_str();
+  app.add_option("--kp", tro.kp)->capture_default_str();
+  app.add_option("--kd", tro.kd)->capture_default_str();
   app.add_flag("-v,--verbose", verbose, "one line per foothold too");
   app.add_option("--trace", trace_dt, "print the state every this many seconds (diagnostics)");
   try {
@@ -137,7 +138,7 @@ int main(int argc, char** argv) {
     std::cerr << "spot_sim_fields: --mode must be implicit or explicit\n";
     return 2;
   }
-  so.controller.mode = mode == "implicit" ? PdMode::kImplicit : PdMode::kExplicit;
+  so.servo.mode = mode == "implicit" ? PdMode::kImplicit : PdMode::kExplicit;
   if (lr_margin >= 0) po.lr_margin = lr_margin;
   po.heading = footstep_planner::Heading::kPlusX;
   const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
@@ -244,14 +245,14 @@ int main(int argc, char** argv) {
                   tstats.min_support_com_margin, tstats.min_support_leg_margin, tstats.max_support_torque_ratio);
       double worst = 0.0, t_worst = 0.0;
       for (std::size_t i = 0; i < traj.size(); ++i) {
-        const Vector12d ff = feedforwardTorque(model, traj.base[i], traj.q[i], &traj.contact_force[i], 9.81);
+        const Vector12d ff = spot_control::feedforwardTorque(model, traj.base[i], traj.q[i], &traj.contact_force[i], 9.81);
         const double rr = ff.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff();
         if (rr > worst) { worst = rr; t_worst = traj.t[i]; }
       }
       std::printf("   planned static torque: max ratio %.2f at t %.2f\n", worst, t_worst);
       {
         const TrajectorySample smp = traj.sample(t_worst);
-        const Vector12d ff = feedforwardTorque(model, *smp.base, smp.q, &*smp.contact_force, 9.81);
+        const Vector12d ff = spot_control::feedforwardTorque(model, *smp.base, smp.q, &*smp.contact_force, 9.81);
         spot_kinematics::Data d(model);
         const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, *smp.base, smp.q);
         const auto& fp = spot_kinematics::footPositions(model, d, *smp.base, smp.q);
@@ -280,7 +281,7 @@ int main(int argc, char** argv) {
     RunOptions run = ro;
     run.goal_polygon = flat_steps > 0 && gait_file.empty() ? std::vector<Eigen::Vector2d>{} : terrain.goal;
     const double c0 = ThreadCpuSeconds();
-    const RunResult r = runTrajectory(sim, traj, run);
+    const RunResult r = runTrajectory(sim, traj, run, tro);
     const double cpu = ThreadCpuSeconds() - c0;
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
@@ -304,7 +305,7 @@ int main(int argc, char** argv) {
                     row.t, row.contact[0], row.contact[1], row.contact[2], row.contact[3],
                     (*ref.in_contact)[0], (*ref.in_contact)[1], (*ref.in_contact)[2], (*ref.in_contact)[3],
                     e.x(), e.y(), e.z(), rpy.x(), rpy.y(), rpy.z(), com.x(), com.y(), com_ref.x(), com_ref.y());
-        const Vector12d ff = feedforwardTorque(model, row.base, row.q, &*ref.contact_force, 9.81);
+        const Vector12d ff = spot_control::feedforwardTorque(model, row.base, row.q, &*ref.contact_force, 9.81);
         int jm = 0;
         double rm = 0;
         for (int j = 0; j < 12; ++j) {

@@ -10,7 +10,7 @@
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/kinematics.h>
 
-#include "spot_sim/posture_feedback.h"
+#include <ctime>
 
 namespace spot_sim {
 
@@ -54,24 +54,14 @@ int stoneAt(const std::vector<terrain_io::Stone>& stones, const Eigen::Vector3d&
 
 }  // namespace
 
-Vector12d feedforwardTorque(const spot_kinematics::Model& model, const Eigen::Isometry3d& base,
-                            const Vector12d& q, const std::array<Eigen::Vector3d, 4>* forces,
-                            double gravity) {
-  thread_local std::unique_ptr<spot_kinematics::Data> data;
-  if (!data) data = std::make_unique<spot_kinematics::Data>(model);
-  spot_kinematics::computeKinematics(model, *data, base, q);
-  // Joint rows of the static equation S tau = -J_com^T (m g_vec) - sum J_i^T f_i, g_vec = -g e_z.
-  Vector12d tau = model.total_mass * gravity * data->com_jacobian.row(2).tail<12>().transpose();
-  if (forces != nullptr) {
-    for (int l = 0; l < kNumLegs; ++l) {
-      const auto L = static_cast<std::size_t>(l);
-      tau -= data->foot_jacobian[L].rightCols<12>().transpose() * (*forces)[L];
-    }
-  }
-  return tau;
+static double threadCpuSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o) {
+RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
+                        const spot_control::TrackerOptions& tracker_options) {
   traj.validate();
   Eigen::Isometry3d start;
   if (o.start_base) {
@@ -85,41 +75,59 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   const SimOptions& so = sim.options();
   const double dt = so.world.time_step;
   const spot_kinematics::Model& model = sim.model();
-  const double g = so.world.gravity;
   double lowest_stone = std::numeric_limits<double>::infinity();
   for (const auto& s : sim.stones()) lowest_stone = std::min(lowest_stone, s.z());
   if (sim.stones().empty()) lowest_stone = so.world.pit_floor_z;
 
-  const long control_every_steps = std::max(1L, std::lround(1.0 / (so.controller.rate * dt)));
   RunResult res;
   const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
   sim.reset(start, traj.q.front());
-  PostureFeedback posture(model, o, dt * static_cast<double>(control_every_steps));
-  auto reference = [&](double t_ref) {
-    TrajectorySample s = traj.sample(t_ref);
-    posture.apply(t_ref, sim.state().base, s);
-    Vector12d ff = Vector12d::Zero();
-    if (so.controller.feedforward) {
-      const RobotState& st = sim.state();
-      ff = feedforwardTorque(model, st.base, st.q, s.contact_force ? &*s.contact_force : nullptr, g);
-    }
-    sim.setReference(s.q, s.v, ff);
+  // The controller: it gets the sensors and the plan, never sim.groundTruth().
+  spot_control::TrajectoryTracker tracker(model, traj, tracker_options);
+  tracker.reset(start, sim.sensors());
+  spot_kinematics::Data data(model);
+  const double torque_limit_ratio = o.torque_limit_ratio;
+  long torque_limit_steps = 0, metric_steps = 0;
+  double est_pos_sq = 0.0, est_vel_sq = 0.0;
+  long est_samples = 0;
+  auto estimatorMetrics = [&]() {
+    const RobotState& gt = sim.groundTruth();
+    const spot_control::BaseEstimate& e = tracker.estimate();
+    const double ep = (e.pose.translation() - gt.base.translation()).norm();
+    const double ev = (e.linear_velocity - gt.base_linear_velocity).norm();
+    const double eo = Eigen::AngleAxisd(e.pose.linear() * gt.base.linear().transpose()).angle();
+    res.estimator_max_position_error = std::max(res.estimator_max_position_error, ep);
+    res.estimator_max_velocity_error = std::max(res.estimator_max_velocity_error, ev);
+    res.estimator_max_orientation_error = std::max(res.estimator_max_orientation_error, eo);
+    res.estimator_final_position_error = ep;
+    est_pos_sq += ep * ep;
+    est_vel_sq += ev * ev;
+    ++est_samples;
   };
   const long settle_steps = std::lround(o.settle_time / dt);
-  const TrajectorySample first = traj.sample(traj.startTime());
   for (long i = 0; i < settle_steps; ++i) {
-    Vector12d ff = Vector12d::Zero();
-    if (so.controller.feedforward) {
-      const RobotState& st = sim.state();
-      ff = feedforwardTorque(model, st.base, st.q,
-                             first.contact_force ? &*first.contact_force : nullptr, g);
-    }
-    sim.setReference(traj.q.front(), Vector12d::Zero(), ff);
+    sim.setCommand(tracker.update(sim.sensors(), traj.startTime(), /*hold=*/true));
     sim.step();
+    estimatorMetrics();
   }
-  const double t_offset = sim.state().time - traj.startTime();  // t_ref = sim time - offset
+  const double t_offset = sim.groundTruth().time - traj.startTime();  // t_ref = sim time - offset
+  const double x_start = sim.groundTruth().base.translation().x();
   const long run_steps = std::lround((traj.endTime() - traj.startTime()) / dt);
-  const long control_every = std::max(1L, std::lround(1.0 / (so.controller.rate * dt)));
+  // Slip of each stance: the integral of the contact point's material velocity (horizontal).
+  std::array<Eigen::Vector2d, kNumLegs> slip_acc{};
+  std::array<bool, kNumLegs> in_stance{};
+  std::array<Eigen::Vector3d, kNumLegs> prev_foot{};
+  for (int l = 0; l < kNumLegs; ++l) {
+    const auto L = static_cast<std::size_t>(l);
+    slip_acc[L].setZero();
+    in_stance[L] = sim.groundTruth().foot_contact[L];
+    prev_foot[L] = sim.groundTruth().foot_position[L];
+  }
+  auto closeStance = [&](std::size_t L) {
+    res.stance_slips.push_back(slip_acc[L].norm());
+    slip_acc[L].setZero();
+  };
   const long log_every = std::max(1L, std::lround(1.0 / (o.log_rate * dt)));
   const long progress_every = std::max(1L, std::lround(o.progress_interval / dt));
 
@@ -139,10 +147,52 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   long k = 0;
   for (; k <= run_steps; ++k) {
     const double t_ref = traj.startTime() + k * dt;
-    if (k % control_every == 0) reference(t_ref);
+    sim.setCommand(tracker.update(sim.sensors(), t_ref));
     if (k > 0) sim.step();
-    const RobotState& st = sim.state();
+    const RobotState& st = sim.groundTruth();
     const double t_now = st.time - t_offset;
+    estimatorMetrics();
+    if (k > 0) {
+      ++metric_steps;
+      bool at_limit = false;
+      for (int j = 0; j < kNumJoints; ++j) {
+        at_limit = at_limit || std::abs(st.tau(j)) >= torque_limit_ratio * model.effort_limit(j);
+      }
+      if (at_limit) ++torque_limit_steps;
+      int down = 0;
+      spot_kinematics::forwardKinematics(model, data, st.base, st.q);  // axis_world
+      for (int l = 0; l < kNumLegs; ++l) {
+        const auto L = static_cast<std::size_t>(l);
+        down += st.foot_contact[L] ? 1 : 0;
+        const Eigen::Vector3d& f = st.foot_force[L];
+        if (st.foot_contact[L] && f.z() > o.friction_ratio_min_normal) {
+          res.max_friction_ratio = std::max(res.max_friction_ratio, f.head<2>().norm() / f.z());
+        }
+        // Lower leg's angular velocity: base + the leg's three joint rates about their axes.
+        Eigen::Vector3d w_ll = st.base_angular_velocity;
+        const auto& bodies = model.leg(spot_kinematics::kAllLegs[L]).bodies;
+        for (int b = 0; b < 3; ++b) {
+          const int body = bodies[static_cast<std::size_t>(b)];
+          w_ll += data.axis_world[static_cast<std::size_t>(body)] *
+                  st.v(model.bodies[static_cast<std::size_t>(body)].q_index);
+        }
+        const Eigen::Vector3d v_centre = (st.foot_position[L] - prev_foot[L]) / dt;
+        const Eigen::Vector3d v_material = v_centre - w_ll.cross(Eigen::Vector3d(0, 0, model.foot_radius));
+        prev_foot[L] = st.foot_position[L];
+        if (st.foot_contact[L]) {
+          slip_acc[L] += v_material.head<2>() * dt;
+          in_stance[L] = true;
+        } else if (in_stance[L]) {
+          in_stance[L] = false;
+          closeStance(L);
+        }
+      }
+      if (down <= 2) res.time_two_or_fewer_feet += dt;
+      if (st.self_collision && !res.self_collision_time) {
+        res.self_collision_time = t_now;
+        res.self_collision_links = st.self_collision_links;
+      }
+    }
     // Tracking error against the continuous reference.
     const TrajectorySample ref = traj.sample(t_now);
     const Vector12d err = (ref.q - st.q).cwiseAbs();
@@ -216,7 +266,12 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       LogRow row;
       row.t = t_now;
       row.base = st.base;
+      row.base_velocity = st.base_linear_velocity;
+      row.base_estimate = tracker.estimate().pose;
+      row.base_velocity_estimate = tracker.estimate().linear_velocity;
       row.q = st.q;
+      row.q_cmd = tracker.command().q;
+      row.contact_switch = sim.sensors().foot_contact;
       row.tau = st.tau;
       row.foot_force = st.foot_force;
       row.contact = st.foot_contact;
@@ -229,7 +284,27 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     if (o.on_progress && k % progress_every == 0) o.on_progress(t_now, traj.endTime());
     if (stop_at && (*stop_at)-- <= 0) break;
   }
-  const RobotState& st = sim.state();
+  const RobotState& st = sim.groundTruth();
+  for (int l = 0; l < kNumLegs; ++l) {
+    if (in_stance[static_cast<std::size_t>(l)]) closeStance(static_cast<std::size_t>(l));
+  }
+  if (!res.stance_slips.empty()) {
+    std::vector<double> sl = res.stance_slips;
+    std::sort(sl.begin(), sl.end());
+    const std::size_t n = sl.size();
+    res.median_slip = n % 2 ? sl[n / 2] : 0.5 * (sl[n / 2 - 1] + sl[n / 2]);
+    res.max_slip = sl.back();
+  }
+  res.torque_limit_fraction =
+      metric_steps > 0 ? static_cast<double>(torque_limit_steps) / static_cast<double>(metric_steps) : 0.0;
+  if (est_samples > 0) {
+    res.estimator_rms_position_error = std::sqrt(est_pos_sq / static_cast<double>(est_samples));
+    res.estimator_rms_velocity_error = std::sqrt(est_vel_sq / static_cast<double>(est_samples));
+  }
+  {
+    const double t_run = st.time - t_offset - traj.startTime();
+    res.forward_speed = t_run > 0 ? (st.base.translation().x() - x_start) / t_run : 0.0;
+  }
   // Final stance.
   std::string final_detail;
   bool reached = traj.final_feet.has_value();
@@ -278,7 +353,9 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   res.steps = settle_steps + k;
   res.sim_time = st.time;
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  res.cpu_time = threadCpuSeconds() - cpu0;
   res.real_time_factor = res.wall_time > 0 ? res.sim_time / res.wall_time : 0.0;
+  res.real_time_factor_cpu = res.cpu_time > 0 ? res.sim_time / res.cpu_time : 0.0;
   return res;
 }
 

@@ -1,5 +1,6 @@
 #include "spot_sim/sim_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -138,22 +139,46 @@ std::vector<spot_kinematics::Stance> loadGaitFile(const std::string& path,
 
 std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
   std::ostringstream o;
+  auto rpy = [](const Eigen::Matrix3d& R) {
+    return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0)),
+                           std::atan2(R(1, 0), R(0, 0)));
+  };
   o << "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw";
   for (const auto& n : model.joint_names) o << "," << n;
   for (auto leg : spot_kinematics::kAllLegs) o << ",contact_" << spot_kinematics::legName(leg);
+  o << ",vx,vy,vz,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,est_vx,est_vy,est_vz";
+  for (const auto& n : model.joint_names) o << ",cmd_" << n;
+  for (const auto& n : model.joint_names) o << ",tau_" << n;
+  for (auto leg : spot_kinematics::kAllLegs) {
+    const std::string l(spot_kinematics::legName(leg));
+    o << ",foot_" << l << "_x,foot_" << l << "_y,foot_" << l << "_z";
+  }
+  for (auto leg : spot_kinematics::kAllLegs) {
+    const std::string l(spot_kinematics::legName(leg));
+    o << ",force_" << l << "_x,force_" << l << "_y,force_" << l << "_z";
+  }
+  for (auto leg : spot_kinematics::kAllLegs) o << ",switch_" << spot_kinematics::legName(leg);
   o << "\n";
   for (const LogRow& row : r.log) {
     const Eigen::Quaterniond q(row.base.linear());
-    const Eigen::Matrix3d R = row.base.linear();
-    const double roll = std::atan2(R(2, 1), R(2, 2));
-    const double pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
-    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    const Eigen::Vector3d a = rpy(row.base.linear());
     const Eigen::Vector3d p = row.base.translation();
     o << num(row.t) << "," << num(p.x()) << "," << num(p.y()) << "," << num(p.z()) << ","
       << num(q.w()) << "," << num(q.x()) << "," << num(q.y()) << "," << num(q.z()) << ","
-      << num(roll) << "," << num(pitch) << "," << num(yaw);
+      << num(a.x()) << "," << num(a.y()) << "," << num(a.z());
     for (int i = 0; i < 12; ++i) o << "," << num(row.q(i));
     for (bool c : row.contact) o << "," << (c ? 1 : 0);
+    for (int i = 0; i < 3; ++i) o << "," << num(row.base_velocity(i));
+    const Eigen::Vector3d pe = row.base_estimate.translation();
+    const Eigen::Vector3d ae = rpy(row.base_estimate.linear());
+    for (int i = 0; i < 3; ++i) o << "," << num(pe(i));
+    for (int i = 0; i < 3; ++i) o << "," << num(ae(i));
+    for (int i = 0; i < 3; ++i) o << "," << num(row.base_velocity_estimate(i));
+    for (int i = 0; i < 12; ++i) o << "," << num(row.q_cmd(i));
+    for (int i = 0; i < 12; ++i) o << "," << num(row.tau(i));
+    for (const auto& f : row.feet) o << "," << num(f.x()) << "," << num(f.y()) << "," << num(f.z());
+    for (const auto& f : row.foot_force) o << "," << num(f.x()) << "," << num(f.y()) << "," << num(f.z());
+    for (bool c : row.contact_switch) o << "," << (c ? 1 : 0);
     o << "\n";
   }
   return o.str();
@@ -203,12 +228,38 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
   j["max_torque_ratio"] = r.max_torque_ratio;
   j["sim_time"] = r.sim_time;
   j["wall_time"] = r.wall_time;
-  j["real_time_factor"] = r.real_time_factor;
+  j["torque_limit_fraction"] = r.torque_limit_fraction;
+  j["torque_limit_ratio"] = run.torque_limit_ratio;
+  j["max_friction_ratio"] = r.max_friction_ratio;
+  j["friction_mu_sim"] = sim.contact.friction;
+  j["slip"] = {{"stances", r.stance_slips.size()}, {"median", r.median_slip}, {"max", r.max_slip}};
+  j["time_two_or_fewer_feet"] = r.time_two_or_fewer_feet;
+  j["forward_speed"] = r.forward_speed;
+  j["self_collision_time"] = optJson(r.self_collision_time);
+  j["self_collision_links"] = r.self_collision_links.empty() ? json(nullptr) : json(r.self_collision_links);
+  j["estimator_error"] = {{"max_position", r.estimator_max_position_error},
+                          {"rms_position", r.estimator_rms_position_error},
+                          {"final_position", r.estimator_final_position_error},
+                          {"max_orientation", r.estimator_max_orientation_error},
+                          {"max_velocity", r.estimator_max_velocity_error},
+                          {"rms_velocity", r.estimator_rms_velocity_error}};
+  j["cpu_time"] = r.cpu_time;
+  j["real_time_factor"] = r.real_time_factor;  // kept: = real_time_factor_wall
+  j["real_time_factor_wall"] = r.real_time_factor;
+  j["real_time_factor_cpu"] = r.real_time_factor_cpu;
   j["steps"] = r.steps;
   j["inputs"] = {{"gait", in.gait_file}, {"terrain", in.terrain_file}, {"stances", in.stances}};
   const auto& w = sim.world;
   const auto& c = sim.contact;
-  const auto& k = sim.controller;
+  const auto& sv = sim.servo;
+  const auto& se = sim.sensors;
+  const auto& pe = sim.perturbation;
+  const auto& k = in.tracker;
+  json pushes = json::array();
+  for (const Push& p : pe.pushes) {
+    pushes.push_back({{"start", p.start}, {"duration", p.duration},
+                      {"force", {p.force_x, p.force_y, p.force_z}}});
+  }
   j["options"] = {
       {"world", {{"gravity", w.gravity}, {"time_step", w.time_step}, {"pit_floor_z", w.pit_floor_z},
                  {"solver_iterations", w.solver_iterations}, {"contact_erp", w.contact_erp},
@@ -217,15 +268,30 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
                  {"residual_threshold", w.residual_threshold}}},
       {"contact", {{"friction", c.friction}, {"restitution", c.restitution},
                    {"cone_friction", c.cone_friction}, {"stone_margin", c.stone_margin},
-                   {"contact_distance", c.contact_distance}, {"foot_tolerance", c.foot_tolerance}}},
+                   {"contact_distance", c.contact_distance}, {"foot_tolerance", c.foot_tolerance},
+                   {"self_collision", c.self_collision}}},
+      {"servo", {{"mode", toString(sv.mode)}, {"joint_damping", sv.joint_damping},
+                 {"command_latency", sv.command_latency}}},
+      {"sensors", {{"seed", se.seed}, {"encoder_noise", se.encoder_noise},
+                   {"encoder_velocity_noise", se.encoder_velocity_noise},
+                   {"gyro_noise", se.gyro_noise}, {"gyro_bias", se.gyro_bias},
+                   {"accel_noise", se.accel_noise}, {"accel_bias", se.accel_bias},
+                   {"contact_threshold", se.contact_threshold}}},
+      {"perturbation", {{"payload_mass", pe.payload_mass},
+                        {"payload_offset", {pe.payload_offset_x, pe.payload_offset_y, pe.payload_offset_z}},
+                        {"pushes", pushes}}},
       {"controller", {{"kp", k.kp}, {"kd", k.kd}, {"rate", k.rate}, {"feedforward", k.feedforward},
-                      {"mode", toString(k.mode)}, {"joint_damping", k.joint_damping}}},
+                      {"posture", k.posture.enabled}, {"posture_gain", k.posture.gain},
+                      {"posture_blend_time", k.posture.blend_time},
+                      {"estimator_uses_schedule", k.estimator_uses_schedule},
+                      {"estimator_tilt_correction_time", k.estimator.tilt_correction_time}}},
       {"run", {{"settle_time", run.settle_time}, {"log_rate", run.log_rate},
                {"max_roll_pitch", run.max_roll_pitch}, {"max_height_error", run.max_height_error},
                {"min_body_height", run.min_body_height}, {"landing_delay", run.landing_delay},
                {"final_foot_tolerance", run.final_foot_tolerance},
                {"post_failure_time", run.post_failure_time}}},
-      {"trajectory", {{"initial_hold", in.gait_trajectory.initial_hold},
+      {"reference", in.reference},
+      {"trajectory", in.reference != "gait" ? json(nullptr) : json{{"initial_hold", in.gait_trajectory.initial_hold},
                       {"shift_duration", in.gait_trajectory.shift_duration},
                       {"swing_duration", in.gait_trajectory.swing_duration},
                       {"swing_height", in.gait_trajectory.swing_height},

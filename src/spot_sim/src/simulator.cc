@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <random>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -23,6 +25,18 @@ using spot_kinematics::Leg;
 
 const char* toString(PdMode mode) {
   return mode == PdMode::kImplicit ? "implicit" : "explicit";
+}
+
+Push RandomLateralPush(double force, double duration, double t0, double t1, unsigned long seed) {
+  std::mt19937_64 rng(seed);
+  const double hi = std::max(t0, t1 - duration);
+  Push push;
+  push.start = std::uniform_real_distribution<double>(t0, hi)(rng);
+  push.duration = duration;
+  push.force_x = 0.0;
+  push.force_y = (rng() % 2 == 0 ? 1.0 : -1.0) * std::abs(force);
+  push.force_z = 0.0;
+  return push;
 }
 
 namespace {
@@ -58,9 +72,36 @@ struct Simulator::Impl {
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
 
-  Vector12d q_ref = Vector12d::Zero(), v_ref = Vector12d::Zero(), tau_ff = Vector12d::Zero();
+  spot_control::JointCommand cmd;                 // what the servo executes now
+  std::deque<std::pair<double, spot_control::JointCommand>> pending;  // (effective time, command)
   Vector12d explicit_tau = Vector12d::Zero();
   RobotState state;
+  spot_control::SensorData sensed;
+  std::mt19937_64 rng;
+  std::normal_distribution<double> gauss{0.0, 1.0};
+  Eigen::Vector3d prev_base_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d payload_offset = Eigen::Vector3d::Zero();  // body frame, from the base CoM
+
+  // Robot-robot pairs only between upper/lower legs of different legs (q index / 3 is the leg).
+  struct LegPairFilter final : btOverlapFilterCallback {
+    const btMultiBody* robot = nullptr;
+    bool needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy* b) const override {
+      if ((a->m_collisionFilterGroup & b->m_collisionFilterMask) == 0 ||
+          (b->m_collisionFilterGroup & a->m_collisionFilterMask) == 0) {
+        return false;
+      }
+      const auto* ca = btMultiBodyLinkCollider::upcast(static_cast<btCollisionObject*>(a->m_clientObject));
+      const auto* cb = btMultiBodyLinkCollider::upcast(static_cast<btCollisionObject*>(b->m_clientObject));
+      if (ca == nullptr || cb == nullptr) return true;  // robot-stone (or static-static, masked)
+      if (ca->m_multiBody != robot || cb->m_multiBody != robot) return true;
+      // The body and the hip links (q index 0, 3, 6, 9: small, next to the body, their AABBs
+      // overlap the neighbour's all the time) take no part; upper and lower legs of different
+      // legs collide.
+      if (ca->m_link < 0 || cb->m_link < 0 || ca->m_link % 3 == 0 || cb->m_link % 3 == 0) return false;
+      return ca->m_link / 3 != cb->m_link / 3;
+    }
+  };
+  LegPairFilter leg_filter;
   std::vector<ForbiddenContact> forbidden;
   std::array<int, kNumLegs> foot_link{};  // Bullet link carrying each foot sphere
 
@@ -69,12 +110,24 @@ struct Simulator::Impl {
         stones(s),
         model(spot_kinematics::loadModel(o.urdf_path.empty() ? spot_kinematics::defaultUrdfPath()
                                                              : o.urdf_path)),
-        data(model) {
-    if (!(opt.world.time_step > 0.0) || !(opt.controller.rate > 0.0)) {
-      throw std::invalid_argument("time step and controller rate must be positive");
+        data(model),
+        rng(o.sensors.seed) {
+    if (!(opt.world.time_step > 0.0)) throw std::invalid_argument("time step must be positive");
+    if (!(opt.servo.joint_damping >= 0.0) || !(opt.servo.command_latency >= 0.0)) {
+      throw std::invalid_argument("joint damping and command latency must be >= 0");
     }
-    if (opt.controller.kp < 0.0 || opt.controller.kd < 0.0 || opt.controller.joint_damping < 0.0) {
-      throw std::invalid_argument("PD gains and damping must be non-negative");
+    const SensorOptions& so = opt.sensors;
+    for (double x : {so.encoder_noise, so.encoder_velocity_noise, so.gyro_noise, so.accel_noise,
+                     so.contact_threshold, opt.perturbation.payload_mass}) {
+      if (!(x >= 0.0) || !std::isfinite(x)) {
+        throw std::invalid_argument("sensor noises, contact threshold and payload mass must be finite and >= 0");
+      }
+    }
+    for (const Push& p : opt.perturbation.pushes) {
+      if (!std::isfinite(p.start) || !(p.duration >= 0) || !std::isfinite(p.force_x) ||
+          !std::isfinite(p.force_y) || !std::isfinite(p.force_z)) {
+        throw std::invalid_argument("a push needs a finite start, duration >= 0 and a finite force");
+      }
     }
     const std::string urdf = readFile(opt.urdf_path.empty() ? spot_kinematics::defaultUrdfPath()
                                                             : opt.urdf_path);
@@ -143,11 +196,30 @@ struct Simulator::Impl {
       static_objects.push_back(std::move(obj));
     }
 
-    // The robot: no link damping (btMultiBody's default is 0.04), no self collision, no sleep.
+    // The robot: no link damping (btMultiBody's default is 0.04), no sleep; self collision
+    // between the legs only (LegPairFilter).
     btMultiBody* mb = robot->body.get();
     mb->setLinearDamping(0.0);
     mb->setAngularDamping(0.0);
-    mb->setHasSelfCollision(false);
+    mb->setHasSelfCollision(opt.contact.self_collision);
+    const int robot_mask = opt.contact.self_collision
+                               ? (btBroadphaseProxy::StaticFilter | btBroadphaseProxy::DefaultFilter)
+                               : btBroadphaseProxy::StaticFilter;
+    leg_filter.robot = mb;
+    world->getPairCache()->setOverlapFilterCallback(&leg_filter);
+    // The payload (PerturbationOptions): mass and parallel-axis inertia on the base.
+    if (opt.perturbation.payload_mass > 0) {
+      const double m = opt.perturbation.payload_mass;
+      payload_offset = Eigen::Vector3d(opt.perturbation.payload_offset_x,
+                                       opt.perturbation.payload_offset_y,
+                                       opt.perturbation.payload_offset_z);
+      // In the base's principal frame (Bullet's base frame): r_p = A^T r.
+      const Eigen::Vector3d rp = robot->info.base.principal_axes.transpose() * payload_offset;
+      const Eigen::Matrix3d dI = m * (rp.squaredNorm() * Eigen::Matrix3d::Identity() - rp * rp.transpose());
+      const btVector3 I0 = mb->getBaseInertia();
+      mb->setBaseMass(mb->getBaseMass() + m);
+      mb->setBaseInertia(btVector3(I0.x() + dI(0, 0), I0.y() + dI(1, 1), I0.z() + dI(2, 2)));
+    }
     mb->setUseGyroTerm(true);
     mb->setCanSleep(false);
     world->addMultiBody(mb, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
@@ -156,13 +228,13 @@ struct Simulator::Impl {
       c->setFriction(1.0);
       c->setRestitution(opt.contact.restitution);
       c->setActivationState(DISABLE_DEACTIVATION);
-      world->addCollisionObject(c, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
+      world->addCollisionObject(c, btBroadphaseProxy::DefaultFilter, robot_mask);
     };
     addCollider(robot->base_collider.get());
     for (auto& c : robot->link_colliders) addCollider(c.get());
     limit_active.assign(robot->limits.size(), false);
     updateLimits();
-    if (opt.controller.mode == PdMode::kImplicit) {
+    if (opt.servo.mode == PdMode::kImplicit) {
       for (int i = 0; i < kNumJoints; ++i) {
         pd.push_back(std::make_unique<internal::PdJointConstraint>(mb, i, model.effort_limit(i)));
         pd.back()->finalizeMultiDof();
@@ -234,39 +306,103 @@ struct Simulator::Impl {
           robot->base_collider->getBroadphaseHandle(), dispatcher.get());
     }
     world->updateAabbs();
-    q_ref = q;
-    v_ref = v;
-    tau_ff.setZero();
+    cmd = spot_control::JointCommand();
+    cmd.q = q;
+    cmd.v = v;
+    pending.clear();
     state = RobotState();
     forbidden.clear();
     readState(0.0);
+    prev_base_velocity = state.base_linear_velocity;
+    readSensors(0.0);
+  }
+
+  void setCommand(const spot_control::JointCommand& c) {
+    if (!c.q.allFinite() || !c.v.allFinite() || !c.tau_ff.allFinite() || !c.kp.allFinite() ||
+        !c.kd.allFinite()) {
+      throw std::invalid_argument("setCommand: non-finite command");
+    }
+    if ((c.kp.array() < 0).any() || (c.kd.array() < 0).any()) {
+      throw std::invalid_argument("setCommand: negative gain");
+    }
+    if (opt.servo.command_latency <= 0) {
+      cmd = c;
+      return;
+    }
+    pending.emplace_back(state.time + opt.servo.command_latency, c);
+  }
+
+  // Sensors from the true state: noise and biases, contact switches from the normal force.
+  void readSensors(double dt) {
+    const SensorOptions& so = opt.sensors;
+    spot_control::SensorData& s = sensed;
+    s.time = state.time;
+    for (int i = 0; i < kNumJoints; ++i) {
+      s.q(i) = state.q(i) + so.encoder_noise * gauss(rng);
+      s.v(i) = state.v(i) + so.encoder_velocity_noise * gauss(rng);
+      s.tau(i) = state.tau(i);
+    }
+    const Eigen::Matrix3d Rt = state.base.linear().transpose();
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    if (dt > 0) a = (state.base_linear_velocity - prev_base_velocity) / dt;
+    prev_base_velocity = state.base_linear_velocity;
+    const Eigen::Vector3d f = Rt * (a + Eigen::Vector3d(0, 0, opt.world.gravity));
+    const Eigen::Vector3d w = Rt * state.base_angular_velocity;
+    for (int i = 0; i < 3; ++i) {
+      s.imu.angular_velocity(i) = w(i) + so.gyro_bias + so.gyro_noise * gauss(rng);
+      s.imu.linear_acceleration(i) = f(i) + so.accel_bias + so.accel_noise * gauss(rng);
+    }
+    for (int l = 0; l < kNumLegs; ++l) {
+      const auto L = static_cast<std::size_t>(l);
+      s.foot_contact[L] = state.foot_contact[L] && state.foot_force[L].z() > so.contact_threshold;
+    }
   }
 
   void applyControl() {
+    while (!pending.empty() && pending.front().first <= state.time + 1e-12) {
+      cmd = pending.front().second;
+      pending.pop_front();
+    }
     btMultiBody* mb = robot->body.get();
-    const ControllerOptions& c = opt.controller;
+    const ServoOptions& c = opt.servo;
     for (int i = 0; i < kNumJoints; ++i) {
       const double q = mb->getJointPos(i), v = mb->getJointVel(i);
       double extra = -c.joint_damping * v;
       if (c.mode == PdMode::kExplicit) {
         const double lim = model.effort_limit(i);
-        const double tau =
-            std::clamp(c.kp * (q_ref(i) - q) + c.kd * (v_ref(i) - v) + tau_ff(i), -lim, lim);
+        const double tau = std::clamp(
+            cmd.kp(i) * (cmd.q(i) - q) + cmd.kd(i) * (cmd.v(i) - v) + cmd.tau_ff(i), -lim, lim);
         extra += tau;
       } else {
-        pd[static_cast<std::size_t>(i)]->setTarget(q_ref(i), v_ref(i), tau_ff(i), c.kp, c.kd);
-        explicit_tau(i) = 0.0;
+        pd[static_cast<std::size_t>(i)]->setTarget(cmd.q(i), cmd.v(i), cmd.tau_ff(i), cmd.kp(i), cmd.kd(i));
       }
       explicit_tau(i) = extra;
       if (extra != 0.0) mb->addJointTorque(i, extra);
     }
   }
 
+  void applyPerturbations() {
+    btMultiBody* mb = robot->body.get();
+    const PerturbationOptions& p = opt.perturbation;
+    if (p.payload_mass > 0) {
+      const Eigen::Vector3d r = state.base.linear() * payload_offset;
+      const Eigen::Vector3d tau = r.cross(Eigen::Vector3d(0, 0, -p.payload_mass * opt.world.gravity));
+      mb->addBaseTorque(toBt(tau));
+    }
+    for (const Push& push : p.pushes) {
+      if (state.time + 1e-12 >= push.start && state.time < push.start + push.duration - 1e-12) {
+        mb->addBaseForce(btVector3(push.force_x, push.force_y, push.force_z));
+      }
+    }
+  }
+
   void step() {
     updateLimits();
     applyControl();
+    applyPerturbations();
     world->stepSimulation(opt.world.time_step, 0, opt.world.time_step);
     readState(state.time + opt.world.time_step);
+    readSensors(opt.world.time_step);
   }
 
   void readState(double t) {
@@ -292,6 +428,8 @@ struct Simulator::Impl {
       state.foot_force[static_cast<std::size_t>(l)].setZero();
     }
     forbidden.clear();
+    state.self_collision = false;
+    state.self_collision_links.clear();
     if (t == 0.0) return;
     const double dt = opt.world.time_step;
     const int n = dispatcher->getNumManifolds();
@@ -301,7 +439,20 @@ struct Simulator::Impl {
       const btCollisionObject* b = man->getBody1();
       const btMultiBodyLinkCollider* ra = btMultiBodyLinkCollider::upcast(a);
       const btMultiBodyLinkCollider* rb = btMultiBodyLinkCollider::upcast(b);
-      if ((ra == nullptr) == (rb == nullptr)) continue;  // robot-robot or static-static
+      if (ra != nullptr && rb != nullptr) {  // robot-robot: two legs (LegPairFilter)
+        for (int p = 0; p < man->getNumContacts(); ++p) {
+          if (man->getContactPoint(p).getDistance() > 0.0) continue;
+          if (!state.self_collision) {
+            state.self_collision = true;
+            state.self_collision_links =
+                robot->info.links[static_cast<std::size_t>(ra->m_link)].name + " / " +
+                robot->info.links[static_cast<std::size_t>(rb->m_link)].name;
+          }
+          break;
+        }
+        continue;
+      }
+      if (ra == nullptr && rb == nullptr) continue;  // static-static
       const bool robot_is_a = ra != nullptr;
       const btMultiBodyLinkCollider* rc = robot_is_a ? ra : rb;
       const btCollisionObject* other = robot_is_a ? b : a;
@@ -359,18 +510,11 @@ void Simulator::reset(const Eigen::Isometry3d& base, const Vector12d& q, const V
   impl_->reset(base, q, v);
 }
 
-void Simulator::setReference(const Vector12d& q_ref, const Vector12d& v_ref,
-                             const Vector12d& tau_ff) {
-  if (!q_ref.allFinite() || !v_ref.allFinite() || !tau_ff.allFinite()) {
-    throw std::invalid_argument("setReference: non-finite reference");
-  }
-  impl_->q_ref = q_ref;
-  impl_->v_ref = v_ref;
-  impl_->tau_ff = tau_ff;
-}
+void Simulator::setCommand(const spot_control::JointCommand& command) { impl_->setCommand(command); }
 
 void Simulator::step() { impl_->step(); }
-const RobotState& Simulator::state() const { return impl_->state; }
+const spot_control::SensorData& Simulator::sensors() const { return impl_->sensed; }
+const RobotState& Simulator::groundTruth() const { return impl_->state; }
 const std::vector<ForbiddenContact>& Simulator::forbiddenContacts() const { return impl_->forbidden; }
 const spot_kinematics::Model& Simulator::model() const { return impl_->model; }
 const RobotInfo& Simulator::robotInfo() const { return impl_->robot->info; }

@@ -1,5 +1,6 @@
 // The btMultiBody builder against the URDF: counts, joint order, masses, inertias, and Bullet's
 // own link frames / CoMs / world inertias against spot_kinematics' independent URDF loader.
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -88,9 +89,15 @@ TEST(Builder, MassesAndInertiasAreTheFileValuesNotRecomputed) {
   };
   check(info.base);
   for (const auto& l : info.links) check(l);
-  // The body's isotropic placeholder inertia is kept as in the file (a box of 0.84 x 0.24 x
-  // 0.17 m would give Ixx = m (0.24^2 + 0.17^2) / 12 = 0.237, not 0.1314).
-  EXPECT_NEAR(info.base.principal_inertia.x(), 0.13143999874591827, 1e-12);
+  // The body is a solid box of its 0.84 x 0.24 x 0.17 m collision box and 32.86 kg (issue 11):
+  // Ixx = m (0.24^2 + 0.17^2) / 12 = 0.2369, Iyy = 2.011, Izz = 2.090 (the URDF's, rounded to
+  // 1e-6), and Bullet gets exactly the file's values (principal inertia, ascending).
+  const double mb = 32.86;
+  Eigen::Vector3d box(mb * (0.24 * 0.24 + 0.17 * 0.17) / 12, mb * (0.84 * 0.84 + 0.17 * 0.17) / 12,
+                      mb * (0.84 * 0.84 + 0.24 * 0.24) / 12);
+  Eigen::Vector3d got = info.base.principal_inertia;
+  std::sort(got.data(), got.data() + 3);
+  EXPECT_LT((got - box).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST(Builder, BulletStateMatchesSpotKinematicsForwardKinematics) {
@@ -108,8 +115,8 @@ TEST(Builder, BulletStateMatchesSpotKinematicsForwardKinematics) {
                         .toRotationMatrix();
     base.translation() = Eigen::Vector3d(u(rng), u(rng), 1.0 + u(rng));
     sim.reset(base, q);
-    EXPECT_LT((sim.state().q - q).norm(), 1e-12);
-    EXPECT_LT((sim.state().base.matrix() - base.matrix()).norm(), 1e-12);
+    EXPECT_LT((sim.groundTruth().q - q).norm(), 1e-12);
+    EXPECT_LT((sim.groundTruth().base.matrix() - base.matrix()).norm(), 1e-12);
     spot_kinematics::forwardKinematics(m, data, base, q);
     double total = sim.bulletLinkMass(-1);
     for (int link = -1; link < 12; ++link) {
@@ -126,7 +133,7 @@ TEST(Builder, BulletStateMatchesSpotKinematicsForwardKinematics) {
     }
     EXPECT_NEAR(total, m.total_mass, 1e-12);
     for (int l = 0; l < 4; ++l) {
-      EXPECT_LT((sim.state().foot_position[static_cast<std::size_t>(l)] -
+      EXPECT_LT((sim.groundTruth().foot_position[static_cast<std::size_t>(l)] -
                  data.foot_position[static_cast<std::size_t>(l)]).norm(), 1e-12);
     }
   }

@@ -89,6 +89,10 @@ TEST(SimOutputs, CsvAndSummary) {
   std::getline(in, header);
   EXPECT_EQ(header.rfind("t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,front_left_hip_x,", 0), 0u) << header;
   EXPECT_NE(header.find(",contact_rear_right"), std::string::npos);
+  for (const char* col : {",est_x,", ",cmd_front_left_hip_x,", ",tau_rear_right_knee,",
+                          ",foot_front_left_x,", ",force_rear_right_z,", ",switch_rear_right"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  }
   int rows = 0;
   while (std::getline(in, line)) {
     ++rows;
@@ -103,6 +107,11 @@ TEST(SimOutputs, CsvAndSummary) {
   EXPECT_EQ(j["options"]["controller"]["kd"], 100.0);
   EXPECT_EQ(j["options"]["contact"]["friction"], 0.8);
   EXPECT_EQ(j["options"]["world"]["time_step"], 0.002);
+  for (const char* key : {"forward_speed", "torque_limit_fraction", "max_friction_ratio", "slip",
+                          "time_two_or_fewer_feet", "estimator_error", "real_time_factor_wall",
+                          "real_time_factor_cpu", "cpu_time"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
 }
 
 // ---- CLI ----

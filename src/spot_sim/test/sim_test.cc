@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <spot_kinematics/gait.h>
 
-#include "spot_sim/gait_trajectory.h"
+#include <spot_control/gait_trajectory.h>
 #include "spot_sim/runner.h"
 #include "spot_sim/simulator.h"
 #include "test_util.h"
@@ -61,9 +61,7 @@ TEST(Sim, StandingHoldsNominalStanceFiveSeconds) {
 
 // Issue check "One step": a single step executes with landing error <= 2 cm.
 TEST(Sim, OneStepLandsWithinTwoCentimetres) {
-  SimOptions so;
-  so.controller.feedforward = true;
-  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, so);
+  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
   const auto stances = flatGait(1, 0.15);
   const JointTrajectory traj = trajectoryFromGait(model(), stances);
   ASSERT_GE(traj.footholds.size(), 1u);
@@ -78,9 +76,9 @@ TEST(Sim, OneStepLandsWithinTwoCentimetres) {
   // 0.1 s after touchdown (known issue, README); without it the foot is in contact then.
   EXPECT_LT(f.actual.z(), 0.005);
   {
-    RunOptions no_posture;
-    no_posture.posture_feedback = false;
-    const RunResult r0 = runTrajectory(sim, traj, no_posture);
+    spot_control::TrackerOptions no_posture;
+    no_posture.posture.enabled = false;
+    const RunResult r0 = runTrajectory(sim, traj, {}, no_posture);
     ASSERT_TRUE(r0.is_success()) << r0.failure_reason;
     EXPECT_TRUE(r0.footholds.front().in_contact);
     EXPECT_LE(r0.footholds.front().error, 0.02);
@@ -90,11 +88,13 @@ TEST(Sim, OneStepLandsWithinTwoCentimetres) {
   EXPECT_TRUE(r.final_stance_reached);
 }
 
-// Without the feed-forward (the issue's default controller) the step still lands <= 2 cm.
+// Without the feed-forward (the paper's plain PD) the step still lands <= 2 cm.
 TEST(Sim, OneStepWithoutFeedforward) {
   Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
   const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.15));
-  const RunResult r = runTrajectory(sim, traj);
+  spot_control::TrackerOptions no_ff;
+  no_ff.feedforward = false;
+  const RunResult r = runTrajectory(sim, traj, {}, no_ff);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
   EXPECT_LE(r.max_landing_error, 0.02);
 }
@@ -102,10 +102,7 @@ TEST(Sim, OneStepWithoutFeedforward) {
 // Issue check "Failure is detected": the front-left foot is planned onto x = 0.50, but the start
 // stone ends at x = 0.42 and the next one starts at x = 0.75: the foot steps into the pit.
 TEST(Sim, FootOffTheStoneFallsAndTheTimeIsReported) {
-  SimOptions so;
-  so.controller.feedforward = true;
-  Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)},
-                so);
+  Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)});
   const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.20));
   ASSERT_GE(traj.footholds.size(), 1u);
   ASSERT_EQ(traj.footholds[0].leg, Leg::kFrontLeft);
@@ -133,10 +130,7 @@ TEST(Sim, FootOffTheStoneFallsAndTheTimeIsReported) {
 
 // The same gait on stones that carry the foot arrives (so the test above fails for the pit).
 TEST(Sim, FootOnTheNextStoneArrives) {
-  SimOptions so;
-  so.controller.feedforward = true;
-  Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("next", 0.47, 2.0, -1.0, 1.0)},
-                so);
+  Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("next", 0.47, 2.0, -1.0, 1.0)});
   const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.20));
   const RunResult r = runTrajectory(sim, traj);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
@@ -149,13 +143,13 @@ TEST(Sim, FootOnTheNextStoneArrives) {
 
 // The paper's PD "tracks the positions and velocities at 32 Hz": references held for 1/32 s.
 TEST(Sim, ReferencesAtThirtyTwoHertzStillStand) {
-  SimOptions so;
-  so.controller.rate = 32.0;
-  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, so);
+  Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
   GaitTrajectoryOptions go;
   go.final_hold = 1.0;
   const JointTrajectory traj = trajectoryFromGait(model(), flatGait(0, 0.15), go);
-  const RunResult r = runTrajectory(sim, traj);
+  spot_control::TrackerOptions to;
+  to.rate = 32.0;
+  const RunResult r = runTrajectory(sim, traj, {}, to);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
   EXPECT_LT(maxBaseDrift(r), 0.01);
 }
@@ -165,12 +159,18 @@ TEST(Sim, RejectsBadOptionsAndReferences) {
   so.world.time_step = 0.0;
   EXPECT_THROW(Simulator({test::square("g", 0, 1, 0, 1)}, so), std::invalid_argument);
   so = SimOptions();
-  so.controller.kd = -1.0;
+  so.servo.command_latency = -1.0;
+  EXPECT_THROW(Simulator({test::square("g", 0, 1, 0, 1)}, so), std::invalid_argument);
+  so = SimOptions();
+  so.sensors.gyro_noise = -1.0;
   EXPECT_THROW(Simulator({test::square("g", 0, 1, 0, 1)}, so), std::invalid_argument);
   Simulator sim({test::square("g", 0, 1, 0, 1)});
-  Vector12d bad = Vector12d::Zero();
-  bad(3) = std::nan("");
-  EXPECT_THROW(sim.setReference(bad, Vector12d::Zero()), std::invalid_argument);
+  spot_control::JointCommand bad;
+  bad.q(3) = std::nan("");
+  EXPECT_THROW(sim.setCommand(bad), std::invalid_argument);
+  bad = spot_control::JointCommand();
+  bad.kd(0) = -1.0;
+  EXPECT_THROW(sim.setCommand(bad), std::invalid_argument);
   JointTrajectory t;  // no knots
   EXPECT_THROW((void)runTrajectory(sim, t), std::invalid_argument);
   t.t = {0.0};
@@ -230,9 +230,7 @@ TEST(Sim, SixStepStoneWalkArrivesWithin3cm) {
   GaitTrajectoryStats stats;
   const JointTrajectory traj = trajectoryFromGait(model(), gait.stances, {}, &stats);
   ASSERT_GE(traj.footholds.size(), 6u);
-  SimOptions so;
-  so.controller.feedforward = true;
-  Simulator sim(stones, so);
+  Simulator sim(stones);
   const RunResult r = runTrajectory(sim, traj);
   ASSERT_TRUE(r.is_success()) << r.failure_reason << " at t = " << r.failure_time.value_or(-1);
   ASSERT_EQ(r.footholds.size(), traj.footholds.size());

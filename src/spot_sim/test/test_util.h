@@ -6,7 +6,13 @@
 #include <spot_kinematics/model.h>
 #include <terrain_io/stone.h>
 
-#include "spot_sim/gait_trajectory.h"
+#include <spot_control/gait_trajectory.h>
+
+namespace spot_sim {
+using spot_control::GaitTrajectoryOptions;
+using spot_control::GaitTrajectoryStats;
+using spot_control::trajectoryFromGait;
+}  // namespace spot_sim
 
 namespace spot_sim::test {
 

@@ -13,7 +13,8 @@
 
 #include <footstep_planner/planner_options.h>
 #include <spot_kinematics/gait.h>
-#include <spot_sim/gait_trajectory.h>
+#include <spot_control/gait_trajectory.h>
+#include <spot_control/tracker.h>
 #include <spot_sim/runner.h>
 #include <spot_sim/sim_options.h>
 #include <spot_wbc/wbc_options.h>
@@ -32,8 +33,9 @@ class PipelineInputError : public std::invalid_argument {
 /// other field is footstep_planner's default).
 [[nodiscard]] footstep_planner::PlannerOptions RecommendedPlannerOptions();
 
-/// spot_sim's SimOptions with controller.feedforward = true (as the spot_sim CLI).
-[[nodiscard]] spot_sim::SimOptions DefaultPipelineSimOptions();
+/// spot_wbc's defaults with the planning friction mu = 0.5: the WBC's pyramid |f_x|, |f_y| <=
+/// mu f_z reaches sqrt(2) mu = 0.71 on its diagonals, inside the simulator's cone of 0.8.
+[[nodiscard]] spot_wbc::WbcOptions DefaultPipelineWbcOptions();
 
 /// Every default documented; the defaults are those of each package's CLI pipeline.
 struct PipelineOptions {
@@ -51,18 +53,32 @@ struct PipelineOptions {
   /// "wbc" (default): spot_wbc's per-step whole-body trajectory, resampled at `wbc_rate_hz`, is
   /// tracked. "gait": spot_sim::trajectoryFromGait (no WBC; seconds instead of ~1.5 s per step).
   std::string tracker = "wbc";
-  /// spot_wbc's defaults (10 knots, 1.5 s per step, mu 1, partial Hessian, warm start).
-  spot_wbc::WbcOptions wbc;
+  /// spot_wbc's defaults (10 knots, 1.5 s per step, partial Hessian, warm start) with the
+  /// planning mu 0.5 (DefaultPipelineWbcOptions: the pyramid inside the simulator's cone).
+  spot_wbc::WbcOptions wbc = DefaultPipelineWbcOptions();
   /// jointTrajectoryFromWbc's hold_last_forces (see there; measured with the WBC torque limits:
   /// docs/benchmarks_spot_wbc.md).
   bool wbc_hold_last_forces = true;
   double wbc_rate_hz = 1000.0;  ///< dense resampling of the WBC trajectory (spot_wbc CLI default)
-  /// Reference from the gait (tracker "gait"): spot_sim's defaults.
-  spot_sim::GaitTrajectoryOptions gait_trajectory;
-  /// Bullet world, contacts and PD: spot_sim's defaults (Kp 2000, Kd 100, 1 kHz, mu 0.8) with
-  /// controller.feedforward = true (as the spot_sim CLI: gravity compensation - J^T f of the
-  /// reference's contact forces).
-  spot_sim::SimOptions sim = DefaultPipelineSimOptions();
+  /// Reference from the gait (tracker "gait"): spot_control's defaults.
+  spot_control::GaitTrajectoryOptions gait_trajectory;
+  /// The controller (spot_control's tracker: Kp 2000, Kd 100, 1 kHz, feed-forward, posture
+  /// feedback on the estimated pose, the state estimator).
+  spot_control::TrackerOptions control;
+  /// The simulated robot: spot_sim's defaults (Bullet world, cone friction mu 0.8, servo,
+  /// sensors with their noise, no perturbation).
+  spot_sim::SimOptions sim;
+  /// m: terrain error. The planner (and the gait, the WBC) get every stone moved horizontally by
+  /// a random offset of length <= terrain_error (uniform in the disc, seeded by
+  /// terrain_error_seed); the simulation runs on the stones as given. 0: no error.
+  double terrain_error = 0.0;
+  unsigned long terrain_error_seed = 1;
+  /// N: one lateral push (spot_sim::RandomLateralPush) at a random time of the walk (chosen
+  /// once the trajectory's duration is known), for random_push_duration s. 0: none. Pushes at
+  /// given times go in sim.perturbation.pushes.
+  double random_push_force = 0.0;
+  double random_push_duration = 0.2;
+  unsigned long random_push_seed = 1;
   /// Runner (settling, fall limits, landing metrics); goal_polygon and on_progress are set by
   /// RunPipeline (the terrain's goal; progress through the callback).
   spot_sim::RunOptions run;
@@ -70,6 +86,11 @@ struct PipelineOptions {
   /// Written into summary.json as the terrain's source (a file name).
   std::string terrain_source = "<built-in default terrain>";
 };
+
+/// The terrain the planner believes under terrain error: every stone moved horizontally by a
+/// random offset of length <= max_offset (uniform in the disc; the same seed, the same offsets).
+[[nodiscard]] terrain_io::Terrain WithTerrainError(const terrain_io::Terrain& terrain,
+                                                   double max_offset, unsigned long seed);
 
 /// Throws PipelineInputError naming the first bad option (tracker, planner, WBC, rate, sim).
 void CheckPipelineOptions(const PipelineOptions& options);
@@ -113,7 +134,12 @@ struct PipelineResult {
   std::optional<double> fall_time, failure_time;  ///< trajectory time (s)
   std::string sim_failure_reason;
   double sim_time = 0.0;            ///< s simulated (settling included)
-  double real_time_factor = 0.0;
+  double real_time_factor = 0.0;    ///< wall clock
+  double real_time_factor_cpu = 0.0;
+  double forward_speed = 0.0;       ///< m/s (spot_sim::RunResult::forward_speed)
+  double torque_limit_fraction = 0.0, max_friction_ratio = 0.0;
+  double median_slip = 0.0, max_slip = 0.0, time_two_or_fewer_feet = 0.0;
+  double estimator_max_position_error = 0.0, estimator_final_position_error = 0.0;
   int footholds_measured = 0;
   double median_landing_error = 0.0, max_landing_error = 0.0;  ///< m (0 if none measured)
 

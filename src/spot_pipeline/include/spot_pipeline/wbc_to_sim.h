@@ -1,12 +1,12 @@
 #pragma once
 /// @file
 /// spot_wbc's whole-body trajectory (the dense 1 kHz resampling plus the per-step knots) as the
-/// reference spot_sim tracks (spot_sim::JointTrajectory). spot_sim has no such conversion yet
-/// (its README: "TODO: --traj traj.json"), so it lives here.
+/// reference spot_control's tracker follows (spot_control::JointTrajectory). Neither spot_sim
+/// nor spot_control depends on spot_wbc, so the conversion lives here.
 
 #include <vector>
 
-#include <spot_sim/joint_trajectory.h>
+#include <spot_control/joint_trajectory.h>
 #include <spot_wbc/trajectory.h>
 
 namespace spot_pipeline {
@@ -32,7 +32,7 @@ namespace spot_pipeline {
 ///   constraint and the force cost drives them to ~0; the linear interpolation then ramped the
 ///   feed-forward from m g to ~0 over the last 0.15 s of every step (measured on the default
 ///   terrain: 170 N instead of 494 N at t = 21.40 s), which the PD had to make up.
-[[nodiscard]] spot_sim::JointTrajectory jointTrajectoryFromWbc(
+[[nodiscard]] spot_control::JointTrajectory jointTrajectoryFromWbc(
     const spot_wbc::GaitPlanResult& plan, const std::vector<spot_wbc::DenseSample>& dense,
     bool hold_last_forces = false);
 

@@ -1,18 +1,28 @@
 #pragma once
 /// @file
-/// Runs a JointTrajectory on the Simulator under PD control and measures the run: success,
-/// time of fall, per-foothold landing error, joint tracking error, real-time factor; logs the
-/// state at 100 Hz.
+/// The closed loop of a run: the robot (Simulator) and the controller (spot_control's
+/// TrajectoryTracker) connected only through the robot's interface: every physics step the
+/// tracker gets Simulator::sensors() and its JointCommand goes to Simulator::setCommand(). The
+/// runner itself reads the ground truth for the metrics (success, falls, landing errors,
+/// tracking, torque saturation, slip, friction use, estimator error, speed) and the 100 Hz log;
+/// none of it reaches the controller.
 
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "spot_sim/joint_trajectory.h"
+#include <spot_control/joint_trajectory.h>
+#include <spot_control/tracker.h>
+
 #include "spot_sim/simulator.h"
 
 namespace spot_sim {
+
+using spot_control::JointTrajectory;
+using spot_control::Leg;
+using spot_control::PlannedFoothold;
+using spot_control::TrajectorySample;
 
 struct RunOptions {
   double settle_time = 0.5;        ///< s under PD at the first knot before the trajectory starts
@@ -30,23 +40,11 @@ struct RunOptions {
   bool stop_on_failure = true;
   /// The goal region (terrain "goal"): both front feet must end inside it. Empty: not checked.
   std::vector<Eigen::Vector2d> goal_polygon;
-  /// Body-posture feedback (needs the trajectory's base poses), applied to the joint references
-  /// at every control update: stance legs get the IK of their reference feet (world) from the
-  /// planned body pose moved by posture_gain x the filtered measured pose error (beyond the
-  /// plan), so the body is pulled back toward its planned world pose through the legs; swing legs
-  /// get the IK of their reference foot from the measured body pose, so the foot lands on its
-  /// planned world foothold even when the body is off.
-  bool posture_feedback = true;
-  double posture_gain = 0.5;         ///< stance overshoot per unit of body pose error
-  bool posture_swing = true;         ///< swing legs from the measured body pose (see above)
-  double posture_filter_time = 0.02; ///< s, first-order low-pass of the measured pose error
-  /// s: after the reference switches a leg between swing and stance, its foot target (body
-  /// frame) moves by min-jerk from the old rule's to the new one's over this time; a landing
-  /// leg starts from the body pose measured at touchdown, held (PostureFeedback). Without it
-  /// the landing leg's target jumped by the body error (1-2 cm, 0.05 rad of roll after a swing,
-  /// measured): the leg kicked its corner up at the 45 N m hip_y limit and the body rolled over
-  /// the opposite legs (field benchmark 18/30 -> 30/30 with 0.4 s). 0: switch at once.
-  double posture_blend_time = 0.4;
+  /// |tau| >= this x effort counts as "at the torque limit" (torque_limit_fraction).
+  double torque_limit_ratio = 0.98;
+  /// N: feet with a normal force above this enter max_friction_ratio (below, the ratio of two
+  /// small numbers is noise).
+  double friction_ratio_min_normal = 20.0;
   double progress_interval = 1.0;  ///< s of simulated time between on_progress calls
   std::function<void(double t, double t_end)> on_progress;
 };
@@ -76,8 +74,13 @@ struct FootholdResult {
 
 struct LogRow {
   double t = 0.0;
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  Vector12d q = Vector12d::Zero();
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< true
+  Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();  ///< true, world
+  Eigen::Isometry3d base_estimate = Eigen::Isometry3d::Identity();  ///< the controller's estimate
+  Eigen::Vector3d base_velocity_estimate = Eigen::Vector3d::Zero();
+  Vector12d q = Vector12d::Zero();      ///< true joint positions
+  Vector12d q_cmd = Vector12d::Zero();  ///< commanded (the servo's current target)
+  std::array<bool, kNumLegs> contact_switch{};  ///< what the robot's switches read
   Vector12d tau = Vector12d::Zero();  ///< applied joint torques (N m, after the effort clamp)
   std::array<bool, kNumLegs> contact{};
   std::array<Eigen::Vector3d, kNumLegs> feet{};  ///< foot contact points (sphere centre - r e_z)
@@ -102,24 +105,46 @@ struct RunResult {
   double max_roll_pitch = 0.0;         ///< rad, seen during the run
   double max_height_error = 0.0;       ///< m, |z - z*| seen (0 without planned base poses)
   double max_torque_ratio = 0.0;       ///< max |tau| / effort limit
+  /// Fraction of the run's physics steps (settling excluded) in which some joint was at
+  /// >= torque_limit_ratio x its effort limit.
+  double torque_limit_fraction = 0.0;
+  /// Max over steps and feet (normal force > friction_ratio_min_normal) of |f_t| / f_n (stone
+  /// tops are horizontal: f_n = f_z). At most the simulator's mu with the cone.
+  double max_friction_ratio = 0.0;
+  /// Per stance (contact to lift-off, or to the end): the horizontal slip of the foot, |integral
+  /// of the contact point's material velocity| (the sphere centre's velocity minus its rolling,
+  /// w_lower_leg x r e_z). Median and max over stances.
+  std::vector<double> stance_slips;
+  double median_slip = 0.0, max_slip = 0.0;
+  double time_two_or_fewer_feet = 0.0;  ///< s of the run with <= 2 feet in contact (true contact)
+  /// The controller's base estimate against the truth, over the run (settling included).
+  double estimator_max_position_error = 0.0;    ///< m
+  double estimator_rms_position_error = 0.0;    ///< m
+  double estimator_final_position_error = 0.0;  ///< m (drift at the end)
+  double estimator_max_orientation_error = 0.0; ///< rad
+  double estimator_max_velocity_error = 0.0;    ///< m/s
+  double estimator_rms_velocity_error = 0.0;    ///< m/s
+  /// m/s: true base displacement along x (the walking direction of every terrain here) from
+  /// the start of the trajectory to the end of the run, over that time.
+  double forward_speed = 0.0;
+  std::optional<double> self_collision_time;  ///< first contact between two legs (trajectory time)
+  std::string self_collision_links;
   double sim_time = 0.0;               ///< s simulated (settle + run)
   double wall_time = 0.0;              ///< s
-  double real_time_factor = 0.0;       ///< sim_time / wall_time
+  double cpu_time = 0.0;               ///< s of this thread's CPU
+  double real_time_factor = 0.0;       ///< sim_time / wall_time (wall clock)
+  double real_time_factor_cpu = 0.0;   ///< sim_time / cpu_time (one core's CPU time)
   long steps = 0;
   std::vector<LogRow> log;
 };
 
-/// Places the robot at the trajectory's first knot (lifted by start_clearance), settles it,
-/// then tracks the trajectory to its end (or post_failure_time after a failure).
-/// @throws std::invalid_argument if the trajectory is invalid or no start base pose is known.
+/// Places the robot at the trajectory's first knot (lifted by start_clearance), starts the
+/// tracker there (its estimator at that placement), settles it, then tracks the trajectory to
+/// its end (or post_failure_time after a failure).
+/// @throws std::invalid_argument if the trajectory or an option is invalid or no start base
+///   pose is known.
 [[nodiscard]] RunResult runTrajectory(Simulator& sim, const JointTrajectory& trajectory,
-                                      const RunOptions& options = {});
-
-/// tau_ff = gravity compensation - sum_i J_i^T f_i (joint rows), at (base, q) with the forces ON
-/// the feet (world). Without forces: the legs' gravity compensation only.
-[[nodiscard]] Vector12d feedforwardTorque(const spot_kinematics::Model& model,
-                                          const Eigen::Isometry3d& base, const Vector12d& q,
-                                          const std::array<Eigen::Vector3d, 4>* forces,
-                                          double gravity);
+                                      const RunOptions& options = {},
+                                      const spot_control::TrackerOptions& tracker = {});
 
 }  // namespace spot_sim

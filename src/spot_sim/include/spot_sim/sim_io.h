@@ -9,7 +9,9 @@
 
 #include <spot_kinematics/gait.h>
 
-#include "spot_sim/gait_trajectory.h"
+#include <spot_control/gait_trajectory.h>
+#include <spot_control/tracker.h>
+
 #include "spot_sim/runner.h"
 #include "spot_sim/sim_options.h"
 
@@ -38,8 +40,12 @@ class SimInputError : public std::runtime_error {
 struct RunSummaryInput {
   std::string gait_file, terrain_file;
   int stances = 0;
-  GaitTrajectoryOptions gait_trajectory;
-  GaitTrajectoryStats gait_trajectory_stats;
+  /// "gait" (spot_control::trajectoryFromGait: the gait_trajectory fields below apply) or
+  /// "wbc" (spot_wbc's trajectory: they do not, and are not written).
+  std::string reference = "gait";
+  spot_control::GaitTrajectoryOptions gait_trajectory;
+  spot_control::GaitTrajectoryStats gait_trajectory_stats;
+  spot_control::TrackerOptions tracker;  ///< the controller that ran
 };
 [[nodiscard]] std::string summaryToJson(const RunResult& result, const SimOptions& sim,
                                         const RunOptions& run, const RunSummaryInput& input,

@@ -1,7 +1,11 @@
 #pragma once
 /// @file
-/// Spot on stepping stones in Bullet (double precision): the btMultiBody built from the URDF,
-/// one static convex prism per stone over a pit, joint PD control. Bullet stays behind a pimpl.
+/// The simulated robot: Spot on stepping stones in Bullet (double precision), the btMultiBody
+/// built from the URDF, one static convex prism per stone over a pit. Its interface is a real
+/// robot's: a joint servo that executes spot_control::JointCommand (setCommand) and sensors
+/// that return spot_control::SensorData (sensors(): encoders, IMU, contact switches, with
+/// noise). groundTruth() is for metrics and logs only: a controller never gets it. Bullet
+/// stays behind a pimpl.
 
 #include <array>
 #include <memory>
@@ -11,6 +15,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <spot_control/robot_interface.h>
 #include <spot_kinematics/model.h>
 #include <terrain_io/stone.h>
 
@@ -31,7 +36,7 @@ struct ForbiddenContact {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< world, on the robot
 };
 
-/// Measured state after the last step.
+/// The true state after the last step (metrics and logs only).
 struct RobotState {
   double time = 0.0;                                  ///< s since reset()
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< URDF base (body) frame in world
@@ -44,6 +49,9 @@ struct RobotState {
   std::array<bool, kNumLegs> foot_contact{};          ///< touching a stone
   std::array<int, kNumLegs> foot_stone{};             ///< stone index touched, -1 none
   std::array<Eigen::Vector3d, kNumLegs> foot_force{}; ///< contact force on the foot (N), world
+  /// Links of different legs touching in the last step (ContactOptions::self_collision).
+  bool self_collision = false;
+  std::string self_collision_links;  ///< "a / b" of the first such pair, empty if none
 };
 
 class Simulator {
@@ -57,15 +65,19 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  /// Puts the robot at (base, q) with velocity v (base at rest), time 0, reference = (q, v, 0).
+  /// Puts the robot at (base, q) with velocity v (base at rest), time 0; the servo holds (q, v)
+  /// with zero gains until the first command; pending (latent) commands are dropped.
   void reset(const Eigen::Isometry3d& base, const Vector12d& q, const Vector12d& v = Vector12d::Zero());
-  /// Sets the PD reference held until the next call. @throws std::invalid_argument if not finite.
-  void setReference(const Vector12d& q_ref, const Vector12d& v_ref,
-                    const Vector12d& tau_ff = Vector12d::Zero());
+  /// Sends a servo command, held until the next one; it takes effect after
+  /// ServoOptions::command_latency. @throws std::invalid_argument if not finite or a gain < 0.
+  void setCommand(const spot_control::JointCommand& command);
   /// One physics step of options().world.time_step.
   void step();
 
-  [[nodiscard]] const RobotState& state() const;
+  /// What the robot's sensors read after the last step (noise and biases of SensorOptions).
+  [[nodiscard]] const spot_control::SensorData& sensors() const;
+  /// The true state (metrics and logs only).
+  [[nodiscard]] const RobotState& groundTruth() const;
   /// Forbidden contacts seen in the last step.
   [[nodiscard]] const std::vector<ForbiddenContact>& forbiddenContacts() const;
   [[nodiscard]] const spot_kinematics::Model& model() const;

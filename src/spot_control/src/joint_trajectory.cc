@@ -1,11 +1,11 @@
-#include "spot_sim/joint_trajectory.h"
+#include "spot_control/joint_trajectory.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace spot_sim {
+namespace spot_control {
 namespace {
 
 void expectSize(const char* what, std::size_t got, std::size_t expected, bool optional) {
@@ -96,4 +96,4 @@ TrajectorySample JointTrajectory::sample(double time) const {
   return s;
 }
 
-}  // namespace spot_sim
+}  // namespace spot_control

@@ -1,4 +1,4 @@
-#include "spot_sim/posture_feedback.h"
+#include "spot_control/posture_feedback.h"
 
 #include <algorithm>
 #include <limits>
@@ -6,36 +6,43 @@
 #include <spot_kinematics/inverse_kinematics.h>
 #include <spot_kinematics/kinematics.h>
 
-#include "spot_sim/gait_trajectory.h"  // minJerk
+#include "spot_control/gait_trajectory.h"  // minJerk
 
-namespace spot_sim {
+namespace spot_control {
 
-PostureFeedback::PostureFeedback(const spot_kinematics::Model& model, const RunOptions& options,
+PostureFeedback::PostureFeedback(const spot_kinematics::Model& model, const PostureOptions& options,
                                  double update_period)
     : model_(model),
       options_(options),
-      filter_alpha_(std::clamp(update_period / options.posture_filter_time, 0.0, 1.0)),
+      filter_alpha_(std::clamp(update_period / options.filter_time, 0.0, 1.0)),
       data_(model) {
+  reset();
+}
+
+void PostureFeedback::reset() {
+  err_p_.setZero();
+  err_yaw_ = 0.0;
+  stance_.fill(true);
   switch_time_.fill(-std::numeric_limits<double>::infinity());
   touchdown_inv_.fill(Eigen::Isometry3d::Identity());
 }
 
 void PostureFeedback::apply(double t_ref, const Eigen::Isometry3d& measured_base,
                             TrajectorySample& s) {
-  if (!options_.posture_feedback || !s.base) return;
+  if (!options_.enabled || !s.base) return;
   const Eigen::Isometry3d& planned = *s.base;
   const Eigen::Vector3d ep = planned.translation() - measured_base.translation();
   const Eigen::AngleAxisd ea(planned.linear() * measured_base.linear().transpose());
   err_p_ += filter_alpha_ * (Eigen::Vector3d(ep.x(), ep.y(), 0.0) - err_p_);
   err_yaw_ += filter_alpha_ * ((ea.angle() * ea.axis()).z() - err_yaw_);
   Eigen::Isometry3d cmd = planned;
-  cmd.translation() += options_.posture_gain * err_p_;
-  cmd.linear() = Eigen::AngleAxisd(options_.posture_gain * err_yaw_, Eigen::Vector3d::UnitZ())
+  cmd.translation() += options_.gain * err_p_;
+  cmd.linear() = Eigen::AngleAxisd(options_.gain * err_yaw_, Eigen::Vector3d::UnitZ())
                      .toRotationMatrix() *
                  planned.linear();
   const Eigen::Isometry3d cmd_inv = cmd.inverse();
   const Eigen::Isometry3d swing_inv =
-      options_.posture_swing ? measured_base.inverse() : planned.inverse();
+      options_.swing ? measured_base.inverse() : planned.inverse();
   const auto& feet = spot_kinematics::footPositions(model_, data_, planned, s.q);
   for (int l = 0; l < kNumLegs; ++l) {
     const auto L = static_cast<std::size_t>(l);
@@ -45,8 +52,8 @@ void PostureFeedback::apply(double t_ref, const Eigen::Isometry3d& measured_base
       switch_time_[L] = t_ref;
       if (stance) touchdown_inv_[L] = swing_inv;
     }
-    const double b = options_.posture_blend_time > 0
-                         ? minJerk((t_ref - switch_time_[L]) / options_.posture_blend_time)
+    const double b = options_.blend_time > 0
+                         ? minJerk((t_ref - switch_time_[L]) / options_.blend_time)
                          : 1.0;
     const Eigen::Vector3d in_new = (stance ? cmd_inv : swing_inv) * feet[L];
     Eigen::Vector3d target = in_new;
@@ -59,4 +66,4 @@ void PostureFeedback::apply(double t_ref, const Eigen::Isometry3d& measured_base
   }
 }
 
-}  // namespace spot_sim
+}  // namespace spot_control

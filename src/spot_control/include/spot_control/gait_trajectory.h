@@ -31,9 +31,9 @@
 #include <spot_kinematics/gait.h>
 #include <spot_kinematics/model.h>
 
-#include "spot_sim/joint_trajectory.h"
+#include "spot_control/joint_trajectory.h"
 
-namespace spot_sim {
+namespace spot_control {
 
 struct GaitTrajectoryOptions {
   double initial_hold = 0.2;          ///< s at stance 0
@@ -132,4 +132,4 @@ struct SupportPoseScore {
     const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing,
     const GaitTrajectoryOptions& options, SupportPoseScore* score = nullptr);
 
-}  // namespace spot_sim
+}  // namespace spot_control

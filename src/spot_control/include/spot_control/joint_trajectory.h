@@ -14,7 +14,7 @@
 #include <Eigen/Geometry>
 #include <spot_kinematics/model.h>
 
-namespace spot_sim {
+namespace spot_control {
 
 using spot_kinematics::Leg;
 
@@ -61,4 +61,4 @@ struct JointTrajectory {
   [[nodiscard]] TrajectorySample sample(double time) const;
 };
 
-}  // namespace spot_sim
+}  // namespace spot_control

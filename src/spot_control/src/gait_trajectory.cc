@@ -1,4 +1,4 @@
-#include "spot_sim/gait_trajectory.h"
+#include "spot_control/gait_trajectory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <spot_kinematics/inverse_kinematics.h>
 #include <spot_kinematics/kinematics.h>
 
-namespace spot_sim {
+namespace spot_control {
 namespace {
 
 using spot_kinematics::BodyPose;
@@ -520,4 +520,4 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
   return traj;
 }
 
-}  // namespace spot_sim
+}  // namespace spot_control

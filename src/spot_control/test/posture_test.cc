@@ -4,10 +4,10 @@
 #include <spot_kinematics/inverse_kinematics.h>
 #include <spot_kinematics/kinematics.h>
 
-#include "spot_sim/posture_feedback.h"
+#include "spot_control/posture_feedback.h"
 #include "test_util.h"
 
-namespace spot_sim {
+namespace spot_control {
 namespace {
 using spot_kinematics::Vector12d;
 
@@ -16,7 +16,7 @@ using test::model;
 class PostureSwitch : public ::testing::Test {
  protected:
   void SetUp() override {
-    opt_.posture_filter_time = kPeriod;  // no low-pass: the filtered error is the error
+    opt_.filter_time = kPeriod;  // no low-pass: the filtered error is the error
     for (int l = 0; l < 4; ++l) q_.segment<3>(3 * l) << 0.0, 1.04, -1.8;  // nominal stance
     planned_.translation() = Eigen::Vector3d(0.1, 0.0, 0.46);
     measured_ = planned_;
@@ -38,7 +38,7 @@ class PostureSwitch : public ::testing::Test {
     return r.q;
   }
   static constexpr double kPeriod = 0.001;
-  RunOptions opt_;
+  PostureOptions opt_;
   Vector12d q_ = Vector12d::Zero();
   Eigen::Isometry3d planned_ = Eigen::Isometry3d::Identity(), measured_;
   spot_kinematics::Data data_{model()};
@@ -69,9 +69,9 @@ TEST_F(PostureSwitch, LandingLegStartsFromTheTouchdownPoseHoldsItAndBlendsToTheC
   // After posture_blend_time: the stance rule, the planned pose moved by posture_gain x the
   // error (planned - measured), with the body back at measured_.
   s = sample(true);
-  pf.apply(kPeriod + opt_.posture_blend_time, measured_, s);
+  pf.apply(kPeriod + opt_.blend_time, measured_, s);
   Eigen::Isometry3d cmd = planned_;
-  cmd.translation() += opt_.posture_gain * (planned_.translation() - measured_.translation());
+  cmd.translation() += opt_.gain * (planned_.translation() - measured_.translation());
   const Eigen::Vector3d q_stance = ikFrom(cmd);
   EXPECT_LT((s.q.head<3>() - q_stance).norm(), 1e-9);
   // The jump the blend removes: a 3 cm body error is > 0.05 rad at the hip_x.
@@ -83,7 +83,7 @@ TEST_F(PostureSwitch, LandingLegStartsFromTheTouchdownPoseHoldsItAndBlendsToTheC
 }
 
 TEST_F(PostureSwitch, WithoutBlendTheLandingLegSwitchesAtOnce) {
-  opt_.posture_blend_time = 0.0;
+  opt_.blend_time = 0.0;
   PostureFeedback pf(model(), opt_, kPeriod);
   TrajectorySample s = sample(false);
   pf.apply(0.0, measured_, s);
@@ -91,17 +91,17 @@ TEST_F(PostureSwitch, WithoutBlendTheLandingLegSwitchesAtOnce) {
   s = sample(true);
   pf.apply(kPeriod, measured_, s);
   Eigen::Isometry3d cmd = planned_;
-  cmd.translation() += opt_.posture_gain * (planned_.translation() - measured_.translation());
+  cmd.translation() += opt_.gain * (planned_.translation() - measured_.translation());
   EXPECT_LT((s.q.head<3>() - ikFrom(cmd)).norm(), 1e-9);
 }
 
 TEST_F(PostureSwitch, OffOrWithoutBasePoseLeavesTheReference) {
-  opt_.posture_feedback = false;
+  opt_.enabled = false;
   PostureFeedback off(model(), opt_, kPeriod);
   TrajectorySample s = sample(true);
   off.apply(0.0, measured_, s);
   EXPECT_EQ(s.q, q_);
-  opt_.posture_feedback = true;
+  opt_.enabled = true;
   PostureFeedback on(model(), opt_, kPeriod);
   s.base.reset();
   on.apply(0.0, measured_, s);
@@ -109,4 +109,4 @@ TEST_F(PostureSwitch, OffOrWithoutBasePoseLeavesTheReference) {
 }
 
 }  // namespace
-}  // namespace spot_sim
+}  // namespace spot_control

@@ -3,11 +3,11 @@
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/kinematics.h>
 
-#include "spot_sim/gait_trajectory.h"
-#include "spot_sim/joint_trajectory.h"
+#include "spot_control/gait_trajectory.h"
+#include "spot_control/joint_trajectory.h"
 #include "test_util.h"
 
-namespace spot_sim {
+namespace spot_control {
 namespace {
 using spot_kinematics::Vector12d;
 
@@ -184,4 +184,4 @@ TEST(GaitTrajectoryRolling, SwingStartsWhereTheStanceFootRolledTo) {
 }
 
 }  // namespace
-}  // namespace spot_sim
+}  // namespace spot_control

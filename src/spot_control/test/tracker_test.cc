@@ -1,0 +1,90 @@
+// TrajectoryTracker: zero-order hold at its rate, the reference through, gains per joint,
+// feed-forward at the estimated orientation.
+#include <gtest/gtest.h>
+#include <spot_kinematics/data.h>
+#include <spot_kinematics/kinematics.h>
+
+#include "spot_control/feedforward.h"
+#include "spot_control/gait_trajectory.h"
+#include "spot_control/tracker.h"
+#include "test_util.h"
+
+namespace spot_control {
+namespace {
+
+using test::model;
+
+JointTrajectory oneStep() {
+  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(1, 0.15),
+                                            test::flatKinematicsTerrain());
+  EXPECT_TRUE(g.is_success()) << g.message;
+  return trajectoryFromGait(model(), g.stances);
+}
+
+SensorData standing(const JointTrajectory& traj, double t) {
+  SensorData s;
+  s.time = t;
+  s.q = traj.q.front();
+  s.imu.linear_acceleration = traj.base.front().linear().transpose() * Eigen::Vector3d(0, 0, 9.81);
+  s.foot_contact = {true, true, true, true};
+  return s;
+}
+
+TEST(Tracker, HoldsTheCommandBetweenUpdatesAndPassesTheReferenceThrough) {
+  const JointTrajectory traj = oneStep();
+  TrackerOptions o;
+  o.rate = 100.0;  // every 10 ms
+  o.posture.enabled = false;
+  o.feedforward = false;
+  o.kp = 1234.0;
+  o.kd = 56.0;
+  TrajectoryTracker tr(model(), traj, o);
+  tr.reset(traj.base.front(), standing(traj, 0.0));
+  const double t0 = traj.startTime() + 1.0;  // inside the first shift: the reference moves
+  Vector12d last = Vector12d::Zero();
+  int changes = 0;
+  for (int k = 0; k < 50; ++k) {  // 100 ms of 2 ms samples
+    const double t = k * 0.002;
+    const JointCommand& c = tr.update(standing(traj, t), t0 + t);
+    EXPECT_EQ(c.kp, Vector12d::Constant(1234.0));
+    EXPECT_EQ(c.kd, Vector12d::Constant(56.0));
+    if (k % 5 == 0) {  // an update: the reference at that time, exactly
+      EXPECT_LT((c.q - traj.sample(t0 + t).q).norm(), 1e-12) << k;
+      EXPECT_LT((c.v - traj.sample(t0 + t).v).norm(), 1e-12) << k;
+      EXPECT_TRUE(c.tau_ff.isZero());
+    } else {
+      EXPECT_EQ(c.q, last) << k;  // held
+    }
+    if (k > 0 && c.q != last) ++changes;
+    last = c.q;
+  }
+  EXPECT_EQ(changes, 9);
+}
+
+TEST(Tracker, HoldAtTheStartAndFeedforwardAtTheEstimatedOrientation) {
+  const JointTrajectory traj = oneStep();
+  TrackerOptions o;
+  TrajectoryTracker tr(model(), traj, o);
+  tr.reset(traj.base.front(), standing(traj, 0.0));
+  const JointCommand& c = tr.update(standing(traj, 0.0), 5.0, /*hold=*/true);
+  EXPECT_EQ(c.q, traj.q.front());
+  EXPECT_TRUE(c.v.isZero());
+  const TrajectorySample s0 = traj.sample(traj.startTime());
+  const Vector12d ff = feedforwardTorque(model(), tr.estimate().pose, traj.q.front(),
+                                         &*s0.contact_force, 9.81);
+  EXPECT_LT((c.tau_ff - ff).norm(), 1e-9);
+  EXPECT_GT(c.tau_ff.norm(), 10.0);  // the legs hold 50 kg: not zero
+}
+
+TEST(Tracker, RejectsBadOptions) {
+  const JointTrajectory traj = oneStep();
+  TrackerOptions o;
+  o.rate = 0.0;
+  EXPECT_THROW(TrajectoryTracker(model(), traj, o), std::invalid_argument);
+  o = TrackerOptions();
+  o.kd = -1.0;
+  EXPECT_THROW(TrajectoryTracker(model(), traj, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace spot_control

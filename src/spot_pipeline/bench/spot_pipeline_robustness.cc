@@ -1,0 +1,292 @@
+// spot_pipeline_robustness: the whole pipeline (spot_pipeline::RunPipeline: plan, gait, WBC or
+// gait reference, Bullet robot with spot_control's tracker) over terrain families x
+// perturbations x trackers, one forked child per run, and an arrival table.
+//
+//   spot_pipeline_robustness [--seeds 1..3] [--families field,narrow,wide,symmetric,heights]
+//                            [--perturbations all|nominal,mu0.5,...] [--trackers wbc,gait] [-v]
+//
+// Terrain families: terrain_io::GenerateFamilyTerrain (terrain_io/terrain_family.h, issue 11's
+// ranges: field, narrow, wide, symmetric, heights), the family's seed = the bench's seed.
+// Perturbations: nominal; mu0.5 (the simulator's mu 0.5, the planner's unchanged); payload5,
+// payload10 (kg at (0, 0, 0.1) m from the body's CoM, unmodelled); push (100 N lateral, 0.2 s,
+// random time); latency (10 ms command latency); noise (encoders 2 mrad / 0.1 rad/s, gyro
+// 0.02 rad/s + 0.5 mrad/s bias, accelerometer 0.2 m/s^2 + 0.05 bias); terrain (the planner's
+// stones offset by up to 2 cm).
+// Exit 0 (a bench: the table is the result), 2 bad arguments.
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <spot_sim/benchmark_field.h>
+#include <terrain_io/terrain.h>
+#include <terrain_io/terrain_family.h>
+
+#include "spot_pipeline/pipeline.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Perturbation {
+  std::string name;
+  std::string what;
+};
+
+std::vector<Perturbation> AllPerturbations() {
+  return {{"nominal", "none"},
+          {"mu0.5", "simulator mu 0.5 (planner unchanged)"},
+          {"payload5", "+5 kg at (0, 0, 0.1) m"},
+          {"payload10", "+10 kg at (0, 0, 0.1) m"},
+          {"push", "100 N lateral for 0.2 s at a random time"},
+          {"latency", "10 ms command latency"},
+          {"noise", "encoders 2 mrad, 0.1 rad/s; gyro 0.02 rad/s + 0.5 mrad/s bias; accel 0.2 + 0.05 m/s^2"},
+          {"terrain", "planner's stones offset by up to 2 cm"}};
+}
+
+void Apply(const std::string& p, std::uint64_t seed, spot_pipeline::PipelineOptions* o) {
+  if (p == "mu0.5") o->sim.contact.friction = 0.5;
+  if (p == "payload5" || p == "payload10") {
+    o->sim.perturbation.payload_mass = p == "payload5" ? 5.0 : 10.0;
+    o->sim.perturbation.payload_offset_z = 0.1;
+  }
+  if (p == "push") {
+    o->random_push_force = 100.0;
+    o->random_push_duration = 0.2;
+    o->random_push_seed = seed;
+  }
+  if (p == "latency") o->sim.servo.command_latency = 0.010;
+  if (p == "noise") {
+    auto& s = o->sim.sensors;
+    s.encoder_noise = 2e-3;
+    s.encoder_velocity_noise = 0.1;
+    s.gyro_noise = 0.02;
+    s.gyro_bias = 5e-4;
+    s.accel_noise = 0.2;
+    s.accel_bias = 0.05;
+    s.seed = seed;
+  }
+  if (p == "terrain") {
+    o->terrain_error = 0.02;
+    o->terrain_error_seed = seed;
+  }
+}
+
+/// What a child sends back (trivially copyable).
+struct RunReport {
+  int n_errors = 0;
+  int stage = -1;  ///< -1 crashed/terrain, 0 no plan, 1 no gait, 2 trajectory failed, 3 simulated
+  int arrived = 0, fell = 0;
+  double speed = 0.0, median_landing = 0.0, torque_frac = 0.0, median_slip = 0.0, max_slip = 0.0;
+  double friction = 0.0, two_feet = 0.0, est_final = 0.0, est_max = 0.0, sim_time = 0.0;
+  double rtf_wall = 0.0, rtf_cpu = 0.0, total_ms = 0.0;
+  char reason[200] = {};
+};
+
+struct Cell {
+  int runs = 0, planned = 0, simulated = 0, arrived = 0;
+  std::vector<double> speed, landing, torque, slip, drift;
+};
+
+double Med(const std::vector<double>& v) { return spot_sim::Median(v); }
+
+std::vector<std::string> Split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"spot_pipeline robustness bench: terrain families x perturbations x trackers"};
+  std::string seeds_text = "1..3", families_text = "field,narrow,wide,symmetric,heights";
+  std::string perturbations_text = "all", trackers_text = "wbc,gait", out_root;
+  bool verbose = false;
+  spot_pipeline::PipelineOptions base;
+  app.add_option("--seeds", seeds_text, "terrain seeds per family, e.g. 1..3")->capture_default_str();
+  app.add_option("--families", families_text)->capture_default_str();
+  app.add_option("--perturbations", perturbations_text,
+                 "all or a list of nominal,mu0.5,payload5,payload10,push,latency,noise,terrain")
+      ->capture_default_str();
+  app.add_option("--trackers", trackers_text)->capture_default_str();
+  app.add_option("--step", base.planner.step, "planner: step [m]")->capture_default_str();
+  app.add_option("--sprawl-x", base.planner.sprawl_x)->capture_default_str();
+  app.add_option("--sprawl-y", base.planner.sprawl_y)->capture_default_str();
+  app.add_option("--out", out_root, "keep every run's files under this directory (default: a temporary one, removed)");
+  app.add_flag("-v,--verbose", verbose, "one line per run");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  std::vector<std::uint64_t> seeds;
+  if (!spot_sim::ParseSeedList(seeds_text, &seeds)) {
+    std::cerr << "spot_pipeline_robustness: bad --seeds '" << seeds_text << "'\n";
+    return 2;
+  }
+  std::vector<terrain_io::TerrainFamily> families;
+  for (const std::string& name : Split(families_text)) {
+    const auto f = terrain_io::ParseFamilyName(name);
+    if (f) families.push_back(*f);
+    if (!f) {
+      std::cerr << "spot_pipeline_robustness: unknown family '" << name << "'\n";
+      return 2;
+    }
+  }
+  std::vector<Perturbation> perturbations;
+  for (const Perturbation& p : AllPerturbations()) {
+    const auto want = Split(perturbations_text);
+    if (perturbations_text == "all" || std::find(want.begin(), want.end(), p.name) != want.end()) {
+      perturbations.push_back(p);
+    }
+  }
+  if (perturbations.empty()) {
+    std::cerr << "spot_pipeline_robustness: no known perturbation in '" << perturbations_text << "'\n";
+    return 2;
+  }
+  const std::vector<std::string> trackers = Split(trackers_text);
+  for (const std::string& t : trackers) {
+    if (t != "wbc" && t != "gait") {
+      std::cerr << "spot_pipeline_robustness: tracker must be wbc or gait, got '" << t << "'\n";
+      return 2;
+    }
+  }
+  const bool keep = !out_root.empty();
+  if (!keep) out_root = (fs::temp_directory_path() / ("spot_robustness_" + std::to_string(::getpid()))).string();
+
+  std::map<std::string, Cell> cells;  // "family|perturbation|tracker"
+  for (const terrain_io::TerrainFamily family : families) {
+    const std::string fam_name = terrain_io::FamilyName(family);
+    for (const Perturbation& pert : perturbations) {
+      for (const std::string& tracker : trackers) {
+        for (const std::uint64_t seed : seeds) {
+          const std::string dir = out_root + "/" + fam_name + "_" + pert.name + "_" + tracker + "_" +
+                                  std::to_string(seed);
+          std::fflush(stdout);
+          int fds[2];
+          if (pipe(fds) != 0) return 1;
+          const pid_t pid = fork();
+          if (pid < 0) return 1;
+          if (pid == 0) {
+            close(fds[0]);
+            RunReport rep;
+            try {
+              terrain_io::TerrainFamilyOptions fo;
+              fo.family = family;
+              fo.seed = seed;
+              const terrain_io::Terrain terrain = terrain_io::GenerateFamilyTerrain(fo);
+              spot_pipeline::PipelineOptions o = base;
+              o.tracker = tracker;
+              o.terrain_source = fam_name + " seed " + std::to_string(seed);
+              Apply(pert.name, seed, &o);
+              const spot_pipeline::PipelineResult r = spot_pipeline::RunPipeline(terrain, o, dir);
+              rep.stage = r.sim_ran ? 3 : r.failed_stage == "plan" ? 0 : r.failed_stage == "gait" ? 1 : 2;
+              rep.arrived = r.arrived ? 1 : 0;
+              rep.fell = r.fell ? 1 : 0;
+              rep.speed = r.forward_speed;
+              rep.median_landing = r.median_landing_error;
+              rep.torque_frac = r.torque_limit_fraction;
+              rep.median_slip = r.median_slip;
+              rep.max_slip = r.max_slip;
+              rep.friction = r.max_friction_ratio;
+              rep.two_feet = r.time_two_or_fewer_feet;
+              rep.est_final = r.estimator_final_position_error;
+              rep.est_max = r.estimator_max_position_error;
+              rep.sim_time = r.sim_time;
+              rep.rtf_wall = r.real_time_factor;
+              rep.rtf_cpu = r.real_time_factor_cpu;
+              rep.total_ms = r.total_ms;
+              std::snprintf(rep.reason, sizeof rep.reason, "%s", r.failure.c_str());
+            } catch (const std::exception& e) {
+              std::snprintf(rep.reason, sizeof rep.reason, "exception: %s", e.what());
+            }
+            spot_sim::SendFieldReportAndExit(fds[1], rep, {});
+          }
+          close(fds[1]);
+          RunReport rep;
+          std::vector<double> errs;
+          int wstatus = 0;
+          const bool ok = spot_sim::ReceiveFieldReport(fds[0], pid, &rep, &errs, &wstatus);
+          Cell& c = cells[fam_name + "|" + pert.name + "|" + tracker];
+          ++c.runs;
+          if (ok && rep.stage >= 1) ++c.planned;
+          if (ok && rep.stage == 3) {
+            ++c.simulated;
+            c.arrived += rep.arrived;
+            c.torque.push_back(rep.torque_frac);
+            c.slip.push_back(rep.max_slip);
+            c.drift.push_back(rep.est_final);
+            if (rep.arrived) {
+              c.speed.push_back(rep.speed);
+              c.landing.push_back(rep.median_landing);
+            }
+          }
+          if (verbose) {
+            static const char* stages[] = {"no plan", "no gait", "no traj", "sim"};
+            std::printf("%-9s %-9s %-4s seed %3llu: %-8s %s speed %.3f m/s land %.1f mm torque@lim %.1f%% "
+                        "slip max %.1f mm mu_used %.2f <=2 feet %.2f s drift %.1f mm rtf %.1f/%.1f  %s\n",
+                        fam_name.c_str(), pert.name.c_str(), tracker.c_str(),
+                        static_cast<unsigned long long>(seed), ok ? (rep.stage >= 0 ? stages[rep.stage] : "error") : "crashed",
+                        rep.arrived ? "ARRIVED" : "-------", rep.speed, 1e3 * rep.median_landing,
+                        100 * rep.torque_frac, 1e3 * rep.max_slip, rep.friction, rep.two_feet,
+                        1e3 * rep.est_final, rep.rtf_wall, rep.rtf_cpu, rep.arrived ? "" : rep.reason);
+          }
+        }
+      }
+    }
+  }
+  if (!keep) fs::remove_all(out_root);
+
+  std::printf("\n%zu seeds per family (%s); arrived / runs, (planned), median speed [m/s] and "
+              "median landing error [mm] of the arrived runs; torque@limit = median fraction of "
+              "time some joint is at >= 98 %% of its limit; slip = median of the per-run max slip "
+              "[mm]; drift = median final estimator position error [mm] (simulated runs)\n\n",
+              seeds.size(), seeds_text.c_str());
+  std::printf("| family | perturbation |");
+  for (const auto& t : trackers) std::printf(" %s arrived (planned) | speed | landing | torque@limit | slip | drift |", t.c_str());
+  std::printf("\n|---|---|");
+  for (std::size_t i = 0; i < trackers.size(); ++i) std::printf("---|---|---|---|---|---|");
+  std::printf("\n");
+  for (const terrain_io::TerrainFamily family : families) {
+    const std::string fam_name = terrain_io::FamilyName(family);
+    for (const Perturbation& pert : perturbations) {
+      std::printf("| %s | %s |", fam_name.c_str(), pert.name.c_str());
+      for (const std::string& t : trackers) {
+        const Cell& c = cells[fam_name + "|" + pert.name + "|" + t];
+        std::printf(" %d/%d (%d) |", c.arrived, c.runs, c.planned);
+        if (c.speed.empty()) {
+          std::printf(" - | - |");
+        } else {
+          std::printf(" %.3f | %.1f |", Med(c.speed), 1e3 * Med(c.landing));
+        }
+        if (c.simulated == 0) {
+          std::printf(" - | - | - |");
+        } else {
+          std::printf(" %.1f %% | %.1f | %.1f |", 100 * Med(c.torque), 1e3 * Med(c.slip), 1e3 * Med(c.drift));
+        }
+      }
+      std::printf("\n");
+    }
+  }
+  std::printf("\nperturbations:\n");
+  for (const Perturbation& p : perturbations) std::printf("  %-9s %s\n", p.name.c_str(), p.what.c_str());
+  return 0;
+}
