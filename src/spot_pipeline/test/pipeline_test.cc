@@ -254,21 +254,22 @@ TEST(Pipeline, BadOptionsThrowAndWriteNothing) {
   o.tracker = "wbc";
   o.wbc.knots = 2;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
-  o = {};
+  o = spot_pipeline::PipelineOptions();
   o.planner.step = -1;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
-  o = {};
+  o = spot_pipeline::PipelineOptions();
   o.control.rate = 0;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
-  o = {};
+  o = spot_pipeline::PipelineOptions();
   o.terrain_error = -0.01;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
-  o = {};
+  o = spot_pipeline::PipelineOptions();
   o.random_push_force = 100.0;
   o.random_push_duration = 0.0;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
   EXPECT_FALSE(fs::exists(dir));
-  EXPECT_NO_THROW(spot_pipeline::CheckPipelineOptions(spot_pipeline::PipelineOptions{}));
+  const spot_pipeline::PipelineOptions defaults;
+  EXPECT_NO_THROW(spot_pipeline::CheckPipelineOptions(defaults));
 }
 
 }  // namespace

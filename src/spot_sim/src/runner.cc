@@ -165,8 +165,14 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
         const auto L = static_cast<std::size_t>(l);
         down += st.foot_contact[L] ? 1 : 0;
         const Eigen::Vector3d& f = st.foot_force[L];
-        if (st.foot_contact[L] && f.z() > o.friction_ratio_min_normal) {
-          res.max_friction_ratio = std::max(res.max_friction_ratio, f.head<2>().norm() / f.z());
+        if (st.foot_contact[L] && f.norm() > o.friction_ratio_min_normal) {
+          res.max_friction_ratio = std::max(res.max_friction_ratio, st.foot_friction_ratio[L]);
+        }
+        // Off the top: a foot pushed more sideways than mu allows on a horizontal top is on a
+        // stone's edge or side (its contact normal is tilted).
+        if (st.foot_contact[L] && f.z() > o.friction_ratio_min_normal &&
+            f.head<2>().norm() > so.contact.friction * f.z() * 1.05) {
+          res.edge_contact_time += dt;
         }
         // Lower leg's angular velocity: base + the leg's three joint rates about their axes.
         Eigen::Vector3d w_ll = st.base_angular_velocity;

@@ -231,6 +231,7 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
   j["torque_limit_fraction"] = r.torque_limit_fraction;
   j["torque_limit_ratio"] = run.torque_limit_ratio;
   j["max_friction_ratio"] = r.max_friction_ratio;
+  j["edge_contact_time"] = r.edge_contact_time;
   j["friction_mu_sim"] = sim.contact.friction;
   j["slip"] = {{"stances", r.stance_slips.size()}, {"median", r.median_slip}, {"max", r.max_slip}};
   j["time_two_or_fewer_feet"] = r.time_two_or_fewer_feet;

@@ -426,6 +426,7 @@ struct Simulator::Impl {
       state.foot_contact[static_cast<std::size_t>(l)] = false;
       state.foot_stone[static_cast<std::size_t>(l)] = -1;
       state.foot_force[static_cast<std::size_t>(l)].setZero();
+      state.foot_friction_ratio[static_cast<std::size_t>(l)] = 0.0;
     }
     forbidden.clear();
     state.self_collision = false;
@@ -480,6 +481,11 @@ struct Simulator::Impl {
           const Eigen::Vector3d t2 = fromBt(pt.m_lateralFrictionDir2) * (robot_is_a ? 1.0 : -1.0);
           state.foot_force[L] += (pt.getAppliedImpulse() * nrm + pt.m_appliedImpulseLateral1 * t1 +
                                   pt.m_appliedImpulseLateral2 * t2) / dt;
+          if (pt.getAppliedImpulse() >= 5.0 * dt) {
+            state.foot_friction_ratio[L] = std::max(
+                state.foot_friction_ratio[L],
+                std::hypot(pt.m_appliedImpulseLateral1, pt.m_appliedImpulseLateral2) / pt.getAppliedImpulse());
+          }
           state.foot_contact[L] = true;
           state.foot_stone[L] = stone;
         } else if (touching) {

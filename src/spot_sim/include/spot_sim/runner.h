@@ -108,9 +108,13 @@ struct RunResult {
   /// Fraction of the run's physics steps (settling excluded) in which some joint was at
   /// >= torque_limit_ratio x its effort limit.
   double torque_limit_fraction = 0.0;
-  /// Max over steps and feet (normal force > friction_ratio_min_normal) of |f_t| / f_n (stone
-  /// tops are horizontal: f_n = f_z). At most the simulator's mu with the cone.
+  /// Max over steps and feet (|force| > friction_ratio_min_normal) of |f_t| / f_n per contact
+  /// point, in the point's contact frame (RobotState::foot_friction_ratio). At most the
+  /// simulator's mu with the cone; up to sqrt(2) mu with the box.
   double max_friction_ratio = 0.0;
+  /// s (foot-steps: two feet at once count twice) of feet whose world force leans more than mu
+  /// from vertical: on a stone's edge or side, where the normal is not vertical.
+  double edge_contact_time = 0.0;
   /// Per stance (contact to lift-off, or to the end): the horizontal slip of the foot, |integral
   /// of the contact point's material velocity| (the sphere centre's velocity minus its rolling,
   /// w_lower_leg x r e_z). Median and max over stances.

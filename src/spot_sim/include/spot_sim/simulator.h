@@ -49,6 +49,9 @@ struct RobotState {
   std::array<bool, kNumLegs> foot_contact{};          ///< touching a stone
   std::array<int, kNumLegs> foot_stone{};             ///< stone index touched, -1 none
   std::array<Eigen::Vector3d, kNumLegs> foot_force{}; ///< contact force on the foot (N), world
+  /// Per foot: max over its contact points carrying >= 5 N of |tangential| / normal force, in
+  /// each point's own contact frame (a foot on a stone's edge has a tilted normal); 0 if none.
+  std::array<double, kNumLegs> foot_friction_ratio{};
   /// Links of different legs touching in the last step (ContactOptions::self_collision).
   bool self_collision = false;
   std::string self_collision_links;  ///< "a / b" of the first such pair, empty if none
