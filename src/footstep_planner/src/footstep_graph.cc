@@ -39,7 +39,7 @@ Polytope PairSet(const Stone& a, const Stone& b, const PlannerOptions& o) {
   A.row(1) << -1, 0, 1, 0;
   A.row(2) << 0, 1, 0, -1;
   A.row(3) << 0, -1, 0, 1;
-  bb << o.sprawl_x, o.sprawl_x, o.sprawl_y, o.sprawl_y;
+  bb.head<4>() << o.sprawl_x, o.sprawl_x, o.sprawl_y, o.sprawl_y;  // bb(4): the lr margin
   if (o.lr_margin) {
     const Eigen::Vector2d n = LeftNormal(o.heading);
     A.row(4) << -n.x(), -n.y(), n.x(), n.y();  // -n.(l - r) <= -delta
