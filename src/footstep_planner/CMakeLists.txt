@@ -6,6 +6,7 @@ spot_package()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(gcs_core 0.1 REQUIRED)
 find_package(terrain_io 0.1 REQUIRED)
+find_package(spot_io 0.1 REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -16,10 +17,10 @@ spot_add_library(footstep_planner
   src/plan_validator.cc
   src/plan_file.cc)
 target_link_libraries(footstep_planner PUBLIC gcs_core::gcs_core terrain_io::terrain_io Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE spot_io::spot_io nlohmann_json::nlohmann_json)
 
 add_executable(footstep_plan apps/footstep_plan.cc)
-target_link_libraries(footstep_plan PRIVATE footstep_planner CLI11::CLI11)
+target_link_libraries(footstep_plan PRIVATE footstep_planner spot_io::spot_io CLI11::CLI11)
 
 spot_install_package(TARGETS footstep_planner footstep_plan
   DEPENDENCIES "Eigen3 3.3 NO_MODULE" "gcs_core 0.1" "terrain_io 0.1")
@@ -50,6 +51,7 @@ if(BUILD_TESTING)
   cli_test(bad_heading 2 --heading up --out ${_o}/bad_heading.json)
   cli_test(bad_option 2 --no-such-option --out ${_o}/bad_option.json)
   cli_test(cbc_only_without_exact 2 --cbc-only --out ${_o}/cbc_only_without_exact.json)
+  include(test/bad_input.cmake)
 endif()
 
 find_package(benchmark QUIET)

@@ -10,6 +10,7 @@
   <build_depend>spot_common</build_depend>
   <depend>gcs_core</depend>
   <depend>terrain_io</depend>
+  <depend>spot_io</depend>
   <depend>eigen</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
   <build_depend>libcli11-dev</build_depend>

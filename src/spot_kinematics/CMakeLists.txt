@@ -7,6 +7,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)          # no version: urdfdom ships no version file
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(spot_io 0.1 REQUIRED)
+find_package(terrain_io 0.1 REQUIRED)  # the terrain reader (one set of validation rules)
 
 spot_add_library(spot_kinematics
   src/model.cc
@@ -17,14 +19,15 @@ spot_add_library(spot_kinematics
   src/gait_io.cc
   src/gait_svg.cc)
 target_link_libraries(spot_kinematics PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
+  PRIVATE urdfdom::urdfdom_model nlohmann_json::nlohmann_json spot_io::spot_io
+          terrain_io::terrain_io)
 # The installed URDF first, the source tree as the fallback (build-tree tests, uninstalled use).
 target_compile_definitions(spot_kinematics PRIVATE
   SPOT_KINEMATICS_INSTALL_URDF="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/spot_kinematics/urdf/spot.urdf"
   SPOT_KINEMATICS_SOURCE_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/spot.urdf")
 
 add_executable(spot_gait apps/spot_gait.cc)
-target_link_libraries(spot_gait PRIVATE spot_kinematics CLI11::CLI11)
+target_link_libraries(spot_gait PRIVATE spot_kinematics spot_io::spot_io CLI11::CLI11)
 
 install(FILES urdf/spot.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_kinematics/urdf)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_kinematics)
@@ -40,6 +43,7 @@ if(BUILD_TESTING)
     SPOT_KINEMATICS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     SPOT_GAIT_EXE="$<TARGET_FILE:spot_gait>")
   add_dependencies(spot_kinematics_test spot_gait)
+  include(test/bad_input.cmake)
 endif()
 
 find_package(benchmark QUIET)

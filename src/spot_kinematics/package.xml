@@ -8,6 +8,8 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>spot_common</build_depend>
+  <depend>spot_io</depend>
+  <depend>terrain_io</depend>
   <depend>eigen</depend>
   <build_depend>liburdfdom-dev</build_depend>
   <build_depend>liburdfdom-headers-dev</build_depend>

@@ -9,6 +9,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)   # no CMake config (BUILD_FACTS 2)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(spot_io 0.1 REQUIRED)
 
 spot_add_library(spot_wbc
   src/nlp.cc
@@ -20,11 +21,11 @@ spot_add_library(spot_wbc
   src/gait_input.cc
   src/trajectory.cc)
 target_link_libraries(spot_wbc PUBLIC Eigen3::Eigen spot_kinematics::spot_kinematics
-  PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json spot_io::spot_io)
 
 add_executable(spot_wbc_cli apps/spot_wbc.cc)
 set_target_properties(spot_wbc_cli PROPERTIES OUTPUT_NAME spot_wbc)
-target_link_libraries(spot_wbc_cli PRIVATE spot_wbc CLI11::CLI11)
+target_link_libraries(spot_wbc_cli PRIVATE spot_wbc spot_io::spot_io CLI11::CLI11)
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_wbc)
 spot_install_package(TARGETS spot_wbc spot_wbc_cli
@@ -40,6 +41,7 @@ if(BUILD_TESTING)
     SPOT_WBC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     SPOT_WBC_EXE="$<TARGET_FILE:spot_wbc_cli>")
   add_dependencies(spot_wbc_test spot_wbc_cli)
+  include(test/bad_input.cmake)
 endif()
 
 find_package(benchmark QUIET)

@@ -8,6 +8,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>spot_common</build_depend>
+  <depend>spot_io</depend>
   <depend>spot_kinematics</depend>
   <depend>eigen</depend>
   <build_depend>coinor-libipopt-dev</build_depend>

@@ -8,6 +8,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(octomap REQUIRED)  # Un-namespaced imported targets: octomap, octomath.
 find_package(Boost 1.71 REQUIRED)  # Header-only Boost.Geometry (Boost::headers).
+find_package(spot_io 0.1 REQUIRED)
 
 set(TERRAIN_IO_SOURCES
   src/atomic_file.cc
@@ -28,7 +29,7 @@ spot_add_library(terrain_io ${TERRAIN_IO_SOURCES})
 # nlohmann_json, OctoMap and Boost.Geometry are implementation details: no public header
 # includes them.
 target_link_libraries(terrain_io PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json octomap Boost::headers)
+  PRIVATE spot_io::spot_io nlohmann_json::nlohmann_json octomap Boost::headers)
 
 # GCC 12 reports -Wmaybe-uninitialized inside Boost 1.74's overlay rescaling (a known false
 # positive of Boost.Geometry's robust_policy), at our call sites.
@@ -36,11 +37,11 @@ set_source_files_properties(src/convex_decomposition.cc PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 
 add_executable(terrain_gen apps/terrain_gen.cc)
-target_link_libraries(terrain_gen PRIVATE terrain_io CLI11::CLI11)
+target_link_libraries(terrain_gen PRIVATE terrain_io spot_io::spot_io CLI11::CLI11)
 add_executable(octomap_to_terrain apps/octomap_to_terrain.cc)
-target_link_libraries(octomap_to_terrain PRIVATE terrain_io CLI11::CLI11)
+target_link_libraries(octomap_to_terrain PRIVATE terrain_io spot_io::spot_io CLI11::CLI11)
 add_executable(terrain_to_octomap apps/terrain_to_octomap.cc)
-target_link_libraries(terrain_to_octomap PRIVATE terrain_io CLI11::CLI11)
+target_link_libraries(terrain_to_octomap PRIVATE terrain_io spot_io::spot_io CLI11::CLI11)
 
 # The speed benchmark (not installed): a 10 m x 10 m scene at 2 cm to stones, per stage.
 add_executable(terrain_io_octomap_bench bench/octomap_bench.cc)
@@ -114,7 +115,7 @@ if(BUILD_TESTING)
   terrain_gen_cli_test(shrink_removes_start 2 "--shrink|0.3")
   terrain_gen_cli_test(shrink_removes_start_default 2 "--kind|default|--shrink|0.35")
   terrain_gen_cli_test(no_out 2 "--kind|grid" NO_OUT)
-  terrain_gen_cli_test(unwritable_out 1 "--kind|default"
+  terrain_gen_cli_test(unwritable_out 2 "--kind|default"
     OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_test/no_such_dir/t.json)
 
   # OctoMap CLI tests. A fixture writes the OctoMap test files (valid, truncated, corrupted,
@@ -192,7 +193,7 @@ if(BUILD_TESTING)
     OUT ${_cli_out}/bp.json STDERR "\"zero\" is not a finite number")
   octomap_cli_test(bad_slope 2 "${_o2t}|--in|${_files}/valid.bt|--out|${_cli_out}/bs.json|--max-slope|95"
     OUT ${_cli_out}/bs.json STDERR "max_slope_deg")
-  octomap_cli_test(to_terrain_unwritable 1 "${_o2t}|--in|${_files}/valid.bt|--out|${_cli_out}/no_such_dir/u.json"
+  octomap_cli_test(to_terrain_unwritable 2 "${_o2t}|--in|${_files}/valid.bt|--out|${_cli_out}/no_such_dir/u.json"
     OUT ${_cli_out}/no_such_dir/u.json)
   octomap_cli_test(to_octomap_ok 0 "${_t2o}|--terrain|${_files}/valid.json|--out|${_cli_out}/r.bt|--noise|0.003|--seed|1"
     OUT ${_cli_out}/r.bt STDOUT "15 stones.*binary \\(.bt\\).*stone columns.*time: build")
@@ -206,8 +207,10 @@ if(BUILD_TESTING)
     OUT ${_cli_out}/br.bt STDERR "resolution")
   octomap_cli_test(to_octomap_bad_extension 2 "${_t2o}|--terrain|${_files}/valid.json|--out|${_cli_out}/x.txt"
     OUT ${_cli_out}/x.txt STDERR "must end in .bt or .ot")
-  octomap_cli_test(to_octomap_unwritable 1 "${_t2o}|--terrain|${_files}/valid.json|--out|${_cli_out}/no_such_dir/x.bt"
+  octomap_cli_test(to_octomap_unwritable 2 "${_t2o}|--terrain|${_files}/valid.json|--out|${_cli_out}/no_such_dir/x.bt"
     OUT ${_cli_out}/no_such_dir/x.bt)
+
+  include(test/bad_input.cmake)
 
   # Fuzz targets without libFuzzer: replay the seeds and seeded random mutations of them (see
   # fuzz/replay_main.cc); real fuzzing with clang is fuzz/run_fuzzers.sh (option below).

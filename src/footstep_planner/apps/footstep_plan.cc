@@ -1,12 +1,17 @@
 // footstep_plan: plan the two front feet of Spot across stepping stones (GCS).
-// Exit codes: 0 plan found, 1 internal error, 2 bad input, 3 no plan exists, 4 time limit.
+// Exit codes: 0 plan found, 1 internal error, 2 bad input (options out of range, a bad terrain, an
+// --out/--svg that cannot be written: checked before the work starts), 3 no plan exists, 4 time
+// limit. plan.json and plan.svg are written as a unit: both or neither.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "footstep_planner/plan_file.h"
+#include "spot_io/file.h"
 #include "footstep_planner/plan_validator.h"
 #include "footstep_planner/planner.h"
 #include "terrain_io/terrain_file.h"
@@ -16,6 +21,7 @@ namespace fp = footstep_planner;
 
 namespace {
 constexpr int kOk = 0, kInternal = 1, kBadInput = 2, kNoPlan = 3, kTimeLimit = 4;
+constexpr int kDefaultMaxStones = 2000;
 }
 
 int main(int argc, char** argv) {
@@ -45,7 +51,12 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode, "relax or exact")->capture_default_str();
   app.add_option("--max-rounded-paths", rounded, "distinct rounded paths")->capture_default_str();
   app.add_option("--max-rounding-trials", trials, "rounding trials")->capture_default_str();
-  app.add_option("--seed", seed, "rounding seed")->capture_default_str();
+  app.add_option("--seed", seed, "rounding seed (>= 0)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  int max_stones = kDefaultMaxStones;
+  app.add_option("--max-stones", max_stones,
+                 "refuse terrains of more stones, in [1, 1000000] (the graph of a 1000-stone field "
+                 "takes about 1 GB and more than a minute)")
+      ->capture_default_str();
   app.add_flag("--preprocess", preprocess, "remove edges no s-t path can use first");
   app.add_flag("--no-two-cycle-cuts", no_cycle_cuts, "leave the two-cycle cuts out of the relaxation");
   bool cbc_only = false;
@@ -81,9 +92,26 @@ int main(int argc, char** argv) {
       o.solve.max_search_checks = 0;
     }
     o.solve.verbose = verbose;
-    if (app.count("--time-limit") > 0) o.solve.time_limit = time_limit;
+    if (app.count("--time-limit") > 0) {
+      // The default (none) is infinity; a given limit must be finite (CheckPlannerOptions).
+      if (!std::isfinite(time_limit)) {
+        throw std::invalid_argument("option time_limit (--time-limit) must be finite, got " +
+                                    std::to_string(time_limit));
+      }
+      o.solve.time_limit = time_limit;
+    }
     fp::CheckPlannerOptions(o);
+    if (max_stones < 1 || max_stones > 1000000) {
+      throw std::invalid_argument("--max-stones must be in [1, 1000000], got " +
+                                  std::to_string(max_stones));
+    }
+    std::vector<spot_io::FileArg> outputs{{"--out", out_path}};
+    if (app.count("--svg") > 0) outputs.push_back({"--svg", svg_path});
+    spot_io::CheckOutputs(outputs, {{"--terrain", terrain_path}});
   } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const spot_io::IoError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
   }
@@ -98,6 +126,12 @@ int main(int argc, char** argv) {
     }
   } catch (const terrain_io::TerrainError& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  if (terrain.stones.size() > static_cast<std::size_t>(max_stones)) {
+    std::cerr << "error: " << (terrain_path.empty() ? "the default terrain" : terrain_path) << ": "
+              << terrain.stones.size() << " stones, more than --max-stones " << max_stones
+              << " (the footstep graph grows too large to build in reasonable time and memory)\n";
     return kBadInput;
   }
 
@@ -122,8 +156,11 @@ int main(int argc, char** argv) {
       for (const auto& v : violations) std::cerr << "  " << v << "\n";
       return kInternal;
     }
-    fp::WriteFileAtomically(out_path, fp::PlanToJson(plan, terrain, o));
-    if (!svg_path.empty()) fp::WriteFileAtomically(svg_path, fp::PlanToSvg(plan, terrain));
+    const std::string plan_json = fp::PlanToJson(plan, terrain, o);
+    const std::string plan_svg = svg_path.empty() ? "" : fp::PlanToSvg(plan, terrain);
+    std::vector<spot_io::FileContents> files{{out_path, plan_json}};
+    if (!svg_path.empty()) files.push_back({svg_path, plan_svg});
+    spot_io::WriteFilesAtomically(files);
     std::printf("%s: %zu steps, cost %.6g, lower bound %.6g, gap %.3g%%; %d vertices, %d edges; "
                 "graph %.1f ms, path search %.1f ms (%d prefix LPs%s), ",
                 gcs::ToString(plan.status), plan.steps.size() - 1, plan.cost, plan.lower_bound, 100 * plan.gap,
@@ -138,9 +175,9 @@ int main(int argc, char** argv) {
                   s.restriction_ms, s.total_ms);
     std::printf("wrote %s%s%s\n", out_path.c_str(), svg_path.empty() ? "" : " and ", svg_path.c_str());
     return kOk;
-  } catch (const std::runtime_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kBadInput;  // an output file that cannot be written
+  } catch (const spot_io::IoError& e) {
+    std::cerr << "error: cannot write the output: " << e.what() << "\n";
+    return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return kInternal;

@@ -2,13 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
+
+#include "spot_io/file.h"
+#include "spot_io/text.h"
 
 namespace footstep_planner {
 namespace {
@@ -117,7 +117,7 @@ FootstepPlan ParsePlanJson(const std::string& text, const terrain_io::Terrain& t
     if (!v.is_string()) throw err(path, "must be a stone name");
     for (size_t k = 0; k < terrain.stones.size(); ++k)
       if (terrain.stones[k].name() == v.get<std::string>()) return static_cast<int>(k);
-    throw err(path, "unknown stone \"" + v.get<std::string>() + "\"");
+    throw err(path, "unknown stone \"" + spot_io::Printable(v.get<std::string>()) + "\"");
   };
   for (size_t i = 0; i < j["steps"].size(); ++i) {
     const json& s = j["steps"][i];
@@ -165,7 +165,7 @@ std::string PlanToSvg(const FootstepPlan& plan, const terrain_io::Terrain& terra
     poly(st.vertices(), "#d9d4cc", "#7a7060");
     const Eigen::Vector2d c = st.Centroid();
     s << "<text x=\"" << X(c.x()) << "\" y=\"" << Y(c.y()) << "\" font-size=\"10\" fill=\"#7a7060\" text-anchor=\"middle\">"
-      << st.name() << "</text>\n";
+      << spot_io::EscapeXml(st.name()) << "</text>\n";
   }
   const double start_r = 0.06 * scale;
   for (const auto& p : {terrain.start.left, terrain.start.right})
@@ -199,21 +199,7 @@ std::string PlanToSvg(const FootstepPlan& plan, const terrain_io::Terrain& terra
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
+  spot_io::WriteFileAtomically(path, text);
 }
 
 }  // namespace footstep_planner

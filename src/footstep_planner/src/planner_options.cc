@@ -1,6 +1,9 @@
 #include "footstep_planner/planner_options.h"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
 #include <stdexcept>
 
 #include "footstep_planner/footstep_plan.h"
@@ -42,30 +45,49 @@ const char* ToString(Moved m) {
   return "?";
 }
 
+namespace {
+
+// "option sprawl_x (--sprawl-x)": the field and the footstep_plan / spot_pipeline flag.
+std::string OptionName(const char* field) {
+  std::string flag = field;
+  for (char& c : flag) {
+    if (c == '_') c = '-';
+  }
+  return std::string("option ") + field + " (--" + flag + ")";
+}
+
+std::string Format(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.6g", v);
+  return buffer;
+}
+
+// v in [lo, hi] (lo excluded if open_low), finite.
+void InRange(double v, double lo, double hi, bool open_low, const char* field, const char* unit) {
+  if (std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi) return;
+  throw std::invalid_argument(OptionName(field) + " must be in " + (open_low ? "(" : "[") +
+                              Format(lo) + ", " + Format(hi) + "]" + unit + ", got " + Format(v));
+}
+
+}  // namespace
+
 void CheckPlannerOptions(const PlannerOptions& o) {
-  auto positive = [](double v, const char* name) {
-    if (!std::isfinite(v) || v <= 0)
-      throw std::invalid_argument(std::string("option ") + name + " must be a finite number > 0, got " + std::to_string(v));
-  };
-  positive(o.step, "step");
-  positive(o.sprawl_x, "sprawl_x");
-  positive(o.sprawl_y, "sprawl_y");
-  if (o.lr_margin && !std::isfinite(*o.lr_margin))
-    throw std::invalid_argument("option lr_margin must be finite");
-  if (!std::isfinite(o.sq_weight) || o.sq_weight < 0)
-    throw std::invalid_argument("option sq_weight must be finite and >= 0");
-  if (o.max_visits < 1 || o.max_visits > 16)
-    throw std::invalid_argument("option max_visits must be in [1, 16], got " + std::to_string(o.max_visits));
-  if (!std::isfinite(o.min_separation) || o.min_separation < 0)
-    throw std::invalid_argument("option min_separation must be finite and >= 0");
-  if (!std::isfinite(o.foot_margin) || o.foot_margin < 0)
-    throw std::invalid_argument("option foot_margin must be finite and >= 0");
-  if (!std::isfinite(o.max_step_up) || o.max_step_up < 0)
-    throw std::invalid_argument("option max_step_up must be finite and >= 0");
-  if (o.solve.max_search_checks < 0) throw std::invalid_argument("option max_search_checks must be >= 0");
-  if (o.solve.max_rounded_paths < 1) throw std::invalid_argument("option max_rounded_paths must be >= 1");
-  if (o.solve.max_rounding_trials < 1) throw std::invalid_argument("option max_rounding_trials must be >= 1");
-  if (!(o.solve.time_limit > 0)) throw std::invalid_argument("option time_limit must be > 0");
+  InRange(o.step, 0, kMaxPlannerLength, true, "step", " m");
+  InRange(o.sprawl_x, 0, kMaxPlannerLength, true, "sprawl_x", " m");
+  InRange(o.sprawl_y, 0, kMaxPlannerLength, true, "sprawl_y", " m");
+  if (o.lr_margin) InRange(*o.lr_margin, -kMaxPlannerLength, kMaxPlannerLength, false, "lr_margin", " m");
+  InRange(o.sq_weight, 0, 1e6, false, "sq_weight", "");
+  InRange(o.max_visits, 1, 16, false, "max_visits", "");
+  InRange(o.min_separation, 0, kMaxPlannerLength, false, "min_separation", " m");
+  InRange(o.foot_margin, 0, kMaxPlannerLength, false, "foot_margin", " m");
+  InRange(o.max_step_up, 0, kMaxPlannerLength, false, "max_step_up", " m");
+  InRange(o.solve.max_search_checks, 0, 1e7, false, "max_search_checks", "");
+  InRange(o.solve.max_rounded_paths, 1, 1e5, false, "max_rounded_paths", "");
+  InRange(o.solve.max_rounding_trials, 1, 1e6, false, "max_rounding_trials", "");
+  // The default, infinity, is "no limit"; a given limit is finite.
+  if (o.solve.time_limit != std::numeric_limits<double>::infinity()) {
+    InRange(o.solve.time_limit, 0, kMaxPlannerTimeLimit, true, "time_limit", " s");
+  }
 }
 
 }  // namespace footstep_planner

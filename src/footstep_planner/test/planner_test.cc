@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -339,6 +340,46 @@ TEST(PlannerTest, PlanFileRoundTrip) {
     EXPECT_NE(std::string(e.what()).find("p.json: /steps/0/left"), std::string::npos) << e.what();
   }
   EXPECT_THROW(ParsePlanJson("{not json", t, "p.json"), std::runtime_error);
+}
+
+// Stone names go into plan.svg escaped (issue 15: "<script>" passed, the file stopped being XML).
+TEST(PlannerTest, SvgEscapesStoneNames) {
+  Terrain t = Corridor(3, 0.3, 0.15);
+  t.stones[2] = Square("<script>alert('x')</script>&\"", t.stones[2].vertices()[0].x(),
+                       t.stones[2].vertices()[0].y(), 0.3);
+  PlannerOptions o;
+  o.step = 0.5;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  ASSERT_TRUE(p.is_success());
+  const std::string svg = PlanToSvg(p, t);
+  EXPECT_EQ(svg.find("<script"), std::string::npos);
+  EXPECT_NE(svg.find("&lt;script&gt;alert(&apos;x&apos;)&lt;/script&gt;&amp;&quot;"),
+            std::string::npos);
+}
+
+// Options outside their documented ranges name the option and its flag.
+TEST(PlannerTest, OptionRangesNameTheFlag) {
+  auto message = [](PlannerOptions o) {
+    try {
+      CheckPlannerOptions(o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("<accepted>");
+  };
+  PlannerOptions o;
+  o.step = 1e308;
+  EXPECT_EQ(message(o), "option step (--step) must be in (0, 10] m, got 1e+308");
+  o = PlannerOptions{};
+  o.lr_margin = std::numeric_limits<double>::infinity();
+  EXPECT_NE(message(o).find("(--lr-margin)"), std::string::npos);
+  o = PlannerOptions{};
+  o.solve.time_limit = std::nan("");
+  EXPECT_NE(message(o).find("(--time-limit)"), std::string::npos);
+  o = PlannerOptions{};
+  o.solve.max_search_checks = 20000000;
+  EXPECT_NE(message(o).find("(--max-search-checks)"), std::string::npos);
+  EXPECT_EQ(message(PlannerOptions{}), "<accepted>");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #   Installs the targets, include/<project>/, package.xml and an exported, namespaced
 #   <project>::<target> CMake config with a version file (version from project()).
 include_guard(GLOBAL)
+set(SPOT_CLI_CASE_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/spot_cli_case.sh")
 
 macro(spot_package)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -82,4 +83,57 @@ function(spot_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+endfunction()
+
+# spot_add_cli_test(name EXPECT code COMMAND prog args... [STDERR ere] [STDOUT ere]
+#                   [ABSENT file...] [KEEP file...] [COPY src dst ...] [TMPFS size] [TIMEOUT s])
+#   One case of a command-line tool, run by spot_cli_case.sh: the exact exit code, stderr (and
+#   stdout) matching the extended regular expressions, the ABSENT files (outputs) missing
+#   afterwards, the KEEP files (pre-existing outputs or inputs; created with known contents if
+#   no COPY made them) unchanged, no temporary file left, no sanitizer report; a failing run
+#   must say why on stderr. "@DIR@" in any argument is the case's own empty folder
+#   (<binary dir>/cli_cases/<name>). TMPFS size: a full disk (a filled tmpfs at @DIR@/full, in
+#   a private mount namespace; the case is reported skipped where mount is not permitted).
+#   Regular expressions must not contain ';' or unbalanced brackets (CMake lists).
+function(spot_add_cli_test name)
+  cmake_parse_arguments(ARG "" "EXPECT;STDERR;STDOUT;TMPFS;TIMEOUT" "COMMAND;ABSENT;KEEP;COPY"
+    ${ARGN})
+  if(NOT DEFINED ARG_EXPECT OR NOT ARG_COMMAND)
+    message(FATAL_ERROR "spot_add_cli_test(${name}): EXPECT and COMMAND are required")
+  endif()
+  set(_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_cases/${name})
+  set(_args --dir ${_dir} --expect ${ARG_EXPECT})
+  if(DEFINED ARG_STDERR)
+    list(APPEND _args --stderr "${ARG_STDERR}")
+  endif()
+  if(DEFINED ARG_STDOUT)
+    list(APPEND _args --stdout "${ARG_STDOUT}")
+  endif()
+  foreach(_f IN LISTS ARG_ABSENT)
+    list(APPEND _args --absent ${_f})
+  endforeach()
+  foreach(_f IN LISTS ARG_KEEP)
+    list(APPEND _args --keep ${_f})
+  endforeach()
+  list(LENGTH ARG_COPY _n)
+  if(_n GREATER 0)
+    math(EXPR _last "${_n} - 1")
+    foreach(_i RANGE 0 ${_last} 2)
+      math(EXPR _j "${_i} + 1")
+      list(GET ARG_COPY ${_i} _src)
+      list(GET ARG_COPY ${_j} _dst)
+      list(APPEND _args --copy ${_src} ${_dst})
+    endforeach()
+  endif()
+  if(DEFINED ARG_TMPFS)
+    list(APPEND _args --tmpfs ${ARG_TMPFS})
+  endif()
+  list(APPEND _args -- ${ARG_COMMAND})
+  string(REPLACE "@DIR@" "${_dir}" _args "${_args}")
+  add_test(NAME ${name} COMMAND bash ${SPOT_CLI_CASE_SCRIPT} ${_args})
+  if(NOT DEFINED ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT ${ARG_TIMEOUT}
+    LABELS cli)
 endfunction()

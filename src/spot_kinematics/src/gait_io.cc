@@ -1,29 +1,25 @@
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
+#include "spot_io/file.h"
+#include "spot_io/json.h"
+#include "spot_io/text.h"
 #include "spot_kinematics/gait.h"
+#include "terrain_io/terrain_file.h"
 
 namespace spot_kinematics {
 namespace {
 
 using nlohmann::json;
 
-std::string readText(const std::string& path, const char* what) {
-  std::ifstream in(path);
-  if (!in) throw InputError(std::string("cannot open ") + what + " file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 json parseJson(const std::string& text, const char* what) {
   try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(std::string(what) + ": invalid JSON: " + e.what());
+    return spot_io::ParseJson(text, what);
+  } catch (const spot_io::IoError& e) {
+    throw InputError(e.what());
   }
 }
 
@@ -43,7 +39,7 @@ double number(const json& v, const std::string& where) {
 
 Eigen::Vector2d point2(const json& v, const std::string& where) {
   if (!v.is_array() || v.size() != 2) {
-    throw InputError(where + ": expected [x, y], got " + v.dump());
+    throw InputError(where + ": expected [x, y], got " + spot_io::Printable(v.dump(), 60));
   }
   return {number(v[0], where), number(v[1], where)};
 }
@@ -70,33 +66,91 @@ const Stone* Terrain::find(const std::string& name) const {
   return nullptr;
 }
 
-Terrain parseTerrain(const std::string& json_text) {
-  const json j = parseJson(json_text, "terrain");
-  const json& stones = field(j, "stones", "terrain");
-  if (!stones.is_array()) throw InputError("terrain: \"stones\" must be an array");
-  Terrain t;
-  for (std::size_t i = 0; i < stones.size(); ++i) {
-    const std::string where = "terrain: stones[" + std::to_string(i) + "]";
-    Stone s;
-    s.name = str(field(stones[i], "name", where), where + ".name");
-    const json& poly = field(stones[i], "polygon", where);
-    if (!poly.is_array() || poly.size() < 3) {
-      throw InputError(where + ".polygon: expected at least 3 vertices");
-    }
-    for (std::size_t k = 0; k < poly.size(); ++k) {
-      s.polygon.push_back(point2(poly[k], where + ".polygon[" + std::to_string(k) + "]"));
-    }
-    s.z = stones[i].contains("z") ? number(stones[i]["z"], where + ".z") : 0.0;
-    t.stones.push_back(std::move(s));
+namespace {
+
+Terrain fromTerrainIo(const terrain_io::Terrain& t) {
+  Terrain out;
+  for (const terrain_io::Stone& s : t.stones) out.stones.push_back({s.name(), s.vertices(), s.z()});
+  return out;
+}
+
+std::string formatPoint(const Eigen::Vector2d& p) {
+  char buffer[80];
+  std::snprintf(buffer, sizeof(buffer), "(%.6g, %.6g)", p.x(), p.y());
+  return buffer;
+}
+
+// How far p lies outside the convex polygon (either orientation): the largest distance beyond
+// an edge's line, <= 0 inside.
+double outsideDistance(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  double area2 = 0;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % n];
+    area2 += a.x() * b.y() - b.x() * a.y();
   }
-  return t;
+  const double orientation = area2 >= 0 ? 1.0 : -1.0;
+  double worst = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d e = polygon[(i + 1) % n] - polygon[i];
+    const Eigen::Vector2d d = p - polygon[i];
+    const double len = e.norm();
+    if (!(len > 0)) continue;
+    worst = std::max(worst, -orientation * (e.x() * d.y() - e.y() * d.x()) / len);
+  }
+  return worst;
+}
+
+// A foothold of a plan checked against its terrain: the named stone exists, the point is on it
+// (or, without a name, on some stone), its height is the stone's.
+void checkFoothold(const Terrain& terrain, const std::string& stone_name,
+                   const Eigen::Vector3d& foot, bool z_given, const std::string& where) {
+  constexpr double kTol = 1e-6;  // m, as footstep_planner's ValidatePlan
+  const Eigen::Vector2d p = foot.head<2>();
+  if (!stone_name.empty()) {
+    const Stone* stone = terrain.find(stone_name);
+    if (stone == nullptr) {
+      throw InputError(where + "_stone: unknown stone \"" + spot_io::Printable(stone_name) +
+                       "\" (not in the terrain)");
+    }
+    const double miss = outsideDistance(stone->polygon, p);
+    if (!(miss <= kTol)) {  // NaN (overflowing coordinates) is off the stone too
+      char buffer[64];
+      std::snprintf(buffer, sizeof(buffer), "%.6g", miss);
+      throw InputError(where + ": foothold " + formatPoint(p) + " is not on its stone '" +
+                       spot_io::Printable(stone_name) + "' (off by " + buffer + " m)");
+    }
+    if (z_given && std::abs(foot.z() - stone->z) > kTol) {
+      char buffer[96];
+      std::snprintf(buffer, sizeof(buffer), "height %.6g differs from the stone's z %.6g",
+                    foot.z(), stone->z);
+      throw InputError(where + "_z: " + buffer + " (stone '" + spot_io::Printable(stone_name) +
+                       "')");
+    }
+    return;
+  }
+  for (const Stone& s : terrain.stones) {
+    if (outsideDistance(s.polygon, p) <= kTol) return;
+  }
+  throw InputError(where + ": foothold " + formatPoint(p) + " is not on any stone");
+}
+
+}  // namespace
+
+Terrain parseTerrain(const std::string& json_text) {
+  try {
+    return fromTerrainIo(terrain_io::ParseTerrainJson(json_text, "terrain"));
+  } catch (const terrain_io::TerrainError& e) {
+    throw InputError(e.what());
+  }
 }
 
 Terrain loadTerrain(const std::string& path) {
   try {
-    return parseTerrain(readText(path, "terrain"));
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
+    return fromTerrainIo(terrain_io::LoadTerrainFile(path));
+  } catch (const terrain_io::TerrainError& e) {
+    throw InputError(e.what());
   }
 }
 
@@ -105,8 +159,8 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
   PairPlan plan;
   plan.status = str(field(j, "status", "plan"), "plan.status");
   if (plan.status != "optimal" && plan.status != "feasible") {
-    throw InputError("plan.status: expected \"optimal\" or \"feasible\", got \"" + plan.status +
-                     "\"");
+    throw InputError("plan.status: expected \"optimal\" or \"feasible\", got \"" +
+                     spot_io::Printable(plan.status) + "\"");
   }
   if (j.contains("cost") && j["cost"].is_number()) plan.cost = j["cost"].get<double>();
   const json& steps = field(j, "steps", "plan");
@@ -119,8 +173,11 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
     PlanStep st;
     const Eigen::Vector2d l = point2(field(s, "left", where), where + ".left");
     const Eigen::Vector2d r = point2(field(s, "right", where), where + ".right");
-    st.left_stone = s.contains("left_stone") ? str(s["left_stone"], where + ".left_stone") : "";
-    st.right_stone = s.contains("right_stone") ? str(s["right_stone"], where + ".right_stone") : "";
+    auto stoneName = [&](const char* key) {
+      return s.contains(key) && !s[key].is_null() ? str(s[key], where + "." + key) : std::string();
+    };
+    st.left_stone = stoneName("left_stone");
+    st.right_stone = stoneName("right_stone");
     auto height = [&](const char* key, const std::string& stone) {
       if (s.contains(key) && !s[key].is_null()) return number(s[key], where + "." + key);
       if (terrain != nullptr) {
@@ -130,6 +187,12 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
     };
     st.left = Eigen::Vector3d(l.x(), l.y(), height("left_z", st.left_stone));
     st.right = Eigen::Vector3d(r.x(), r.y(), height("right_z", st.right_stone));
+    if (terrain != nullptr) {
+      checkFoothold(*terrain, st.left_stone, st.left, s.contains("left_z") && !s["left_z"].is_null(),
+                    where + ".left");
+      checkFoothold(*terrain, st.right_stone, st.right,
+                    s.contains("right_z") && !s["right_z"].is_null(), where + ".right");
+    }
     if (s.contains("moved") && !s["moved"].is_null()) {
       const std::string m = str(s["moved"], where + ".moved");
       if (m == "left") {
@@ -137,7 +200,8 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
       } else if (m == "right") {
         st.moved = Side::kRight;
       } else {
-        throw InputError(where + ".moved: expected null, \"left\" or \"right\", got \"" + m + "\"");
+        throw InputError(where + ".moved: expected null, \"left\" or \"right\", got \"" +
+                         spot_io::Printable(m) + "\"");
       }
     }
     if (i > 0) {
@@ -156,8 +220,14 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
 }
 
 PairPlan loadPlan(const std::string& path, const Terrain* terrain) {
+  std::string text;
   try {
-    return parsePlan(readText(path, "plan"), terrain);
+    text = spot_io::ReadFile(path, "plan file");
+  } catch (const spot_io::IoError& e) {
+    throw InputError(e.what());
+  }
+  try {
+    return parsePlan(text, terrain);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "spot_io/text.h"
 #include "spot_kinematics/gait.h"
 
 namespace spot_kinematics {
@@ -71,14 +72,8 @@ class Writer {
   }
   void endView() { s_ << "</g>\n</svg>\n"; }
   void text(double x, double y, const std::string& t, int size = 11) {
-    s_ << "<text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << size << "\">";
-    for (char ch : t) {
-      if (ch == '<') s_ << "&lt;";
-      else if (ch == '>') s_ << "&gt;";
-      else if (ch == '&') s_ << "&amp;";
-      else s_ << ch;
-    }
-    s_ << "</text>\n";
+    s_ << "<text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << size << "\">"
+       << spot_io::EscapeXml(t) << "</text>\n";
   }
 
  private:

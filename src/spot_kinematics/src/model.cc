@@ -11,6 +11,8 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "spot_io/file.h"
+
 namespace spot_kinematics {
 namespace {
 
@@ -254,13 +256,19 @@ Model parseModel(const std::string& urdf_xml) {
   return model;
 }
 
+namespace {
+constexpr std::size_t kMaxUrdfBytes = std::size_t{16} << 20;  // spot.urdf is 20 kB
+}  // namespace
+
 Model loadModel(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UrdfError("cannot open URDF file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
   try {
-    return parseModel(ss.str());
+    text = spot_io::ReadFile(path, "URDF file", kMaxUrdfBytes);
+  } catch (const spot_io::IoError& e) {
+    throw UrdfError(e.what());
+  }
+  try {
+    return parseModel(text);
   } catch (const UrdfError& e) {
     throw UrdfError(path + ": " + e.what());
   }

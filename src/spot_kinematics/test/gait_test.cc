@@ -352,8 +352,9 @@ TEST(Gait, MalformedPlanAndTerrain) {
     (void)parsePlan(R"({"status": "optimal", "steps": [{"left": [0, 0.2], "right": [0, -0.2]},
                        {"left": [0.1, 0.2], "right": [0.1, -0.2], "moved": "left"}]})");
   }, "both front feet move");
+  // terrain_io's reader: the JSON path and the problem.
   expectError([] { (void)parseTerrain(R"({"stones": [{"name": "a", "polygon": [[0, 0]]}]})"); },
-              "at least 3 vertices");
+              "/stones/0/polygon: .*at least 3");
   expectError([] { (void)loadPlan("/nonexistent/plan.json"); }, "cannot open plan");
 }
 
@@ -366,10 +367,15 @@ TEST(Gait, CliExitCodes) {
     const int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   };
+  std::remove(out.c_str());
   EXPECT_EQ(run("plan.json"), 0);
+  EXPECT_TRUE(std::ifstream(out).good());
+  std::remove(out.c_str());
   EXPECT_EQ(run("plan_unreachable.json"), 3);
+  EXPECT_FALSE(std::ifstream(out).good()) << "exit 3 writes nothing";
   EXPECT_EQ(run("plan_malformed.json"), 2);
-  // --svg is written on success and on failure.
+  EXPECT_FALSE(std::ifstream(out).good());
+  // --svg is written with the gait; on exit 3 neither is.
   const std::string svg = ::testing::TempDir() + "/spot_gait_test.svg";
   for (const char* plan : {"plan.json", "plan_unreachable.json"}) {
     std::remove(svg.c_str());
@@ -379,7 +385,11 @@ TEST(Gait, CliExitCodes) {
     std::ifstream in(svg);
     std::string first;
     std::getline(in, first);
-    EXPECT_EQ(first.rfind("<svg", 0), 0u) << plan;
+    if (std::string(plan) == "plan.json") {
+      EXPECT_EQ(first.rfind("<svg", 0), 0u) << plan;
+    } else {
+      EXPECT_FALSE(in.good()) << plan;
+    }
   }
 }
 

@@ -1,6 +1,12 @@
 // spot_wbc: whole-body centroidal trajectory per footstep of a gait (docs/formats.md).
-// Exit codes: 0 every step solved and the file written; 1 internal error; 2 bad input;
-// 3 some step failed (nothing written).
+// Exit codes: 0 every step solved and the file written; 1 internal error; 2 bad input (an option
+// outside its range, a bad gait or URDF, an --out that cannot be written or is an input: all
+// checked before any step is solved); 3 some step failed (nothing written).
+//
+// Option ranges: --knots [4, 50], --duration (0, 10] s, --mu [0, 10], --com-margin [0, 0.2] m,
+// --torque-limit [0, 10] (0: off), --max-iter [1, 100000], --rate (0, 10000] Hz, and at most
+// kMaxSamples (10^6) dense samples (steps x duration x 1.1 x rate).
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -8,9 +14,45 @@
 
 #include <CLI/CLI.hpp>
 
+#include "spot_io/file.h"
 #include "spot_kinematics/model.h"
 #include "spot_wbc/gait_input.h"
 #include "spot_wbc/trajectory.h"
+
+namespace {
+
+constexpr double kMaxSamples = 1e6;  // ~450 MB of trajectory text
+
+// The first option outside its documented range (see the top of this file), or "".
+std::string checkOptions(const spot_wbc::WbcOptions& o, double rate) {
+  struct Range {
+    const char* flag;
+    double value, lo, hi;
+    bool open_low;
+  };
+  const Range ranges[] = {
+      {"--knots", static_cast<double>(o.knots), 4, 50, false},
+      {"--duration", o.duration, 0, 10, true},
+      {"--mu", o.mu, 0, 10, false},
+      {"--com-margin", o.com_margin, 0, 0.2, false},
+      {"--torque-limit", o.torque_limit_ratio, 0, 10, false},
+      {"--max-iter", static_cast<double>(o.ipopt.max_iter), 1, 100000, false},
+      {"--rate", rate, 0, 10000, true},
+  };
+  for (const Range& r : ranges) {
+    if (std::isfinite(r.value) && (r.open_low ? r.value > r.lo : r.value >= r.lo) &&
+        r.value <= r.hi) {
+      continue;
+    }
+    char buffer[160];
+    std::snprintf(buffer, sizeof(buffer), "%s must be in %s%g, %g], got %g", r.flag,
+                  r.open_low ? "(" : "[", r.lo, r.hi, r.value);
+    return buffer;
+  }
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"spot_wbc: whole-body centroidal trajectory optimization per footstep (Ipopt)"};
@@ -47,10 +89,14 @@ int main(int argc, char** argv) {
   o.hessian = hessian == "exact" ? spot_wbc::HessianModel::kExact : spot_wbc::HessianModel::kPartial;
   o.warm_start = !no_warm;
   o.ipopt.print_level = verbose ? 5 : 0;
-  if (o.knots < 4 || !(o.duration > 0.0) || !(o.mu >= 0.0) || !(rate > 0.0) || !(o.com_margin >= 0.0) ||
-      o.ipopt.max_iter < 1) {
-    std::cerr << "spot_wbc: need --knots >= 4, --duration > 0, --mu >= 0, --rate > 0, "
-                 "--com-margin >= 0, --max-iter >= 1\n";
+  if (const std::string e = checkOptions(o, rate); !e.empty()) {
+    std::cerr << "spot_wbc: bad input: " << e << "\n";
+    return 2;
+  }
+  try {
+    spot_io::CheckOutputs({{"--out", out_path}}, {{"--gait", gait_path}, {"--urdf", urdf}});
+  } catch (const spot_io::IoError& e) {
+    std::cerr << "spot_wbc: bad input: " << e.what() << "\n";
     return 2;
   }
   spot_kinematics::Model model;
@@ -60,6 +106,16 @@ int main(int argc, char** argv) {
     steps = spot_wbc::stepsFromStances(spot_wbc::loadGait(gait_path));
   } catch (const std::exception& e) {
     std::cerr << "spot_wbc: " << e.what() << "\n";
+    return 2;
+  }
+  // The dense samples, at most: every step lasts at most (1 + total_time_slack) T.
+  const double samples = static_cast<double>(steps.size()) * o.duration *
+                         (1.0 + o.total_time_slack) * rate;
+  if (!(samples <= kMaxSamples)) {
+    std::fprintf(stderr,
+                 "spot_wbc: bad input: %zu steps x --duration %g s x --rate %g Hz would give up to "
+                 "%.3g dense samples, more than the limit of %.0f\n",
+                 steps.size(), o.duration, rate, samples, kMaxSamples);
     return 2;
   }
   try {
@@ -79,6 +135,9 @@ int main(int argc, char** argv) {
     spot_wbc::writeFileAtomically(out_path, spot_wbc::trajectoryToJson(model, plan, o, dense, rate));
     std::printf("wrote %s: %zu steps, %.3f s, %zu samples at %g Hz\n", out_path.c_str(),
                 plan.steps.size(), plan.duration(), dense.size(), rate);
+  } catch (const spot_io::IoError& e) {
+    std::cerr << "spot_wbc: cannot write the output: " << e.what() << "\n";
+    return 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "spot_wbc: " << e.what() << "\n";
     return 2;

@@ -1,10 +1,11 @@
 #include "spot_wbc/gait_input.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "spot_io/json.h"
+#include "spot_io/text.h"
 
 namespace spot_wbc {
 namespace {
@@ -25,6 +26,8 @@ double number(const json& v, const std::string& where) {
   if (!v.is_number()) fail(where, "expected a number");
   const double d = v.get<double>();
   if (!std::isfinite(d)) fail(where, "not finite");
+  // Positions (m), angles (rad): anything this large is not a gait (and overflows squares).
+  if (std::abs(d) > 1e6) fail(where, "magnitude above 10^6");
   return d;
 }
 
@@ -50,9 +53,9 @@ spot_kinematics::BodyPose pose(const json& v, const std::string& where) {
 std::vector<spot_kinematics::Stance> parseGait(const std::string& text) {
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw GaitInputError(std::string("gait: malformed JSON: ") + e.what());
+    j = spot_io::ParseJson(text, "gait");
+  } catch (const spot_io::IoError& e) {
+    throw GaitInputError(std::string("gait: malformed JSON: ") + e.problem());
   }
   if (j.is_object() && j.contains("status") && j["status"] != "ok") {
     fail("/status", "the gait is not \"ok\" (spot_gait could not build it)");
@@ -75,7 +78,7 @@ std::vector<spot_kinematics::Stance> parseGait(const std::string& text) {
       try {
         s.swing = spot_kinematics::legFromName(sw.get<std::string>());
       } catch (const std::invalid_argument&) {
-        fail(where + "/swing", "unknown leg \"" + sw.get<std::string>() + "\"");
+        fail(where + "/swing", "unknown leg \"" + spot_io::Printable(sw.get<std::string>()) + "\"");
       }
     }
     if (k > 0 && !s.swing) fail(where + "/swing", "stance after the first needs a swing leg");
@@ -102,12 +105,14 @@ std::vector<spot_kinematics::Stance> parseGait(const std::string& text) {
 }
 
 std::vector<spot_kinematics::Stance> loadGait(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw GaitInputError(path + ": cannot read");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
   try {
-    return parseGait(ss.str());
+    text = spot_io::ReadFile(path, "gait file");
+  } catch (const spot_io::IoError& e) {
+    throw GaitInputError(e.what());
+  }
+  try {
+    return parseGait(text);
   } catch (const GaitInputError& e) {
     throw GaitInputError(path + ": " + e.what());
   }

@@ -1,14 +1,12 @@
 #include "spot_wbc/trajectory.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "spot_io/file.h"
 #include "spot_wbc/rotation.h"
 
 namespace spot_wbc {
@@ -238,21 +236,7 @@ std::string trajectoryToJson(const spot_kinematics::Model& model, const GaitPlan
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write " + tmp);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
-  }
+  spot_io::WriteFileAtomically(path, content);
 }
 
 }  // namespace spot_wbc

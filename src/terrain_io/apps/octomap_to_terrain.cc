@@ -9,10 +9,10 @@
 // and goal flags it writes a terrain file (docs/formats.md), without them a stone file
 // {"stones": [...]}.
 //
-// Exit codes: 0 success, 1 internal error (including failure to write --out), 2 bad input
-// (command line, a missing, corrupted, truncated or empty map, no walkable region, no stone
-// left, a start foot off the stones). The output is written atomically: on failure nothing is
-// left behind.
+// Exit codes: 0 success, 1 internal error, 2 bad input (command line, an option out of range, a
+// missing, corrupted, truncated or empty map, no walkable region, no stone left, a start foot
+// off the stones, an --out that cannot be written: options and --out are checked before the map
+// is read). The output is written atomically: on failure nothing is left behind.
 
 #include <algorithm>
 #include <chrono>
@@ -29,6 +29,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "spot_io/file.h"
 #include "terrain_io/octomap_io.h"
 #include "terrain_io/stone_extraction.h"
 #include "terrain_io/terrain.h"
@@ -130,6 +131,8 @@ int main(int argc, char** argv) {
   terrain_io::StoneExtraction extraction;
   terrain_io::OctomapHeightMap map;
   try {
+    spot_io::CheckOutputs({{"--out", out_path}}, {{"--in", in_path}});
+    terrain_io::CheckStoneExtractionOptions(options);
     std::optional<terrain_io::FeetPosition> start;
     std::vector<Eigen::Vector2d> goal_polygon;
     if (!start_left.empty()) {
@@ -188,6 +191,9 @@ int main(int argc, char** argv) {
       terrain.goal = goal_polygon;
       terrain_io::ValidateTerrain(terrain, in_path + " (extracted stones)");
     }
+  } catch (const spot_io::IoError& e) {
+    std::cerr << kName << ": bad input: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const terrain_io::TerrainError& e) {
     std::cerr << kName << ": bad input: " << e.what() << "\n";
     return kExitBadInput;
@@ -217,8 +223,12 @@ int main(int argc, char** argv) {
               << Format(s.segmentation_ms, 1) << " ms, outlines " << Format(s.outline_ms, 1)
               << " ms, decomposition " << Format(s.decomposition_ms, 1) << " ms, write "
               << Format(ms(tw, t1), 1) << " ms, total " << Format(ms(t0, t1), 1) << " ms\n";
+  } catch (const terrain_io::TerrainError& e) {
+    // The stones were validated: the file could not be written.
+    std::cerr << kName << ": cannot write the output: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << kName << ": error: " << e.what() << "\n";
+    std::cerr << kName << ": internal error: " << e.what() << "\n";
     return kExitInternal;
   }
   return kExitOk;

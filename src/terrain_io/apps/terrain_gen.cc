@@ -6,10 +6,11 @@
 //               [--stone-size 0.4] [--gap 0.15] [--rotation-deg 0] [--jitter 0] [--missing 0]
 //               [--seed 0] [--shrink 0] [--heights 0]
 //
-// Exit codes: 0 success, 1 internal error (including failure to write the file), 2 bad input
-// (command-line syntax or an option value out of range). The output file is written atomically:
-// on failure nothing is left behind.
+// Exit codes: 0 success, 1 internal error, 2 bad input (command-line syntax, an option value out
+// of range, an output that cannot be written: checked before any work, and a failed write). The
+// output file is written atomically: on failure nothing is left behind.
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -18,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "spot_io/file.h"
 #include "terrain_io/terrain_family.h"
 #include "terrain_io/terrain_file.h"
 #include "terrain_io/terrain_generator.h"
@@ -59,7 +61,9 @@ int main(int argc, char** argv) {
   app.add_option("--missing", options.missing_probability,
                  "grid: probability that an inner stone is missing, in [0, 1]")
       ->capture_default_str();
-  app.add_option("--seed", options.seed, "grid: random seed")->capture_default_str();
+  app.add_option("--seed", options.seed, "grid: random seed (>= 0)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--heights", options.max_height,
                  "grid: 2.5-D, every stone's z uniform in [0, heights], m (>= 0)")
       ->capture_default_str();
@@ -81,6 +85,7 @@ int main(int argc, char** argv) {
 
   terrain_io::Terrain terrain;
   try {
+    spot_io::CheckOutputs({{"--out", out}});
     if (!family.empty()) {
       if (app.count("--kind") > 0) throw std::invalid_argument("--family and --kind exclude each other");
       terrain_io::TerrainFamilyOptions fo;
@@ -91,7 +96,9 @@ int main(int argc, char** argv) {
       if (app.count("--rows") > 0 && options.rows < 1) throw std::invalid_argument("--rows must be >= 1");
       if (app.count("--cols") > 0 && options.cols < 2) throw std::invalid_argument("--cols must be >= 2");
       terrain = terrain_io::GenerateFamilyTerrain(fo);
-      if (!(shrink >= 0)) throw std::invalid_argument("--shrink must be >= 0");
+      if (!(std::isfinite(shrink) && shrink >= 0)) {
+        throw std::invalid_argument("--shrink must be finite and >= 0");
+      }
       if (shrink > 0) terrain = terrain_io::ShrinkTerrain(terrain, shrink);
       kind = "family " + family;
     } else if (kind == "grid") {
@@ -99,9 +106,14 @@ int main(int argc, char** argv) {
       terrain = terrain_io::GenerateGridTerrain(options);
     } else {
       terrain = kind == "symmetric" ? terrain_io::SymmetricTerrain() : terrain_io::DefaultTerrain();
-      if (!(shrink >= 0)) throw std::invalid_argument("--shrink must be >= 0");
+      if (!(std::isfinite(shrink) && shrink >= 0)) {
+        throw std::invalid_argument("--shrink must be finite and >= 0");
+      }
       if (shrink > 0) terrain = terrain_io::ShrinkTerrain(terrain, shrink);
     }
+  } catch (const spot_io::IoError& e) {
+    std::cerr << "terrain_gen: bad input: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "terrain_gen: bad input: " << e.what() << "\n";
     return kExitBadInput;
@@ -121,8 +133,12 @@ int main(int argc, char** argv) {
               << terrain.stones.size() << " stones, bounding box [" << Format(box.min.x())
               << ", " << Format(box.min.y()) << "] .. [" << Format(box.max.x()) << ", "
               << Format(box.max.y()) << "]\n";
+  } catch (const terrain_io::TerrainError& e) {
+    // The terrain is valid (generated and checked): the file could not be written.
+    std::cerr << "terrain_gen: cannot write the output: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "terrain_gen: error: " << e.what() << "\n";
+    std::cerr << "terrain_gen: internal error: " << e.what() << "\n";
     return kExitInternal;
   }
   return kExitOk;

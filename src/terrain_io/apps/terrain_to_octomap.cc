@@ -8,9 +8,11 @@
 // The space above the scene is marked free unless --no-free-space. --noise adds Gaussian noise
 // (standard deviation in m) to every column's surface height.
 //
-// Exit codes: 0 success, 1 internal error (including failure to write --out), 2 bad input
-// (command line, an unreadable or invalid terrain file, an option out of range). The output is
-// written atomically: on failure nothing is left behind.
+// Exit codes: 0 success, 1 internal error, 2 bad input (command line, an unreadable or invalid
+// terrain file, an option out of range, a scene whose estimated memory exceeds
+// terrain_io::kMaxOctomapWriteBytes (2 GiB: e.g. --resolution 0.001 over more than a few square
+// metres), an --out that cannot be written: checked before any work). The output is written
+// atomically: on failure nothing is left behind.
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +25,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "spot_io/file.h"
 #include "terrain_io/octomap_io.h"
 #include "terrain_io/terrain_file.h"
 
@@ -58,7 +61,9 @@ int main(int argc, char** argv) {
   app.add_option("--noise", options.noise_stddev,
                  "Standard deviation of Gaussian noise on the surface heights, m (>= 0)")
       ->capture_default_str();
-  app.add_option("--seed", options.seed, "Seed of the noise")->capture_default_str();
+  app.add_option("--seed", options.seed, "Seed of the noise (>= 0)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--floor-depth", options.floor_depth,
                  "A floor this far below the lowest stone, m (0: no floor)")
       ->capture_default_str();
@@ -85,8 +90,16 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<terrain_io::Stone> stones;
   try {
+    spot_io::CheckOutputs({{"--out", out_path}}, {{"--terrain", terrain_path}});
     stones = terrain_io::LoadStonesFile(terrain_path);
+    (void)terrain_io::EstimateOctomapWriteBytes(stones, options);  // the options and extent
+  } catch (const spot_io::IoError& e) {
+    std::cerr << kName << ": bad input: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const terrain_io::TerrainError& e) {
+    std::cerr << kName << ": bad input: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
     std::cerr << kName << ": bad input: " << e.what() << "\n";
     return kExitBadInput;
   }
@@ -113,8 +126,11 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << kName << ": bad input: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const terrain_io::TerrainError& e) {
+    std::cerr << kName << ": cannot write the output: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << kName << ": error: " << e.what() << "\n";
+    std::cerr << kName << ": internal error: " << e.what() << "\n";
     return kExitInternal;
   }
   return kExitOk;

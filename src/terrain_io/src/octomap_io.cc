@@ -525,7 +525,7 @@ OctomapHeightMap ParseOctomapHeightMap(const std::string& bytes,
 OctomapHeightMap ReadOctomapHeightMap(const std::string& path, const OctomapReadOptions& options) {
   CheckReadOptions(options);
   const auto t0 = Clock::now();
-  const std::string bytes = internal::ReadWholeFile(path, "OctoMap file");
+  const std::string bytes = internal::ReadWholeFile(path, "OctoMap file", internal::kMaxOctomapFileBytes);
   const double file_ms = MillisecondsSince(t0);
   OctomapHeightMap out = ParseOctomapHeightMap(bytes, path, options);
   out.read_ms += file_ms;
@@ -544,8 +544,16 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
-OctomapWriteStats WriteStonesOctomap(const std::vector<Stone>& stones,
-                                     const OctomapWriteOptions& o, const std::string& path) {
+namespace {
+
+// The voxel grid of a scene (voxel v covers [v res, (v + 1) res)): columns ix0 .. ix1 - 1,
+// iy0 .. iy1 - 1; prisms from level base, free space up to free_top - 1.
+struct SceneGrid {
+  std::int64_t ix0, iy0, ix1, iy1, nx, ny, base, free_top;
+};
+
+// Checks the options and the scene's extent; throws std::invalid_argument.
+SceneGrid ComputeSceneGrid(const std::vector<Stone>& stones, const OctomapWriteOptions& o) {
   Require(!stones.empty(), "there are no stones");
   Require(std::isfinite(o.resolution) && o.resolution >= 0.001 && o.resolution <= 1.0,
           "resolution = " + FormatDouble(o.resolution) + " must be in [0.001, 1]");
@@ -557,11 +565,7 @@ OctomapWriteStats WriteStonesOctomap(const std::vector<Stone>& stones,
           "noise_stddev = " + FormatDouble(o.noise_stddev) + " must be finite and >= 0");
   Require(std::isfinite(o.border) && o.border >= 0,
           "border = " + FormatDouble(o.border) + " must be finite and >= 0");
-  const auto t0 = Clock::now();
-  OctomapWriteStats stats;
-  stats.format = EndsWith(path, ".ot") ? OctomapFormat::kFull : OctomapFormat::kBinary;
   const double res = o.resolution;
-
   Eigen::Vector2d lo = stones.front().BoundingBox().min, hi = stones.front().BoundingBox().max;
   double z_lo = stones.front().z(), z_hi = stones.front().z();
   for (const Stone& s : stones) {
@@ -572,7 +576,6 @@ OctomapWriteStats WriteStonesOctomap(const std::vector<Stone>& stones,
   }
   lo.array() -= o.border;
   hi.array() += o.border;
-  // Voxel index ranges (voxel v covers [v res, (v + 1) res)).
   const double limit = static_cast<double>(kKeyOffset - 8);
   auto index = [&](double coordinate, const char* what) {
     const double v = std::floor(coordinate / res);
@@ -581,22 +584,71 @@ OctomapWriteStats WriteStonesOctomap(const std::vector<Stone>& stones,
                                      " m is outside OctoMap's key range at this resolution");
     return static_cast<std::int64_t>(v);
   };
-  const std::int64_t ix0 = index(lo.x(), "x"), iy0 = index(lo.y(), "y");
-  const std::int64_t ix1 = index(hi.x(), "x") + 1, iy1 = index(hi.y(), "y") + 1;
-  const std::int64_t nx = ix1 - ix0, ny = iy1 - iy0;
-  Require(nx * ny <= 100'000'000, "the scene has " + std::to_string(nx * ny) +
-                                      " voxel columns, more than 10^8");
+  SceneGrid g{};
+  g.ix0 = index(lo.x(), "x");
+  g.iy0 = index(lo.y(), "y");
+  g.ix1 = index(hi.x(), "x") + 1;
+  g.iy1 = index(hi.y(), "y") + 1;
+  g.nx = g.ix1 - g.ix0;
+  g.ny = g.iy1 - g.iy0;
+  Require(g.nx * g.ny <= 100'000'000, "the scene has " + std::to_string(g.nx * g.ny) +
+                                          " voxel columns, more than 10^8");
   const double bottom = o.floor_depth > 0 ? z_lo - o.floor_depth : z_lo - o.prism_depth;
-  // Voxel levels: the prisms start at voxel `base` (the floor, if any, is voxel base - 1); the
-  // free space ends two voxels above the highest top face.
   auto level = [&](double z, const char* what) {
     const double v = std::round(z / res);
     Require(std::abs(v) < limit - 8, std::string("the ") + what + " z = " + FormatDouble(z) +
                                          " m is outside OctoMap's key range at this resolution");
     return static_cast<std::int64_t>(v);
   };
-  const std::int64_t base = level(bottom, "lowest");
-  const std::int64_t free_top = level(z_hi, "highest") + 2;
+  g.base = level(bottom, "lowest");
+  g.free_top = level(z_hi, "highest") + 2;
+  return g;
+}
+
+}  // namespace
+
+std::uint64_t EstimateOctomapWriteBytes(const std::vector<Stone>& stones,
+                                        const OctomapWriteOptions& o) {
+  const SceneGrid g = ComputeSceneGrid(stones, o);
+  const auto columns = static_cast<std::uint64_t>(g.nx * g.ny);
+  // Voxels set per column, at most: the floor, the prism up to the highest stone, the free space
+  // above it (at least one voxel).
+  const auto levels = static_cast<std::uint64_t>(std::max<std::int64_t>(g.free_top - g.base, 1) +
+                                                 (o.floor_depth > 0 ? 1 : 0) + 1);
+  return columns * (sizeof(double) + levels * kOctomapBytesPerVoxel);
+}
+
+OctomapWriteStats WriteStonesOctomap(const std::vector<Stone>& stones,
+                                     const OctomapWriteOptions& o, const std::string& path) {
+  const std::uint64_t estimate = EstimateOctomapWriteBytes(stones, o);
+  Require(estimate <= kMaxOctomapWriteBytes,
+          "the scene would need about " + FormatDouble(static_cast<double>(estimate) / (1 << 20)) +
+              " MiB of memory at resolution " + FormatDouble(o.resolution) +
+              " m, more than the limit of " +
+              std::to_string(kMaxOctomapWriteBytes >> 20) +
+              " MiB; use a coarser resolution or a smaller scene");
+  const SceneGrid g = ComputeSceneGrid(stones, o);
+  const auto t0 = Clock::now();
+  OctomapWriteStats stats;
+  stats.format = EndsWith(path, ".ot") ? OctomapFormat::kFull : OctomapFormat::kBinary;
+  const double res = o.resolution;
+  const std::int64_t ix0 = g.ix0, iy0 = g.iy0, ix1 = g.ix1, iy1 = g.iy1, nx = g.nx, ny = g.ny;
+  const double limit = static_cast<double>(kKeyOffset - 8);
+  auto index = [&](double coordinate, const char* what) {
+    const double v = std::floor(coordinate / res);
+    Require(std::abs(v) < limit, std::string("the scene's ") + what + " = " +
+                                     FormatDouble(coordinate) +
+                                     " m is outside OctoMap's key range at this resolution");
+    return static_cast<std::int64_t>(v);
+  };
+  auto level = [&](double z, const char* what) {
+    const double v = std::round(z / res);
+    Require(std::abs(v) < limit - 8, std::string("the ") + what + " z = " + FormatDouble(z) +
+                                         " m is outside OctoMap's key range at this resolution");
+    return static_cast<std::int64_t>(v);
+  };
+  const std::int64_t base = g.base;
+  const std::int64_t free_top = g.free_top;
 
   // The surface z of every column: the highest stone whose interior holds the cell centre.
   std::vector<double> surface(static_cast<std::size_t>(nx * ny),

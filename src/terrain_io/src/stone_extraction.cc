@@ -52,9 +52,7 @@ std::string Format(double x) { return internal::FormatDouble(std::round(x * 1e6)
 
 }  // namespace
 
-StoneExtraction ExtractStones(const HeightMap& map, const StoneExtractionOptions& o,
-                              const std::string& source_name) {
-  const auto t0 = Clock::now();
+void CheckStoneExtractionOptions(const StoneExtractionOptions& o) {
   Require(std::isfinite(o.margin) && o.margin >= 0,
           "margin = " + internal::FormatDouble(o.margin) + " must be finite and >= 0");
   Require(std::isfinite(o.min_stone_area) && o.min_stone_area >= 0,
@@ -67,6 +65,13 @@ StoneExtraction ExtractStones(const HeightMap& map, const StoneExtractionOptions
           "simplify_tolerance = " + internal::FormatDouble(o.simplify_tolerance) +
               " must be finite and >= 0");
   Require(o.max_pieces_per_region >= 1, "max_pieces_per_region must be >= 1");
+  CheckSegmentationOptions(o.segmentation);
+}
+
+StoneExtraction ExtractStones(const HeightMap& map, const StoneExtractionOptions& o,
+                              const std::string& source_name) {
+  const auto t0 = Clock::now();
+  CheckStoneExtractionOptions(o);
 
   StoneExtraction out;
   StoneExtractionStats& stats = out.stats;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "convex_polygon.h"
+#include "spot_io/text.h"
 #include "terrain_io/terrain_error.h"
 
 namespace terrain_io {
@@ -41,6 +42,20 @@ void CheckFoot(const Terrain& terrain, const Eigen::Vector2d& foot, const std::s
 
 }  // namespace
 
+std::optional<std::string> StoneNameProblem(const std::string& name) {
+  if (name.empty()) return "stone name is empty";
+  if (name.size() > kMaxStoneNameBytes) {
+    return "stone name is " + std::to_string(name.size()) + " bytes long, more than the limit of " +
+           std::to_string(kMaxStoneNameBytes);
+  }
+  for (const char c : name) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
+      return "stone name '" + spot_io::Printable(name) + "' contains a control character";
+    }
+  }
+  return std::nullopt;
+}
+
 int Terrain::FindStone(const Eigen::Vector2d& p, double tol) const {
   for (std::size_t i = 0; i < stones.size(); ++i) {
     if (stones[i].Contains(p, tol)) return static_cast<int>(i);
@@ -69,7 +84,7 @@ void ValidateTerrain(const Terrain& terrain, const std::string& source_name) {
   for (std::size_t i = 0; i < terrain.stones.size(); ++i) {
     const std::string& name = terrain.stones[i].name();
     const std::string path = "/stones/" + std::to_string(i) + "/name";
-    if (name.empty()) throw TerrainError(source_name, path, "stone name is empty");
+    if (const auto problem = StoneNameProblem(name)) throw TerrainError(source_name, path, *problem);
     const auto [it, inserted] = first_use.emplace(name, i);
     if (!inserted) {
       throw TerrainError(source_name, path,

@@ -144,7 +144,12 @@ class ErrorLocator final : public nlohmann::json_sax<json> {
       line_start = i + 1;
     }
   }
-  throw TerrainError(file, locator.path(),
+  // A path into a 10^5-deep document is 200 kB: keep messages short.
+  std::string path = locator.path();
+  if (path.size() > 120) {
+    path = path.substr(0, 100) + "... (" + std::to_string(path.size()) + " characters)";
+  }
+  throw TerrainError(file, path,
                      "invalid JSON at byte " + std::to_string(locator.position()) + " (line " +
                          std::to_string(line) + ", column " +
                          std::to_string(byte > line_start ? byte - line_start : 1) +
@@ -186,7 +191,18 @@ class DocumentReader {
                      (j.is_array() ? "an array of " + std::to_string(j.size()) + " elements"
                                    : std::string(j.type_name())));
     }
-    return Eigen::Vector2d(Number(j[0], path + "/0"), Number(j[1], path + "/1"));
+    return Eigen::Vector2d(Coordinate(j[0], path + "/0"), Coordinate(j[1], path + "/1"));
+  }
+
+  // A number within +-kMaxTerrainCoordinate (products of coordinates stay far from overflow).
+  double Coordinate(const json& j, const std::string& path) const {
+    const double value = Number(j, path);
+    if (std::abs(value) > kMaxTerrainCoordinate) {
+      Fail(path, "coordinate " + json(value).dump() + " is outside [-" +
+                     json(kMaxTerrainCoordinate).dump() + ", " + json(kMaxTerrainCoordinate).dump() +
+                     "] m");
+    }
+    return value;
   }
 
   std::vector<Eigen::Vector2d> Polygon(const json& j, const std::string& path,
@@ -219,7 +235,7 @@ class DocumentReader {
       const json& name_json = Member(stone, path, "name");
       ExpectType(name_json, path + "/name", json::value_t::string, "a string");
       const std::string name = name_json.get<std::string>();
-      if (name.empty()) Fail(path + "/name", "stone name is empty");
+      if (const auto problem = StoneNameProblem(name)) Fail(path + "/name", *problem);
       const auto [it, inserted] = first_use.emplace(name, i);
       if (!inserted) {
         Fail(path + "/name", "duplicate stone name '" + name + "' (already used by /stones/" +
@@ -228,7 +244,7 @@ class DocumentReader {
       std::vector<Eigen::Vector2d> polygon =
           Polygon(Member(stone, path, "polygon"), path + "/polygon", "stone '" + name + "': ");
       double z = 0.0;
-      if (const auto z_it = stone.find("z"); z_it != stone.end()) z = Number(*z_it, path + "/z");
+      if (const auto z_it = stone.find("z"); z_it != stone.end()) z = Coordinate(*z_it, path + "/z");
       try {
         result.emplace_back(name, std::move(polygon), z);
       } catch (const std::invalid_argument& e) {
@@ -295,7 +311,7 @@ void CheckStones(const std::vector<Stone>& stones, const std::string& source_nam
   for (std::size_t i = 0; i < stones.size(); ++i) {
     const std::string& name = stones[i].name();
     const std::string path = "/stones/" + std::to_string(i) + "/name";
-    if (name.empty()) throw TerrainError(source_name, path, "stone name is empty");
+    if (const auto problem = StoneNameProblem(name)) throw TerrainError(source_name, path, *problem);
     const auto [it, inserted] = first_use.emplace(name, i);
     if (!inserted) {
       throw TerrainError(source_name, path,

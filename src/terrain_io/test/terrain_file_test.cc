@@ -62,7 +62,7 @@ GTEST_TEST(TerrainFileTest, LoadValidFile) {
 }
 
 GTEST_TEST(TerrainFileTest, RoundTripIsExact) {
-  const fs::path dir = TempDir("round_trip");
+  const fs::path dir = TempDir("file_round_trip");  // not round_trip_test.cc's folder (parallel)
   GridTerrainOptions options;
   options.max_rotation_deg = 30;
   options.size_jitter = 0.3;
@@ -239,8 +239,8 @@ GTEST_TEST(TerrainFileTest, ParseErrorsNameTheGivenFileName) {
         R"({"stones": [{"name": "a", "polygon": [[0, 0], [1e300, 0], [1, 1]]}]})", "big.json");
     FAIL() << "no exception";
   } catch (const TerrainError& e) {
-    EXPECT_EQ(e.json_path(), "/stones/0/polygon/1");
-    EXPECT_CONTAINS(e.problem(), "out of range");
+    EXPECT_EQ(e.json_path(), "/stones/0/polygon/1/0");
+    EXPECT_CONTAINS(e.problem(), "coordinate 1e+300 is outside [-1000000.0, 1000000.0] m");
   }
   EXPECT_THROW((void)ParseTerrainJson("", "empty.json"), TerrainError);
   EXPECT_THROW((void)ParseTerrainJson("{} {}", "two.json"), TerrainError);

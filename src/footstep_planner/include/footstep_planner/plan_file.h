@@ -25,10 +25,13 @@ FootstepPlan ParsePlanJson(const std::string& text, const terrain_io::Terrain& t
                            const std::string& file_name_for_errors);
 
 /// Stones, start and goal, left feet red and right feet blue, numbered in order (paper Fig. 1).
+/// Stone names are XML-escaped (spot_io::EscapeXml): the file is well-formed SVG whatever the
+/// names hold.
 std::string PlanToSvg(const FootstepPlan& plan, const terrain_io::Terrain& terrain);
 
-/// Writes `text` to `path` atomically (a temporary file renamed over it): no partial file.
-/// @throws std::runtime_error naming the file on failure.
+/// spot_io::WriteFileAtomically() (kept for spot_pipeline, which calls it; new code calls
+/// spot_io directly).
+/// @throws spot_io::IoError (a std::runtime_error) naming the file on failure.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace footstep_planner

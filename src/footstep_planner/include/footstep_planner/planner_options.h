@@ -51,8 +51,18 @@ struct PlannerOptions {
   gcs::SolveOptions solve;
 };
 
-/// @throws std::invalid_argument naming the option if a value is out of range (non-finite or
-/// non-positive step/sprawl, negative margin or weight, max_visits < 1, ...).
+/// The largest length option accepted (step, sprawl, margins, separation, step-up): 10 m.
+inline constexpr double kMaxPlannerLength = 10.0;
+/// The largest time limit accepted: 10^6 s (the default, infinity, means none).
+inline constexpr double kMaxPlannerTimeLimit = 1e6;
+
+/// Checks every option is finite and in its documented range: step, sprawl_x, sprawl_y in
+/// (0, 10] m; lr_margin in [-10, 10] m; sq_weight in [0, 10^6]; max_visits in [1, 16];
+/// min_separation, foot_margin, max_step_up in [0, 10] m; solve.max_search_checks in
+/// [0, 10^7]; solve.max_rounded_paths in [1, 10^5]; solve.max_rounding_trials in [1, 10^6];
+/// solve.time_limit infinity (none) or in (0, 10^6] s.
+/// @throws std::invalid_argument naming the option and its flag ("option step (--step) must be
+///   in (0, 10] m, got -1").
 void CheckPlannerOptions(const PlannerOptions& options);
 
 }  // namespace footstep_planner

@@ -74,11 +74,20 @@ struct Terrain {
 
 /// Parses the footstep_planner plan JSON. Heights come from "left_z"/"right_z" when present,
 /// else from the named stone in `terrain` (if given and found), else 0.
-/// @throws InputError on malformed JSON / missing or mistyped fields / a step moving both feet.
+/// With a terrain, the plan is validated against it: every named stone ("left_stone",
+/// "right_stone") exists, every foothold is on its named stone (on some stone if unnamed) within
+/// 1e-6 m, and a given "left_z"/"right_z" is the stone's z.
+/// @throws InputError on malformed JSON / missing or mistyped fields / a step moving both feet /
+///   a foothold off its stone or an unknown stone name.
 [[nodiscard]] PairPlan parsePlan(const std::string& json_text, const Terrain* terrain = nullptr);
+/// Reads (at most spot_io::kDefaultMaxInputBytes) and parses a plan file. @throws InputError.
 [[nodiscard]] PairPlan loadPlan(const std::string& path, const Terrain* terrain = nullptr);
-/// Parses the terrain JSON (only stones' name, polygon, z are used). @throws InputError.
+/// Parses a terrain JSON with terrain_io's reader (terrain_io::ParseTerrainJson: the one set of
+/// rules footstep_plan applies: convex polygons, finite numbers, unique valid names, start on the
+/// stones, goal), keeping the stones' name, polygon (CCW) and z. @throws InputError naming the
+/// JSON path.
 [[nodiscard]] Terrain parseTerrain(const std::string& json_text);
+/// terrain_io::LoadTerrainFile() (size-limited) as parseTerrain(). @throws InputError.
 [[nodiscard]] Terrain loadTerrain(const std::string& path);
 
 struct GaitOptions {

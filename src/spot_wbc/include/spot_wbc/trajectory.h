@@ -52,8 +52,9 @@ struct DenseSample {
                                            const GaitPlanResult& plan, const WbcOptions& options,
                                            const std::vector<DenseSample>& dense, double rate_hz);
 
-/// Writes content to path.tmp.<pid> in the same directory, then renames it onto path.
-/// @throws std::runtime_error (and removes the temporary file) if anything fails.
+/// spot_io::WriteFileAtomically() (kept for spot_pipeline, which calls it; new code calls
+/// spot_io directly): checked writes, fsync, rename; never a partial file.
+/// @throws spot_io::IoError (a std::runtime_error) if anything fails.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
 /// SO(3) left Jacobian: d/dt Exp(phi) = [J_l(phi) phi_dot]x Exp(phi).

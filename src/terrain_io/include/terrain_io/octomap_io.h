@@ -130,13 +130,26 @@ struct OctomapWriteStats {
   double write_ms{0.0};
 };
 
+/// Memory per voxel set while WriteStonesOctomap() builds the tree (OctoMap's leaf and inner
+/// nodes before pruning), measured: about 50 bytes (docs in terrain_io/README.md).
+inline constexpr std::uint64_t kOctomapBytesPerVoxel = 50;
+/// The most memory WriteStonesOctomap() may need (its estimate): 2 GiB.
+inline constexpr std::uint64_t kMaxOctomapWriteBytes = std::uint64_t{2} << 30;
+
+/// An upper estimate of the memory WriteStonesOctomap() needs: voxel columns x (8 bytes + the
+/// voxels set per column x kOctomapBytesPerVoxel).
+/// @throws std::invalid_argument as WriteStonesOctomap() for bad options or scenes.
+[[nodiscard]] std::uint64_t EstimateOctomapWriteBytes(const std::vector<Stone>& stones,
+                                                      const OctomapWriteOptions& options);
+
 /// Rasterizes stones into an OctoMap and writes it to path: ".ot" gives the full format, any
 /// other name the binary one (.bt). A voxel column is on a stone if its centre is (with the
 /// highest stone where stones overlap); its top voxel is the one whose top face is nearest to the
 /// stone's z (plus noise), so the surface height is within half a voxel of z without noise.
 /// The file is written atomically (a temporary file in the same directory, then renamed).
 /// @throws std::invalid_argument if stones is empty, an option is out of range, or the scene
-///   does not fit OctoMap's key range (+-32768 voxels) or exceeds 10^8 columns.
+///   does not fit OctoMap's key range (+-32768 voxels) or exceeds 10^8 columns, or its
+///   EstimateOctomapWriteBytes() exceeds kMaxOctomapWriteBytes (checked before any work).
 /// @throws TerrainError (file = path) if the file cannot be written.
 OctomapWriteStats WriteStonesOctomap(const std::vector<Stone>& stones,
                                      const OctomapWriteOptions& options, const std::string& path);

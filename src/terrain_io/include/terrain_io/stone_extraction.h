@@ -36,6 +36,10 @@ struct StoneExtractionOptions {
   SegmentationOptions segmentation;
 };
 
+/// Checks StoneExtractionOptions (and its SegmentationOptions) without extracting anything.
+/// @throws std::invalid_argument naming the first bad option.
+void CheckStoneExtractionOptions(const StoneExtractionOptions& options);
+
 /// Counts and times of ExtractStones().
 struct StoneExtractionStats {
   std::size_t cells{0};

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +21,7 @@ struct FeetPosition {
 /// A stepping-stone terrain: the stones, where the front feet start and the goal region.
 ///
 /// Invariants (checked by ValidateTerrain(); guaranteed for terrains returned by this library's
-/// loaders and generators): at least one stone; stone names unique and non-empty; both start feet
+/// loaders and generators): at least one stone; stone names unique and valid (StoneNameProblem); both start feet
 /// finite and on a stone (FindStone(foot) >= 0); goal a valid convex polygon (see Stone) in CCW
 /// order. Stones may share a region only if a caller builds them so; the generators never do.
 struct Terrain {
@@ -35,6 +37,18 @@ struct Terrain {
   /// @throws std::invalid_argument if there are no stones.
   [[nodiscard]] BoundingBox2d BoundingBox() const;
 };
+
+/// The largest |coordinate| (x, y, z, m) a terrain or stone file may hold: 10^6 m. Larger ones
+/// (1e308) overflow the polygon arithmetic.
+inline constexpr double kMaxTerrainCoordinate = 1e6;
+
+/// The longest stone name accepted, in bytes. Names are copied into messages, plans and SVGs; a
+/// 10 MB name cost 2.2 GB of memory before this limit (issue 15).
+inline constexpr std::size_t kMaxStoneNameBytes = 256;
+
+/// What is wrong with a stone name, or nullopt if it is valid: not empty, at most
+/// kMaxStoneNameBytes bytes, no control character (bytes 0x00-0x1F, 0x7F).
+[[nodiscard]] std::optional<std::string> StoneNameProblem(const std::string& name);
 
 /// Checks the Terrain invariants.
 /// @param source_name  used as TerrainError::file(), e.g. a file name or "<terrain>".

@@ -18,7 +18,9 @@ namespace terrain_io {
 //
 // "z" is optional (default 0). Polygons may be given CW or CCW; they are stored CCW. Numbers must
 // be finite (JSON has no NaN/Infinity literals; values that overflow a double, such as 1e400, are
-// rejected). Unknown keys are ignored, so other tools may add their own.
+// rejected) and coordinates within +-kMaxTerrainCoordinate (10^6 m). Names: unique, 1 to
+// kMaxStoneNameBytes (256) bytes, no control characters. Files larger than 64 MiB are refused
+// (about 6 x 10^5 stones). Unknown keys are ignored, so other tools may add their own.
 
 /// Reads and validates a terrain file.
 /// @throws TerrainError (file = path) if the file cannot be read, is not valid JSON (the message
