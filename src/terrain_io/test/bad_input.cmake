@@ -57,6 +57,15 @@ bad_values(tg_default "${_g};--kind;default" --shrink "-1;nan;inf;0.35" "shrink|
 # rows x cols beyond the documented 10^6 stones
 spot_add_cli_test(tg_too_many_stones EXPECT 2 STDERR "rows \\* cols = 4000000 must be <= 1000000"
   ABSENT @DIR@/out.json COMMAND ${_g} --rows 2000 --cols 2000)
+# --family (issue 11's benchmark families)
+spot_add_cli_test(tg_family_unknown EXPECT 2 STDERR "--family" ABSENT @DIR@/out.json
+  COMMAND ${_g} --family spiral)
+spot_add_cli_test(tg_family_and_kind EXPECT 2 STDERR "--family and --kind exclude each other"
+  ABSENT @DIR@/out.json COMMAND ${_g} --family field --kind grid)
+spot_add_cli_test(tg_family_too_many_stones EXPECT 2 STDERR "rows \\* cols must be <= 100000"
+  ABSENT @DIR@/out.json COMMAND ${_g} --family field --rows 1000 --cols 1000)
+bad_values(tg_family "${_g};--family;field" --rows "0;-1;1001;abc" "rows")
+bad_values(tg_family "${_g};--family;field" --shrink "-1;nan;inf" "shrink")
 spot_add_cli_test(tg_unknown_option EXPECT 2 STDERR "frobnicate" ABSENT @DIR@/out.json
   COMMAND ${_g} --frobnicate 1)
 spot_add_cli_test(tg_no_out EXPECT 2 STDERR "--out" COMMAND ${_gen} --kind grid)
