@@ -18,6 +18,7 @@ spot_add_library(gcs_core
   src/perspective_program.cc
   src/rounding.cc
   src/path_search.cc
+  src/reach_boxes.cc
   src/restriction.cc
   src/preprocessing.cc
   src/shortest_path.cc)

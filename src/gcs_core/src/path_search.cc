@@ -10,6 +10,7 @@
 
 #include "bounds.h"
 #include "lp.h"
+#include "reach_boxes.h"
 
 namespace gcs::internal {
 
@@ -158,7 +159,9 @@ class PrefixLp {
   // one vertex (sound: the parent's solution with this point appended is feasible). Otherwise the
   // whole prefix LP, warm-started on the stack.
   LpStatus Check(int n, double time_limit_s) {
-    if (nodes_[n].parent >= 0 && nodes_[nodes_[n].parent].lo.size() > 0) {
+    if (nodes_[n].lo.size() > 0) {
+      // The box was propagated when the node was made (SearchPaths' expand).
+    } else if (nodes_[n].parent >= 0 && nodes_[nodes_[n].parent].lo.size() > 0) {
       // Interval bounds first: an empty box proves the prefix infeasible without an LP.
       const Node& parent = nodes_[nodes_[n].parent];
       const int nu = static_cast<int>(parent.lo.size());
@@ -248,14 +251,14 @@ class PrefixLp {
 SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
                           const std::vector<bool>& active, const std::vector<double>& lower_bounds,
                           const std::vector<double>& h, const SolveOptions& o, int max_checks,
-                          double time_limit_s) {
+                          double time_limit_s, const ReachBoxes* reach) {
   const auto start = Clock::now();
   auto remaining = [&] {
     return time_limit_s - std::chrono::duration<double>(Clock::now() - start).count();
   };
   SearchOutcome out;
   std::vector<Node> nodes;
-  nodes.push_back(MakeNode(-1, -1, s, 0.0, h[s]));
+  nodes.push_back(MakeNode(-1, -1, s, 0.0, reach != nullptr ? std::max(h[s], reach->VertexBound(s)) : h[s]));
   // Open prefixes: smallest f first; ties: the larger g (nearer the target), then the newest
   // (depth-first among equals, which also keeps the LP stack short).
   auto worse = [&](int a, int b) {
@@ -268,6 +271,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
   double pruned_min = kInf; // smallest f of the prefixes dropped for not beating `best`
   auto cutoff = [&] { return Cutoff(best, o); };
   bool stopped = false;
+  int boxed_out = 0;  // children proven infeasible by their box when made
   std::vector<bool> on_chain(g.num_vertices(), false);
   auto path_of = [&](int n) {
     std::vector<EdgeId> path;
@@ -300,7 +304,30 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
       const VertexId v = g.edge(e).v;
       if (!active[e] || on_chain[v] || !std::isfinite(h[v])) continue;
       const double gc = g0 + std::max(0.0, lower_bounds[e]);
-      nodes.push_back(MakeNode(n, e, v, gc, gc + h[v]));
+      double hv = h[v];
+      Node child = MakeNode(n, e, v, gc, gc + hv);
+      if (reach != nullptr && nodes[n].lo.size() > 0) {
+        // The child's box now (the check would propagate it anyway), and the reachability
+        // bound of the points in it.
+        const int nu = static_cast<int>(nodes[n].lo.size());
+        const int nv = g.vertex(v).set.dim();
+        Eigen::VectorXd lo(nu + nv), hi(nu + nv);
+        lo << nodes[n].lo, Eigen::VectorXd::Constant(nv, -kInf);
+        hi << nodes[n].hi, Eigen::VectorXd::Constant(nv, kInf);
+        if (!Propagate(g, e, &lo, &hi)) {
+          ++boxed_out;
+          continue;
+        }
+        child.lo = lo.tail(nv);
+        child.hi = hi.tail(nv);
+        hv = std::max(hv, reach->Bound(v, child.lo, child.hi));
+        if (!std::isfinite(hv)) {
+          ++boxed_out;
+          continue;
+        }
+        child.f = gc + hv;
+      }
+      nodes.push_back(std::move(child));
       add(static_cast<int>(nodes.size()) - 1);
     }
     for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
@@ -312,7 +339,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
   // budget.
   if (h[s] < kInf) {
     const int greedy_budget = max_checks / 4;
-    auto key = [&](int n) { return nodes[n].g + 3.0 * h[nodes[n].head]; };
+    auto key = [&](int n) { return nodes[n].g + 3.0 * (nodes[n].f - nodes[n].g); };
     auto later = [&](int a, int b) { return std::make_pair(key(a), -a) > std::make_pair(key(b), -b); };
     std::priority_queue<int, std::vector<int>, decltype(later)> frontier(later);
     frontier.push(0);
@@ -363,7 +390,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
     });
   }
   out.extended = lp.cheap;
-  out.bounded = lp.pruned;
+  out.bounded = lp.pruned + boxed_out;
   const double open_min = open.empty() ? kInf : nodes[open.top()].f;
   out.lower_bound = std::min({best, pruned_min, open_min});
   out.settled = !stopped && (out.found ? out.lower_bound >= cutoff() : open.empty());

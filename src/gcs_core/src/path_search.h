@@ -22,6 +22,10 @@
 #include "restriction.h"
 
 namespace gcs::internal {
+class ReachBoxes;
+}
+
+namespace gcs::internal {
 
 /// Lower bound of edge e's cost over all points: the sum of its constant terms (linear costs
 /// contribute their constant only when `a` is zero; otherwise the bound is unknown: -inf).
@@ -55,10 +59,11 @@ struct SearchOutcome {
 };
 
 /// A* over path prefixes (see the file comment) with at most `max_checks` feasibility LPs.
-/// `lower_bounds` from EdgeCostLowerBounds (all finite), `h` the BoundDistances to t.
+/// `lower_bounds` from EdgeCostLowerBounds (all finite), `h` the BoundDistances to t. With
+/// `reach`, each prefix is keyed by max(h, the reachability bound of its head's box).
 SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
                           const std::vector<bool>& active, const std::vector<double>& lower_bounds,
                           const std::vector<double>& h, const SolveOptions& o, int max_checks,
-                          double time_limit_s);
+                          double time_limit_s, const ReachBoxes* reach = nullptr);
 
 }  // namespace gcs::internal

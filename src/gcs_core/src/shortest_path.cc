@@ -12,6 +12,7 @@
 
 #include "lp.h"
 #include "path_search.h"
+#include "reach_boxes.h"
 #include "perspective_program.h"
 #include "restriction.h"
 #include "rounding.h"
@@ -61,6 +62,8 @@ void Validate(const GraphOfConvexSets& g, VertexId s, VertexId t, const SolveOpt
   if (s < 0 || s >= n) throw std::invalid_argument("SolveShortestPath: unknown source vertex " + std::to_string(s));
   if (t < 0 || t >= n) throw std::invalid_argument("SolveShortestPath: unknown target vertex " + std::to_string(t));
   if (s == t) throw std::invalid_argument("SolveShortestPath: source and target are the same vertex");
+  if (o.reach_max_boxes < 1)
+    throw std::invalid_argument("SolveShortestPath: reach_max_boxes must be >= 1");
   if (o.max_rounded_paths < 1 || o.max_rounding_trials < 1)
     throw std::invalid_argument("SolveShortestPath: max_rounded_paths and max_rounding_trials must be >= 1");
   if (!(o.flow_tolerance >= 0.0 && o.flow_tolerance < 1.0))
@@ -561,7 +564,29 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
       const auto t0 = Clock::now();
       h = internal::BoundDistances(g, t, active, cost_lb, /*forward=*/false);
       from_s = internal::BoundDistances(g, s, active, cost_lb, /*forward=*/true);
-      so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining());
+      std::optional<internal::ReachBoxes> reach;
+      if (o.reach_heuristic && std::isfinite(h[s])) {
+        // The unit of a level: the smallest positive edge cost lower bound.
+        double unit = kInf;
+        for (EdgeId e = 0; e < g.num_edges(); ++e)
+          if (active[e] && cost_lb[e] > 1e-9) unit = std::min(unit, cost_lb[e]);
+        if (std::isfinite(unit)) {
+          const auto tr = Clock::now();
+          // Levels past the optimum change no key; twice the combinatorial distance and then some
+          // covers every gap seen, and the boxes usually reach their fixpoint before.
+          const int max_level = static_cast<int>(std::min(1000.0, std::ceil(2.0 * h[s] / unit) + 8));
+          reach.emplace(g, t, active, cost_lb, unit, max_level, o.reach_max_boxes);
+          // Every vertex's distance is at least its set's reachability bound.
+          for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach->VertexBound(v));
+          search_stats.reach_ms = Ms(tr, Clock::now());
+          search_stats.reach_levels = reach->levels();
+          Log(o, "reachability boxes: " + std::to_string(reach->levels()) + " levels, " +
+                     std::to_string(reach->propagations()) + " propagations, h(s) " + std::to_string(h[s]) +
+                     ", " + std::to_string(search_stats.reach_ms) + " ms");
+        }
+      }
+      so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining(),
+                                 reach ? &*reach : nullptr);
       search_stats.search_checks = so.checks;
       search_stats.search_expanded = so.expanded;
       if (so.found && !so.settled) {
@@ -692,6 +717,8 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   r.stats.edges_pruned = search_stats.edges_pruned;
   r.stats.search_settled = search_stats.search_settled;
   r.stats.search_ms = search_stats.search_ms;
+  r.stats.reach_ms = search_stats.reach_ms;
+  r.stats.reach_levels = search_stats.reach_levels;
   r.stats.tighten_rounds = search_stats.tighten_rounds;
   r.stats.vertices = g.num_vertices();
   r.stats.edges = g.num_edges();

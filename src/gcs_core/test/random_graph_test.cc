@@ -150,6 +150,36 @@ TEST_P(RandomGraphTest, BoundExactRoundedAndBruteForceAgree) {
 
 INSTANTIATE_TEST_SUITE_P(CostKinds, RandomGraphTest, ::testing::Values(0, 1, 2));
 
+// The reachability boxes only bound: on random unit-step graphs (steps chained by |dx|, |dy| <=
+// 1.6, where they change the search's keys) the default solve with them and without them both
+// certify the brute-force optimum, and the bound is never above it.
+TEST(RandomGraphReachTest, ReachabilityBoundNeverExceedsTheOptimum) {
+  int checked = 0;
+  for (unsigned seed = 0; seed < 40; ++seed) {
+    const RandomProblem p = MakeProblem(9, 3, 2, 7000 + seed);
+    int feasible = 0;
+    const double brute = BruteForce(p, &feasible);
+    SolveOptions with;
+    SolveOptions without;
+    without.reach_heuristic = false;
+    for (const SolveOptions* o : {&with, &without}) {
+      const SolveResult r = SolveShortestPath(p.g, p.s, p.t, *o);
+      if (!std::isfinite(brute)) {
+        EXPECT_EQ(r.status, SolveStatus::kInfeasible) << "seed " << seed << ": " << r.message;
+        continue;
+      }
+      ASSERT_EQ(r.status, SolveStatus::kOptimal) << "seed " << seed << ": " << r.message;
+      EXPECT_NEAR(r.cost, brute, 1e-9) << "seed " << seed;
+      EXPECT_LE(r.lower_bound, brute + 1e-9) << "seed " << seed;
+      if (o == &with) {
+        EXPECT_GT(r.stats.reach_levels, 0) << "seed " << seed;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 10) << "too few feasible random instances to mean anything";
+}
+
 // The relaxation is one LP however it is written and solved: without the redundant rows or with
 // them, stopped at the barrier's interior point or crossed over to a vertex, with the two-cycle
 // cuts added when violated or all from the start, its value is the

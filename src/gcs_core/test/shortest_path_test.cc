@@ -212,6 +212,45 @@ TEST(ShortestPathTest, EdgeConstraintsAndInfeasibility) {
   EXPECT_DOUBLE_EQ(r.cost, 2.0);
 }
 
+// A 1-D chain where every edge exists but the points do not chain: from s = 0 with steps of at
+// most 0.4, stone a = [0.4, 0.5] lands on b = [0.85, 1.0] at most at 0.9, and the target
+// [1.31, 1.5] needs b >= 0.91. The edge counts say s-a-b-t (3); the optimum takes a detour
+// through d = [0.95, 1.05] (4 edges). The reachability boxes know it before any prefix LP: the
+// search's first bound is already 4, so it settles with fewer checks than without them.
+TEST(ShortestPathTest, ReachabilityBoxesSeeThatStepsDoNotChain) {
+  GraphOfConvexSets g;
+  auto interval = [](double lo, double hi) {
+    return Polytope::Box(Eigen::VectorXd::Constant(1, lo), Eigen::VectorXd::Constant(1, hi));
+  };
+  const auto s = g.AddVertex(interval(0.0, 0.0), "s");
+  const auto a = g.AddVertex(interval(0.4, 0.5), "a");
+  const auto b = g.AddVertex(interval(0.85, 1.0), "b");
+  const auto c = g.AddVertex(interval(0.6, 0.95), "c");
+  const auto d = g.AddVertex(interval(0.95, 1.05), "d");
+  const auto t = g.AddVertex(interval(1.31, 1.5), "t");
+  Eigen::MatrixXd A(2, 2);
+  A << -1, 1, 1, -1;
+  for (auto [u, v] : {std::pair{s, a}, {a, b}, {b, t}, {a, c}, {c, d}, {b, d}, {d, t}}) {
+    const auto e = g.AddEdge(u, v);
+    g.AddEdgeConstraint(e, Polytope(A, Eigen::Vector2d::Constant(0.4)));
+    g.AddEdgeCost(e, EdgeCost::Constant(1.0));
+  }
+  SolveOptions with;
+  SolveOptions without;
+  without.reach_heuristic = false;
+  const SolveResult r = SolveShortestPath(g, s, t, with);
+  const SolveResult q = SolveShortestPath(g, s, t, without);
+  for (const SolveResult* x : {&r, &q}) {
+    ASSERT_EQ(x->status, SolveStatus::kOptimal) << x->message;
+    EXPECT_DOUBLE_EQ(x->cost, 4.0);
+    EXPECT_DOUBLE_EQ(x->lower_bound, 4.0);
+    EXPECT_TRUE(x->stats.search_settled);
+  }
+  EXPECT_GT(r.stats.reach_levels, 0);
+  EXPECT_EQ(q.stats.reach_levels, 0);
+  EXPECT_LT(r.stats.search_checks, q.stats.search_checks);
+}
+
 TEST(ShortestPathTest, UnreachableTargetIsInfeasible) {
   GraphOfConvexSets g;
   const auto s = g.AddVertex(Polytope::Point(Eigen::Vector2d(0, 0)));

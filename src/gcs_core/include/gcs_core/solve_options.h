@@ -50,6 +50,21 @@ struct SolveOptions {
   /// 0 turns it off (the paper's relaxation + rounding alone). Skipped when a linear cost has no
   /// constant lower bound. Default 5000.
   int max_search_checks = 5000;
+  /// The path search's heuristic also uses backward reachability boxes: for every vertex and
+  /// cost level k, a box containing the points of its set from which the target can be reached
+  /// at cost <= k (interval bound propagation backwards over the edge constraints, unions by box
+  /// hulls: a superset, so the bound stays valid). A prefix is then keyed by the level of the
+  /// box its head's points first meet, not only by the vertex's combinatorial distance: on sets
+  /// chained by their edge constraints (stepping stones farther apart than a step) this is what
+  /// makes the bound close. Used when the cost lower bounds have a positive unit (the smallest
+  /// positive one). Default on.
+  bool reach_heuristic = true;
+  /// Reachability boxes: each vertex's reachable points at a level are covered by at most this
+  /// many boxes (the two closest are hulled when there would be more). One box loses the "or"
+  /// between edges that constrain different coordinates (move the left foot next, or the right
+  /// one); on footstep graphs of 4-row fields 6 boxes certified 19 of 19 plannable fields, 3
+  /// boxes 10, 1 box none (docs/benchmarks.md). >= 1. Default 6.
+  int reach_max_boxes = 6;
   /// Exact mode: run relaxation + rounding first (its path seeds the branch and bound; when its
   /// bound already certifies the path, Cbc never runs). Off: Cbc alone, the plain MICP (for
   /// comparisons). Default on.

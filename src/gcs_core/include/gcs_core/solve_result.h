@@ -48,7 +48,9 @@ struct SolveStats {
   bool search_settled = false; ///< the path search alone proved the result (no relaxation ran)
   double build_ms = 0;       ///< building the program
   double preprocessing_ms = 0;
-  double search_ms = 0;      ///< the path search (max_search_checks)
+  double search_ms = 0;      ///< the path search (max_search_checks), reach_ms included
+  double reach_ms = 0;       ///< building the reachability boxes (SolveOptions::reach_heuristic)
+  int reach_levels = 0;      ///< cost levels the reachability boxes were built for
   double relaxation_ms = 0;  ///< solving the relaxation (exact mode: the MIP)
   double rounding_ms = 0;    ///< sampling candidate paths
   double restriction_ms = 0; ///< convex (and non-convex) restrictions

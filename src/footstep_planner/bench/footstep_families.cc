@@ -1,0 +1,195 @@
+// footstep_families: the planner (default options) on the benchmark terrain families, with the
+// plain MICP (Cbc alone) side by side on a subset.
+//
+//   footstep_families [--seeds N=50] [--first-seed S=1000] [--families field,narrow,...]
+//                     [--scaled 30,60,120,240,480] [--scaled-seeds N=5] [--cbc-every K=0]
+//                     [--cbc-limit 60] [--time-limit 60] [--per-field] [--no-reach]
+//
+// Families: terrain_io/terrain_family.h (field, narrow, wide, symmetric, heights), seeds
+// S .. S+N-1; the developers tuned on seeds 0..19 only, so S >= 1000 are held out. "scaled" are
+// fields of the field family with about the given number of stones (ScaledFieldOptions), seeds
+// S .. S + scaled-seeds - 1. --cbc-every K solves every K-th terrain also with Cbc on the
+// mixed-integer program alone (search and warm start off, --cbc-limit seconds): the speed-up
+// column is Cbc's time over the planner's, on the terrains where Cbc proved its optimum, and
+// Cbc's optimum checks the planner's certified cost. Per family: terrains, plans, certified
+// (gap 0), infeasible proofs, max gap, median / p95 total time, median vertices / edges, and the
+// process's peak memory at the end.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "footstep_planner/planner.h"
+#include "terrain_io/terrain_family.h"
+
+namespace fp = footstep_planner;
+
+namespace {
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::vector<std::string> Split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct Row {
+  std::string name;
+  int terrains = 0, plans = 0, certified = 0, infeasible = 0, timeouts = 0, cbc_runs = 0,
+      cbc_optimal = 0, cbc_disagree = 0;
+  double max_gap = 0;
+  std::vector<double> ms, vertices, edges, speedup, cbc_ms;
+};
+
+void Print(const Row& r) {
+  std::printf("%-12s %4d %5d %9d %6d %5d %7.3f %9.1f %9.1f %7.0f %7.0f", r.name.c_str(),
+              r.terrains, r.plans, r.certified, r.infeasible, r.timeouts, r.max_gap,
+              Quantile(r.ms, 0.5), Quantile(r.ms, 0.95), Quantile(r.vertices, 0.5),
+              Quantile(r.edges, 0.5));
+  if (r.cbc_runs > 0) {
+    std::printf("   cbc %d/%d optimal, median %.0f ms, speed-up median %.0fx (min %.0fx)%s",
+                r.cbc_optimal, r.cbc_runs, Quantile(r.cbc_ms, 0.5), Quantile(r.speedup, 0.5),
+                r.speedup.empty() ? NAN : *std::min_element(r.speedup.begin(), r.speedup.end()),
+                r.cbc_disagree ? "  COST MISMATCH" : "");
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 50, scaled_seeds = 5, cbc_every = 0;
+  std::uint64_t first = 1000;
+  double cbc_limit = 60, time_limit = 60;
+  bool per_field = false;
+  bool reach = true;
+  std::vector<std::string> families{"field", "narrow", "wide", "symmetric", "heights"};
+  std::vector<int> scaled{30, 60, 120, 240, 480};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "footstep_families: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--seeds") seeds = std::atoi(next().c_str());
+    else if (a == "--first-seed") first = std::strtoull(next().c_str(), nullptr, 10);
+    else if (a == "--families") families = Split(next());
+    else if (a == "--scaled") {
+      scaled.clear();
+      for (const auto& s : Split(next())) scaled.push_back(std::atoi(s.c_str()));
+    } else if (a == "--scaled-seeds") scaled_seeds = std::atoi(next().c_str());
+    else if (a == "--cbc-every") cbc_every = std::atoi(next().c_str());
+    else if (a == "--cbc-limit") cbc_limit = std::atof(next().c_str());
+    else if (a == "--time-limit") time_limit = std::atof(next().c_str());
+    else if (a == "--per-field") per_field = true;
+    else if (a == "--no-reach") reach = false;
+    else {
+      std::fprintf(stderr, "footstep_families: unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::printf("%-12s %4s %5s %9s %6s %5s %7s %9s %9s %7s %7s\n", "family", "n", "plans",
+              "certified", "infeas", "tlim", "max gap", "med ms", "p95 ms", "med V", "med E");
+  auto run = [&](const std::string& name, const std::vector<terrain_io::TerrainFamilyOptions>& cases) {
+    Row row;
+    row.name = name;
+    int k = 0;
+    for (const auto& c : cases) {
+      const terrain_io::Terrain terrain = terrain_io::GenerateFamilyTerrain(c);
+      fp::PlannerOptions o;
+      o.solve.time_limit = time_limit;
+      o.solve.reach_heuristic = reach;
+      const fp::FootstepPlan p = fp::PlanFootsteps(terrain, o);
+      ++row.terrains;
+      row.ms.push_back(p.gcs_stats.total_ms + p.graph_stats.build_ms);
+      row.vertices.push_back(p.gcs_stats.vertices);
+      row.edges.push_back(p.gcs_stats.edges);
+      if (p.is_success()) {
+        ++row.plans;
+        if (p.status == gcs::SolveStatus::kOptimal) ++row.certified;
+        row.max_gap = std::max(row.max_gap, p.gap);
+      } else if (p.status == gcs::SolveStatus::kInfeasible) {
+        ++row.infeasible;
+      } else if (p.status == gcs::SolveStatus::kTimeLimit) {
+        ++row.timeouts;
+      }
+      std::string cbc;
+      if (cbc_every > 0 && k % cbc_every == 0) {
+        fp::PlannerOptions x = o;
+        x.solve.mode = gcs::SolveMode::kExact;
+        x.solve.exact_warm_start = false;
+        x.solve.max_search_checks = 0;
+        x.solve.time_limit = cbc_limit;
+        const fp::FootstepPlan q = fp::PlanFootsteps(terrain, x);
+        ++row.cbc_runs;
+        const double q_ms = q.gcs_stats.total_ms + q.graph_stats.build_ms;
+        const bool proved = q.status == gcs::SolveStatus::kOptimal ||
+                            q.status == gcs::SolveStatus::kInfeasible;
+        if (proved) {
+          ++row.cbc_optimal;
+          row.cbc_ms.push_back(q_ms);
+          row.speedup.push_back(q_ms / std::max(1e-3, row.ms.back()));
+          const bool agree = (q.status == gcs::SolveStatus::kInfeasible)
+                                 ? p.status == gcs::SolveStatus::kInfeasible
+                                 : (!p.is_success() ? false
+                                    : p.status != gcs::SolveStatus::kOptimal ||
+                                          std::abs(p.cost - q.cost) < 1e-6);
+          if (!agree) ++row.cbc_disagree;
+        }
+        char buf[160];
+        std::snprintf(buf, sizeof(buf), "  cbc %s cost %.6g in %.0f ms", gcs::ToString(q.status),
+                      q.cost, q_ms);
+        cbc = buf;
+      }
+      if (per_field) {
+        std::printf("  %s seed %llu (%dx%d): %zu stones, %s cost %.6g bound %.6g gap %.3f, %.1f ms "
+                    "(reach %.1f ms, search %d checks), V %d E %d%s\n",
+                    name.c_str(), static_cast<unsigned long long>(c.seed), c.rows, c.cols,
+                    terrain.stones.size(), gcs::ToString(p.status), p.cost, p.lower_bound, p.gap,
+                    row.ms.back(), p.gcs_stats.reach_ms, p.gcs_stats.search_checks,
+                    p.gcs_stats.vertices, p.gcs_stats.edges, cbc.c_str());
+        std::fflush(stdout);
+      }
+      ++k;
+    }
+    Print(row);
+  };
+  for (const std::string& f : families) {
+    const auto fam = terrain_io::ParseFamilyName(f);
+    if (!fam) {
+      std::fprintf(stderr, "footstep_families: unknown family %s\n", f.c_str());
+      return 2;
+    }
+    std::vector<terrain_io::TerrainFamilyOptions> cases;
+    for (int s = 0; s < seeds; ++s) cases.push_back({*fam, first + s, 0, 0});
+    run(f, cases);
+  }
+  for (int n : scaled) {
+    std::vector<terrain_io::TerrainFamilyOptions> cases;
+    for (int s = 0; s < scaled_seeds; ++s) cases.push_back(terrain_io::ScaledFieldOptions(n, first + s));
+    run("scaled " + std::to_string(n), cases);
+  }
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("peak memory %.0f MB\n", ru.ru_maxrss / 1024.0);
+  return 0;
+}
