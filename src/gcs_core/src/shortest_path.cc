@@ -62,8 +62,8 @@ void Validate(const GraphOfConvexSets& g, VertexId s, VertexId t, const SolveOpt
   if (s < 0 || s >= n) throw std::invalid_argument("SolveShortestPath: unknown source vertex " + std::to_string(s));
   if (t < 0 || t >= n) throw std::invalid_argument("SolveShortestPath: unknown target vertex " + std::to_string(t));
   if (s == t) throw std::invalid_argument("SolveShortestPath: source and target are the same vertex");
-  if (o.reach_max_boxes < 1)
-    throw std::invalid_argument("SolveShortestPath: reach_max_boxes must be >= 1");
+  if (o.reach_max_boxes < 1 || o.reach_after_checks < 0)
+    throw std::invalid_argument("SolveShortestPath: reach_max_boxes must be >= 1 and reach_after_checks >= 0");
   if (o.max_rounded_paths < 1 || o.max_rounding_trials < 1)
     throw std::invalid_argument("SolveShortestPath: max_rounded_paths and max_rounding_trials must be >= 1");
   if (!(o.flow_tolerance >= 0.0 && o.flow_tolerance < 1.0))
@@ -564,29 +564,57 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
       const auto t0 = Clock::now();
       h = internal::BoundDistances(g, t, active, cost_lb, /*forward=*/false);
       from_s = internal::BoundDistances(g, s, active, cost_lb, /*forward=*/true);
+      // First the plain search with a small budget: on fields whose sets chain easily it
+      // settles at once. Only if it does not are the reachability boxes built (they cost more
+      // than such a whole solve) and the search run again with them.
+      const int probe = o.reach_heuristic ? std::min(o.max_search_checks, o.reach_after_checks)
+                                          : o.max_search_checks;
+      if (probe > 0) so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, probe, dl.remaining());
       std::optional<internal::ReachBoxes> reach;
-      if (o.reach_heuristic && std::isfinite(h[s])) {
-        // The unit of a level: the smallest positive edge cost lower bound.
-        double unit = kInf;
-        for (EdgeId e = 0; e < g.num_edges(); ++e)
-          if (active[e] && cost_lb[e] > 1e-9) unit = std::min(unit, cost_lb[e]);
-        if (std::isfinite(unit)) {
-          const auto tr = Clock::now();
-          // Levels past the optimum change no key; twice the combinatorial distance and then some
-          // covers every gap seen, and the boxes usually reach their fixpoint before.
-          const int max_level = static_cast<int>(std::min(1000.0, std::ceil(2.0 * h[s] / unit) + 8));
-          reach.emplace(g, t, active, cost_lb, unit, max_level, o.reach_max_boxes);
-          // Every vertex's distance is at least its set's reachability bound.
-          for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach->VertexBound(v));
-          search_stats.reach_ms = Ms(tr, Clock::now());
-          search_stats.reach_levels = reach->levels();
-          Log(o, "reachability boxes: " + std::to_string(reach->levels()) + " levels, " +
-                     std::to_string(reach->propagations()) + " propagations, h(s) " + std::to_string(h[s]) +
-                     ", " + std::to_string(search_stats.reach_ms) + " ms");
+      double unit = kInf;  // a level: the smallest positive edge cost lower bound
+      for (EdgeId e = 0; e < g.num_edges(); ++e)
+        if (active[e] && cost_lb[e] > 1e-9) unit = std::min(unit, cost_lb[e]);
+      if (!so.settled && o.reach_heuristic && std::isfinite(h[s]) && std::isfinite(unit) &&
+          !dl.expired()) {
+        const auto tr = Clock::now();
+        // Levels past the optimum change no key; twice the combinatorial distance and then some
+        // covers every gap seen, and the boxes usually reach their fixpoint before.
+        const int max_level = static_cast<int>(std::min(1000.0, std::ceil(2.0 * h[s] / unit) + 8));
+        reach.emplace(g, t, active, cost_lb, unit, max_level, o.reach_max_boxes);
+        // Every vertex's distance is at least its set's reachability bound.
+        for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach->VertexBound(v));
+        search_stats.reach_ms = Ms(tr, Clock::now());
+        search_stats.reach_levels = reach->levels();
+        Log(o, "reachability boxes: " + std::to_string(reach->levels()) + " levels, " +
+                   std::to_string(reach->propagations()) + " propagations, h(s) " + std::to_string(h[s]) +
+                   ", " + std::to_string(search_stats.reach_ms) + " ms (the plain search did not settle in " +
+                   std::to_string(so.checks) + " checks)");
+        const int probe_checks = so.checks;
+        internal::SearchOutcome second = internal::SearchPaths(
+            g, s, t, active, cost_lb, h, o, std::max(1, o.max_search_checks - probe_checks),
+            dl.remaining(), &*reach);
+        // Both bounds are valid; the better path wins (the second search settles relative to its
+        // own path, which is at least as good unless it found none).
+        second.lower_bound = std::max(second.lower_bound, so.lower_bound);
+        if (!second.found && so.found) {
+          second.found = true;
+          second.path = so.path;
+          second.restriction = so.restriction;
+          second.settled = second.settled && second.lower_bound >= internal::Cutoff(so.restriction.cost, o);
+        } else if (second.found && so.found && so.restriction.cost < second.restriction.cost) {
+          second.path = so.path;
+          second.restriction = so.restriction;
+          second.settled = second.lower_bound >= internal::Cutoff(so.restriction.cost, o);
         }
+        second.checks += probe_checks;
+        second.expanded += so.expanded;
+        so = std::move(second);
+      } else if (!so.settled && probe < o.max_search_checks && !dl.expired()) {
+        // No boxes (no positive cost unit, or turned off): the plain search with its whole budget.
+        const int probe_checks = so.checks;
+        so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining());
+        so.checks += probe_checks;
       }
-      so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining(),
-                                 reach ? &*reach : nullptr);
       search_stats.search_checks = so.checks;
       search_stats.search_expanded = so.expanded;
       if (so.found && !so.settled) {

@@ -160,9 +160,11 @@ TEST(RandomGraphReachTest, ReachabilityBoundNeverExceedsTheOptimum) {
     int feasible = 0;
     const double brute = BruteForce(p, &feasible);
     SolveOptions with;
+    with.reach_after_checks = 0;  // the boxes always (by default only after 200 plain checks)
+    SolveOptions probed;          // the default: plain search first, the boxes if needed
     SolveOptions without;
     without.reach_heuristic = false;
-    for (const SolveOptions* o : {&with, &without}) {
+    for (const SolveOptions* o : {&with, &probed, &without}) {
       const SolveResult r = SolveShortestPath(p.g, p.s, p.t, *o);
       if (!std::isfinite(brute)) {
         EXPECT_EQ(r.status, SolveStatus::kInfeasible) << "seed " << seed << ": " << r.message;

@@ -236,6 +236,7 @@ TEST(ShortestPathTest, ReachabilityBoxesSeeThatStepsDoNotChain) {
     g.AddEdgeCost(e, EdgeCost::Constant(1.0));
   }
   SolveOptions with;
+  with.reach_after_checks = 0;  // the boxes first (by default only after 200 plain checks)
   SolveOptions without;
   without.reach_heuristic = false;
   const SolveResult r = SolveShortestPath(g, s, t, with);

@@ -65,6 +65,10 @@ struct SolveOptions {
   /// one); on footstep graphs of 4-row fields 6 boxes certified 19 of 19 plannable fields, 3
   /// boxes 10, 1 box none (docs/benchmarks.md). >= 1. Default 6.
   int reach_max_boxes = 6;
+  /// The boxes are built only if the plain search (combinatorial heuristic) has not settled the
+  /// problem within this many prefix checks: on sets that chain easily it settles at once, in
+  /// less time than the boxes take. 0: build them before any search. >= 0. Default 200.
+  int reach_after_checks = 200;
   /// Exact mode: run relaxation + rounding first (its path seeds the branch and bound; when its
   /// bound already certifies the path, Cbc never runs). Off: Cbc alone, the plain MICP (for
   /// comparisons). Default on.
