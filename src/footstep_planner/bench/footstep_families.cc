@@ -4,6 +4,7 @@
 //   footstep_families [--seeds N=50] [--first-seed S=1000] [--families field,narrow,...]
 //                     [--scaled 30,60,120,240,480] [--scaled-seeds N=5] [--cbc-every K=0]
 //                     [--cbc-limit 60] [--time-limit 60] [--per-field] [--no-reach]
+//                     [--reach-boxes B]
 //
 // Families: terrain_io/terrain_family.h (field, narrow, wide, symmetric, heights), seeds
 // S .. S+N-1; the developers tuned on seeds 0..19 only, so S >= 1000 are held out. "scaled" are
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
   double cbc_limit = 60, time_limit = 60;
   bool per_field = false;
   bool reach = true;
+  int reach_boxes = gcs::SolveOptions{}.reach_max_boxes;
   std::vector<std::string> families{"field", "narrow", "wide", "symmetric", "heights"};
   std::vector<int> scaled{30, 60, 120, 240, 480};
   for (int i = 1; i < argc; ++i) {
@@ -102,6 +104,7 @@ int main(int argc, char** argv) {
     else if (a == "--time-limit") time_limit = std::atof(next().c_str());
     else if (a == "--per-field") per_field = true;
     else if (a == "--no-reach") reach = false;
+    else if (a == "--reach-boxes") reach_boxes = std::atoi(next().c_str());
     else {
       std::fprintf(stderr, "footstep_families: unknown argument %s\n", a.c_str());
       return 2;
@@ -118,6 +121,7 @@ int main(int argc, char** argv) {
       fp::PlannerOptions o;
       o.solve.time_limit = time_limit;
       o.solve.reach_heuristic = reach;
+      o.solve.reach_max_boxes = reach_boxes;
       const fp::FootstepPlan p = fp::PlanFootsteps(terrain, o);
       ++row.terrains;
       row.ms.push_back(p.gcs_stats.total_ms + p.graph_stats.build_ms);

@@ -171,8 +171,9 @@ void ReachBoxes::Rows::Add(const Polytope& p, int offset) {
 }
 
 // Interval bound propagation over the rows (as PropagateRows, on the non-zeros only).
-bool ReachBoxes::Propagate(const Rows& rows, double* lo, double* hi) {
+bool ReachBoxes::Propagate(const Rows& rows, double* lo, double* hi, bool* changed) {
   const int n = static_cast<int>(rows.rhs.size());
+  *changed = false;
   for (int i = 0; i < n; ++i) {
     const double b = rows.rhs[i];
     double minsum = 0.0;
@@ -196,8 +197,14 @@ bool ReachBoxes::Propagate(const Rows& rows, double* lo, double* hi) {
       const double own = a > 0 ? a * lo[j] : a * hi[j];
       const double rest = inf_count == 1 ? minsum : minsum - own;
       const double bound = (b - rest) / a;
-      if (a > 0) hi[j] = std::min(hi[j], bound);
-      else lo[j] = std::max(lo[j], bound);
+      // Only a tightening by more than a rounding error counts as a change.
+      if (a > 0 && bound < hi[j] - 1e-12 * (1.0 + std::abs(bound))) {
+        hi[j] = bound;
+        *changed = true;
+      } else if (a < 0 && bound > lo[j] + 1e-12 * (1.0 + std::abs(bound))) {
+        lo[j] = bound;
+        *changed = true;
+      }
       if (lo[j] > hi[j] + 1e-9) return false;
     }
   }
@@ -228,8 +235,10 @@ bool ReachBoxes::Pull(EdgeId e, const Box& to, Box* out) {
     plo[nu + j] = to.lo(j);
     phi[nu + j] = to.hi(j);
   }
-  for (int sweep = 0; sweep < 3; ++sweep)
-    if (!Propagate(edge_rows_[e], plo, phi)) return false;
+  // Up to three sweeps, fewer when one changes nothing (a fixpoint of the propagation).
+  bool changed = true;
+  for (int sweep = 0; sweep < 3 && changed; ++sweep)
+    if (!Propagate(edge_rows_[e], plo, phi, &changed)) return false;
   out->lo = Eigen::Map<const Eigen::VectorXd>(plo, nu);
   out->hi = Eigen::Map<const Eigen::VectorXd>(phi, nu);
   return true;

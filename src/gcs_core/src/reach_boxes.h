@@ -65,7 +65,8 @@ class ReachBoxes {
     std::vector<double> rhs;
     void Add(const Polytope& p, int offset);
   };
-  static bool Propagate(const Rows& rows, double* lo, double* hi);
+  // One pass; false if a row cannot hold in the box. *changed: some bound tightened.
+  static bool Propagate(const Rows& rows, double* lo, double* hi, bool* changed);
   // The box of x_v over edge e = (v, w) with x_w in `to`; false if propagation proves none.
   bool Pull(EdgeId e, const Box& to, Box* out);
   // Adds `add` to v's current union at level k; returns whether the union grew.

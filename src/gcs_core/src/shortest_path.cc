@@ -525,6 +525,10 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
 
 }  // namespace
 
+// Prefix checks of a round of the search with reachability boxes before the next round doubles
+// the boxes per vertex.
+constexpr int kEscalationChecks = 500;
+
 SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t,
                               const SolveOptions& o) {
   Validate(g, s, t, o);
@@ -570,45 +574,54 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
       const int probe = o.reach_heuristic ? std::min(o.max_search_checks, o.reach_after_checks)
                                           : o.max_search_checks;
       if (probe > 0) so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, probe, dl.remaining());
-      std::optional<internal::ReachBoxes> reach;
       double unit = kInf;  // a level: the smallest positive edge cost lower bound
       for (EdgeId e = 0; e < g.num_edges(); ++e)
         if (active[e] && cost_lb[e] > 1e-9) unit = std::min(unit, cost_lb[e]);
       if (!so.settled && o.reach_heuristic && std::isfinite(h[s]) && std::isfinite(unit) &&
           !dl.expired()) {
-        const auto tr = Clock::now();
-        // Levels past the optimum change no key; twice the combinatorial distance and then some
-        // covers every gap seen, and the boxes usually reach their fixpoint before.
-        const int max_level = static_cast<int>(std::min(1000.0, std::ceil(2.0 * h[s] / unit) + 8));
-        reach.emplace(g, t, active, cost_lb, unit, max_level, o.reach_max_boxes);
-        // Every vertex's distance is at least its set's reachability bound.
-        for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach->VertexBound(v));
-        search_stats.reach_ms = Ms(tr, Clock::now());
-        search_stats.reach_levels = reach->levels();
-        Log(o, "reachability boxes: " + std::to_string(reach->levels()) + " levels, " +
-                   std::to_string(reach->propagations()) + " propagations, h(s) " + std::to_string(h[s]) +
-                   ", " + std::to_string(search_stats.reach_ms) + " ms (the plain search did not settle in " +
-                   std::to_string(so.checks) + " checks)");
-        const int probe_checks = so.checks;
-        internal::SearchOutcome second = internal::SearchPaths(
-            g, s, t, active, cost_lb, h, o, std::max(1, o.max_search_checks - probe_checks),
-            dl.remaining(), &*reach);
-        // Both bounds are valid; the better path wins (the second search settles relative to its
-        // own path, which is at least as good unless it found none).
-        second.lower_bound = std::max(second.lower_bound, so.lower_bound);
-        if (!second.found && so.found) {
-          second.found = true;
-          second.path = so.path;
-          second.restriction = so.restriction;
-          second.settled = second.settled && second.lower_bound >= internal::Cutoff(so.restriction.cost, o);
-        } else if (second.found && so.found && so.restriction.cost < second.restriction.cost) {
-          second.path = so.path;
-          second.restriction = so.restriction;
-          second.settled = second.lower_bound >= internal::Cutoff(so.restriction.cost, o);
+        // Rounds of boxes and search: reach_max_boxes boxes per vertex, then twice and four
+        // times as many if the search has not settled within kEscalationChecks checks (the
+        // union keeps more of the "or" between the edges out of a vertex). The last round gets
+        // the rest of the budget.
+        for (int boxes = o.reach_max_boxes;; boxes *= 2) {
+          const bool last = boxes >= 4 * o.reach_max_boxes;
+          const auto tr = Clock::now();
+          // Levels past the optimum change no key; twice the combinatorial distance and then
+          // some covers every gap seen, and the boxes usually reach their fixpoint before.
+          const int max_level = static_cast<int>(std::min(1000.0, std::ceil(2.0 * h[s] / unit) + 8));
+          const internal::ReachBoxes reach(g, t, active, cost_lb, unit, max_level, boxes);
+          // Every vertex's distance is at least its set's reachability bound.
+          for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach.VertexBound(v));
+          search_stats.reach_ms += Ms(tr, Clock::now());
+          search_stats.reach_levels = reach.levels();
+          search_stats.reach_boxes = boxes;
+          Log(o, "reachability boxes (" + std::to_string(boxes) + " per vertex): " +
+                     std::to_string(reach.levels()) + " levels, " + std::to_string(reach.propagations()) +
+                     " propagations, h(s) " + std::to_string(h[s]) + ", " + std::to_string(Ms(tr, Clock::now())) +
+                     " ms (the search has not settled in " + std::to_string(so.checks) + " checks)");
+          const int checks_before = so.checks;
+          const int left = o.max_search_checks - checks_before;
+          const int budget = last ? std::max(1, left) : std::max(1, std::min(left, kEscalationChecks));
+          internal::SearchOutcome next =
+              internal::SearchPaths(g, s, t, active, cost_lb, h, o, budget, dl.remaining(), &reach);
+          // Both bounds are valid; the better path wins (a search settles relative to its own
+          // path, which is at least as good unless it found none).
+          next.lower_bound = std::max(next.lower_bound, so.lower_bound);
+          if (!next.found && so.found) {
+            next.found = true;
+            next.path = so.path;
+            next.restriction = so.restriction;
+            next.settled = next.settled && next.lower_bound >= internal::Cutoff(so.restriction.cost, o);
+          } else if (next.found && so.found && so.restriction.cost < next.restriction.cost) {
+            next.path = so.path;
+            next.restriction = so.restriction;
+            next.settled = next.lower_bound >= internal::Cutoff(so.restriction.cost, o);
+          }
+          next.checks += checks_before;
+          next.expanded += so.expanded;
+          so = std::move(next);
+          if (so.settled || last || so.checks >= o.max_search_checks || dl.expired()) break;
         }
-        second.checks += probe_checks;
-        second.expanded += so.expanded;
-        so = std::move(second);
       } else if (!so.settled && probe < o.max_search_checks && !dl.expired()) {
         // No boxes (no positive cost unit, or turned off): the plain search with its whole budget.
         const int probe_checks = so.checks;
@@ -747,6 +760,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   r.stats.search_ms = search_stats.search_ms;
   r.stats.reach_ms = search_stats.reach_ms;
   r.stats.reach_levels = search_stats.reach_levels;
+  r.stats.reach_boxes = search_stats.reach_boxes;
   r.stats.tighten_rounds = search_stats.tighten_rounds;
   r.stats.vertices = g.num_vertices();
   r.stats.edges = g.num_edges();

@@ -63,7 +63,9 @@ struct SolveOptions {
   /// many boxes (the two closest are hulled when there would be more). One box loses the "or"
   /// between edges that constrain different coordinates (move the left foot next, or the right
   /// one); on footstep graphs of 4-row fields 6 boxes certified 19 of 19 plannable fields, 3
-  /// boxes 10, 1 box none (docs/benchmarks.md). >= 1. Default 6.
+  /// boxes 10, 1 box none (docs/benchmarks.md). If the search with them has not settled within
+  /// 500 prefix checks, the boxes are rebuilt with twice as many, then four times as many (the
+  /// last round gets the rest of max_search_checks). >= 1. Default 6.
   int reach_max_boxes = 6;
   /// The boxes are built only if the plain search (combinatorial heuristic) has not settled the
   /// problem within this many prefix checks: on sets that chain easily it settles at once, in

@@ -51,6 +51,7 @@ struct SolveStats {
   double search_ms = 0;      ///< the path search (max_search_checks), reach_ms included
   double reach_ms = 0;       ///< building the reachability boxes (SolveOptions::reach_heuristic)
   int reach_levels = 0;      ///< cost levels the reachability boxes were built for
+  int reach_boxes = 0;       ///< boxes per vertex in the last round of reachability boxes
   double relaxation_ms = 0;  ///< solving the relaxation (exact mode: the MIP)
   double rounding_ms = 0;    ///< sampling candidate paths
   double restriction_ms = 0; ///< convex (and non-convex) restrictions
