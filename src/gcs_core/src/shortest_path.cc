@@ -586,9 +586,12 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
         for (int boxes = o.reach_max_boxes;; boxes *= 2) {
           const bool last = boxes >= 4 * o.reach_max_boxes;
           const auto tr = Clock::now();
-          // Levels past the optimum change no key; twice the combinatorial distance and then
-          // some covers every gap seen, and the boxes usually reach their fixpoint before.
-          const int max_level = static_cast<int>(std::min(1000.0, std::ceil(2.0 * h[s] / unit) + 8));
+          // Levels past the optimum change no key (a prefix whose bound passes the last level
+          // is keyed max_level + 1, above the cutoff if the optimum is at most that): the first
+          // round goes 3 levels past h(s), the later ones to twice h(s) and then some.
+          const double hs = std::ceil(h[s] / unit - 1e-9);
+          const int max_level = static_cast<int>(
+              std::min(1000.0, boxes == o.reach_max_boxes ? hs + 3 : 2.0 * hs + 8));
           const internal::ReachBoxes reach(g, t, active, cost_lb, unit, max_level, boxes);
           // Every vertex's distance is at least its set's reachability bound.
           for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach.VertexBound(v));
