@@ -129,6 +129,9 @@ int main(int argc, char** argv) {
   app.add_option("--step", base.planner.step, "planner: step [m]")->capture_default_str();
   app.add_option("--sprawl-x", base.planner.sprawl_x)->capture_default_str();
   app.add_option("--sprawl-y", base.planner.sprawl_y)->capture_default_str();
+  double lr_margin = base.planner.lr_margin.value_or(0.3);
+  app.add_option("--lr-margin", lr_margin, "planner: left-right margin along +x [m]")->capture_default_str();
+  app.add_option("--plan-shrink", base.plan_shrink, "m: plan on the stones shrunk by this")->capture_default_str();
   app.add_option("--out", out_root, "keep every run's files under this directory (default: a temporary one, removed)");
   app.add_flag("-v,--verbose", verbose, "one line per run");
   try {
@@ -136,6 +139,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
+  }
+  base.planner.lr_margin = lr_margin;
+  try {
+    spot_pipeline::CheckPipelineOptions(base);
+  } catch (const std::exception& e) {
+    std::cerr << "spot_pipeline_robustness: " << e.what() << "\n";
+    return 2;
   }
   std::vector<std::uint64_t> seeds;
   if (!spot_sim::ParseSeedList(seeds_text, &seeds)) {
@@ -255,7 +265,9 @@ int main(int argc, char** argv) {
   }
   if (!keep) fs::remove_all(out_root);
 
-  std::printf("\n%zu seeds per family (%s); arrived / runs, (planned), median speed [m/s] and "
+  std::printf("\nplanner: step %.2f, sprawl %.2f x %.2f, lr-margin %.2f, plan shrink %.3f m\n",
+              base.planner.step, base.planner.sprawl_x, base.planner.sprawl_y, lr_margin, base.plan_shrink);
+  std::printf("%zu seeds per family (%s); arrived / runs, (planned), median speed [m/s] and "
               "median landing error [mm] of the arrived runs; torque@limit = median fraction of "
               "time some joint is at >= 98 %% of its limit; slip = median of the per-run max slip "
               "[mm]; drift = median final estimator position error [mm] (simulated runs)\n\n",
