@@ -233,7 +233,8 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
   j["max_friction_ratio"] = r.max_friction_ratio;
   j["edge_contact_time"] = r.edge_contact_time;
   j["friction_mu_sim"] = sim.contact.friction;
-  j["slip"] = {{"stances", r.stance_slips.size()}, {"median", r.median_slip}, {"max", r.max_slip}};
+  j["slip"] = {{"stances", r.stance_slips.size()}, {"median", r.median_slip}, {"max", r.max_slip},
+               {"per_stance", r.stance_slips}};
   j["time_two_or_fewer_feet"] = r.time_two_or_fewer_feet;
   j["forward_speed"] = r.forward_speed;
   j["self_collision_time"] = optJson(r.self_collision_time);

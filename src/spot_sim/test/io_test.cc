@@ -199,3 +199,40 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
 
 }  // namespace
 }  // namespace spot_sim
+
+namespace spot_sim {
+namespace {
+
+// The robot's options on the CLI: bad values exit 2 before anything is written; good ones reach
+// the simulator (the summary lists them as used).
+TEST(Cli, RobotOptionsAreCheckedAndApplied) {
+  const Cli c("robot_options");
+  c.write("gait.json", spot_kinematics::gaitToJson(model(), flatGait(1, 0.15)));
+  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
+                              (c.dir / "t.json").string());
+  const std::string d = c.dir.string();
+  const std::string base = "--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out ";
+  for (const char* bad : {"--payload-offset 1,2", "--push 1,2,3", "--push 1,-1,0,0,0", "--sim-mu -1",
+                          "--command-latency -0.1", "--encoder-noise -1", "--servo-mode fast",
+                          "--payload-mass -2", "--random-push 100 --random-push-duration 0"}) {
+    EXPECT_EQ(c.run(base + bad), 2) << bad;
+    EXPECT_FALSE(fs::exists(c.dir / "out" / "summary.json")) << bad;
+  }
+  const int rc = c.run(base + "--payload-mass 5 --payload-offset 0,0,0.1 --push 1,0.2,0,50,0 "
+                              "--random-push 30 --command-latency 0.004 --sim-mu 0.7 --gyro-bias 1e-4");
+  ASSERT_TRUE(rc == 0 || rc == 3) << rc;
+  const auto j = c.summary();
+  const auto& o = j["options"];
+  EXPECT_EQ(o["perturbation"]["payload_mass"], 5.0);
+  EXPECT_EQ(o["perturbation"]["payload_offset"][2], 0.1);
+  ASSERT_EQ(o["perturbation"]["pushes"].size(), 2u);  // the given one and the random one
+  EXPECT_EQ(o["perturbation"]["pushes"][0]["force"][1], 50.0);
+  EXPECT_EQ(std::abs(o["perturbation"]["pushes"][1]["force"][1].get<double>()), 30.0);
+  EXPECT_EQ(o["servo"]["command_latency"], 0.004);
+  EXPECT_EQ(o["contact"]["friction"], 0.7);
+  EXPECT_EQ(o["contact"]["cone_friction"], true);
+  EXPECT_EQ(o["sensors"]["gyro_bias"], 1e-4);
+}
+
+}  // namespace
+}  // namespace spot_sim
