@@ -8,6 +8,7 @@
 #include "footstep_planner/planner.h"
 #include "gcs_core/shortest_path.h"
 #include "terrain_io/terrain_file.h"
+#include "terrain_io/terrain_family.h"
 #include "terrain_io/terrain_generator.h"
 
 namespace footstep_planner {
@@ -380,6 +381,48 @@ TEST(PlannerTest, OptionRangesNameTheFlag) {
   o.solve.max_search_checks = 20000000;
   EXPECT_NE(message(o).find("(--max-search-checks)"), std::string::npos);
   EXPECT_EQ(message(PlannerOptions{}), "<accepted>");
+}
+
+}  // namespace
+}  // namespace footstep_planner
+
+namespace footstep_planner {
+namespace {
+
+// Fields of the benchmark families whose stone pitch exceeds the step (developers' seeds 0-4):
+// the plan validates and the bound closes (gap 0). Before the search's reachability boxes, 0 of
+// 5 wide fields certified (gap 5.6 %, one step short).
+TEST(PlannerFamilyTest, FieldAndWideFamiliesCertify) {
+  for (terrain_io::TerrainFamily f : {terrain_io::TerrainFamily::kField, terrain_io::TerrainFamily::kWide}) {
+    for (std::uint64_t seed = 0; seed < 5; ++seed) {
+      const Terrain t = terrain_io::GenerateFamilyTerrain({f, seed, 0, 0});
+      PlannerOptions o;
+      const FootstepPlan p = PlanFootsteps(t, o);
+      SCOPED_TRACE(terrain_io::FamilyName(f) + " seed " + std::to_string(seed));
+      ASSERT_TRUE(p.is_success()) << p.message;
+      ExpectValid(t, p, o);
+      EXPECT_EQ(p.status, gcs::SolveStatus::kOptimal) << p.message;
+      EXPECT_LE(p.lower_bound, p.cost + 1e-9);
+    }
+  }
+}
+
+// Cbc stopped by its time limit is a time limit, not a proof that no plan exists (with a 60 s
+// limit it reported "infeasible" on field seed 1000, which has 12-step plans). A 2-column field
+// (plannable) keeps the test short; Cbc's root processing still overruns 0.05 s.
+TEST(PlannerFamilyTest, CbcTimeLimitIsNotInfeasibility) {
+  const Terrain t = terrain_io::GenerateFamilyTerrain({terrain_io::TerrainFamily::kField, 1, 0, 2});
+  ASSERT_TRUE(PlanFootsteps(t, PlannerOptions{}).is_success());
+  PlannerOptions o;
+  o.solve.mode = gcs::SolveMode::kExact;
+  o.solve.exact_warm_start = false;
+  o.solve.max_search_checks = 0;
+  o.solve.time_limit = 0.05;
+  const FootstepPlan p = PlanFootsteps(t, o);
+  EXPECT_NE(p.status, gcs::SolveStatus::kInfeasible) << p.message;
+  if (p.is_success()) {
+    ExpectValid(t, p, o);
+  }
 }
 
 }  // namespace

@@ -399,6 +399,10 @@ LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relati
   }
   std::vector<std::string> args = {"gcs_core", "-log", verbose ? "1" : "0"};
   if (std::isfinite(time_limit_s)) {
+    // Wall-clock seconds (Cbc counts CPU seconds by default: on a loaded machine a 60 s limit
+    // ran for 365 s).
+    args.push_back("-timeMode");
+    args.push_back("elapsed");
     args.push_back("-sec");
     args.push_back(std::to_string(std::max(time_limit_s, 0.01)));
   }
@@ -422,10 +426,12 @@ LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relati
   if (model.isProvenOptimal() && sol.has_solution) {
     sol.status = LpStatus::kOptimal;
     sol.best_bound = std::min(sol.best_bound, sol.objective);
+  } else if (model.isSecondsLimitReached()) {
+    // Before the infeasibility test: stopped by the limit without a solution, Cbc can also
+    // say "proven optimal" (a footstep MICP was reported infeasible although it has plans).
+    sol.status = LpStatus::kTimeLimit;
   } else if (model.isProvenInfeasible() || (model.isProvenOptimal() && !sol.has_solution)) {
     sol.status = LpStatus::kInfeasible;
-  } else if (model.isSecondsLimitReached()) {
-    sol.status = LpStatus::kTimeLimit;
   } else if (model.isContinuousUnbounded()) {
     sol.status = LpStatus::kUnbounded;
   } else {
