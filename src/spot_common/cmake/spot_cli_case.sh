@@ -48,6 +48,17 @@ done
 
 out="$dir.stdout" err="$dir.stderr"
 if [ -n "$tmpfs" ]; then
+  # A mount namespace with a tmpfs must be possible at all: in a chroot (the fresh-machine check)
+  # or a container, `unshare -m` fails ("cannot change root filesystem propagation") before
+  # anything runs. The probe's namespace ends at once, and its mount with it.
+  # shellcheck disable=SC2016
+  if ! unshare -m bash -c 'mount -t tmpfs -o size=64k spot_cli_probe "$1"' spot_cli_probe "$dir/full" \
+      > /dev/null 2>&1; then
+    echo "SKIPPED: cannot mount a tmpfs here (unshare -m / mount not permitted): full-disk case not run"
+    exit 0
+  fi
+fi
+if [ -n "$tmpfs" ]; then
   # shellcheck disable=SC2016
   unshare -m bash -c '
     d=$1; size=$2; shift 2
