@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   bool no_lr_margin = false, quiet = false;
   app.add_option("--terrain", terrain_path, "terrain JSON (default: the built-in default terrain)");
   app.add_option("--out", out_dir, "output directory (created if missing)")->required();
-  app.add_option("--tracker", o.tracker, "wbc (spot_wbc trajectory) or gait (spot_sim's reference from the gait, no WBC)")
+  app.add_option("--tracker", o.tracker, "gait (default: the reference from the gait, no WBC; the better measured arrival) or wbc (spot_wbc trajectory)")
       ->check(CLI::IsMember({"wbc", "gait"}))
       ->capture_default_str();
   app.add_option("--step", o.planner.step, "planner: max |dx|, |dy| per step [m]")->capture_default_str();

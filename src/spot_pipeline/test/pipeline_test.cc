@@ -288,8 +288,9 @@ TEST(Pipeline, WbcTrackerOnAShortGait) {
   g.cols = 2;
   g.stone_size = 0.3;
   g.gap = 0.06;
-  spot_pipeline::PipelineOptions o;  // tracker "wbc" is the default
-  EXPECT_EQ(o.tracker, "wbc");
+  spot_pipeline::PipelineOptions o;
+  EXPECT_EQ(o.tracker, "gait");  // the default: the better measured arrival (issue 11)
+  o.tracker = "wbc";
   std::vector<std::string> details;
   const auto r = spot_pipeline::RunPipeline(
       terrain_io::GenerateGridTerrain(g), o, dir, [&](const spot_pipeline::ProgressEvent& e) {

@@ -50,9 +50,13 @@ struct PipelineOptions {
   double plan_shrink = 0.03;
   /// Crawl gait: spot_kinematics' defaults (body height 0.45 m, CoM margin 0.02 m, ...).
   spot_kinematics::GaitOptions gait;
-  /// "wbc" (default): spot_wbc's per-step whole-body trajectory, resampled at `wbc_rate_hz`, is
-  /// tracked. "gait": spot_sim::trajectoryFromGait (no WBC; seconds instead of ~1.5 s per step).
-  std::string tracker = "wbc";
+  /// "gait" (default): the reference from the gait (no WBC; seconds instead of ~1.5 s per step).
+  /// "wbc": spot_wbc's per-step whole-body trajectory, resampled at `wbc_rate_hz`, is tracked.
+  /// The default is the tracker with the better measured arrival since the controller sees only
+  /// the robot's sensors (issue 11): gait arrives on the default terrain and on 26 of 120 runs of
+  /// the robustness bench, wbc falls on the default terrain and arrives on 0 of 120
+  /// (docs/benchmarks_spot_sim.md).
+  std::string tracker = "gait";
   /// spot_wbc's defaults (10 knots, 1.5 s per step, partial Hessian, warm start) with the
   /// planning mu 0.5 (DefaultPipelineWbcOptions: the pyramid inside the simulator's cone).
   spot_wbc::WbcOptions wbc = DefaultPipelineWbcOptions();
