@@ -152,11 +152,12 @@ int main(int argc, char** argv) {
           ++row.cbc_optimal;
           row.cbc_ms.push_back(q_ms);
           row.speedup.push_back(q_ms / std::max(1e-3, row.ms.back()));
-          const bool agree = (q.status == gcs::SolveStatus::kInfeasible)
-                                 ? p.status == gcs::SolveStatus::kInfeasible
-                                 : (!p.is_success() ? false
-                                    : p.status != gcs::SolveStatus::kOptimal ||
-                                          std::abs(p.cost - q.cost) < 1e-6);
+          // Cbc's proof must match: infeasible both, or a plan whose cost, if certified, is Cbc's.
+          bool agree = p.status == gcs::SolveStatus::kInfeasible;
+          if (q.status != gcs::SolveStatus::kInfeasible) {
+            agree = p.is_success() &&
+                    (p.status != gcs::SolveStatus::kOptimal || std::abs(p.cost - q.cost) < 1e-6);
+          }
           if (!agree) ++row.cbc_disagree;
         }
         char buf[160];

@@ -118,6 +118,21 @@ bool Propagate(const GraphOfConvexSets& g, EdgeId e, Eigen::VectorXd* lo, Eigen:
   return true;
 }
 
+// The box of x_v over edge e = (u, v) when x_u lies in [ulo, uhi] (Propagate over the rows of X_v
+// and of e); false if it is empty, which proves every prefix ending in e infeasible.
+bool HeadBox(const GraphOfConvexSets& g, EdgeId e, const Eigen::VectorXd& ulo,
+             const Eigen::VectorXd& uhi, Eigen::VectorXd* vlo, Eigen::VectorXd* vhi) {
+  const int nu = static_cast<int>(ulo.size());
+  const int nv = g.vertex(g.edge(e).v).set.dim();
+  Eigen::VectorXd lo(nu + nv), hi(nu + nv);
+  lo << ulo, Eigen::VectorXd::Constant(nv, -kInf);
+  hi << uhi, Eigen::VectorXd::Constant(nv, kInf);
+  if (!Propagate(g, e, &lo, &hi)) return false;
+  *vlo = lo.tail(nv);
+  *vhi = hi.tail(nv);
+  return true;
+}
+
 // A point x_v of X_v with (x_u, x_v) in every constraint of edge e, x_u fixed: a small LP over
 // x_v alone (its rows are the set's and the edge's with x_u moved to the right-hand side).
 std::optional<Eigen::VectorXd> Extend(const GraphOfConvexSets& g, EdgeId e, const Eigen::VectorXd& xu) {
@@ -164,17 +179,10 @@ class PrefixLp {
     } else if (nodes_[n].parent >= 0 && nodes_[nodes_[n].parent].lo.size() > 0) {
       // Interval bounds first: an empty box proves the prefix infeasible without an LP.
       const Node& parent = nodes_[nodes_[n].parent];
-      const int nu = static_cast<int>(parent.lo.size());
-      const int nv = g_.vertex(nodes_[n].head).set.dim();
-      Eigen::VectorXd lo(nu + nv), hi(nu + nv);
-      lo << parent.lo, Eigen::VectorXd::Constant(nv, -kInf);
-      hi << parent.hi, Eigen::VectorXd::Constant(nv, kInf);
-      if (!Propagate(g_, nodes_[n].edge, &lo, &hi)) {
+      if (!HeadBox(g_, nodes_[n].edge, parent.lo, parent.hi, &nodes_[n].lo, &nodes_[n].hi)) {
         ++pruned;
         return LpStatus::kInfeasible;
       }
-      nodes_[n].lo = lo.tail(nv);
-      nodes_[n].hi = hi.tail(nv);
     } else if (nodes_[n].parent < 0) {
       const int nv = g_.vertex(nodes_[n].head).set.dim();
       nodes_[n].lo = Eigen::VectorXd::Constant(nv, -kInf);
@@ -309,17 +317,10 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
       if (reach != nullptr && nodes[n].lo.size() > 0) {
         // The child's box now (the check would propagate it anyway), and the reachability
         // bound of the points in it.
-        const int nu = static_cast<int>(nodes[n].lo.size());
-        const int nv = g.vertex(v).set.dim();
-        Eigen::VectorXd lo(nu + nv), hi(nu + nv);
-        lo << nodes[n].lo, Eigen::VectorXd::Constant(nv, -kInf);
-        hi << nodes[n].hi, Eigen::VectorXd::Constant(nv, kInf);
-        if (!Propagate(g, e, &lo, &hi)) {
+        if (!HeadBox(g, e, nodes[n].lo, nodes[n].hi, &child.lo, &child.hi)) {
           ++boxed_out;
           continue;
         }
-        child.lo = lo.tail(nv);
-        child.hi = hi.tail(nv);
         hv = std::max(hv, reach->Bound(v, child.lo, child.hi));
         if (!std::isfinite(hv)) {
           ++boxed_out;
