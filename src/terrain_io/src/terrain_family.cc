@@ -9,22 +9,20 @@
 #include <utility>
 #include <vector>
 
+#include "generator_util.h"
+
 namespace terrain_io {
 namespace {
 
 using Polygon = std::vector<Eigen::Vector2d>;
 
-// Uniform in [0, 1) from the top 53 bits (the same on every standard library).
-double Uniform01(std::mt19937_64* rng) {
-  return static_cast<double>((*rng)() >> 11) * 0x1.0p-53;
-}
+using internal::Rectangle;
+using internal::Uniform01;
+
 double Uniform(std::mt19937_64* rng, double lo, double hi) {
   return lo + (hi - lo) * Uniform01(rng);
 }
 
-Polygon Rectangle(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
 
 Polygon RotatedRectangle(const Eigen::Vector2d& c, double w, double h, double angle) {
   const double ca = std::cos(angle), sa = std::sin(angle);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "convex_polygon.h"
+#include "generator_util.h"
 
 namespace terrain_io {
 namespace {
@@ -17,19 +18,13 @@ constexpr double kPi = 3.14159265358979323846;
 
 using internal::FormatDouble;
 
-// Uniform in [0, 1) from the top 53 bits: unlike std::uniform_real_distribution, this is the same
-// on every standard library.
-double Uniform01(std::mt19937_64* rng) {
-  return static_cast<double>((*rng)() >> 11) * 0x1.0p-53;
-}
+using internal::Rectangle;
+using internal::Uniform01;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("GridTerrainOptions: " + what);
 }
 
-std::vector<Eigen::Vector2d> Rectangle(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
 
 std::vector<Eigen::Vector2d> MirrorY(const std::vector<Eigen::Vector2d>& polygon) {
   std::vector<Eigen::Vector2d> mirrored;
