@@ -63,6 +63,29 @@ static double threadCpuSeconds() {
 RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
                         const spot_control::TrackerOptions& tracker_options) {
   traj.validate();
+  // The controller: it gets the sensors and the plan, never sim.groundTruth(). It is made here
+  // (not in the loop below) only to reset it at the start placement, which the loop sets.
+  std::optional<spot_control::TrajectoryTracker> tracker;
+  bool started = false;
+  const Controller local = [&](const spot_control::SensorData& s, double t_ref, bool hold,
+                               ControllerOutput& out) {
+    if (!started) {
+      Eigen::Isometry3d start = o.start_base ? *o.start_base : traj.base.front();
+      start.translation().z() += o.start_clearance;
+      tracker.emplace(sim.model(), traj, tracker_options);
+      tracker->reset(start, s);
+      started = true;
+    }
+    out.command = tracker->update(s, t_ref, hold);
+    out.estimate = tracker->estimate();
+  };
+  return runTrajectory(sim, traj, o, local);
+}
+
+RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
+                        const Controller& controller) {
+  traj.validate();
+  if (!controller) throw std::invalid_argument("runTrajectory: no controller");
   Eigen::Isometry3d start;
   if (o.start_base) {
     start = *o.start_base;
@@ -83,17 +106,22 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = threadCpuSeconds();
   sim.reset(start, traj.q.front());
-  // The controller: it gets the sensors and the plan, never sim.groundTruth().
-  spot_control::TrajectoryTracker tracker(model, traj, tracker_options);
-  tracker.reset(start, sim.sensors());
+  ControllerOutput ctl;
+  auto control = [&](double t_ref, bool hold) {
+    ctl.estimate.reset();
+    controller(sim.sensors(), t_ref, hold, ctl);
+    if (!ctl.estimate) res.estimator_measured = false;
+    sim.setCommand(ctl.command);
+  };
   spot_kinematics::Data data(model);
   const double torque_limit_ratio = o.torque_limit_ratio;
   long torque_limit_steps = 0, metric_steps = 0;
   double est_pos_sq = 0.0, est_vel_sq = 0.0;
   long est_samples = 0;
   auto estimatorMetrics = [&]() {
+    if (!ctl.estimate) return;
     const RobotState& gt = sim.groundTruth();
-    const spot_control::BaseEstimate& e = tracker.estimate();
+    const spot_control::BaseEstimate& e = *ctl.estimate;
     const double ep = (e.pose.translation() - gt.base.translation()).norm();
     const double ev = (e.linear_velocity - gt.base_linear_velocity).norm();
     const double eo = Eigen::AngleAxisd(e.pose.linear() * gt.base.linear().transpose()).angle();
@@ -107,7 +135,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   };
   const long settle_steps = std::lround(o.settle_time / dt);
   for (long i = 0; i < settle_steps; ++i) {
-    sim.setCommand(tracker.update(sim.sensors(), traj.startTime(), /*hold=*/true));
+    control(traj.startTime(), /*hold=*/true);
     sim.step();
     estimatorMetrics();
   }
@@ -147,7 +175,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   long k = 0;
   for (; k <= run_steps; ++k) {
     const double t_ref = traj.startTime() + k * dt;
-    sim.setCommand(tracker.update(sim.sensors(), t_ref));
+    control(t_ref, /*hold=*/false);
     if (k > 0) sim.step();
     const RobotState& st = sim.groundTruth();
     const double t_now = st.time - t_offset;
@@ -273,10 +301,12 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       row.t = t_now;
       row.base = st.base;
       row.base_velocity = st.base_linear_velocity;
-      row.base_estimate = tracker.estimate().pose;
-      row.base_velocity_estimate = tracker.estimate().linear_velocity;
+      if (ctl.estimate) {
+        row.base_estimate = ctl.estimate->pose;
+        row.base_velocity_estimate = ctl.estimate->linear_velocity;
+      }
       row.q = st.q;
-      row.q_cmd = tracker.command().q;
+      row.q_cmd = ctl.command.q;
       row.contact_switch = sim.sensors().foot_contact;
       row.tau = st.tau;
       row.foot_force = st.foot_force;

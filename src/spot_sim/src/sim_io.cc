@@ -245,6 +245,8 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
                           {"max_orientation", r.estimator_max_orientation_error},
                           {"max_velocity", r.estimator_max_velocity_error},
                           {"rms_velocity", r.estimator_rms_velocity_error}};
+  // A controller in another process may not report its estimate (runner.h, Controller).
+  if (!r.estimator_measured) j["estimator_error"] = nullptr;
   j["cpu_time"] = r.cpu_time;
   j["real_time_factor"] = r.real_time_factor;  // kept: = real_time_factor_wall
   j["real_time_factor_wall"] = r.real_time_factor;

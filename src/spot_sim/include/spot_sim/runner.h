@@ -128,6 +128,7 @@ struct RunResult {
   double estimator_max_orientation_error = 0.0; ///< rad
   double estimator_max_velocity_error = 0.0;    ///< m/s
   double estimator_rms_velocity_error = 0.0;    ///< m/s
+  bool estimator_measured = true;  ///< false: the controller gave no estimate (metrics are 0)
   /// m/s: true base displacement along x (the walking direction of every terrain here) from
   /// the start of the trajectory to the end of the run, over that time.
   double forward_speed = 0.0;
@@ -142,6 +143,18 @@ struct RunResult {
   std::vector<LogRow> log;
 };
 
+/// What a controller returns for one sensor sample: the command to send now and, when the
+/// controller can tell it, its base estimate (for the estimator metrics and the log only).
+struct ControllerOutput {
+  spot_control::JointCommand command;
+  std::optional<spot_control::BaseEstimate> estimate;  ///< empty: estimator metrics not measured
+};
+/// A controller outside the runner (another process, e.g. spot_bridge's controller node): it is
+/// called once per physics step with the robot's sensors and the reference time (t_ref, hold as
+/// TrajectoryTracker::update) and fills `out`. It may throw; the exception leaves runTrajectory.
+using Controller = std::function<void(const spot_control::SensorData& sensors, double t_ref,
+                                      bool hold, ControllerOutput& out)>;
+
 /// Places the robot at the trajectory's first knot (lifted by start_clearance), starts the
 /// tracker there (its estimator at that placement), settles it, then tracks the trajectory to
 /// its end (or post_failure_time after a failure).
@@ -150,5 +163,12 @@ struct RunResult {
 [[nodiscard]] RunResult runTrajectory(Simulator& sim, const JointTrajectory& trajectory,
                                       const RunOptions& options = {},
                                       const spot_control::TrackerOptions& tracker = {});
+
+/// The same loop with a controller given as a callback (the in-process overload above is this
+/// with a TrajectoryTracker). The controller is NOT reset by the runner: it starts wherever it
+/// is; the first call is the first settling step. Runs where the controller gives no estimate
+/// report the estimator metrics as 0 and estimator_measured = false.
+[[nodiscard]] RunResult runTrajectory(Simulator& sim, const JointTrajectory& trajectory,
+                                      const RunOptions& options, const Controller& controller);
 
 }  // namespace spot_sim
