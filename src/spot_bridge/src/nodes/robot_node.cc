@@ -1,0 +1,267 @@
+// spot_robot_node: spot_sim's simulated Spot as a ROS 2 robot. It publishes its sensors every
+// physics step (1 kHz): /joint_states (sensor_msgs/JointState: encoders, velocities, servo
+// torques), /imu (sensor_msgs/Imu: gyro and accelerometer, no orientation), /foot_contacts
+// (spot_gcs_msgs/FootContacts), the simulator's true pose /odom (nav_msgs/Odometry, world ->
+// body: for viewers and the recorder; the controller never reads it) and /clock
+// (rosgraph_msgs/Clock); it executes /joint_command (spot_gcs_msgs/JointCommand) in its joint
+// servo. Every command is checked (joint names, 12 entries per field, finite, gains >= 0);
+// a bad one is rejected, counted and never reaches the servo.
+//
+// Time: --lockstep (default): the robot steps only when the command answering its latest sample
+// has arrived (deterministic on a loaded machine; --lockstep-timeout s of wall clock without it
+// ends the run, exit 4). --realtime: the robot steps at wall-clock pace and applies the newest
+// command; when no valid command came for more than --watchdog s of robot time, it holds a
+// damped stand (the last commanded positions, zero velocity and feed-forward, --watchdog-kp /
+// --watchdog-kd) until commands return, as a real robot does.
+//
+// It is also the run's referee: it places the robot at the reference's (/reference) first knot
+// and computes spot_sim's ground-truth metrics (arrived / fell, landing errors, ...) against
+// it, writing DIR/sim.csv and DIR/sim_summary.json (spot_sim's summary) with --out DIR.
+//   spot_robot_node [--out DIR] [--lockstep|--realtime] [--domain N] [--transport shm|udp]
+// Exit 0 arrived, 3 did not arrive (fell / failed), 4 an input or the controller timed out,
+// 2 bad option, 1 internal error.
+#include <filesystem>
+#include <thread>
+
+#include <nav_msgs/msg/OdometryPubSubTypes.h>
+#include <rosgraph_msgs/msg/ClockPubSubTypes.h>
+#include <sensor_msgs/msg/ImuPubSubTypes.h>
+#include <sensor_msgs/msg/JointStatePubSubTypes.h>
+#include <spot_gcs_msgs/msg/FootContactsPubSubTypes.h>
+#include <spot_gcs_msgs/msg/JointCommandPubSubTypes.h>
+#include <spot_gcs_msgs/msg/ReferenceTrajectoryPubSubTypes.h>
+#include <spot_gcs_msgs/msg/SteppingStonesPubSubTypes.h>
+#include <spot_io/file.h>
+#include <spot_sim/runner.h>
+#include <spot_sim/sim_io.h>
+#include <spot_sim/simulator.h>
+
+#include "convert.h"
+#include "node_common.h"
+
+using namespace spot_bridge;
+
+namespace {
+struct Timeout : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct Stopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"spot_robot_node: the simulated Spot as a ROS 2 robot (and the run's referee)"};
+  NodeCommon c;
+  std::string out_dir;
+  bool realtime = false, lockstep = false;
+  double lockstep_timeout = 10.0, watchdog = 0.05, watchdog_kp = 300.0, watchdog_kd = 30.0;
+  double odom_rate = 100.0;
+  AddCommonOptions(app, c);
+  app.add_option("--out", out_dir, "write sim.csv and sim_summary.json into this folder");
+  auto* ls = app.add_flag("--lockstep", lockstep, "step only when the command for the latest sample arrived (default)");
+  app.add_flag("--realtime", realtime, "step at wall-clock pace, publish /clock")->excludes(ls);
+  app.add_option("--lockstep-timeout", lockstep_timeout, "s of wall clock to wait for a command, [0.01, 600]")
+      ->check(CLI::Range(0.01, 600.0))->capture_default_str();
+  app.add_option("--watchdog", watchdog, "s of robot time without a valid command before the damped stand, [0.002, 10]")
+      ->check(CLI::Range(0.002, 10.0))->capture_default_str();
+  app.add_option("--watchdog-kp", watchdog_kp, "N m/rad of the damped stand, [0, 5000]")
+      ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
+  app.add_option("--watchdog-kd", watchdog_kd, "N m s/rad of the damped stand, [0, 500]")
+      ->check(CLI::Range(0.0, 500.0))->capture_default_str();
+  app.add_option("--odom-rate", odom_rate, "Hz of /odom, [1, 1000]")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  InstallStopHandlers();
+  NodeReport report("robot", c.report);
+  try {
+    Participant p(MakeParticipantOptions(c, "robot"));
+    Reader<spot_gcs_msgs::msg::SteppingStonesPubSubType> terrain_in(p, "/terrain", Qos::kLatched);
+    Reader<spot_gcs_msgs::msg::ReferenceTrajectoryPubSubType> ref_in(p, "/reference", Qos::kLatched);
+    Reader<spot_gcs_msgs::msg::JointCommandPubSubType> cmd_in(p, "/joint_command", Qos::kStream);
+    Reader<nav_msgs::msg::OdometryPubSubType> est_in(p, "/controller/odometry", Qos::kStream);
+    Writer<sensor_msgs::msg::JointStatePubSubType> js_out(p, "/joint_states", Qos::kStream);
+    Writer<sensor_msgs::msg::ImuPubSubType> imu_out(p, "/imu", Qos::kStream);
+    Writer<spot_gcs_msgs::msg::FootContactsPubSubType> fc_out(p, "/foot_contacts", Qos::kStream);
+    Writer<nav_msgs::msg::OdometryPubSubType> odom_out(p, "/odom", Qos::kStream);
+    Writer<rosgraph_msgs::msg::ClockPubSubType> clock_out(p, "/clock", Qos::kStream);
+    long rejected = 0, accepted = 0, watchdog_trips = 0, watchdog_steps = 0;
+    std::string last_rejection;
+    double lockstep_wait_s = 0.0;
+    auto finish = [&](int code, const std::string& msg) {
+      for (auto s : {terrain_in.stats(), ref_in.stats(), cmd_in.stats(), est_in.stats(), js_out.stats(),
+                     imu_out.stats(), fc_out.stats(), odom_out.stats(), clock_out.stats()}) {
+        report.add(s);
+      }
+      report.extra()["mode"] = realtime ? "realtime" : "lockstep";
+      report.extra()["commands_accepted"] = accepted;
+      report.extra()["commands_rejected"] = rejected;
+      report.extra()["last_rejection"] = last_rejection.empty() ? nlohmann::json(nullptr) : nlohmann::json(last_rejection);
+      report.extra()["watchdog_trips"] = watchdog_trips;
+      report.extra()["watchdog_steps"] = watchdog_steps;
+      report.extra()["lockstep_wait_s"] = lockstep_wait_s;
+      return report.finish(code, msg);
+    };
+    spot_gcs_msgs::msg::SteppingStones tm;
+    spot_gcs_msgs::msg::ReferenceTrajectory rm;
+    if (!WaitFor(terrain_in, tm, c.wait_timeout)) return finish(g_stop ? 0 : 4, g_stop ? "" : "no /terrain within the wait timeout");
+    if (!WaitFor(ref_in, rm, c.wait_timeout)) return finish(g_stop ? 0 : 4, g_stop ? "" : "no /reference within the wait timeout");
+    const terrain_io::Terrain terrain = FromMsg(tm);
+    const spot_control::JointTrajectory traj = FromMsg(rm);
+    spot_sim::SimOptions so;  // spot_pipeline's robot: spot_sim's defaults
+    spot_sim::Simulator sim(terrain.stones, so);
+    const spot_kinematics::Model& model = sim.model();
+    spot_sim::RunOptions ro;
+    ro.goal_polygon = terrain.goal;
+    ro.on_progress = [](double t, double t_end) { std::fprintf(stderr, "robot: t = %.1f / %.1f s\n", t, t_end); };
+    ro.progress_interval = 5.0;
+    const double dt = so.world.time_step;
+
+    SensorMsgs sm;
+    spot_gcs_msgs::msg::JointCommand cm;
+    nav_msgs::msg::Odometry em;
+    rosgraph_msgs::msg::Clock clk;
+    std::optional<double> last_published;
+    spot_control::JointCommand current;  // what the servo executes
+    bool have_command = false, in_watchdog = false;
+    double last_valid_time = 0.0;
+    std::optional<spot_control::BaseEstimate> estimate;
+    long odom_every = std::max(1L, std::lround(1.0 / (odom_rate * dt))), tick = 0;
+    const auto wall0 = std::chrono::steady_clock::now();
+
+    auto accept = [&](const spot_gcs_msgs::msg::JointCommand& m) -> bool {
+      std::string why;
+      const auto cmd = FromMsg(m, model, &why);
+      if (!cmd) {
+        ++rejected;
+        if (rejected <= 5 || rejected % 1000 == 0) std::fprintf(stderr, "robot: command rejected (%ld): %s\n", rejected, why.c_str());
+        last_rejection = why;
+        return false;
+      }
+      ++accepted;
+      current = *cmd;
+      have_command = true;
+      return true;
+    };
+    auto takeEstimate = [&](long long want_ns) {
+      // The controller's estimate for the sample (lockstep: waits up to 0.2 s for it; it is
+      // written just before the command, on another topic) or the newest (realtime).
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(want_ns < 0 ? 0 : 200);
+      while (est_in.take(em, want_ns < 0 ? std::chrono::microseconds(0)
+                                         : std::chrono::duration_cast<std::chrono::microseconds>(
+                                               std::max(std::chrono::steady_clock::duration::zero(),
+                                                        until - std::chrono::steady_clock::now())))) {
+        if (want_ns < 0 || Nanoseconds(em.header().stamp()) == want_ns) {
+          const auto& o = em.pose().pose();
+          spot_control::BaseEstimate e;
+          e.pose.translation() = Eigen::Vector3d(o.position().x(), o.position().y(), o.position().z());
+          e.pose.linear() = Eigen::Quaterniond(o.orientation().w(), o.orientation().x(), o.orientation().y(),
+                                               o.orientation().z()).normalized().toRotationMatrix();
+          const auto& tw = em.twist().twist();
+          e.linear_velocity = e.pose.linear() * Eigen::Vector3d(tw.linear().x(), tw.linear().y(), tw.linear().z());
+          e.angular_velocity = e.pose.linear() * Eigen::Vector3d(tw.angular().x(), tw.angular().y(), tw.angular().z());
+          estimate = e;
+          if (want_ns >= 0) return;
+        }
+      }
+    };
+
+    const spot_sim::Controller remote = [&](const spot_control::SensorData& s, double, bool,
+                                            spot_sim::ControllerOutput& out) {
+      if (g_stop.load()) throw Stopped("stopped");
+      const bool fresh = !last_published || s.time != *last_published;
+      if (fresh) {
+        if (realtime) {  // wall-clock pacing: robot time t is due at wall0 + t
+          std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                    std::chrono::duration<double>(s.time)));
+        }
+        ToMsgs(s, model, sm);
+        js_out.write(sm.joints);
+        imu_out.write(sm.imu);
+        fc_out.write(sm.contacts);
+        clk.clock(ToTime(s.time));
+        clock_out.write(clk);
+        if (tick++ % odom_every == 0) {
+          const spot_sim::RobotState& gt = sim.groundTruth();
+          nav_msgs::msg::Odometry o = ToOdometry(s.time, gt.base, gt.base_linear_velocity,
+                                                 gt.base_angular_velocity, "world", "body");
+          odom_out.write(o);
+        }
+        last_published = s.time;
+        const long long want = Nanoseconds(sm.joints.header().stamp());
+        if (!realtime) {
+          const auto t0 = std::chrono::steady_clock::now();
+          const auto deadline = t0 + std::chrono::duration<double>(lockstep_timeout);
+          bool got = false;
+          while (!got) {
+            if (g_stop.load()) throw Stopped("stopped");
+            if (std::chrono::steady_clock::now() > deadline) {
+              throw Timeout("no command for the sample at t = " + std::to_string(s.time) + " s within " +
+                            std::to_string(lockstep_timeout) + " s (lockstep)");
+            }
+            if (!cmd_in.take(cm, std::chrono::milliseconds(20))) continue;
+            if (Nanoseconds(cm.header().stamp()) != want) continue;  // an old answer
+            got = accept(cm);
+          }
+          takeEstimate(want);
+          lockstep_wait_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          last_valid_time = s.time;
+        } else {
+          while (cmd_in.take(cm)) {
+            if (accept(cm)) last_valid_time = s.time;
+          }
+          takeEstimate(-1);
+        }
+      }
+      if (realtime && (!have_command || s.time - last_valid_time > watchdog)) {
+        if (!in_watchdog) {
+          ++watchdog_trips;
+          in_watchdog = true;
+          std::fprintf(stderr, "robot: no valid command for %.3f s at t = %.3f s: damped stand\n",
+                       s.time - last_valid_time, s.time);
+          if (!have_command) current.q = s.q;  // never commanded: hold where it stands
+          current.v.setZero();
+          current.tau_ff.setZero();
+          current.kp.setConstant(watchdog_kp);
+          current.kd.setConstant(watchdog_kd);
+        }
+        ++watchdog_steps;
+      } else {
+        in_watchdog = false;
+      }
+      out.command = current;
+      out.estimate = estimate;
+    };
+    spot_sim::RunResult run;
+    try {
+      run = spot_sim::runTrajectory(sim, traj, ro, remote);
+    } catch (const Timeout& e) {
+      return finish(4, e.what());
+    } catch (const Stopped&) {
+      return finish(1, "stopped before the run ended");
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    report.extra()["sim"] = {{"status", spot_sim::toString(run.status)}, {"arrived", run.is_success()},
+                             {"sim_time", run.sim_time}, {"wall_time", wall},
+                             {"footholds", run.footholds.size()}, {"max_landing_error", run.max_landing_error}};
+    if (!out_dir.empty()) {
+      std::filesystem::create_directories(out_dir);
+      spot_sim::RunSummaryInput in;
+      in.gait_file = (std::filesystem::path(out_dir) / "gait.json").string();
+      in.terrain_file = "/terrain";
+      in.reference = "gait";
+      const std::string summary = spot_sim::summaryToJson(run, so, ro, in, model);
+      spot_io::WriteFilesAtomically({{(std::filesystem::path(out_dir) / "sim.csv").string(), spot_sim::logToCsv(run, model)},
+                                     {(std::filesystem::path(out_dir) / "sim_summary.json").string(), summary + "\n"}});
+    }
+    std::fprintf(stderr, "robot: %s after %.1f s simulated (%.1f s wall), max landing error %.4f m%s\n",
+                 spot_sim::toString(run.status), run.sim_time, wall, run.max_landing_error,
+                 run.failure_reason.empty() ? "" : (": " + run.failure_reason).c_str());
+    return finish(run.is_success() ? 0 : 3, run.is_success() ? "" : "Spot did not arrive: " + run.failure_reason);
+  } catch (const std::exception& e) {
+    return report.finish(1, e.what());
+  }
+}

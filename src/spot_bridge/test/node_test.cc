@@ -1,0 +1,185 @@
+// The nodes as processes on a random domain (shared memory + UDP on 127.0.0.1).
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <sensor_msgs/msg/JointStatePubSubTypes.h>
+#include <spot_gcs_msgs/msg/FootstepPlanPubSubTypes.h>
+#include <spot_gcs_msgs/msg/JointCommandPubSubTypes.h>
+#include <spot_gcs_msgs/msg/ReferenceTrajectoryPubSubTypes.h>
+#include <spot_gcs_msgs/msg/SteppingStonesPubSubTypes.h>
+#include <spot_kinematics/model.h>
+
+#include "convert.h"
+#include "dds.h"
+#include "test_util.h"
+
+using namespace spot_bridge;
+using namespace spot_bridge_test;
+
+namespace {
+std::vector<std::string> dds(int domain, const std::string& report) {
+  return {"--domain", std::to_string(domain), "--transport", "shm", "--report", report};
+}
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+}  // namespace
+
+TEST(Nodes, LateJoinerGetsTerrainAndPlan) {
+  // Terrain and planner publish latched; a subscriber that joins 1 s after the plan was
+  // published still gets both (RELIABLE + TRANSIENT_LOCAL).
+  const std::string dir = TestDir("late_joiner");
+  const int domain = RandomDomain();
+  Child terrain, planner;
+  Start(terrain, Node("spot_terrain_node"), dds(domain, dir + "/terrain.json"), dir + "/terrain.log");
+  Start(planner, Node("spot_planner_node"), std::vector<std::string>{"--out", dir} + dds(domain, dir + "/planner.json"),
+        dir + "/planner.log");
+  // Wait for the plan file (written after the plan was published), then 1 s more.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!std::filesystem::exists(dir + "/plan.json") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(std::filesystem::exists(dir + "/plan.json")) << planner.output();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  ParticipantOptions o;
+  o.domain = domain;
+  o.name = "late_joiner";
+  Participant p(o);
+  Reader<spot_gcs_msgs::msg::SteppingStonesPubSubType> terrain_in(p, "/terrain", Qos::kLatched);
+  Reader<spot_gcs_msgs::msg::FootstepPlanPubSubType> plan_in(p, "/footstep_plan", Qos::kLatched);
+  spot_gcs_msgs::msg::SteppingStones tm;
+  spot_gcs_msgs::msg::FootstepPlan pm;
+  ASSERT_TRUE(terrain_in.take(tm, std::chrono::seconds(10)));
+  ASSERT_TRUE(plan_in.take(pm, std::chrono::seconds(10)));
+  EXPECT_EQ(FromMsg(tm).stones.size(), terrain_io::DefaultTerrain().stones.size());
+  EXPECT_EQ(pm.status(), "optimal");
+  ASSERT_GE(pm.steps().size(), 2u);
+  EXPECT_EQ(pm.steps()[0].moved(), "none");
+  // The published plan is the plan file's.
+  const nlohmann::json plan_file = ReadJson(dir + "/plan.json");
+  ASSERT_TRUE(plan_file.is_object());
+  EXPECT_NEAR(plan_file["cost"].get<double>(), pm.cost(), 1e-12);
+  EXPECT_EQ(planner.stop(), 0) << planner.output();
+  EXPECT_EQ(terrain.stop(), 0) << terrain.output();
+  const nlohmann::json rep = ReadJson(dir + "/planner.json");
+  ASSERT_TRUE(rep.is_object());
+  EXPECT_EQ(rep["plan"]["status"], "optimal");
+}
+
+TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
+  // terrain -> planner -> trajectory nodes make the reference; this test is the controller of a
+  // lockstep robot: for each of its first 40 sensor samples it sends a NaN command, a
+  // malformed one (11 positions) and then a valid one (hold the measured joints). The robot
+  // steps once per valid command, rejects and counts the 80 others. Then a realtime robot
+  // without any controller: its watchdog holds the damped stand after 50 ms.
+  const std::string dir = TestDir("robot_commands");
+  const int domain = RandomDomain();
+  Child terrain, planner, trajectory, robot;
+  Start(terrain, Node("spot_terrain_node"), dds(domain, dir + "/terrain.json"), dir + "/terrain.log");
+  Start(planner, Node("spot_planner_node"), dds(domain, dir + "/planner.json"), dir + "/planner.log");
+  Start(trajectory, Node("spot_trajectory_node"), dds(domain, dir + "/trajectory.json"), dir + "/trajectory.log");
+  Start(robot, Node("spot_robot_node"), std::vector<std::string>{"--lockstep", "--lockstep-timeout", "30"} +
+                                            dds(domain, dir + "/robot.json"), dir + "/robot.log");
+  ParticipantOptions o;
+  o.domain = domain;
+  o.name = "test_controller";
+  Participant p(o);
+  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+  Reader<sensor_msgs::msg::JointStatePubSubType> js_in(p, "/joint_states", Qos::kStream);
+  Writer<spot_gcs_msgs::msg::JointCommandPubSubType> cmd_out(p, "/joint_command", Qos::kStream);
+  sensor_msgs::msg::JointState js;
+  spot_gcs_msgs::msg::JointCommand good, nan, shorter;
+  std::vector<long long> stamps;
+  for (int i = 0; i < 40; ++i) {
+    ASSERT_TRUE(js_in.take(js, std::chrono::seconds(30))) << "no sample " << i << "\n" << robot.output();
+    stamps.push_back(Nanoseconds(js.header().stamp()));
+    spot_control::JointCommand c;
+    for (int j = 0; j < 12; ++j) c.q(j) = js.position()[static_cast<std::size_t>(j)];
+    c.kp.setConstant(2000);
+    c.kd.setConstant(100);
+    ToMsg(c, 0.0, model, good);
+    good.header().stamp(js.header().stamp());
+    nan = good;
+    nan.velocity()[3] = std::numeric_limits<double>::quiet_NaN();
+    shorter = good;
+    shorter.position().pop_back();
+    ASSERT_TRUE(cmd_out.write(nan));
+    ASSERT_TRUE(cmd_out.write(shorter));
+    ASSERT_TRUE(cmd_out.write(good));
+  }
+  // One sample per valid command: 1 ms apart.
+  for (std::size_t i = 1; i < stamps.size(); ++i) EXPECT_EQ(stamps[i] - stamps[i - 1], 1000000) << i;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  robot.stop();
+  const nlohmann::json rep = ReadJson(dir + "/robot.json");
+  ASSERT_TRUE(rep.is_object()) << robot.output();
+  EXPECT_EQ(rep["commands_rejected"], 80);
+  EXPECT_EQ(rep["commands_accepted"], 40);
+  EXPECT_NE(robot.output().find("not finite"), std::string::npos);
+
+  Child rt;
+  Start(rt, Node("spot_robot_node"), std::vector<std::string>{"--realtime"} + dds(domain, dir + "/robot_rt.json"),
+        dir + "/robot_rt.log");
+  // Wait until the realtime robot runs (its samples arrive), then 1 s more, then stop it.
+  ASSERT_TRUE(js_in.take(js, std::chrono::seconds(30))) << rt.output();
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  rt.stop();
+  const nlohmann::json rt_rep = ReadJson(dir + "/robot_rt.json");
+  ASSERT_TRUE(rt_rep.is_object()) << rt.output();
+  EXPECT_EQ(rt_rep["watchdog_trips"], 1);
+  EXPECT_GT(rt_rep["watchdog_steps"].get<long>(), 500);
+  EXPECT_EQ(rt_rep["commands_accepted"], 0);
+  EXPECT_NE(rt.output().find("damped stand"), std::string::npos);
+  for (Child* c : {&trajectory, &planner, &terrain}) EXPECT_EQ(c->stop(), 0) << c->output();
+}
+
+TEST(Launch, PipelineLockstepArrivesLikeTheInProcessRunAndSurvivesKillingThePlanner) {
+  // spot_launch pipeline --lockstep on the default terrain, with the planner SIGKILLed 1.5 s in
+  // (restartable in the description: it comes back, plans the same terrain, the reference is
+  // kept). Spot arrives, in >= 5 processes, every landing within 1 cm of the in-process
+  // spot_pipeline run's (same tracker "gait", same options).
+  const std::string dir = TestDir("launch");
+  const int domain = RandomDomain();
+  Child launch, inproc;
+  Start(launch, Node("spot_launch"),
+        {"pipeline", "--out", dir + "/dds", "--domain", std::to_string(domain), "--lockstep",
+         "--launch-dir", SPOT_BRIDGE_LAUNCH_DIR, "--kill", "planner:1.5"},
+        dir + "/launch.log");
+  Start(inproc, SPOT_PIPELINE_EXE, {"--out", dir + "/inproc", "--tracker", "gait"}, dir + "/inproc.log");
+  ASSERT_EQ(inproc.wait(300), 0) << inproc.output();
+  ASSERT_EQ(launch.wait(300), 0) << launch.output();
+  const std::string out = launch.output();
+  EXPECT_NE(out.find("[planner] "), std::string::npos);
+  EXPECT_NE(out.find("planner (pid"), std::string::npos);
+  EXPECT_NE(out.find("ended: signal 9"), std::string::npos) << out;
+  EXPECT_NE(out.find("restarted planner"), std::string::npos) << out;
+  const nlohmann::json s = ReadJson(dir + "/dds/summary.json"), r = ReadJson(dir + "/inproc/summary.json");
+  ASSERT_TRUE(s.is_object() && r.is_object());
+  EXPECT_EQ(s["success"], true);
+  EXPECT_EQ(s["pipeline"]["arrived"], true);
+  ASSERT_GE(s["processes"].size(), 5u);
+  std::set<int> pids;
+  for (const auto& p : s["processes"]) pids.insert(p["pid"].get<int>());
+  EXPECT_GE(pids.size(), 5u);
+  bool planner_restarted = false;
+  for (const auto& p : s["processes"]) {
+    if (p["name"] == "planner") planner_restarted = p["restarts"].get<int>() >= 1 && p["pids"].size() >= 2;
+  }
+  EXPECT_TRUE(planner_restarted);
+  EXPECT_EQ(s["dds"]["robot"]["commands_rejected"], 0);
+  ASSERT_EQ(s["footholds"].size(), r["footholds"].size());
+  double worst = 0;
+  for (std::size_t i = 0; i < r["footholds"].size(); ++i) {
+    const double a = s["footholds"][i]["error"], b = r["footholds"][i]["error"];
+    worst = std::max(worst, std::abs(a - b));
+  }
+  EXPECT_LT(worst, 0.01);
+  std::printf("landing errors: DDS vs in-process differ by at most %.6f m over %zu footholds\n", worst,
+              r["footholds"].size());
+  for (const char* f : {"plan.json", "gait.json", "sim.csv", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/dds/" + f)) << f;
+  }
+}
