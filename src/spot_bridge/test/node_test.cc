@@ -10,6 +10,7 @@
 #include <spot_gcs_msgs/msg/ReferenceTrajectoryPubSubTypes.h>
 #include <spot_gcs_msgs/msg/SteppingStonesPubSubTypes.h>
 #include <spot_kinematics/model.h>
+#include <terrain_io/terrain_generator.h>
 
 #include "convert.h"
 #include "dds.h"
@@ -19,7 +20,7 @@ using namespace spot_bridge;
 using namespace spot_bridge_test;
 
 namespace {
-std::vector<std::string> dds(int domain, const std::string& report) {
+std::vector<std::string> nodeArgs(int domain, const std::string& report) {
   return {"--domain", std::to_string(domain), "--transport", "shm", "--report", report};
 }
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -34,8 +35,8 @@ TEST(Nodes, LateJoinerGetsTerrainAndPlan) {
   const std::string dir = TestDir("late_joiner");
   const int domain = RandomDomain();
   Child terrain, planner;
-  Start(terrain, Node("spot_terrain_node"), dds(domain, dir + "/terrain.json"), dir + "/terrain.log");
-  Start(planner, Node("spot_planner_node"), std::vector<std::string>{"--out", dir} + dds(domain, dir + "/planner.json"),
+  Start(terrain, Node("spot_terrain_node"), nodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
+  Start(planner, Node("spot_planner_node"), std::vector<std::string>{"--out", dir} + nodeArgs(domain, dir + "/planner.json"),
         dir + "/planner.log");
   // Wait for the plan file (written after the plan was published), then 1 s more.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -78,11 +79,11 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
   const std::string dir = TestDir("robot_commands");
   const int domain = RandomDomain();
   Child terrain, planner, trajectory, robot;
-  Start(terrain, Node("spot_terrain_node"), dds(domain, dir + "/terrain.json"), dir + "/terrain.log");
-  Start(planner, Node("spot_planner_node"), dds(domain, dir + "/planner.json"), dir + "/planner.log");
-  Start(trajectory, Node("spot_trajectory_node"), dds(domain, dir + "/trajectory.json"), dir + "/trajectory.log");
+  Start(terrain, Node("spot_terrain_node"), nodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
+  Start(planner, Node("spot_planner_node"), nodeArgs(domain, dir + "/planner.json"), dir + "/planner.log");
+  Start(trajectory, Node("spot_trajectory_node"), nodeArgs(domain, dir + "/trajectory.json"), dir + "/trajectory.log");
   Start(robot, Node("spot_robot_node"), std::vector<std::string>{"--lockstep", "--lockstep-timeout", "30"} +
-                                            dds(domain, dir + "/robot.json"), dir + "/robot.log");
+                                            nodeArgs(domain, dir + "/robot.json"), dir + "/robot.log");
   ParticipantOptions o;
   o.domain = domain;
   o.name = "test_controller";
@@ -110,8 +111,8 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
     ASSERT_TRUE(cmd_out.write(shorter));
     ASSERT_TRUE(cmd_out.write(good));
   }
-  // One sample per valid command: 1 ms apart.
-  for (std::size_t i = 1; i < stamps.size(); ++i) EXPECT_EQ(stamps[i] - stamps[i - 1], 1000000) << i;
+  // One sample per valid command: one physics step (spot_sim's 2 ms) apart.
+  for (std::size_t i = 1; i < stamps.size(); ++i) EXPECT_EQ(stamps[i] - stamps[i - 1], 2000000) << i;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   robot.stop();
   const nlohmann::json rep = ReadJson(dir + "/robot.json");
@@ -121,11 +122,16 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
   EXPECT_NE(robot.output().find("not finite"), std::string::npos);
 
   Child rt;
-  Start(rt, Node("spot_robot_node"), std::vector<std::string>{"--realtime"} + dds(domain, dir + "/robot_rt.json"),
+  Start(rt, Node("spot_robot_node"), std::vector<std::string>{"--realtime"} + nodeArgs(domain, dir + "/robot_rt.json"),
         dir + "/robot_rt.log");
-  // Wait until the realtime robot runs (its samples arrive), then 1 s more, then stop it.
-  ASSERT_TRUE(js_in.take(js, std::chrono::seconds(30))) << rt.output();
-  std::this_thread::sleep_for(std::chrono::seconds(1));
+  // Wait until the realtime robot's clock passed 1 s (its own samples: the lockstep robot's
+  // last one may still be unread), then stop it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+  double t_rt = 0.0;
+  while (t_rt < 1.0 && std::chrono::steady_clock::now() < deadline) {
+    if (js_in.take(js, std::chrono::milliseconds(100))) t_rt = FromTime(js.header().stamp());
+  }
+  ASSERT_GE(t_rt, 1.0) << rt.output();
   rt.stop();
   const nlohmann::json rt_rep = ReadJson(dir + "/robot_rt.json");
   ASSERT_TRUE(rt_rep.is_object()) << rt.output();

@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <fastrtps/attributes/LibrarySettingsAttributes.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/msg/OdometryPubSubTypes.h>
 #include <sensor_msgs/msg/ImuPubSubTypes.h>
@@ -142,7 +144,7 @@ TEST(Dds, TenThousandReliableCommandsUnderTenPercentLoss) {
   using namespace eprosima::fastdds::dds;
   eprosima::fastrtps::LibrarySettingsAttributes lib;
   lib.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-  DomainParticipantFactory::get_instance()->set_library_settings(lib);
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(lib);
   const int domain = spot_bridge_test::RandomDomain();
   ParticipantOptions wo;
   wo.domain = domain;
