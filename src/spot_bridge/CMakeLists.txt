@@ -88,6 +88,7 @@ add_library(spot_bridge_core STATIC
   src/dds.cc
   src/convert.cc
   src/node_common.cc
+  src/mcap_writer.cc
   ${CMAKE_CURRENT_BINARY_DIR}/msg_definitions.cc)
 target_include_directories(spot_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(spot_bridge_core
@@ -96,7 +97,7 @@ target_link_libraries(spot_bridge_core
          spot_control::spot_control spot_sim::spot_sim spot_pipeline::spot_pipeline
          nlohmann_json::nlohmann_json CLI11::CLI11)
 
-set(NODES terrain planner trajectory controller robot)
+set(NODES terrain planner trajectory controller robot recorder)
 foreach(n IN LISTS NODES)
   add_executable(spot_${n}_node src/nodes/${n}_node.cc)
   target_link_libraries(spot_${n}_node PRIVATE spot_bridge_core)
@@ -111,14 +112,29 @@ install(FILES package.xml README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_br
 
 if(BUILD_TESTING)
   enable_testing()
-  spot_add_gtest(spot_bridge_test
-    SOURCES test/wire_test.cc test/node_test.cc
-    LIBS spot_bridge_core)
-  target_compile_definitions(spot_bridge_test PRIVATE
-    SPOT_BRIDGE_BIN="${CMAKE_CURRENT_BINARY_DIR}"
+  set(_test_defs SPOT_BRIDGE_BIN="${CMAKE_CURRENT_BINARY_DIR}"
     SPOT_BRIDGE_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/launch"
     SPOT_BRIDGE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out"
     SPOT_PIPELINE_EXE="${spot_pipeline_DIR}/../../../bin/spot_pipeline")
-  add_dependencies(spot_bridge_test spot_launch spot_robot_node spot_controller_node
-                   spot_planner_node spot_terrain_node spot_trajectory_node)
+  spot_add_gtest(spot_bridge_test
+    SOURCES test/wire_test.cc test/mcap_test.cc test/node_test.cc
+    LIBS spot_bridge_core)
+  target_compile_definitions(spot_bridge_test PRIVATE ${_test_defs})
+  add_dependencies(spot_bridge_test spot_robot_node spot_planner_node spot_terrain_node spot_trajectory_node)
+  # The whole pipeline through spot_launch (about 30 s of wall clock), then its MCAP read back
+  # by the npm MCAP and ROS 2 CDR libraries (package-lock.json pinned, `npm ci`).
+  find_package(GTest REQUIRED)
+  add_executable(spot_bridge_launch_test test/launch_test.cc)
+  target_link_libraries(spot_bridge_launch_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(spot_bridge_launch_test PRIVATE ${_test_defs})
+  add_dependencies(spot_bridge_launch_test spot_launch spot_robot_node spot_controller_node
+                   spot_planner_node spot_terrain_node spot_trajectory_node spot_recorder_node)
+  add_test(NAME spot_bridge_launch_pipeline COMMAND spot_bridge_launch_test)
+  set_tests_properties(spot_bridge_launch_pipeline PROPERTIES TIMEOUT 300 FIXTURES_SETUP bridge_run)
+  add_test(NAME spot_bridge_mcap_readback
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/mcap_readback/run_readback.sh
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/mcap_readback ${CMAKE_CURRENT_BINARY_DIR}/mcap_readback
+            ${CMAKE_CURRENT_BINARY_DIR}/test_out/launch/dds/run.mcap
+            --expect-topics /terrain,/footstep_plan,/plan/front_left_path,/reference,/reference/joint_trajectory,/joint_states,/imu,/foot_contacts,/joint_command,/controller/odometry,/odom,/clock)
+  set_tests_properties(spot_bridge_mcap_readback PROPERTIES TIMEOUT 180 FIXTURES_REQUIRED bridge_run)
 endif()

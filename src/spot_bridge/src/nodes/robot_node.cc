@@ -20,6 +20,8 @@
 //   spot_robot_node [--out DIR] [--lockstep|--realtime] [--domain N] [--transport shm|udp]
 // Exit 0 arrived, 3 did not arrive (fell / failed), 4 an input or the controller timed out,
 // 2 bad option, 1 internal error.
+#include <algorithm>
+#include <deque>
 #include <filesystem>
 #include <thread>
 
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
   bool realtime = false, lockstep = false;
   double lockstep_timeout = 10.0, watchdog = 0.05, watchdog_kp = 300.0, watchdog_kd = 30.0;
   double odom_rate = 100.0;
+  double time_step = spot_sim::SimOptions{}.world.time_step;
   AddCommonOptions(app, c);
   app.add_option("--out", out_dir, "write sim.csv and sim_summary.json into this folder");
   auto* ls = app.add_flag("--lockstep", lockstep, "step only when the command for the latest sample arrived (default)");
@@ -69,6 +72,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
   app.add_option("--watchdog-kd", watchdog_kd, "N m s/rad of the damped stand, [0, 500]")
       ->check(CLI::Range(0.0, 500.0))->capture_default_str();
+  app.add_option("--time-step", time_step, "s, the physics and servo step (spot_sim's 0.002; 0.001: 1 kHz), [1e-4, 0.01]")
+      ->check(CLI::Range(1e-4, 0.01))->capture_default_str();
   app.add_option("--odom-rate", odom_rate, "Hz of /odom, [1, 1000]")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -90,6 +95,10 @@ int main(int argc, char** argv) {
     Writer<rosgraph_msgs::msg::ClockPubSubType> clock_out(p, "/clock", Qos::kStream);
     long rejected = 0, accepted = 0, watchdog_trips = 0, watchdog_steps = 0;
     std::string last_rejection;
+    // Round trip: sample published -> the command answering it received (wall clock).
+    std::deque<std::pair<long long, std::chrono::steady_clock::time_point>> published;
+    std::vector<double> round_trip_us;
+    long missed = 0;  // realtime: samples whose command had not come when the next step was due
     double lockstep_wait_s = 0.0;
     auto finish = [&](int code, const std::string& msg) {
       for (auto s : {terrain_in.stats(), ref_in.stats(), cmd_in.stats(), est_in.stats(), js_out.stats(),
@@ -103,6 +112,15 @@ int main(int argc, char** argv) {
       report.extra()["watchdog_trips"] = watchdog_trips;
       report.extra()["watchdog_steps"] = watchdog_steps;
       report.extra()["lockstep_wait_s"] = lockstep_wait_s;
+      report.extra()["time_step"] = time_step;
+      report.extra()["commands_missed"] = missed;
+      if (!round_trip_us.empty()) {
+        std::vector<double> r = round_trip_us;
+        std::sort(r.begin(), r.end());
+        auto q = [&](double f) { return r[std::min(r.size() - 1, static_cast<std::size_t>(f * static_cast<double>(r.size())))]; };
+        report.extra()["round_trip_us"] = {{"samples", r.size()}, {"p50", q(0.5)}, {"p90", q(0.9)},
+                                           {"p99", q(0.99)}, {"max", r.back()}};
+      }
       return report.finish(code, msg);
     };
     spot_gcs_msgs::msg::SteppingStones tm;
@@ -112,6 +130,7 @@ int main(int argc, char** argv) {
     const terrain_io::Terrain terrain = FromMsg(tm);
     const spot_control::JointTrajectory traj = FromMsg(rm);
     spot_sim::SimOptions so;  // spot_pipeline's robot: spot_sim's defaults
+    so.world.time_step = time_step;
     spot_sim::Simulator sim(terrain.stones, so);
     const spot_kinematics::Model& model = sim.model();
     spot_sim::RunOptions ro;
@@ -132,6 +151,14 @@ int main(int argc, char** argv) {
     long odom_every = std::max(1L, std::lround(1.0 / (odom_rate * dt))), tick = 0;
     const auto wall0 = std::chrono::steady_clock::now();
 
+    auto noteRoundTrip = [&](long long stamp) {
+      while (!published.empty() && published.front().first < stamp) published.pop_front();
+      if (!published.empty() && published.front().first == stamp) {
+        round_trip_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() -
+                                                                          published.front().second).count());
+        published.pop_front();
+      }
+    };
     auto accept = [&](const spot_gcs_msgs::msg::JointCommand& m) -> bool {
       std::string why;
       const auto cmd = FromMsg(m, model, &why);
@@ -174,9 +201,17 @@ int main(int argc, char** argv) {
       if (g_stop.load()) throw Stopped("stopped");
       const bool fresh = !last_published || s.time != *last_published;
       if (fresh) {
-        if (realtime) {  // wall-clock pacing: robot time t is due at wall0 + t
-          std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                    std::chrono::duration<double>(s.time)));
+        if (realtime) {
+          // Wall-clock pacing: robot time t is due at wall0 + t. Until then, take the commands
+          // that answer earlier samples (their round trip is timed when they arrive).
+          const auto due = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>(s.time));
+          for (auto now = std::chrono::steady_clock::now(); now < due; now = std::chrono::steady_clock::now()) {
+            if (cmd_in.take(cm, std::chrono::duration_cast<std::chrono::microseconds>(due - now)) && accept(cm)) {
+              last_valid_time = FromTime(cm.header().stamp());
+              noteRoundTrip(Nanoseconds(cm.header().stamp()));
+            }
+          }
         }
         ToMsgs(s, model, sm);
         js_out.write(sm.joints);
@@ -192,6 +227,11 @@ int main(int argc, char** argv) {
         }
         last_published = s.time;
         const long long want = Nanoseconds(sm.joints.header().stamp());
+        if (realtime && !published.empty()) {  // the previous sample's command did not come in time
+          ++missed;
+          published.clear();
+        }
+        published.emplace_back(want, std::chrono::steady_clock::now());
         if (!realtime) {
           const auto t0 = std::chrono::steady_clock::now();
           const auto deadline = t0 + std::chrono::duration<double>(lockstep_timeout);
@@ -205,13 +245,14 @@ int main(int argc, char** argv) {
             if (!cmd_in.take(cm, std::chrono::milliseconds(20))) continue;
             if (Nanoseconds(cm.header().stamp()) != want) continue;  // an old answer
             got = accept(cm);
+            if (got) noteRoundTrip(want);
           }
           takeEstimate(want);
           lockstep_wait_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           last_valid_time = s.time;
         } else {
-          while (cmd_in.take(cm)) {
-            if (accept(cm)) last_valid_time = s.time;
+          while (cmd_in.take(cm)) {  // late answers (already counted as missed)
+            if (accept(cm)) last_valid_time = FromTime(cm.header().stamp());
           }
           takeEstimate(-1);
         }

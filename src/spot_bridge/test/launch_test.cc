@@ -1,0 +1,65 @@
+// spot_launch pipeline as a user runs it (a ctest fixture: spot_bridge_mcap_readback reads its
+// run.mcap afterwards).
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+using namespace spot_bridge_test;
+
+TEST(Launch, PipelineLockstepArrivesLikeTheInProcessRunAndSurvivesKillingThePlanner) {
+  // spot_launch pipeline --lockstep on the default terrain, with the planner SIGKILLed 1.5 s in
+  // (restartable in the description: it comes back, plans the same terrain, the reference is
+  // kept). Spot arrives, in >= 5 processes, every landing within 1 cm of the in-process
+  // spot_pipeline run's (same tracker "gait", same options).
+  const std::string dir = std::string(SPOT_BRIDGE_TEST_OUT) + "/launch";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const int domain = RandomDomain();
+  Child launch, inproc;
+  Start(launch, Node("spot_launch"),
+        {"pipeline", "--out", dir + "/dds", "--domain", std::to_string(domain), "--lockstep",
+         "--launch-dir", SPOT_BRIDGE_LAUNCH_DIR, "--kill", "planner:1.5"},
+        dir + "/launch.log");
+  Start(inproc, SPOT_PIPELINE_EXE, {"--out", dir + "/inproc", "--tracker", "gait"}, dir + "/inproc.log");
+  ASSERT_EQ(inproc.wait(300), 0) << inproc.output();
+  ASSERT_EQ(launch.wait(300), 0) << launch.output();
+  const std::string out = launch.output();
+  EXPECT_NE(out.find("[planner] "), std::string::npos);
+  EXPECT_NE(out.find("planner (pid"), std::string::npos);
+  EXPECT_NE(out.find("ended: signal 9"), std::string::npos) << out;
+  EXPECT_NE(out.find("restarted planner"), std::string::npos) << out;
+  const nlohmann::json s = ReadJson(dir + "/dds/summary.json"), r = ReadJson(dir + "/inproc/summary.json");
+  ASSERT_TRUE(s.is_object() && r.is_object());
+  EXPECT_EQ(s["success"], true);
+  EXPECT_EQ(s["pipeline"]["arrived"], true);
+  ASSERT_GE(s["processes"].size(), 5u);
+  std::set<int> pids;
+  for (const auto& p : s["processes"]) pids.insert(p["pid"].get<int>());
+  EXPECT_GE(pids.size(), 5u);
+  bool planner_restarted = false;
+  for (const auto& p : s["processes"]) {
+    if (p["name"] == "planner") planner_restarted = p["restarts"].get<int>() >= 1 && p["pids"].size() >= 2;
+  }
+  EXPECT_TRUE(planner_restarted);
+  EXPECT_EQ(s["dds"]["robot"]["commands_rejected"], 0);
+  // The recorder ran and wrote the MCAP (read back by spot_bridge_mcap_readback).
+  bool recorder = false;
+  for (const auto& p : s["processes"]) recorder = recorder || (p["name"] == "recorder" && p["exit_code"] == 0);
+  EXPECT_TRUE(recorder);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/dds/run.mcap"));
+  ASSERT_EQ(s["footholds"].size(), r["footholds"].size());
+  double worst = 0;
+  for (std::size_t i = 0; i < r["footholds"].size(); ++i) {
+    const double a = s["footholds"][i]["error"], b = r["footholds"][i]["error"];
+    worst = std::max(worst, std::abs(a - b));
+  }
+  EXPECT_LT(worst, 0.01);
+  std::printf("landing errors: DDS vs in-process differ by at most %.6f m over %zu footholds\n", worst,
+              r["footholds"].size());
+  for (const char* f : {"plan.json", "gait.json", "sim.csv", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/dds/" + f)) << f;
+  }
+}
