@@ -115,7 +115,8 @@ if(BUILD_TESTING)
   set(_test_defs SPOT_BRIDGE_BIN="${CMAKE_CURRENT_BINARY_DIR}"
     SPOT_BRIDGE_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/launch"
     SPOT_BRIDGE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out"
-    SPOT_PIPELINE_EXE="${spot_pipeline_DIR}/../../../bin/spot_pipeline")
+    SPOT_PIPELINE_EXE="${spot_pipeline_DIR}/../../../bin/spot_pipeline"
+    TERRAIN_IO_BIN="${terrain_io_DIR}/../../../bin")
   spot_add_gtest(spot_bridge_test
     SOURCES test/wire_test.cc test/mcap_test.cc test/node_test.cc
     LIBS spot_bridge_core)

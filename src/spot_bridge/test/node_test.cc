@@ -35,7 +35,9 @@ TEST(Nodes, LateJoinerGetsTerrainAndPlan) {
   const std::string dir = TestDir("late_joiner");
   const int domain = RandomDomain();
   Child terrain, planner;
-  Start(terrain, Node("spot_terrain_node"), nodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
+  // The terrain is published again after 3 s (a new version): the planner plans again.
+  Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--republish-after", "3"} + nodeArgs(domain, dir + "/terrain.json"),
+        dir + "/terrain.log");
   Start(planner, Node("spot_planner_node"), std::vector<std::string>{"--out", dir} + nodeArgs(domain, dir + "/planner.json"),
         dir + "/planner.log");
   // Wait for the plan file (written after the plan was published), then 1 s more.
@@ -63,11 +65,17 @@ TEST(Nodes, LateJoinerGetsTerrainAndPlan) {
   const nlohmann::json plan_file = ReadJson(dir + "/plan.json");
   ASSERT_TRUE(plan_file.is_object());
   EXPECT_NEAR(plan_file["cost"].get<double>(), pm.cost(), 1e-12);
+  // Re-planning on the new terrain version (published 3 s after the terrain node started).
+  const auto replan_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (planner.output().find("planner: plan 2:") == std::string::npos && std::chrono::steady_clock::now() < replan_deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   EXPECT_EQ(planner.stop(), 0) << planner.output();
   EXPECT_EQ(terrain.stop(), 0) << terrain.output();
   const nlohmann::json rep = ReadJson(dir + "/planner.json");
   ASSERT_TRUE(rep.is_object());
   EXPECT_EQ(rep["plan"]["status"], "optimal");
+  EXPECT_EQ(rep["plan"]["plans"], 2) << planner.output();
 }
 
 TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
@@ -140,4 +148,47 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
   EXPECT_EQ(rt_rep["commands_accepted"], 0);
   EXPECT_NE(rt.output().find("damped stand"), std::string::npos);
   for (Child* c : {&trajectory, &planner, &terrain}) EXPECT_EQ(c->stop(), 0) << c->output();
+}
+
+TEST(Nodes, TerrainFromAnOctomapScene) {
+  // An OctoMap of a 3 x 6 grid (as scripts/demo_octomap makes it) -> the terrain node's stones
+  // are octomap_to_terrain's (same defaults): same count, names and heights.
+  const std::string dir = TestDir("octomap");
+  const std::string bin = std::string(TERRAIN_IO_BIN) + "/";
+  Child gen, vox, ref;
+  Start(gen, bin + "terrain_gen", {"--kind", "grid", "--rows", "3", "--cols", "6", "--stone-size", "0.36", "--gap", "0.03",
+                                   "--rotation-deg", "10", "--heights", "0.1", "--seed", "2", "--out", dir + "/src.json"},
+        dir + "/gen.log");
+  ASSERT_EQ(gen.wait(), 0) << gen.output();
+  Start(vox, bin + "terrain_to_octomap", {"--terrain", dir + "/src.json", "--out", dir + "/scene.bt", "--resolution", "0.02"},
+        dir + "/vox.log");
+  ASSERT_EQ(vox.wait(), 0) << vox.output();
+  const std::vector<std::string> sg = {"--start-left", "0,0.05", "--start-right", "0,-0.05", "--goal", "1.77,-0.75,2.13,0.75"};
+  Start(ref, bin + "octomap_to_terrain", std::vector<std::string>{"--in", dir + "/scene.bt", "--out", dir + "/ref.json"} + sg,
+        dir + "/ref.log");
+  ASSERT_EQ(ref.wait(), 0) << ref.output();
+  const nlohmann::json want = ReadJson(dir + "/ref.json");
+  ASSERT_TRUE(want.is_object());
+  const int domain = RandomDomain();
+  Child terrain;
+  Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--octomap", dir + "/scene.bt"} + sg +
+                                                nodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
+  ParticipantOptions o;
+  o.domain = domain;
+  Participant p(o);
+  Reader<spot_gcs_msgs::msg::SteppingStonesPubSubType> in(p, "/terrain", Qos::kLatched);
+  spot_gcs_msgs::msg::SteppingStones tm;
+  ASSERT_TRUE(in.take(tm, std::chrono::seconds(20))) << terrain.output();
+  ASSERT_EQ(tm.stones().size(), want["stones"].size());
+  for (std::size_t i = 0; i < tm.stones().size(); ++i) {
+    EXPECT_EQ(tm.stones()[i].name(), want["stones"][i]["name"].get<std::string>());
+  }
+  EXPECT_EQ(terrain.stop(), 0) << terrain.output();
+  // A bad scene: exit 2 naming the file.
+  Child bad;
+  std::ofstream(dir + "/bad.bt") << "not an octomap\n";
+  Start(bad, Node("spot_terrain_node"), std::vector<std::string>{"--octomap", dir + "/bad.bt"} + sg +
+                                            nodeArgs(domain, dir + "/bad.json"), dir + "/bad.log");
+  EXPECT_EQ(bad.wait(), 2);
+  EXPECT_NE(bad.output().find("bad.bt"), std::string::npos) << bad.output();
 }

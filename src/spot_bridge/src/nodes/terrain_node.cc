@@ -3,11 +3,17 @@
 // so that late joiners get it.
 //   spot_terrain_node [--terrain T.json] [--republish-after S] [--domain N] [--transport shm|udp]
 //                     [--report F]
+//   spot_terrain_node --octomap scene.bt --start-left x,y --start-right x,y --goal x0,y0,x1,y1
+// --octomap: the stones extracted from an OctoMap (.bt/.ot) with terrain_io's defaults (as
+// octomap_to_terrain without options), with the given start feet and goal rectangle.
 // --republish-after S: publish the terrain once more after S s (a terrain change: the planner
 // re-plans). Exit 0 when stopped, 2 bad terrain file, 1 internal error.
+#include <cmath>
 #include <thread>
 
 #include <spot_gcs_msgs/msg/SteppingStonesPubSubTypes.h>
+#include <terrain_io/octomap_io.h>
+#include <terrain_io/stone_extraction.h>
 #include <terrain_io/terrain_error.h>
 #include <terrain_io/terrain_file.h>
 #include <terrain_io/terrain_generator.h>
@@ -20,10 +26,19 @@ using namespace spot_bridge;
 int main(int argc, char** argv) {
   CLI::App app{"spot_terrain_node: the terrain as the latched ROS 2 topic /terrain"};
   NodeCommon c;
-  std::string terrain_path;
+  std::string terrain_path, octomap_path;
+  std::vector<double> start_left, start_right, goal;
   double republish_after = 0.0;
   AddCommonOptions(app, c);
   app.add_option("--terrain", terrain_path, "terrain JSON (default: the built-in default terrain)");
+  auto* oct = app.add_option("--octomap", octomap_path, "OctoMap scene (.bt or .ot): stones extracted from it");
+  auto* sl = app.add_option("--start-left", start_left, "with --octomap: start of the left front foot, x,y")->delimiter(',')->expected(2);
+  auto* sr = app.add_option("--start-right", start_right, "with --octomap: start of the right front foot, x,y")->delimiter(',')->expected(2);
+  auto* g = app.add_option("--goal", goal, "with --octomap: goal rectangle x0,y0,x1,y1")->delimiter(',')->expected(4);
+  oct->needs(sl)->needs(sr)->needs(g);
+  sl->needs(oct);
+  sr->needs(oct);
+  g->needs(oct);
   app.add_option("--republish-after", republish_after, "s, publish again after this (0: never), [0, 3600]")
       ->check(CLI::Range(0.0, 3600.0));
   try {
@@ -35,9 +50,26 @@ int main(int argc, char** argv) {
   NodeReport report("terrain", c.report);
   terrain_io::Terrain terrain;
   try {
-    terrain = terrain_path.empty() ? terrain_io::DefaultTerrain() : terrain_io::LoadTerrainFile(terrain_path);
+    if (!octomap_path.empty() && !terrain_path.empty()) throw std::invalid_argument("--terrain and --octomap exclude each other");
+    if (!octomap_path.empty()) {
+      for (double v : start_left) if (!std::isfinite(v)) throw std::invalid_argument("--start-left: not finite");
+      for (double v : start_right) if (!std::isfinite(v)) throw std::invalid_argument("--start-right: not finite");
+      for (double v : goal) if (!std::isfinite(v)) throw std::invalid_argument("--goal: not finite");
+      const double x0 = std::min(goal[0], goal[2]), x1 = std::max(goal[0], goal[2]);
+      const double y0 = std::min(goal[1], goal[3]), y1 = std::max(goal[1], goal[3]);
+      if (!(x1 > x0 && y1 > y0)) throw std::invalid_argument("--goal: the rectangle has no area");
+      const terrain_io::OctomapHeightMap map = terrain_io::ReadOctomapHeightMap(octomap_path);
+      const terrain_io::StoneExtraction ex = terrain_io::ExtractStones(map.height_map, terrain_io::StoneExtractionOptions{}, octomap_path);
+      terrain.stones = ex.stones;
+      terrain.start = {{start_left[0], start_left[1]}, {start_right[0], start_right[1]}};
+      terrain.goal = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+      terrain_io::ValidateTerrain(terrain, octomap_path + " (extracted stones)");
+    } else {
+      terrain = terrain_path.empty() ? terrain_io::DefaultTerrain() : terrain_io::LoadTerrainFile(terrain_path);
+    }
   } catch (const std::exception& e) {
-    return report.finish(2, "bad terrain " + (terrain_path.empty() ? std::string("<default>") : terrain_path) + ": " + e.what());
+    const std::string src = !octomap_path.empty() ? octomap_path : terrain_path.empty() ? std::string("<default>") : terrain_path;
+    return report.finish(2, "bad terrain " + src + ": " + e.what());
   }
   try {
     Participant p(MakeParticipantOptions(c, "terrain"));
