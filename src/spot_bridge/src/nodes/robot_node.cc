@@ -12,7 +12,8 @@
 // ends the run, exit 4). --realtime: the robot steps at wall-clock pace and applies the newest
 // command; when no valid command came for more than --watchdog s of robot time, it holds a
 // damped stand (the last commanded positions, zero velocity and feed-forward, --watchdog-kp /
-// --watchdog-kd) until commands return, as a real robot does.
+// --watchdog-kd) until commands return, as a real robot does. Its clock starts once a
+// controller has matched its topics (at most --controller-wait s).
 //
 // It is also the run's referee: it places the robot at the reference's (/reference) first knot
 // and computes spot_sim's ground-truth metrics (arrived / fell, landing errors, ...) against
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   double lockstep_timeout = 10.0, watchdog = 0.05, watchdog_kp = 300.0, watchdog_kd = 30.0;
   double odom_rate = 100.0;
   double time_step = spot_sim::SimOptions{}.world.time_step;
+  double controller_wait = 10.0;
   AddCommonOptions(app, c);
   app.add_option("--out", out_dir, "write sim.csv and sim_summary.json into this folder");
   auto* ls = app.add_flag("--lockstep", lockstep, "step only when the command for the latest sample arrived (default)");
@@ -74,6 +76,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 500.0))->capture_default_str();
   app.add_option("--time-step", time_step, "s, the physics and servo step (spot_sim's 0.002; 0.001: 1 kHz), [1e-4, 0.01]")
       ->check(CLI::Range(1e-4, 0.01))->capture_default_str();
+  app.add_option("--controller-wait", controller_wait, "s, realtime: wait this long for a controller before the clock starts, [0, 600]")
+      ->check(CLI::Range(0.0, 600.0))->capture_default_str();
   app.add_option("--odom-rate", odom_rate, "Hz of /odom, [1, 1000]")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -149,7 +153,8 @@ int main(int argc, char** argv) {
     double last_valid_time = 0.0;
     std::optional<spot_control::BaseEstimate> estimate;
     long odom_every = std::max(1L, std::lround(1.0 / (odom_rate * dt))), tick = 0;
-    const auto wall0 = std::chrono::steady_clock::now();
+    auto wall0 = std::chrono::steady_clock::now();
+    bool clock_started = false;
 
     auto noteRoundTrip = [&](long long stamp) {
       while (!published.empty() && published.front().first < stamp) published.pop_front();
@@ -201,6 +206,18 @@ int main(int argc, char** argv) {
       if (g_stop.load()) throw Stopped("stopped");
       const bool fresh = !last_published || s.time != *last_published;
       if (fresh) {
+        if (realtime && !clock_started) {
+          // The clock starts when a controller is there: a writer on /joint_command and a reader
+          // of /joint_states matched (up to --controller-wait s; then it starts anyway and the
+          // watchdog holds the stand).
+          const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(controller_wait);
+          while ((cmd_in.matched() < 1 || js_out.matched() < 1) && std::chrono::steady_clock::now() < until && !g_stop) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          }
+          wall0 = std::chrono::steady_clock::now() - std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                         std::chrono::duration<double>(s.time));
+          clock_started = true;
+        }
         if (realtime) {
           // Wall-clock pacing: robot time t is due at wall0 + t. Until then, take the commands
           // that answer earlier samples (their round trip is timed when they arrive).
