@@ -77,6 +77,7 @@ foreach(e IN LISTS ALL_MSG)
   list(GET e 1 _t)
   list(GET e 2 _f)
   file(READ ${_f} _text)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_f})  # re-embed on edits
   string(APPEND _defs "    {\"${_p}/msg/${_t}\", R\"spotmsg(${_text})spotmsg\"},\n")
 endforeach()
 string(APPEND _defs "  };\n  return defs;\n}\n}  // namespace spot_bridge\n")

@@ -49,8 +49,8 @@ struct ParticipantOptions {
   double heartbeat_period = 0.1;
 };
 
-/// Environment: SPOT_DDS_DOMAIN / SPOT_DDS_TRANSPORT override nothing here; the nodes take
-/// --domain and --transport.
+/// One DDS participant with a publisher and a subscriber (the nodes take --domain and
+/// --transport, node_common.h).
 class Participant {
  public:
   /// @throws std::runtime_error if Fast DDS refuses the participant.
