@@ -1,0 +1,58 @@
+// The replay's speed in headless Chromium (not a test: docs/benchmarks_spot_view.md):
+//   node replay_bench.mjs --run DIR [--chromium /usr/bin/chromium] [--loads 5] [--play 10]
+//                         [--width 1280 --height 720]
+// For DIR/replay.html: the file's size; the load time (navigation start until the page is
+// ready, measured in the page, and goto..ready as node sees it), over --loads fresh pages; the
+// frame rate while playing at 1x for --play s (requestAnimationFrame callbacks that advanced
+// the replay, over wall time), and the same at 8x.
+
+import fs from 'node:fs';
+import path from 'node:path';
+import { launch, openReplay } from '../test/chromium.mjs';
+
+const a = { chromium: '/usr/bin/chromium', run: null, loads: 5, play: 10, width: 1280, height: 720 };
+const v = process.argv.slice(2);
+for (let i = 0; i < v.length; ++i) {
+  const k = v[i].replace(/^--/, '');
+  if (!(k in a)) throw new Error(`unknown argument ${v[i]}`);
+  a[k] = k === 'chromium' || k === 'run' ? v[++i] : Number(v[++i]);
+}
+if (!a.run) throw new Error('--run DIR is required');
+const file = path.join(a.run, 'replay.html');
+const median = (x) => { const s = x.slice().sort((p, q) => p - q); return s[Math.floor(s.length / 2)]; };
+
+const { browser, context } = await launch(a.chromium, { width: a.width, height: a.height });
+try {
+  const pageMs = [], nodeMs = [];
+  let last = null;
+  for (let i = 0; i < a.loads; ++i) {
+    if (last) await last.close();
+    const { page, record } = await openReplay(context, file);
+    if (!record.ready || record.consoleErrors.length || record.pageErrors.length) {
+      throw new Error(`page not ready: ${record.pageErrors.concat(record.consoleErrors).join('; ')}`);
+    }
+    pageMs.push(await page.evaluate(() => window.spotReplay.loadMs));
+    nodeMs.push(record.loadMs);
+    last = page;
+  }
+  const page = last;
+  const info = await page.evaluate(() => ({ rows: window.spotReplay.rows, duration: window.spotReplay.duration() }));
+  const fps = {};
+  for (const speed of [1, 8]) {
+    await page.evaluate((s) => { window.spotReplay.setTime(window.spotReplay.t0); window.spotReplay.setSpeed(s); window.spotReplay.resetFrameStats(); window.spotReplay.play(); }, speed);
+    await page.waitForTimeout(a.play * 1000 / (speed === 1 ? 1 : 2));
+    fps[speed] = await page.evaluate(() => { const f = window.spotReplay.frameStats(); window.spotReplay.pause(); return f; });
+  }
+  const out = {
+    file, bytes: fs.statSync(file).size, rows: info.rows, duration_s: info.duration,
+    viewport: `${a.width}x${a.height}`,
+    load_ms_page: { median: median(pageMs), max: Math.max(...pageMs), all: pageMs.map(Math.round) },
+    load_ms_node: { median: median(nodeMs), max: Math.max(...nodeMs), all: nodeMs },
+    fps_1x: Number(fps[1].fps.toFixed(1)), frames_1x: fps[1].frames,
+    fps_8x: Number(fps[8].fps.toFixed(1)), frames_8x: fps[8].frames,
+  };
+  console.log(JSON.stringify(out, null, 1));
+  console.log(`spot_view bench: ${(out.bytes / 1e6).toFixed(2)} MB, ${out.rows} samples (${out.duration_s.toFixed(1)} s); load ${out.load_ms_page.median.toFixed(0)} ms median (max ${out.load_ms_page.max.toFixed(0)}) in the page, ${out.load_ms_node.median} ms goto..ready; ${out.fps_1x} fps at 1x, ${out.fps_8x} fps at 8x (${out.viewport})`);
+} finally {
+  await browser.close();
+}

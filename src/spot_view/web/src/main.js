@@ -1,0 +1,465 @@
+// The replay page: the run's data (inlined by spot_view's C++ writer as the JSON element
+// #spot-replay-data) shown as a 3-D scene, a timeline and plots linked to its cursor.
+// Everything is in this one script: no network, opens from file://.
+//
+// Page API for tests and the bench (window.spotReplay): ready, duration(), t0, t1, rows,
+// setTime(t), time(), play(), pause(), setSpeed(s), pose() (read back from the scene's robot),
+// plotSamples(), outcome(), frameStats().
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import URDFLoader from 'urdf-loader';
+import { Log, LEGS, supportSeries } from './log.js';
+import { Plot } from './plots.js';
+import { CSS } from './style.js';
+
+const LEG_COLORS = { front_left: '#d03030', front_right: '#3050d0', rear_left: '#e08a2a', rear_right: '#2a9d8f' };
+const FORCE_SCALE = 1 / 400; // m of arrow per N
+
+function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+function labelSprite(text, color) {
+  const c = document.createElement('canvas');
+  c.width = 64; c.height = 64;
+  const g = c.getContext('2d');
+  g.fillStyle = color;
+  g.beginPath(); g.arc(32, 32, 28, 0, 2 * Math.PI); g.fill();
+  g.fillStyle = 'white';
+  g.font = 'bold 30px sans-serif';
+  g.textAlign = 'center'; g.textBaseline = 'middle';
+  g.fillText(text, 32, 34);
+  const tex = new THREE.CanvasTexture(c);
+  const s = new THREE.Sprite(new THREE.SpriteMaterial({ map: tex, depthTest: false }));
+  s.scale.set(0.07, 0.07, 1);
+  s.renderOrder = 10;
+  return s;
+}
+
+function buildTerrain(scene, data) {
+  const floor = data.pit_floor_z;
+  const stoneMat = new THREE.MeshLambertMaterial({ color: 0x9c8f7a });
+  const topMat = new THREE.MeshLambertMaterial({ color: 0xc8bca6 });
+  const group = new THREE.Group();
+  group.name = 'stones';
+  for (const s of data.terrain.stones) {
+    const shape = new THREE.Shape(s.polygon.map(([x, y]) => new THREE.Vector2(x, y)));
+    const depth = Math.max(0.01, s.z - floor);
+    const geom = new THREE.ExtrudeGeometry(shape, { depth, bevelEnabled: false });
+    const mesh = new THREE.Mesh(geom, [topMat, stoneMat]);
+    mesh.position.z = floor;
+    mesh.name = `stone ${s.name}`;
+    group.add(mesh);
+  }
+  scene.add(group);
+  const bb = new THREE.Box3().setFromObject(group);
+  const size = bb.getSize(new THREE.Vector3());
+  const pit = new THREE.Mesh(new THREE.PlaneGeometry(size.x + 4, size.y + 4),
+    new THREE.MeshLambertMaterial({ color: 0x30343a }));
+  pit.position.set((bb.min.x + bb.max.x) / 2, (bb.min.y + bb.max.y) / 2, floor);
+  scene.add(pit);
+  const zAt = (x, y) => {
+    let z = 0, found = false;
+    for (const s of data.terrain.stones) {
+      const p = s.polygon;
+      let inside = true;
+      for (let i = 0; i < p.length; ++i) {
+        const a = p[i], b = p[(i + 1) % p.length];
+        if ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]) < 0) { inside = false; break; }
+      }
+      if (inside && (!found || s.z > z)) { z = s.z; found = true; }
+    }
+    return z;
+  };
+  // Start (front feet) and goal.
+  for (const [name, p] of Object.entries(data.terrain.start)) {
+    const m = new THREE.Mesh(new THREE.RingGeometry(0.03, 0.045, 24), new THREE.MeshBasicMaterial({ color: 0x1f9e4a }));
+    m.position.set(p[0], p[1], zAt(p[0], p[1]) + 0.003);
+    m.name = `start ${name}`;
+    scene.add(m);
+  }
+  if (data.terrain.goal.length >= 3) {
+    const g = data.terrain.goal;
+    const cx = g.reduce((a, p) => a + p[0], 0) / g.length, cy = g.reduce((a, p) => a + p[1], 0) / g.length;
+    const z = zAt(cx, cy) + 0.004;
+    const shape = new THREE.Shape(g.map(([x, y]) => new THREE.Vector2(x, y)));
+    const m = new THREE.Mesh(new THREE.ShapeGeometry(shape),
+      new THREE.MeshBasicMaterial({ color: 0x2ecc71, transparent: true, opacity: 0.35, depthWrite: false }));
+    m.position.z = z;
+    m.name = 'goal';
+    scene.add(m);
+  }
+  // The plan's footholds (front feet), numbered as in plan.svg: stance 0 both feet, then the
+  // foot that moved.
+  if (data.plan) {
+    data.plan.steps.forEach((st, i) => {
+      for (const foot of ['left', 'right']) {
+        if (i > 0 && st.moved !== foot) continue;
+        const p = st[foot];
+        const s = labelSprite(String(i), foot === 'left' ? '#d03030' : '#3050d0');
+        s.position.set(p[0], p[1], st[`${foot}_z`] + 0.03);
+        s.name = `foothold ${i} ${foot}`;
+        scene.add(s);
+      }
+    });
+  }
+  // Every planned foothold of the run (all four feet) as a small ring.
+  for (const f of data.summary.footholds) {
+    const m = new THREE.Mesh(new THREE.RingGeometry(0.012, 0.02, 16), new THREE.MeshBasicMaterial({ color: LEG_COLORS[f.leg] || '#888' }));
+    m.position.set(f.planned[0], f.planned[1], f.planned[2] + 0.002);
+    scene.add(m);
+  }
+  return { bb, zAt };
+}
+
+function loadRobot(urdf, ghost) {
+  const loader = new URDFLoader();
+  loader.parseVisual = false;
+  loader.parseCollision = true;
+  const robot = loader.parse(urdf);
+  const body = new THREE.MeshLambertMaterial({ color: 0xf2c14e });
+  const leg = new THREE.MeshLambertMaterial({ color: 0x3b3b3b });
+  const ghostMat = new THREE.MeshBasicMaterial({ color: 0x44aaff, transparent: true, opacity: 0.25, depthWrite: false });
+  robot.traverse((o) => {
+    if (o.isMesh) {
+      let link = o.parent;
+      while (link && !link.isURDFLink) link = link.parent;
+      o.material = ghost ? ghostMat : (link && link === robot ? body : leg);
+    }
+  });
+  return robot;
+}
+
+function makeLayout() {
+  const style = document.createElement('style');
+  style.textContent = CSS;
+  document.head.append(style);
+  document.body.innerHTML = '';
+  const root = el('div', { id: 'app' });
+  const view = el('div', { id: 'view' });
+  const side = el('div', { id: 'plots' });
+  const bar = el('div', { id: 'timeline' });
+  const info = el('div', { id: 'info' });
+  view.append(info);
+  root.append(view, side);
+  document.body.append(root, bar);
+  return { root, view, side, bar, info };
+}
+
+function main() {
+  const timings = [];
+  let tMark = performance.now();
+  const mark = (name) => { const n = performance.now(); timings.push([name, Math.round(n - tMark)]); tMark = n; };
+  const data = JSON.parse(document.getElementById('spot-replay-data').textContent);
+  const log = new Log(data.log, document.getElementById('spot-replay-log').textContent);
+  mark('parse');
+  const ui = makeLayout();
+  const support = supportSeries(log);
+  mark('support');
+  const names = data.joint_names;
+  const hasRef = log.has('ref_x') && names.every((n) => log.has(`ref_${n}`));
+
+  // ---- scene
+  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  // No synchronous compile-status query per shader (it stalls the first frame on SwiftShader).
+  renderer.debug.checkShaderErrors = false;
+  ui.view.append(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xe8edf2);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x555555, 2.2));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(2, -3, 5);
+  scene.add(sun);
+  const terrain = buildTerrain(scene, data);
+  mark('terrain');
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.02, 100);
+  camera.up.set(0, 0, 1);
+  const controls = new OrbitControls(camera, renderer.domElement);
+
+  const robot = loadRobot(data.urdf, false);
+  robot.name = 'spot';
+  scene.add(robot);
+  const ghost = hasRef ? loadRobot(data.urdf, true) : null;
+  if (ghost) { ghost.name = 'reference'; scene.add(ghost); }
+  mark('robots');
+
+  const comMarker = new THREE.Mesh(new THREE.CircleGeometry(0.02, 20), new THREE.MeshBasicMaterial({ color: 0xd400d4, depthTest: false }));
+  comMarker.renderOrder = 5;
+  const comLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
+    new THREE.LineBasicMaterial({ color: 0xd400d4 }));
+  if (log.has('com_x')) scene.add(comMarker, comLine);
+  const polyGeom = new THREE.BufferGeometry();
+  polyGeom.setAttribute('position', new THREE.BufferAttribute(new Float32Array(5 * 3), 3));
+  const polyLine = new THREE.Line(polyGeom, new THREE.LineBasicMaterial({ color: 0x00a000, depthTest: false }));
+  polyLine.renderOrder = 4;
+  scene.add(polyLine);
+  const arrows = LEGS.map((l) => {
+    const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, new THREE.Color(LEG_COLORS[l]), 0.04, 0.025);
+    scene.add(a);
+    return a;
+  });
+
+  const startRow = 0;
+  const bx = log.value(startRow, 'x'), by = log.value(startRow, 'y'), bz = log.value(startRow, 'z');
+  camera.position.set(bx - 1.6, by - 2.2, bz + 1.4);
+  controls.target.set(bx, by, bz - 0.2);
+  controls.update();
+
+  // ---- state
+  const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
+    frames: 0, frameTimes: [], lastBase: new THREE.Vector3(bx, by, bz) };
+
+  function poseRobot(r) {
+    robot.position.set(log.value(r, 'x'), log.value(r, 'y'), log.value(r, 'z'));
+    robot.quaternion.set(log.value(r, 'qx'), log.value(r, 'qy'), log.value(r, 'qz'), log.value(r, 'qw'));
+    for (const n of names) robot.setJointValue(n, log.value(r, n));
+    if (ghost) {
+      const gx = log.value(r, 'ref_x');
+      ghost.visible = Number.isFinite(gx);
+      if (ghost.visible) {
+        ghost.position.set(gx, log.value(r, 'ref_y'), log.value(r, 'ref_z'));
+        ghost.quaternion.set(log.value(r, 'ref_qx'), log.value(r, 'ref_qy'), log.value(r, 'ref_qz'), log.value(r, 'ref_qw'));
+        for (const n of names) ghost.setJointValue(n, log.value(r, `ref_${n}`));
+      }
+    }
+    const hull = support.polygons[r];
+    const pos = polyGeom.attributes.position;
+    let zg = Infinity;
+    for (const p of hull) zg = Math.min(zg, p[2]);
+    if (!Number.isFinite(zg)) zg = terrain.zAt(log.value(r, 'x'), log.value(r, 'y'));
+    const m = hull.length;
+    // up to 4 hull points as a closed loop of 5 (fewer points repeat: a segment or a dot)
+    for (let i = 0; i < 5; ++i) {
+      const q = m ? hull[i % m] : [0, 0, zg];
+      pos.setXYZ(i, q[0], q[1], q[2] + 0.004);
+    }
+    pos.needsUpdate = true;
+    polyLine.visible = m >= 2;
+    if (log.has('com_x')) {
+      const cx = log.value(r, 'com_x'), cy = log.value(r, 'com_y'), cz = log.value(r, 'com_z');
+      comMarker.position.set(cx, cy, zg + 0.005);
+      const lp = comLine.geometry.attributes.position;
+      lp.setXYZ(0, cx, cy, cz); lp.setXYZ(1, cx, cy, zg + 0.005);
+      lp.needsUpdate = true;
+    }
+    LEGS.forEach((l, i) => {
+      const f = new THREE.Vector3(log.value(r, `force_${l}_x`), log.value(r, `force_${l}_y`), log.value(r, `force_${l}_z`));
+      const len = f.length();
+      arrows[i].visible = log.value(r, `contact_${l}`) > 0.5 && len > 1;
+      if (arrows[i].visible) {
+        arrows[i].position.set(log.value(r, `foot_${l}_x`), log.value(r, `foot_${l}_y`), log.value(r, `foot_${l}_z`));
+        arrows[i].setDirection(f.clone().divideScalar(len));
+        arrows[i].setLength(Math.max(0.05, len * FORCE_SCALE), 0.04, 0.025);
+      }
+    });
+  }
+
+  // ---- timeline
+  const duration = log.t1 - log.t0;
+  const s = data.summary;
+  const outcomeTime = s.status === 'arrived' ? log.t1 : (s.fall_time ?? s.failure_time ?? log.t1);
+  const outcomeText = s.status === 'arrived' ? 'arrived'
+    : s.status === 'fell' ? `fell at t = ${(s.fall_time ?? 0).toFixed(2)} s: ${s.failure_reason || ''}`
+      : `did not arrive${s.failure_time != null ? ` (t = ${s.failure_time.toFixed(2)} s)` : ''}: ${s.failure_reason || ''}`;
+  const play = el('button', { id: 'play', type: 'button' }, '▶ play');
+  const speed = el('select', { id: 'speed' });
+  for (const v of [0.25, 0.5, 1, 2, 4, 8]) {
+    const o = el('option', { value: String(v) }, `${v}x`);
+    if (v === 1) o.selected = true;
+    speed.append(o);
+  }
+  const follow = el('input', { id: 'follow', type: 'checkbox' });
+  follow.checked = true;
+  const followLabel = el('label', {}, ' follow');
+  followLabel.prepend(follow);
+  const clock = el('span', { id: 'clock' });
+  const track = el('div', { id: 'track' });
+  const slider = el('input', { id: 'scrub', type: 'range', min: String(log.t0), max: String(log.t1), step: 'any', value: String(log.t0) });
+  const marks = el('div', { id: 'marks' });
+  track.append(marks, slider);
+  const pct = (t) => `${((t - log.t0) / (duration || 1)) * 100}%`;
+  for (const f of s.footholds) {
+    const t = f.touchdown_time ?? f.planned_time;
+    if (t < log.t0 || t > log.t1) continue;
+    const m = el('div', { class: 'step-mark', title: `${f.leg} touchdown t = ${t.toFixed(2)} s, landing error ${(1000 * f.error).toFixed(1)} mm` });
+    m.style.left = pct(t);
+    m.style.background = LEG_COLORS[f.leg] || '#888';
+    marks.append(m);
+  }
+  const outcome = el('div', { id: 'outcome-marker', class: `outcome ${s.status}`, 'data-status': s.status, 'data-time': String(outcomeTime), title: outcomeText });
+  outcome.style.left = pct(outcomeTime);
+  marks.append(outcome);
+  const outcomeLabel = el('span', { id: 'outcome-text', class: `outcome-text ${s.status}` }, outcomeText);
+  ui.bar.append(play, speed, followLabel, clock, track, outcomeLabel);
+
+  // ---- plots
+  const t = log.t;
+  const seek = (tt) => setTime(tt);
+  const plots = [];
+  const effort = names.map((n) => {
+    const j = robot.joints[n];
+    return j && j.limit && j.limit.effort > 0 ? Number(j.limit.effort) : NaN;
+  });
+  const jointColors = ['#d03030', '#e07070', '#800000', '#3050d0', '#7090f0', '#001870', '#e08a2a', '#f0b070', '#8a4a00', '#2a9d8f', '#70c0b0', '#005a50'];
+  plots.push(new Plot(ui.side, {
+    id: 'torque', title: '|joint torque| / limit (12 joints)', unit: '', t0: log.t0, t1: log.t1, onSeek: seek,
+    series: names.map((n, i) => {
+      const tau = log.column(`tau_${n}`);
+      return { name: n, color: jointColors[i], x: t, y: tau.map((v) => Math.abs(v) / effort[i]), label: false };
+    }),
+    hlines: [{ y: 1, color: '#c00', label: 'limit' }, { y: s.torque_limit_ratio ?? 0.98, color: '#f80', label: '' }],
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'height', title: 'base height', unit: 'm', t0: log.t0, t1: log.t1, onSeek: seek,
+    series: [{ name: 'z', color: '#333', x: t, y: log.column('z') }].concat(hasRef ? [{ name: 'z ref', color: '#44aaff', x: t, y: log.column('ref_z') }] : []),
+  }));
+  const deg = (a) => a.map((v) => v * 180 / Math.PI);
+  plots.push(new Plot(ui.side, {
+    id: 'attitude', title: 'base roll / pitch', unit: 'deg', t0: log.t0, t1: log.t1, onSeek: seek,
+    series: [{ name: 'roll', color: '#d03030', x: t, y: deg(log.column('roll')) }, { name: 'pitch', color: '#3050d0', x: t, y: deg(log.column('pitch')) }],
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'margin', title: 'CoM margin to the support polygon', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek,
+    series: [{ name: 'margin', color: '#d400d4', x: t, y: support.margin.map((v) => 1000 * v) }],
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'forces', title: 'contact force |f|', unit: 'N', t0: log.t0, t1: log.t1, onSeek: seek,
+    series: LEGS.map((l) => {
+      const fx = log.column(`force_${l}_x`), fy = log.column(`force_${l}_y`), fz = log.column(`force_${l}_z`);
+      return { name: l, color: LEG_COLORS[l], x: t, y: fx.map((v, i) => Math.hypot(v, fy[i], fz[i])) };
+    }),
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'landing', title: 'landing error per step', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek,
+    series: [],
+    stems: s.footholds.map((f) => ({ x: f.measured_time, y: 1000 * f.error, color: LEG_COLORS[f.leg] || '#888' })),
+  }));
+
+  // ---- time and drawing
+  mark('plots');
+  function render() {
+    if (state.follow) {
+      const p = robot.position;
+      const d = new THREE.Vector3().subVectors(p, state.lastBase);
+      camera.position.add(d);
+      controls.target.add(d);
+      state.lastBase.copy(p);
+    }
+    controls.update();
+    renderer.render(scene, camera);
+  }
+  function setTime(tt) {
+    state.t = Math.min(log.t1, Math.max(log.t0, tt));
+    state.row = log.rowAt(state.t);
+    poseRobot(state.row);
+    slider.value = String(state.t);
+    clock.textContent = `t = ${state.t.toFixed(2)} / ${log.t1.toFixed(2)} s`;
+    for (const p of plots) p.drawCursor(state.t);
+    render();
+    return state.row;
+  }
+  function resize() {
+    const w = ui.view.clientWidth, h = ui.view.clientHeight;
+    renderer.setSize(w, h, true);
+    camera.aspect = w / Math.max(1, h);
+    camera.updateProjectionMatrix();
+    for (const p of plots) p.resize();
+    render();
+  }
+  function setPlaying(on) {
+    state.playing = on;
+    state.lastWall = null;
+    play.textContent = on ? '❚❚ pause' : '▶ play';
+    if (on && state.t >= log.t1) setTime(log.t0);
+  }
+  play.addEventListener('click', () => setPlaying(!state.playing));
+  speed.addEventListener('change', () => { state.speed = Number(speed.value); });
+  follow.addEventListener('change', () => { state.follow = follow.checked; state.lastBase.copy(robot.position); });
+  slider.addEventListener('input', () => { setPlaying(false); setTime(Number(slider.value)); });
+  controls.addEventListener('change', () => { if (!state.playing) renderer.render(scene, camera); });
+  window.addEventListener('resize', resize);
+  window.addEventListener('keydown', (e) => { if (e.key === ' ' && e.target === document.body) { e.preventDefault(); setPlaying(!state.playing); } });
+
+  function frame(now) {
+    if (state.playing) {
+      if (state.lastWall !== null) {
+        const dt = (now - state.lastWall) / 1000;
+        state.frameTimes.push(now);
+        if (state.frameTimes.length > 600) state.frameTimes.shift();
+        state.frames += 1;
+        setTime(state.t + dt * state.speed);
+        if (state.t >= log.t1) setPlaying(false);
+      }
+      state.lastWall = now;
+    }
+    requestAnimationFrame(frame);
+  }
+  requestAnimationFrame(frame);
+
+  const infoLines = [data.title, `${log.rows} samples at 100 Hz, ${duration.toFixed(1)} s; ${outcomeText}`,
+    `yellow: Spot (simulated)${ghost ? ', blue ghost: the reference' : ''}; magenta: CoM ground projection; green: support polygon; arrows: contact forces (${1 / FORCE_SCALE} N per m); numbers: the plan's footholds`];
+  ui.info.innerHTML = '';
+  for (const l of infoLines) ui.info.append(el('div', {}, l));
+
+  resize();
+  setTime(log.t0);
+  mark('first render');
+
+  window.spotReplay = {
+    ready: true,
+    rows: log.rows,
+    t0: log.t0,
+    t1: log.t1,
+    duration: () => duration,
+    setTime: (tt) => setTime(tt),
+    time: () => state.t,
+    play: () => setPlaying(true),
+    pause: () => setPlaying(false),
+    setSpeed: (v) => { state.speed = v; speed.value = String(v); },
+    playing: () => state.playing,
+    /** The robot as the scene holds it: base position, quaternion and joint angles. */
+    pose: () => {
+      robot.updateMatrixWorld(true);
+      const joints = {};
+      for (const n of names) joints[n] = Number(robot.joints[n].angle);
+      const foot = robot.getObjectByName('front_left_foot') || robot.links.front_left_lower_leg;
+      const fp = foot ? new THREE.Vector3().setFromMatrixPosition(foot.matrixWorld) : null;
+      return { base: robot.position.toArray(), quaternion: robot.quaternion.toArray(), joints, front_left_foot: fp ? fp.toArray() : null };
+    },
+    plotSamples: () => Object.fromEntries(plots.map((p) => [p.spec.id, p.sampleCounts()])),
+    outcome: () => ({ status: s.status, time: outcomeTime, text: outcomeText, marker: outcome.id }),
+    frameStats: () => {
+      const ft = state.frameTimes;
+      const span = ft.length > 1 ? (ft[ft.length - 1] - ft[0]) / 1000 : 0;
+      return { frames: state.frames, fps: span > 0 ? (ft.length - 1) / span : 0 };
+    },
+    resetFrameStats: () => { state.frames = 0; state.frameTimes = []; },
+    /** The 3-D view as 160 x 90 grey levels (for comparing two times). */
+    snapshot: () => {
+      const c = document.createElement('canvas');
+      c.width = 160; c.height = 90;
+      const g = c.getContext('2d', { willReadFrequently: true });
+      g.drawImage(renderer.domElement, 0, 0, 160, 90);
+      const px = g.getImageData(0, 0, 160, 90).data;
+      const out = new Array(160 * 90);
+      for (let i = 0; i < out.length; ++i) out[i] = Math.round((px[4 * i] + px[4 * i + 1] + px[4 * i + 2]) / 3);
+      return out;
+    },
+    /** ms from the navigation's start until the page was ready. */
+    loadMs: performance.now(),
+    timings,
+  };
+}
+
+try {
+  main();
+} catch (e) {
+  document.body.textContent = `spot_view: the replay could not be shown: ${e && e.message}`;
+  window.spotReplay = { ready: false, error: String(e && e.stack) };
+  throw e;
+}

@@ -1,0 +1,136 @@
+// Time plots on two stacked canvases each: the data drawn once (and on resize), the cursor
+// on a transparent overlay redrawn per frame (a line, so playing costs nothing per sample).
+
+const PAD = { l: 46, r: 8, t: 16, b: 14 };
+
+function niceRange(lo, hi) {
+  if (!(hi > lo)) { const c = Number.isFinite(lo) ? lo : 0; return [c - 1, c + 1]; }
+  const pad = 0.05 * (hi - lo);
+  return [lo - pad, hi + pad];
+}
+
+export class Plot {
+  /**
+   * @param {HTMLElement} parent
+   * @param {object} spec {id, title, unit, t0, t1, series: [{name, color, x, y}],
+   *   hlines: [{y, color, label}], stems: [{x, y, color}], onSeek(t)}
+   */
+  constructor(parent, spec) {
+    this.spec = spec;
+    this.box = document.createElement('div');
+    this.box.className = 'plot';
+    this.box.id = `plot-${spec.id}`;
+    this.base = document.createElement('canvas');
+    this.over = document.createElement('canvas');
+    this.over.className = 'overlay';
+    this.box.append(this.base, this.over);
+    parent.append(this.box);
+    this.cursorT = spec.t0;
+    let lo = Infinity, hi = -Infinity;
+    for (const s of spec.series) {
+      for (let i = 0; i < s.y.length; ++i) {
+        const v = s.y[i];
+        if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+      }
+    }
+    for (const h of spec.hlines || []) { lo = Math.min(lo, h.y); hi = Math.max(hi, h.y); }
+    for (const s of spec.stems || []) { lo = Math.min(lo, 0, s.y); hi = Math.max(hi, s.y); }
+    [this.ylo, this.yhi] = niceRange(lo, hi);
+    const seek = (ev) => {
+      const r = this.over.getBoundingClientRect();
+      const x = ev.clientX - r.left;
+      const t = spec.t0 + (x - PAD.l) / Math.max(1, r.width - PAD.l - PAD.r) * (spec.t1 - spec.t0);
+      spec.onSeek(Math.min(spec.t1, Math.max(spec.t0, t)));
+    };
+    this.over.addEventListener('pointerdown', (ev) => { this.dragging = true; seek(ev); });
+    this.over.addEventListener('pointermove', (ev) => { if (this.dragging) seek(ev); });
+    window.addEventListener('pointerup', () => { this.dragging = false; });
+  }
+
+  /** Samples drawn per series (the test compares them with the log's rows). */
+  sampleCounts() {
+    const out = {};
+    for (const s of this.spec.series) out[s.name] = { samples: s.y.length, drawn: s.drawn || 0 };
+    if (this.spec.stems) out.stems = this.spec.stems.length;
+    return out;
+  }
+
+  xOf(t, w) { return PAD.l + (t - this.spec.t0) / ((this.spec.t1 - this.spec.t0) || 1) * (w - PAD.l - PAD.r); }
+  yOf(v, h) { return PAD.t + (this.yhi - v) / (this.yhi - this.ylo) * (h - PAD.t - PAD.b); }
+
+  resize() {
+    const w = Math.max(50, this.box.clientWidth), h = Math.max(40, this.box.clientHeight);
+    for (const c of [this.base, this.over]) { c.width = w; c.height = h; }
+    this.draw();
+    this.drawCursor(this.cursorT);
+  }
+
+  draw() {
+    const { spec } = this;
+    const c = this.base.getContext('2d');
+    const w = this.base.width, h = this.base.height;
+    c.clearRect(0, 0, w, h);
+    c.font = '10px sans-serif';
+    c.fillStyle = '#222';
+    const title = `${spec.title}${spec.unit ? ` (${spec.unit})` : ''}`;
+    c.fillText(title, PAD.l, 11);
+    let lx = PAD.l + c.measureText(title).width + 12;
+    c.strokeStyle = '#ccc';
+    c.lineWidth = 1;
+    c.strokeRect(PAD.l, PAD.t, w - PAD.l - PAD.r, h - PAD.t - PAD.b);
+    c.fillStyle = '#555';
+    const digits = Math.max(0, Math.min(4, 1 - Math.floor(Math.log10(Math.max(1e-9, this.yhi - this.ylo)))));
+    for (const v of [this.ylo, (this.ylo + this.yhi) / 2, this.yhi]) {
+      c.fillText(v.toFixed(digits), 2, this.yOf(v, h) + 3);
+    }
+    if (this.ylo < 0 && this.yhi > 0) {
+      c.strokeStyle = '#999';
+      c.beginPath(); c.moveTo(PAD.l, this.yOf(0, h)); c.lineTo(w - PAD.r, this.yOf(0, h)); c.stroke();
+    }
+    for (const hl of spec.hlines || []) {
+      c.strokeStyle = hl.color;
+      c.setLineDash([4, 3]);
+      c.beginPath(); c.moveTo(PAD.l, this.yOf(hl.y, h)); c.lineTo(w - PAD.r, this.yOf(hl.y, h)); c.stroke();
+      c.setLineDash([]);
+      if (hl.label) { c.fillStyle = hl.color; c.fillText(hl.label, w - PAD.r - 60, this.yOf(hl.y, h) - 2); }
+    }
+    for (const s of spec.series) {
+      c.strokeStyle = s.color;
+      c.lineWidth = 1;
+      c.beginPath();
+      let pen = false, drawn = 0;
+      for (let i = 0; i < s.y.length; ++i) {
+        const v = s.y[i];
+        if (!Number.isFinite(v)) { pen = false; continue; }
+        const x = this.xOf(s.x[i], w), y = this.yOf(v, h);
+        if (pen) c.lineTo(x, y); else c.moveTo(x, y);
+        pen = true;
+        ++drawn;
+      }
+      c.stroke();
+      s.drawn = drawn;
+      if (s.label !== false && spec.series.length <= 6) {
+        c.fillStyle = s.color;
+        c.fillText(s.name, lx, 11);
+        lx += c.measureText(s.name).width + 8;
+      }
+    }
+    for (const st of spec.stems || []) {
+      const x = this.xOf(st.x, w);
+      c.strokeStyle = st.color;
+      c.lineWidth = 2;
+      c.beginPath(); c.moveTo(x, this.yOf(0, h)); c.lineTo(x, this.yOf(st.y, h)); c.stroke();
+    }
+  }
+
+  drawCursor(t) {
+    this.cursorT = t;
+    const c = this.over.getContext('2d');
+    const w = this.over.width, h = this.over.height;
+    c.clearRect(0, 0, w, h);
+    const x = this.xOf(t, w);
+    c.strokeStyle = '#e0301e';
+    c.lineWidth = 1;
+    c.beginPath(); c.moveTo(x, PAD.t); c.lineTo(x, h - PAD.b); c.stroke();
+  }
+}
