@@ -7,6 +7,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spot_kinematics 0.1 REQUIRED)
 find_package(spot_control 0.1 REQUIRED)
 find_package(terrain_io 0.1 REQUIRED)
+find_package(spot_view 0.1 REQUIRED)   # the CLI writes the run's replay.html
 find_package(urdfdom REQUIRED)          # no version: urdfdom ships no version file
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -28,7 +29,7 @@ target_link_libraries(spot_sim
 
 add_executable(spot_sim_cli apps/spot_sim.cc)
 set_target_properties(spot_sim_cli PROPERTIES OUTPUT_NAME spot_sim)
-target_link_libraries(spot_sim_cli PRIVATE spot_sim CLI11::CLI11)
+target_link_libraries(spot_sim_cli PRIVATE spot_sim spot_view::spot_view CLI11::CLI11)
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_sim)
 spot_install_package(TARGETS spot_sim spot_sim_cli

@@ -11,6 +11,7 @@
   <depend>spot_kinematics</depend>
   <depend>spot_control</depend>
   <depend>terrain_io</depend>
+  <depend>spot_view</depend>
   <!-- only bench/spot_sim_fields (plans the benchmark fields); the library does not link it -->
   <build_depend>footstep_planner</build_depend>
   <depend>eigen</depend>

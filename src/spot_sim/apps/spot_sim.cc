@@ -3,7 +3,8 @@
 //   spot_sim --gait gait.json --terrain T.json --out run/ [--kp 2000 --kd 100 --rate 1000
 //            --sim-mu 0.8 --duration-per-step S --no-feedforward --servo-mode implicit|explicit
 //            --command-latency S --payload-mass KG --push t,d,fx,fy,fz ...]
-// Writes run/sim.csv (state at 100 Hz) and run/summary.json, both atomically (docs/formats.md).
+// Writes run/sim.csv (state at 100 Hz), run/summary.json, run/terrain.json (the stones) and
+// run/replay.html (spot_view: the run in 3-D with plots), all atomically (docs/formats.md).
 // Exit codes: 0 arrived (success); 3 fell or failed; 2 bad input; 1 internal error.
 //
 // Input: the gait (spot_gait's gait.json) is turned into a joint trajectory by
@@ -14,6 +15,8 @@
 
 #include <CLI/CLI.hpp>
 #include <spot_control/gait_trajectory.h>
+#include <spot_io/file.h>
+#include <spot_view/replay.h>
 #include <terrain_io/terrain_file.h>
 
 #include "spot_sim/cli_options.h"
@@ -109,6 +112,12 @@ int main(int argc, char** argv) {
     writeFileAtomically((dir / "sim.csv").string(), logToCsv(r, sim->model()));
     writeFileAtomically((dir / "summary.json").string(),
                         summaryToJson(r, so, ro, in, sim->model()));
+    // The replay (spot_view) reads the run folder: it needs the stones the robot walked on.
+    const std::string terrain_copy = (dir / "terrain.json").string();
+    if (!spot_io::SameFile(terrain_copy, terrain_path)) {
+      writeFileAtomically(terrain_copy, terrain_io::TerrainToJson(terrain));
+    }
+    spot_view::WriteReplay(dir.string());
     std::cout << "spot_sim: " << toString(r.status);
     if (r.failure_time) std::cout << " at t = " << *r.failure_time << " s: " << r.failure_reason;
     std::cout << "; max landing error " << r.max_landing_error << " m, estimator drift "

@@ -315,6 +315,9 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
         const auto L = static_cast<std::size_t>(l);
         row.feet[L] = st.foot_position[L] - Eigen::Vector3d(0, 0, model.foot_radius);
       }
+      row.base_ref = ref.base;
+      row.q_ref = ref.q;
+      row.com = spot_kinematics::centerOfMass(model, data, st.base, st.q);
       res.log.push_back(row);
     }
     if (o.on_progress && k % progress_every == 0) o.on_progress(t_now, traj.endTime());

@@ -158,6 +158,9 @@ std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
     o << ",force_" << l << "_x,force_" << l << "_y,force_" << l << "_z";
   }
   for (auto leg : spot_kinematics::kAllLegs) o << ",switch_" << spot_kinematics::legName(leg);
+  o << ",ref_x,ref_y,ref_z,ref_qw,ref_qx,ref_qy,ref_qz";
+  for (const auto& n : model.joint_names) o << ",ref_" << n;
+  o << ",com_x,com_y,com_z";
   o << "\n";
   for (const LogRow& row : r.log) {
     const Eigen::Quaterniond q(row.base.linear());
@@ -179,6 +182,16 @@ std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
     for (const auto& f : row.feet) o << "," << num(f.x()) << "," << num(f.y()) << "," << num(f.z());
     for (const auto& f : row.foot_force) o << "," << num(f.x()) << "," << num(f.y()) << "," << num(f.z());
     for (bool c : row.contact_switch) o << "," << (c ? 1 : 0);
+    if (row.base_ref) {
+      const Eigen::Quaterniond qr(row.base_ref->linear());
+      const Eigen::Vector3d pr = row.base_ref->translation();
+      o << "," << num(pr.x()) << "," << num(pr.y()) << "," << num(pr.z()) << "," << num(qr.w()) << ","
+        << num(qr.x()) << "," << num(qr.y()) << "," << num(qr.z());
+    } else {
+      o << ",nan,nan,nan,nan,nan,nan,nan";  // the trajectory has no base pose
+    }
+    for (int i = 0; i < 12; ++i) o << "," << num(row.q_ref(i));
+    o << "," << num(row.com.x()) << "," << num(row.com.y()) << "," << num(row.com.z());
     o << "\n";
   }
   return o.str();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -83,6 +84,10 @@ TEST(SimOutputs, CsvAndSummary) {
   row.contact = {true, false, true, true};
   r.log = {row, row};
   r.log[1].t = 0.01;
+  // The reference (the replay's ghost) and the CoM: row 0 without a reference base pose.
+  r.log[1].base_ref = Eigen::Isometry3d(Eigen::Translation3d(1.5, -0.25, 0.5));
+  r.log[1].q_ref(11) = -1.25;
+  r.log[1].com = Eigen::Vector3d(0.125, 0.25, 0.375);
   const std::string csv = logToCsv(r, model());
   std::istringstream in(csv);
   std::string header, line;
@@ -93,12 +98,38 @@ TEST(SimOutputs, CsvAndSummary) {
                           ",foot_front_left_x,", ",force_rear_right_z,", ",switch_rear_right"}) {
     EXPECT_NE(header.find(col), std::string::npos) << col;
   }
+  EXPECT_NE(header.find(",switch_rear_right,ref_x,ref_y,ref_z,ref_qw,ref_qx,ref_qy,ref_qz,ref_front_left_hip_x,"),
+            std::string::npos);
+  const std::string suffix = ",ref_rear_right_knee,com_x,com_y,com_z";
+  ASSERT_GT(header.size(), suffix.size());
+  EXPECT_EQ(header.substr(header.size() - suffix.size()), suffix) << header;
   int rows = 0;
+  std::vector<std::string> lines;
   while (std::getline(in, line)) {
     ++rows;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(header.begin(), header.end(), ','));
+    lines.push_back(line);
   }
   EXPECT_EQ(rows, 2);
+  ASSERT_EQ(lines.size(), 2u);
+  // The last 22 cells: ref base (7), ref joints (12), CoM (3).
+  auto tail = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    return std::vector<std::string>(cells.end() - 22, cells.end());
+  };
+  const auto t0 = tail(lines[0]), t1 = tail(lines[1]);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(t0[static_cast<std::size_t>(i)], "nan") << i;
+  EXPECT_EQ(t1[0], "1.5");
+  EXPECT_EQ(t1[1], "-0.25");
+  EXPECT_EQ(t1[2], "0.5");
+  EXPECT_EQ(t1[3], "1");  // qw of the identity rotation
+  EXPECT_EQ(t1[7 + 11], "-1.25");
+  EXPECT_EQ(t1[19], "0.125");
+  EXPECT_EQ(t1[20], "0.25");
+  EXPECT_EQ(t1[21], "0.375");
   const auto j = nlohmann::json::parse(summaryToJson(r, SimOptions{}, RunOptions{}, RunSummaryInput{}, model()));
   EXPECT_EQ(j["status"], "fell");
   EXPECT_EQ(j["success"], false);

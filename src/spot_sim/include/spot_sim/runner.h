@@ -86,6 +86,11 @@ struct LogRow {
   std::array<Eigen::Vector3d, kNumLegs> feet{};  ///< foot contact points (sphere centre - r e_z)
   std::array<Eigen::Vector3d, kNumLegs> foot_force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                                   Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< contact force on each foot (N), world
+  /// The reference at t (the trajectory's sample: what the replay shows as a ghost): base pose
+  /// (empty if the trajectory has none) and joint positions.
+  std::optional<Eigen::Isometry3d> base_ref;
+  Vector12d q_ref = Vector12d::Zero();
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< true whole-body CoM, world
 };
 
 struct RunResult {
