@@ -10,6 +10,7 @@ find_package(spot_kinematics 0.1 REQUIRED)
 find_package(spot_wbc 0.1 REQUIRED)
 find_package(spot_control 0.1 REQUIRED)
 find_package(spot_sim 0.1 REQUIRED)
+find_package(spot_view 0.1 REQUIRED)   # each run's replay.html
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -19,7 +20,7 @@ spot_add_library(spot_pipeline
 target_link_libraries(spot_pipeline
   PUBLIC Eigen3::Eigen terrain_io::terrain_io footstep_planner::footstep_planner
          spot_kinematics::spot_kinematics spot_wbc::spot_wbc spot_control::spot_control spot_sim::spot_sim
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json spot_view::spot_view)
 
 add_executable(spot_pipeline_cli apps/spot_pipeline.cc)
 set_target_properties(spot_pipeline_cli PROPERTIES OUTPUT_NAME spot_pipeline)
@@ -54,5 +55,31 @@ if(BUILD_TESTING)
               -DOUT=${CMAKE_CURRENT_BINARY_DIR}/test_out/cli_${_case}
               -P ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_bad_input.cmake)
     set_tests_properties(spot_pipeline_cli_${_case} PROPERTIES TIMEOUT 30)
+  endforeach()
+  # The replay of real pipeline runs in headless Debian Chromium (spot_view's browser check,
+  # share/spot_view/browser/replay_check.mjs): the default terrain (Spot arrives, 80 s) and
+  # the small grid (Spot falls at about 2.9 s).
+  find_program(SPOT_PIPELINE_NODE node REQUIRED)
+  find_program(SPOT_PIPELINE_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT SPOT_PIPELINE_CHROMIUM)
+    set(SPOT_PIPELINE_CHROMIUM /usr/bin/chromium)  # the test then fails and says so
+  endif()
+  get_filename_component(_spot_view_share "${spot_view_DIR}/../../../share/spot_view" ABSOLUTE)
+  foreach(_run default small_grid)
+    set(_dir ${CMAKE_CURRENT_BINARY_DIR}/test_out/replay_${_run})
+    set(_terrain "")
+    if(_run STREQUAL "small_grid")
+      set(_terrain "--terrain ${CMAKE_CURRENT_SOURCE_DIR}/test/data/small_grid.json")
+    endif()
+    # exit 0 (arrived) or 3 (a stage failed: here Spot fell); the check reads the outcome
+    add_test(NAME spot_pipeline_replay_${_run}_run
+      COMMAND bash -c "rm -rf '${_dir}' && '$<TARGET_FILE:spot_pipeline_cli>' ${_terrain} --out '${_dir}' --quiet; rc=$?; test $rc -eq 0 -o $rc -eq 3 && test -s '${_dir}/replay.html'")
+    set_tests_properties(spot_pipeline_replay_${_run}_run PROPERTIES
+      FIXTURES_SETUP spot_pipeline_replay_${_run} TIMEOUT 120)
+    add_test(NAME spot_pipeline_replay_${_run}_browser
+      COMMAND ${SPOT_PIPELINE_NODE} ${_spot_view_share}/browser/replay_check.mjs
+              --chromium ${SPOT_PIPELINE_CHROMIUM} --run ${_dir} --shots ${_dir}/shots)
+    set_tests_properties(spot_pipeline_replay_${_run}_browser PROPERTIES
+      FIXTURES_REQUIRED spot_pipeline_replay_${_run} TIMEOUT 120 RUN_SERIAL TRUE LABELS browser)
   endforeach()
 endif()

@@ -14,6 +14,7 @@
   <depend>spot_wbc</depend>
   <depend>spot_control</depend>
   <depend>spot_sim</depend>
+  <depend>spot_view</depend>
   <depend>eigen</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
   <build_depend>libcli11-dev</build_depend>

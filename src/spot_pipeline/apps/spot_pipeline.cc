@@ -6,7 +6,8 @@
 //     --payload-mass --payload-offset --push --random-push --encoder-noise --gyro-noise ...]
 //     [--terrain-error M --terrain-error-seed S] [--urdf F] [--quiet]
 // Without --terrain: terrain_io::DefaultTerrain(). Writes run/plan.json, plan.svg, gait.json,
-// gait.svg, traj.json (wbc), sim.csv, summary.json (atomically).
+// gait.svg, traj.json (wbc), sim.csv, summary.json and, once the simulation ran, terrain.json
+// (the stones) and replay.html (spot_view: the run in 3-D with plots), atomically.
 // Exit codes: 0 Spot arrived; 3 a stage failed (no plan, gait cannot be built, a WBC step
 // failed, Spot fell or did not arrive; the last line says which); 2 bad input (arguments,
 // terrain file: nothing is written); 1 internal error.

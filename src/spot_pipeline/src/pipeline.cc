@@ -16,10 +16,12 @@
 #include <spot_kinematics/model.h>
 #include <spot_sim/sim_io.h>
 #include <spot_sim/simulator.h>
+#include <spot_view/replay.h>
 #include <spot_wbc/gait_input.h>
 #include <spot_wbc/trajectory.h>
 #include <terrain_io/terrain.h>
 #include <terrain_io/terrain_error.h>
+#include <terrain_io/terrain_file.h>
 
 #include "spot_pipeline/wbc_to_sim.h"
 
@@ -470,7 +472,13 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
                       (run.failure_time ? " (t = " + fmt("%.2f", *run.failure_time) + " s)" : std::string()) +
                       ": " + run.failure_reason + " (" + numbers + ")");
   }
+  // The replay (spot_view): replay.html from the files of this folder and the stones the
+  // robot walked on (terrain.json), written after summary.json, which it reads.
+  spot_sim::writeFileAtomically((dir / "terrain.json").string(), terrain_io::TerrainToJson(terrain));
+  add(dir / "terrain.json");
+  add(dir / "replay.html");
   write_summary();
+  spot_view::WriteReplay(dir.string());
   return r;
 }
 

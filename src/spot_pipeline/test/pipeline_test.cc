@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <terrain_io/terrain_file.h>
 
 #include "spot_pipeline/pipeline.h"
 #include "test_terrain.h"
@@ -102,7 +103,12 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t,x,y,z,qw,qx,qy,qz", 0), 0u) << header;
-  EXPECT_EQ(r.files.size(), 6u);
+  // plan.json, plan.svg, gait.json, gait.svg, sim.csv, terrain.json, replay.html, summary.json
+  EXPECT_EQ(r.files.size(), 8u);
+  // The replay (spot_view) of the run, and the stones it shows: the terrain simulated.
+  EXPECT_GT(fs::file_size(fs::path(dir) / "replay.html"), 100000u);
+  EXPECT_EQ(terrain_io::LoadTerrainFile((fs::path(dir) / "terrain.json").string()).stones.size(),
+            spot_pipeline_test::SmallGrid().stones.size());
 
   const json plan = readJson(fs::path(dir) / "plan.json");
   EXPECT_EQ(plan["steps"].size(), static_cast<std::size_t>(r.plan_steps + 1));
@@ -130,7 +136,7 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
     EXPECT_EQ(p["stages"][i]["status"], spot_pipeline::ToString(r.stages[i].status));
     EXPECT_TRUE(p["stages"][i].contains("ms"));
   }
-  EXPECT_EQ(p["files"].size(), 6u);
+  EXPECT_EQ(p["files"].size(), 8u);
   EXPECT_EQ(p["plan"]["steps"], r.plan_steps);
   EXPECT_EQ(p["gait"]["stances"], r.gait_stances);
   EXPECT_EQ(p["sim"]["arrived"], r.arrived);
