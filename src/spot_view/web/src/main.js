@@ -301,13 +301,16 @@ function main() {
   const t = log.t;
   const seek = (tt) => setTime(tt);
   const plots = [];
+  // every plot marks the fall (or failure) time
+  const failAt = s.status !== 'arrived' && (s.fall_time ?? s.failure_time);
+  const vlines = failAt != null && failAt !== false ? [{ x: failAt, color: '#e0301e' }] : [];
   const effort = names.map((n) => {
     const j = robot.joints[n];
     return j && j.limit && j.limit.effort > 0 ? Number(j.limit.effort) : NaN;
   });
   const jointColors = ['#d03030', '#e07070', '#800000', '#3050d0', '#7090f0', '#001870', '#e08a2a', '#f0b070', '#8a4a00', '#2a9d8f', '#70c0b0', '#005a50'];
   plots.push(new Plot(ui.side, {
-    id: 'torque', title: '|joint torque| / limit (12 joints)', unit: '', t0: log.t0, t1: log.t1, onSeek: seek,
+    id: 'torque', title: '|joint torque| / limit (12 joints)', unit: '', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
     series: names.map((n, i) => {
       const tau = log.column(`tau_${n}`);
       return { name: n, color: jointColors[i], x: t, y: tau.map((v) => Math.abs(v) / effort[i]), label: false };
@@ -315,27 +318,27 @@ function main() {
     hlines: [{ y: 1, color: '#c00', label: 'limit' }, { y: s.torque_limit_ratio ?? 0.98, color: '#f80', label: '' }],
   }));
   plots.push(new Plot(ui.side, {
-    id: 'height', title: 'base height', unit: 'm', t0: log.t0, t1: log.t1, onSeek: seek,
+    id: 'height', title: 'base height', unit: 'm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
     series: [{ name: 'z', color: '#333', x: t, y: log.column('z') }].concat(hasRef ? [{ name: 'z ref', color: '#44aaff', x: t, y: log.column('ref_z') }] : []),
   }));
   const deg = (a) => a.map((v) => v * 180 / Math.PI);
   plots.push(new Plot(ui.side, {
-    id: 'attitude', title: 'base roll / pitch', unit: 'deg', t0: log.t0, t1: log.t1, onSeek: seek,
+    id: 'attitude', title: 'base roll / pitch', unit: 'deg', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
     series: [{ name: 'roll', color: '#d03030', x: t, y: deg(log.column('roll')) }, { name: 'pitch', color: '#3050d0', x: t, y: deg(log.column('pitch')) }],
   }));
   plots.push(new Plot(ui.side, {
-    id: 'margin', title: 'CoM margin to the support polygon', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek,
+    id: 'margin', title: 'CoM margin to the support polygon', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
     series: [{ name: 'margin', color: '#d400d4', x: t, y: support.margin.map((v) => 1000 * v) }],
   }));
   plots.push(new Plot(ui.side, {
-    id: 'forces', title: 'contact force |f|', unit: 'N', t0: log.t0, t1: log.t1, onSeek: seek,
+    id: 'forces', title: 'contact force |f|', unit: 'N', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
     series: LEGS.map((l) => {
       const fx = log.column(`force_${l}_x`), fy = log.column(`force_${l}_y`), fz = log.column(`force_${l}_z`);
       return { name: l, color: LEG_COLORS[l], x: t, y: fx.map((v, i) => Math.hypot(v, fy[i], fz[i])) };
     }),
   }));
   plots.push(new Plot(ui.side, {
-    id: 'landing', title: 'landing error per step', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek,
+    id: 'landing', title: 'landing error per step', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
     series: [],
     stems: s.footholds.map((f) => ({ x: f.measured_time, y: 1000 * f.error, color: LEG_COLORS[f.leg] || '#888' })),
   }));

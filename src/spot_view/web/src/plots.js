@@ -13,7 +13,7 @@ export class Plot {
   /**
    * @param {HTMLElement} parent
    * @param {object} spec {id, title, unit, t0, t1, series: [{name, color, x, y}],
-   *   hlines: [{y, color, label}], stems: [{x, y, color}], onSeek(t)}
+   *   hlines: [{y, color, label}], vlines: [{x, color}], stems: [{x, y, color}], onSeek(t)}
    */
   constructor(parent, spec) {
     this.spec = spec;
@@ -114,6 +114,12 @@ export class Plot {
         c.fillText(s.name, lx, 11);
         lx += c.measureText(s.name).width + 8;
       }
+    }
+    for (const vl of spec.vlines || []) {
+      c.strokeStyle = vl.color;
+      c.setLineDash([3, 3]);
+      c.beginPath(); c.moveTo(this.xOf(vl.x, w), PAD.t); c.lineTo(this.xOf(vl.x, w), h - PAD.b); c.stroke();
+      c.setLineDash([]);
     }
     for (const st of spec.stems || []) {
       const x = this.xOf(st.x, w);
