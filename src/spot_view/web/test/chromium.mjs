@@ -25,6 +25,7 @@ export function loadPlaywright() {
 export const CHROMIUM_FLAGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--disable-dev-shm-usage',  // a chroot's /dev/shm may be no tmpfs
   // WebGL on the CPU (SwiftShader): there is no GPU here.
   '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
 ];
