@@ -23,7 +23,7 @@ const median = (x) => { const s = x.slice().sort((p, q) => p - q); return s[Math
 
 const { browser, context } = await launch(a.chromium, { width: a.width, height: a.height });
 try {
-  const pageMs = [], nodeMs = [];
+  const pageMs = [], nodeMs = [], shownMs = [];
   let last = null;
   for (let i = 0; i < a.loads; ++i) {
     if (last) await last.close();
@@ -31,7 +31,9 @@ try {
     if (!record.ready || record.consoleErrors.length || record.pageErrors.length) {
       throw new Error(`page not ready: ${record.pageErrors.concat(record.consoleErrors).join('; ')}`);
     }
+    await page.waitForFunction(() => window.spotReplay.firstFrameMs !== null, null, { timeout: 30000 });
     pageMs.push(await page.evaluate(() => window.spotReplay.loadMs));
+    shownMs.push(await page.evaluate(() => window.spotReplay.firstFrameMs));
     nodeMs.push(record.loadMs);
     last = page;
   }
@@ -47,12 +49,14 @@ try {
     file, bytes: fs.statSync(file).size, rows: info.rows, duration_s: info.duration,
     viewport: `${a.width}x${a.height}`,
     load_ms_page: { median: median(pageMs), max: Math.max(...pageMs), all: pageMs.map(Math.round) },
+    load_ms_shown: { median: median(shownMs), max: Math.max(...shownMs), all: shownMs.map(Math.round) },
     load_ms_node: { median: median(nodeMs), max: Math.max(...nodeMs), all: nodeMs },
     fps_1x: Number(fps[1].fps.toFixed(1)), frames_1x: fps[1].frames,
+    work_ms_per_frame_1x: Number(fps[1].work_ms_per_frame.toFixed(2)),
     fps_8x: Number(fps[8].fps.toFixed(1)), frames_8x: fps[8].frames,
   };
   console.log(JSON.stringify(out, null, 1));
-  console.log(`spot_view bench: ${(out.bytes / 1e6).toFixed(2)} MB, ${out.rows} samples (${out.duration_s.toFixed(1)} s); load ${out.load_ms_page.median.toFixed(0)} ms median (max ${out.load_ms_page.max.toFixed(0)}) in the page, ${out.load_ms_node.median} ms goto..ready; ${out.fps_1x} fps at 1x, ${out.fps_8x} fps at 8x (${out.viewport})`);
+  console.log(`spot_view bench: ${(out.bytes / 1e6).toFixed(2)} MB, ${out.rows} samples (${out.duration_s.toFixed(1)} s); ready ${out.load_ms_page.median.toFixed(0)} ms, first frame shown ${out.load_ms_shown.median.toFixed(0)} ms after navigation (medians; max ${out.load_ms_shown.max.toFixed(0)}), ${out.load_ms_node.median} ms goto..ready in node; ${out.fps_1x} fps at 1x, ${out.fps_8x} fps at 8x (${out.viewport})`);
 } finally {
   await browser.close();
 }

@@ -8,6 +8,7 @@
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import URDFLoader from 'urdf-loader';
 import { Log, LEGS, supportSeries } from './log.js';
 import { Plot } from './plots.js';
@@ -42,24 +43,36 @@ function labelSprite(text, color) {
 
 function buildTerrain(scene, data) {
   const floor = data.pit_floor_z;
-  const stoneMat = new THREE.MeshLambertMaterial({ color: 0x9c8f7a });
-  const topMat = new THREE.MeshLambertMaterial({ color: 0xc8bca6 });
-  const group = new THREE.Group();
-  group.name = 'stones';
-  for (const s of data.terrain.stones) {
-    const shape = new THREE.Shape(s.polygon.map(([x, y]) => new THREE.Vector2(x, y)));
-    const depth = Math.max(0.01, s.z - floor);
-    const geom = new THREE.ExtrudeGeometry(shape, { depth, bevelEnabled: false });
-    const mesh = new THREE.Mesh(geom, [topMat, stoneMat]);
-    mesh.position.z = floor;
-    mesh.name = `stone ${s.name}`;
-    group.add(mesh);
+  // Static scenery is lit once, here: vertex colours from a fixed light and MeshBasicMaterial
+  // (per-pixel lighting of the large stone faces was most of a frame's cost on SwiftShader).
+  const light = new THREE.Vector3(0.35, -0.55, 0.76).normalize();
+  const top = new THREE.Color(0xc8bca6), side = new THREE.Color(0x9c8f7a);
+  const geoms = [];
+  for (const st of data.terrain.stones) {
+    const shape = new THREE.Shape(st.polygon.map(([x, y]) => new THREE.Vector2(x, y)));
+    const depth = Math.max(0.01, st.z - floor);
+    const g = new THREE.ExtrudeGeometry(shape, { depth, bevelEnabled: false });
+    g.translate(0, 0, floor);
+    const n = g.attributes.normal;
+    const colors = new Float32Array(n.count * 3);
+    const c = new THREE.Color();
+    for (let i = 0; i < n.count; ++i) {
+      const nz = n.getZ(i);
+      const lit = 0.55 + 0.45 * Math.max(0, n.getX(i) * light.x + n.getY(i) * light.y + nz * light.z);
+      c.copy(nz > 0.5 ? top : side).multiplyScalar(lit);
+      colors[3 * i] = c.r; colors[3 * i + 1] = c.g; colors[3 * i + 2] = c.b;
+    }
+    g.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+    g.clearGroups();
+    geoms.push(g);
   }
+  const group = new THREE.Mesh(mergeGeometries(geoms), new THREE.MeshBasicMaterial({ vertexColors: true }));
+  group.name = 'stones';
   scene.add(group);
   const bb = new THREE.Box3().setFromObject(group);
   const size = bb.getSize(new THREE.Vector3());
   const pit = new THREE.Mesh(new THREE.PlaneGeometry(size.x + 4, size.y + 4),
-    new THREE.MeshLambertMaterial({ color: 0x30343a }));
+    new THREE.MeshBasicMaterial({ color: 0x30343a }));
   pit.position.set((bb.min.x + bb.max.x) / 2, (bb.min.y + bb.max.y) / 2, floor);
   scene.add(pit);
   const zAt = (x, y) => {
@@ -164,7 +177,7 @@ function main() {
   const hasRef = log.has('ref_x') && names.every((n) => log.has(`ref_${n}`));
 
   // ---- scene
-  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: false, powerPreference: 'high-performance' });
   renderer.setPixelRatio(1);
   // No synchronous compile-status query per shader (it stalls the first frame on SwiftShader).
   renderer.debug.checkShaderErrors = false;
@@ -212,7 +225,7 @@ function main() {
 
   // ---- state
   const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
-    frames: 0, frameTimes: [], lastBase: new THREE.Vector3(bx, by, bz) };
+    frames: 0, frameTimes: [], workMs: 0, lastBase: new THREE.Vector3(bx, by, bz) };
 
   function poseRobot(r) {
     robot.position.set(log.value(r, 'x'), log.value(r, 'y'), log.value(r, 'z'));
@@ -395,7 +408,9 @@ function main() {
         state.frameTimes.push(now);
         if (state.frameTimes.length > 600) state.frameTimes.shift();
         state.frames += 1;
+        const w0 = performance.now();
         setTime(state.t + dt * state.speed);
+        state.workMs += performance.now() - w0;
         if (state.t >= log.t1) setPlaying(false);
       }
       state.lastWall = now;
@@ -439,28 +454,35 @@ function main() {
     frameStats: () => {
       const ft = state.frameTimes;
       const span = ft.length > 1 ? (ft[ft.length - 1] - ft[0]) / 1000 : 0;
-      return { frames: state.frames, fps: span > 0 ? (ft.length - 1) / span : 0 };
+      return { frames: state.frames, fps: span > 0 ? (ft.length - 1) / span : 0,
+        work_ms_per_frame: state.frames ? state.workMs / state.frames : 0 };
     },
-    resetFrameStats: () => { state.frames = 0; state.frameTimes = []; },
+    /** The 3-D view's resolution relative to its CSS size (default 1). */
+    setRenderScale: (r) => { renderer.setPixelRatio(r); resize(); },
+    resetFrameStats: () => { state.frames = 0; state.frameTimes = []; state.workMs = 0; },
     /** The 3-D view as 160 x 90 grey levels (for comparing two times). */
     snapshot: () => {
       const c = document.createElement('canvas');
       c.width = 160; c.height = 90;
       const g = c.getContext('2d', { willReadFrequently: true });
+      render();  // the drawing buffer is kept only until this task ends (no preserveDrawingBuffer)
       g.drawImage(renderer.domElement, 0, 0, 160, 90);
       const px = g.getImageData(0, 0, 160, 90).data;
       const out = new Array(160 * 90);
       for (let i = 0; i < out.length; ++i) out[i] = Math.round((px[4 * i] + px[4 * i + 1] + px[4 * i + 2]) / 3);
       return out;
     },
-    /** ms from the navigation's start until the page was ready. */
+    /** ms from the navigation's start until the page was ready (its first frame drawn). */
     loadMs: performance.now(),
+    /** ms from the navigation's start until the browser had shown that frame (set a frame later). */
+    firstFrameMs: null,
     timings,
   };
 }
 
 try {
   main();
+  requestAnimationFrame(() => requestAnimationFrame(() => { window.spotReplay.firstFrameMs = performance.now(); }));
 } catch (e) {
   document.body.textContent = `spot_view: the replay could not be shown: ${e && e.message}`;
   window.spotReplay = { ready: false, error: String(e && e.stack) };

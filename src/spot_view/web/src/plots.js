@@ -1,5 +1,5 @@
-// Time plots on two stacked canvases each: the data drawn once (and on resize), the cursor
-// on a transparent overlay redrawn per frame (a line, so playing costs nothing per sample).
+// Time plots: the data drawn once on a canvas (and on resize); the cursor is a 1-px element
+// moved by a CSS transform per frame (no canvas is redrawn while playing).
 
 const PAD = { l: 46, r: 8, t: 16, b: 14 };
 
@@ -21,9 +21,11 @@ export class Plot {
     this.box.className = 'plot';
     this.box.id = `plot-${spec.id}`;
     this.base = document.createElement('canvas');
-    this.over = document.createElement('canvas');
+    this.over = document.createElement('div');
     this.over.className = 'overlay';
-    this.box.append(this.base, this.over);
+    this.cursor = document.createElement('div');
+    this.cursor.className = 'cursor';
+    this.box.append(this.base, this.cursor, this.over);
     parent.append(this.box);
     this.cursorT = spec.t0;
     let lo = Infinity, hi = -Infinity;
@@ -60,7 +62,10 @@ export class Plot {
 
   resize() {
     const w = Math.max(50, this.box.clientWidth), h = Math.max(40, this.box.clientHeight);
-    for (const c of [this.base, this.over]) { c.width = w; c.height = h; }
+    this.base.width = w;
+    this.base.height = h;
+    this.cursor.style.top = `${PAD.t}px`;
+    this.cursor.style.height = `${h - PAD.t - PAD.b}px`;
     this.draw();
     this.drawCursor(this.cursorT);
   }
@@ -131,12 +136,6 @@ export class Plot {
 
   drawCursor(t) {
     this.cursorT = t;
-    const c = this.over.getContext('2d');
-    const w = this.over.width, h = this.over.height;
-    c.clearRect(0, 0, w, h);
-    const x = this.xOf(t, w);
-    c.strokeStyle = '#e0301e';
-    c.lineWidth = 1;
-    c.beginPath(); c.moveTo(x, PAD.t); c.lineTo(x, h - PAD.b); c.stroke();
+    this.cursor.style.transform = `translateX(${this.xOf(t, this.base.width).toFixed(1)}px)`;
   }
 }

@@ -8,7 +8,8 @@ html, body { margin: 0; height: 100%; font: 12px sans-serif; color: #222; backgr
 #plots { flex: 2 1 0; min-width: 0; display: flex; flex-direction: column; border-left: 1px solid #ccc; }
 .plot { position: relative; flex: 1 1 0; min-height: 0; border-bottom: 1px solid #eee; }
 .plot canvas { position: absolute; left: 0; top: 0; }
-.plot canvas.overlay { cursor: crosshair; }
+.plot .overlay { position: absolute; left: 0; top: 0; right: 0; bottom: 0; cursor: crosshair; }
+.plot .cursor { position: absolute; left: 0; width: 1px; background: #e0301e; will-change: transform; pointer-events: none; }
 #timeline { position: absolute; left: 0; right: 0; bottom: 0; height: 64px; display: flex; align-items: center; gap: 8px; padding: 0 8px; border-top: 1px solid #ccc; background: #fff; box-sizing: border-box; }
 #timeline button { min-width: 72px; }
 #clock { font-variant-numeric: tabular-nums; min-width: 120px; }

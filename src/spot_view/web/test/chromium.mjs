@@ -9,7 +9,7 @@ import { pathToFileURL } from 'node:url';
 /** playwright-core from $SPOT_VIEW_NODE_MODULES (the build folder's) or beside this script. */
 export function loadPlaywright() {
   const bases = [];
-  if (process.env.SPOT_VIEW_NODE_MODULES) bases.push(path.join(path.dirname(process.env.SPOT_VIEW_NODE_MODULES), 'x.js'));
+  if (process.env.SPOT_VIEW_NODE_MODULES) bases.push(path.join(path.dirname(path.resolve(process.env.SPOT_VIEW_NODE_MODULES)), 'x.js'));
   bases.push(import.meta.url);
   const errors = [];
   for (const b of bases) {
