@@ -19,9 +19,34 @@ for (let i = 0; i < v.length; ++i) {
 }
 if (!a.run) throw new Error('--run DIR is required');
 const file = path.join(a.run, 'replay.html');
+// CPU seconds (user + system) of a process and all its descendants, from /proc: what the
+// browser (its renderer, GPU and other processes) spent, whatever else the machine runs.
+function cpuSeconds(rootPid) {
+  const tick = 100;  // USER_HZ on Linux
+  const procs = new Map();
+  for (const d of fs.readdirSync('/proc')) {
+    if (!/^[0-9]+$/.test(d)) continue;
+    try {
+      const st = fs.readFileSync(`/proc/${d}/stat`, 'utf8');
+      const f = st.slice(st.lastIndexOf(')') + 2).split(' ');
+      procs.set(Number(d), { ppid: Number(f[1]), cpu: (Number(f[11]) + Number(f[12])) / tick });
+    } catch { /* gone */ }
+  }
+  let total = 0;
+  const stack = [rootPid];
+  while (stack.length) {
+    const p = stack.pop();
+    const e = procs.get(p);
+    if (e) total += e.cpu;
+    for (const [pid, q] of procs) if (q.ppid === p) stack.push(pid);
+  }
+  return total;
+}
 const median = (x) => { const s = x.slice().sort((p, q) => p - q); return s[Math.floor(s.length / 2)]; };
 
 const { browser, context } = await launch(a.chromium, { width: a.width, height: a.height });
+// Chromium's processes are this node process's descendants (node's own share is excluded).
+const browserCpu = () => cpuSeconds(process.pid) - (process.cpuUsage().user + process.cpuUsage().system) / 1e6;
 try {
   const pageMs = [], nodeMs = [], shownMs = [];
   let last = null;
@@ -42,8 +67,11 @@ try {
   const fps = {};
   for (const speed of [1, 8]) {
     await page.evaluate((s) => { window.spotReplay.setTime(window.spotReplay.t0); window.spotReplay.setSpeed(s); window.spotReplay.resetFrameStats(); window.spotReplay.play(); }, speed);
+    const cpu0 = browserCpu();
     await page.waitForTimeout(a.play * 1000 / (speed === 1 ? 1 : 2));
+    const cpu1 = browserCpu();
     fps[speed] = await page.evaluate(() => { const f = window.spotReplay.frameStats(); window.spotReplay.pause(); return f; });
+    fps[speed].cpu_ms_per_frame = fps[speed].frames ? 1000 * (cpu1 - cpu0) / fps[speed].frames : 0;
   }
   const out = {
     file, bytes: fs.statSync(file).size, rows: info.rows, duration_s: info.duration,
@@ -53,10 +81,11 @@ try {
     load_ms_node: { median: median(nodeMs), max: Math.max(...nodeMs), all: nodeMs },
     fps_1x: Number(fps[1].fps.toFixed(1)), frames_1x: fps[1].frames,
     work_ms_per_frame_1x: Number(fps[1].work_ms_per_frame.toFixed(2)),
+    browser_cpu_ms_per_frame_1x: Number(fps[1].cpu_ms_per_frame.toFixed(2)),
     fps_8x: Number(fps[8].fps.toFixed(1)), frames_8x: fps[8].frames,
   };
   console.log(JSON.stringify(out, null, 1));
-  console.log(`spot_view bench: ${(out.bytes / 1e6).toFixed(2)} MB, ${out.rows} samples (${out.duration_s.toFixed(1)} s); ready ${out.load_ms_page.median.toFixed(0)} ms, first frame shown ${out.load_ms_shown.median.toFixed(0)} ms after navigation (medians; max ${out.load_ms_shown.max.toFixed(0)}), ${out.load_ms_node.median} ms goto..ready in node; ${out.fps_1x} fps at 1x, ${out.fps_8x} fps at 8x (${out.viewport})`);
+  console.log(`spot_view bench: ${(out.bytes / 1e6).toFixed(2)} MB, ${out.rows} samples (${out.duration_s.toFixed(1)} s); ready ${out.load_ms_page.median.toFixed(0)} ms, first frame shown ${out.load_ms_shown.median.toFixed(0)} ms after navigation (medians; max ${out.load_ms_shown.max.toFixed(0)}), ${out.load_ms_node.median} ms goto..ready in node; ${out.fps_1x} fps at 1x (${out.browser_cpu_ms_per_frame_1x} ms of browser CPU per frame), ${out.fps_8x} fps at 8x (${out.viewport}); load average ${fs.readFileSync('/proc/loadavg', 'utf8').split(' ')[0]}`);
 } finally {
   await browser.close();
 }

@@ -24,23 +24,6 @@ function el(tag, attrs = {}, text) {
   return e;
 }
 
-function labelSprite(text, color) {
-  const c = document.createElement('canvas');
-  c.width = 64; c.height = 64;
-  const g = c.getContext('2d');
-  g.fillStyle = color;
-  g.beginPath(); g.arc(32, 32, 28, 0, 2 * Math.PI); g.fill();
-  g.fillStyle = 'white';
-  g.font = 'bold 30px sans-serif';
-  g.textAlign = 'center'; g.textBaseline = 'middle';
-  g.fillText(text, 32, 34);
-  const tex = new THREE.CanvasTexture(c);
-  const s = new THREE.Sprite(new THREE.SpriteMaterial({ map: tex, depthTest: false }));
-  s.scale.set(0.07, 0.07, 1);
-  s.renderOrder = 10;
-  return s;
-}
-
 function buildTerrain(scene, data) {
   const floor = data.pit_floor_z;
   // Static scenery is lit once, here: vertex colours from a fixed light and MeshBasicMaterial
@@ -74,6 +57,7 @@ function buildTerrain(scene, data) {
   const pit = new THREE.Mesh(new THREE.PlaneGeometry(size.x + 4, size.y + 4),
     new THREE.MeshBasicMaterial({ color: 0x30343a }));
   pit.position.set((bb.min.x + bb.max.x) / 2, (bb.min.y + bb.max.y) / 2, floor);
+  pit.renderOrder = 1;  // after the stones: the floor under them fails the depth test early
   scene.add(pit);
   const zAt = (x, y) => {
     let z = 0, found = false;
@@ -88,13 +72,23 @@ function buildTerrain(scene, data) {
     }
     return z;
   };
-  // Start (front feet) and goal.
-  for (const [name, p] of Object.entries(data.terrain.start)) {
-    const m = new THREE.Mesh(new THREE.RingGeometry(0.03, 0.045, 24), new THREE.MeshBasicMaterial({ color: 0x1f9e4a }));
-    m.position.set(p[0], p[1], zAt(p[0], p[1]) + 0.003);
-    m.name = `start ${name}`;
-    scene.add(m);
-  }
+  // Rings (the front feet's start, every planned foothold of the four feet) in one mesh, and
+  // the goal: few draw calls, each costs a lot on SwiftShader.
+  const rings = [];
+  const ring = (x, y, z, r0, r1, color) => {
+    const g = new THREE.RingGeometry(r0, r1, 20);
+    g.translate(x, y, z);
+    const c = new THREE.Color(color);
+    const col = new Float32Array(g.attributes.position.count * 3);
+    for (let i = 0; i < col.length; i += 3) { col[i] = c.r; col[i + 1] = c.g; col[i + 2] = c.b; }
+    g.setAttribute('color', new THREE.BufferAttribute(col, 3));
+    rings.push(g);
+  };
+  for (const p of Object.values(data.terrain.start)) ring(p[0], p[1], zAt(p[0], p[1]) + 0.003, 0.03, 0.045, 0x1f9e4a);
+  for (const f of data.summary.footholds) ring(f.planned[0], f.planned[1], f.planned[2] + 0.002, 0.012, 0.02, LEG_COLORS[f.leg] || '#888');
+  const ringMesh = new THREE.Mesh(mergeGeometries(rings), new THREE.MeshBasicMaterial({ vertexColors: true }));
+  ringMesh.name = 'start and planned footholds';
+  scene.add(ringMesh);
   if (data.terrain.goal.length >= 3) {
     const g = data.terrain.goal;
     const cx = g.reduce((a, p) => a + p[0], 0) / g.length, cy = g.reduce((a, p) => a + p[1], 0) / g.length;
@@ -106,24 +100,42 @@ function buildTerrain(scene, data) {
     m.name = 'goal';
     scene.add(m);
   }
-  // The plan's footholds (front feet), numbered as in plan.svg: stance 0 both feet, then the
-  // foot that moved.
+  // The plan's footholds (front feet), numbered as in plan.svg (stance 0 both feet, then the
+  // foot that moved): discs lying on the stones, all in one mesh with one texture atlas.
   if (data.plan) {
+    const labels = [];
     data.plan.steps.forEach((st, i) => {
       for (const foot of ['left', 'right']) {
         if (i > 0 && st.moved !== foot) continue;
-        const p = st[foot];
-        const s = labelSprite(String(i), foot === 'left' ? '#d03030' : '#3050d0');
-        s.position.set(p[0], p[1], st[`${foot}_z`] + 0.03);
-        s.name = `foothold ${i} ${foot}`;
-        scene.add(s);
+        labels.push({ text: String(i), color: foot === 'left' ? '#d03030' : '#3050d0', p: st[foot], z: st[`${foot}_z`] });
       }
     });
-  }
-  // Every planned foothold of the run (all four feet) as a small ring.
-  for (const f of data.summary.footholds) {
-    const m = new THREE.Mesh(new THREE.RingGeometry(0.012, 0.02, 16), new THREE.MeshBasicMaterial({ color: LEG_COLORS[f.leg] || '#888' }));
-    m.position.set(f.planned[0], f.planned[1], f.planned[2] + 0.002);
+    const cols = 16, cell = 64, rows = Math.ceil(labels.length / cols);
+    const atlas = document.createElement('canvas');
+    atlas.width = cols * cell; atlas.height = rows * cell;
+    const g2 = atlas.getContext('2d');
+    const quads = [];
+    labels.forEach((l, k) => {
+      const cx = (k % cols) * cell, cy = Math.floor(k / cols) * cell;
+      g2.fillStyle = l.color;
+      g2.beginPath(); g2.arc(cx + 32, cy + 32, 30, 0, 2 * Math.PI); g2.fill();
+      g2.fillStyle = 'white';
+      g2.font = 'bold 32px sans-serif';
+      g2.textAlign = 'center'; g2.textBaseline = 'middle';
+      g2.fillText(l.text, cx + 32, cy + 34);
+      const q = new THREE.PlaneGeometry(0.07, 0.07);
+      const uv = q.attributes.uv;
+      for (let i = 0; i < uv.count; ++i) {
+        uv.setXY(i, (cx + uv.getX(i) * cell) / atlas.width, 1 - (cy + (1 - uv.getY(i)) * cell) / atlas.height);
+      }
+      q.translate(l.p[0], l.p[1], l.z + 0.004);
+      quads.push(q);
+    });
+    const tex = new THREE.CanvasTexture(atlas);
+    tex.colorSpace = THREE.SRGBColorSpace;
+    const m = new THREE.Mesh(mergeGeometries(quads), new THREE.MeshBasicMaterial({ map: tex, transparent: true, depthWrite: false }));
+    m.name = 'plan footholds';
+    m.renderOrder = 3;
     scene.add(m);
   }
   return { bb, zAt };
@@ -225,7 +237,7 @@ function main() {
 
   // ---- state
   const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
-    frames: 0, frameTimes: [], workMs: 0, lastBase: new THREE.Vector3(bx, by, bz) };
+    frames: 0, frameTimes: [], workMs: 0, lastUi: -Infinity, lastBase: new THREE.Vector3(bx, by, bz) };
 
   function poseRobot(r) {
     robot.position.set(log.value(r, 'x'), log.value(r, 'y'), log.value(r, 'z'));
@@ -373,8 +385,13 @@ function main() {
     state.t = Math.min(log.t1, Math.max(log.t0, tt));
     state.row = log.rowAt(state.t);
     poseRobot(state.row);
-    slider.value = String(state.t);
-    clock.textContent = `t = ${state.t.toFixed(2)} / ${log.t1.toFixed(2)} s`;
+    // the slider and the clock text at most every 100 ms while playing (each repaint costs)
+    const now = performance.now();
+    if (!state.playing || !(now - state.lastUi < 100)) {
+      state.lastUi = now;
+      slider.value = String(state.t);
+      clock.textContent = `t = ${state.t.toFixed(2)} / ${log.t1.toFixed(2)} s`;
+    }
     for (const p of plots) p.drawCursor(state.t);
     render();
     return state.row;
@@ -389,6 +406,7 @@ function main() {
   }
   function setPlaying(on) {
     state.playing = on;
+    if (!on) { state.lastUi = -Infinity; slider.value = String(state.t); clock.textContent = `t = ${state.t.toFixed(2)} / ${log.t1.toFixed(2)} s`; }
     state.lastWall = null;
     play.textContent = on ? '❚❚ pause' : '▶ play';
     if (on && state.t >= log.t1) setTime(log.t0);
@@ -396,7 +414,7 @@ function main() {
   play.addEventListener('click', () => setPlaying(!state.playing));
   speed.addEventListener('change', () => { state.speed = Number(speed.value); });
   follow.addEventListener('change', () => { state.follow = follow.checked; state.lastBase.copy(robot.position); });
-  slider.addEventListener('input', () => { setPlaying(false); setTime(Number(slider.value)); });
+  slider.addEventListener('input', () => { const v = Number(slider.value); setPlaying(false); setTime(v); });
   controls.addEventListener('change', () => { if (!state.playing) renderer.render(scene, camera); });
   window.addEventListener('resize', resize);
   window.addEventListener('keydown', (e) => { if (e.key === ' ' && e.target === document.body) { e.preventDefault(); setPlaying(!state.playing); } });
