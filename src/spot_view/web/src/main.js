@@ -120,10 +120,10 @@ function buildTerrain(scene, data) {
       g2.fillStyle = l.color;
       g2.beginPath(); g2.arc(cx + 32, cy + 32, 30, 0, 2 * Math.PI); g2.fill();
       g2.fillStyle = 'white';
-      g2.font = 'bold 32px sans-serif';
+      g2.font = 'bold 38px sans-serif';
       g2.textAlign = 'center'; g2.textBaseline = 'middle';
       g2.fillText(l.text, cx + 32, cy + 34);
-      const q = new THREE.PlaneGeometry(0.07, 0.07);
+      const q = new THREE.PlaneGeometry(0.1, 0.1);
       const uv = q.attributes.uv;
       for (let i = 0; i < uv.count; ++i) {
         uv.setXY(i, (cx + uv.getX(i) * cell) / atlas.width, 1 - (cy + (1 - uv.getY(i)) * cell) / atlas.height);
