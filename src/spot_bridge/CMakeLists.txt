@@ -138,5 +138,6 @@ if(BUILD_TESTING)
             ${CMAKE_CURRENT_SOURCE_DIR}/test/mcap_readback ${CMAKE_CURRENT_BINARY_DIR}/mcap_readback
             ${CMAKE_CURRENT_BINARY_DIR}/test_out/launch/dds/run.mcap
             --expect-topics /terrain,/footstep_plan,/plan/front_left_path,/reference,/reference/joint_trajectory,/joint_states,/imu,/foot_contacts,/joint_command,/controller/odometry,/odom,/clock)
-  set_tests_properties(spot_bridge_mcap_readback PROPERTIES TIMEOUT 180 FIXTURES_REQUIRED bridge_run)
+  set_tests_properties(spot_bridge_mcap_readback PROPERTIES TIMEOUT 180 FIXTURES_REQUIRED bridge_run
+    SKIP_RETURN_CODE 77)
 endif()
