@@ -6,6 +6,11 @@ src=$1 work=$2 file=$3
 shift 3
 command -v node >/dev/null || { echo "run_readback: node is not installed (scripts/setup installs nodejs npm)" >&2; exit 1; }
 mkdir -p "$work"
+# Debian's node trusts only its bundled roots: add the system's store (ca-certificates), as a
+# network with its own CA needs (a fresh Debian 12 root here), as spot_view's npm ci does.
+if [ -z "${NODE_EXTRA_CA_CERTS:-}" ] && [ -f /etc/ssl/certs/ca-certificates.crt ]; then
+  export NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt
+fi
 if ! cmp -s "$src/package-lock.json" "$work/package-lock.json" || [ ! -d "$work/node_modules" ]; then
   cp "$src/package.json" "$src/package-lock.json" "$work/"
   if ! (cd "$work" && npm ci --no-audit --no-fund --loglevel=error) > "$work/npm.log" 2>&1; then
