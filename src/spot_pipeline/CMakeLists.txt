@@ -11,6 +11,7 @@ find_package(spot_wbc 0.1 REQUIRED)
 find_package(spot_control 0.1 REQUIRED)
 find_package(spot_sim 0.1 REQUIRED)
 find_package(spot_view 0.1 REQUIRED)   # each run's replay.html
+find_package(spot_io 0.1 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
@@ -20,7 +21,8 @@ spot_add_library(spot_pipeline
 target_link_libraries(spot_pipeline
   PUBLIC Eigen3::Eigen terrain_io::terrain_io footstep_planner::footstep_planner
          spot_kinematics::spot_kinematics spot_wbc::spot_wbc spot_control::spot_control spot_sim::spot_sim
-  PRIVATE nlohmann_json::nlohmann_json spot_view::spot_view)
+         spot_io::spot_io
+  PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 spot_view::spot_view)
 
 add_executable(spot_pipeline_cli apps/spot_pipeline.cc)
 set_target_properties(spot_pipeline_cli PROPERTIES OUTPUT_NAME spot_pipeline)
@@ -38,7 +40,7 @@ install(TARGETS spot_pipeline_robustness RUNTIME DESTINATION ${CMAKE_INSTALL_BIN
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_pipeline)
 spot_install_package(TARGETS spot_pipeline spot_pipeline_cli
   DEPENDENCIES "Eigen3 3.3 NO_MODULE" "terrain_io 0.1" "footstep_planner 0.1"
-               "spot_kinematics 0.1" "spot_wbc 0.1" "spot_control 0.1" "spot_sim 0.1")
+               "spot_kinematics 0.1" "spot_wbc 0.1" "spot_control 0.1" "spot_sim 0.1" "spot_io 0.1")
 
 if(BUILD_TESTING)
   enable_testing()
@@ -47,15 +49,6 @@ if(BUILD_TESTING)
     LIBS spot_pipeline nlohmann_json::nlohmann_json)
   target_compile_definitions(spot_pipeline_test PRIVATE
     SPOT_PIPELINE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out")
-  # The CLI on bad input: exit 2, the error names the file and JSON path, nothing written.
-  foreach(_case bad_terrain missing_terrain bad_tracker bad_plan_shrink)
-    add_test(NAME spot_pipeline_cli_${_case}
-      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:spot_pipeline_cli> -DCASE=${_case}
-              -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/test/data
-              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/test_out/cli_${_case}
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_bad_input.cmake)
-    set_tests_properties(spot_pipeline_cli_${_case} PROPERTIES TIMEOUT 30)
-  endforeach()
   # The replay of real pipeline runs in headless Debian Chromium (spot_view's browser check,
   # share/spot_view/browser/replay_check.mjs): the default terrain (Spot arrives, 80 s) and
   # the small grid (Spot falls at about 2.9 s).
@@ -82,4 +75,11 @@ if(BUILD_TESTING)
     set_tests_properties(spot_pipeline_replay_${_run}_browser PROPERTIES
       FIXTURES_REQUIRED spot_pipeline_replay_${_run} TIMEOUT 120 RUN_SERIAL TRUE LABELS browser)
   endforeach()
+  # The output folder as one unit: lock, kill -9 mid-run, .prev (test/run_folder_cli.sh).
+  add_test(NAME spot_pipeline_cli_run_folder
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/run_folder_cli.sh $<TARGET_FILE:spot_pipeline_cli>
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/data/unreachable_terrain.json
+            ${CMAKE_CURRENT_BINARY_DIR}/test_out/cli_run_folder)
+  set_tests_properties(spot_pipeline_cli_run_folder PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASSED")
+  include(test/bad_input.cmake)
 endif()

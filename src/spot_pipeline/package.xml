@@ -15,6 +15,7 @@
   <depend>spot_control</depend>
   <depend>spot_sim</depend>
   <depend>spot_view</depend>
+  <depend>spot_io</depend>
   <depend>eigen</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
   <build_depend>libcli11-dev</build_depend>

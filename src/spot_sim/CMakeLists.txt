@@ -8,6 +8,7 @@ find_package(spot_kinematics 0.1 REQUIRED)
 find_package(spot_control 0.1 REQUIRED)
 find_package(terrain_io 0.1 REQUIRED)
 find_package(spot_view 0.1 REQUIRED)   # the CLI writes the run's replay.html
+find_package(spot_io 0.1 REQUIRED)
 find_package(urdfdom REQUIRED)          # no version: urdfdom ships no version file
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -25,6 +26,7 @@ spot_add_library(spot_sim
   src/benchmark_field.cc)
 target_link_libraries(spot_sim
   PUBLIC Eigen3::Eigen spot_kinematics::spot_kinematics spot_control::spot_control terrain_io::terrain_io
+         spot_io::spot_io
   PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
 
 add_executable(spot_sim_cli apps/spot_sim.cc)
@@ -33,7 +35,8 @@ target_link_libraries(spot_sim_cli PRIVATE spot_sim spot_view::spot_view CLI11::
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_sim)
 spot_install_package(TARGETS spot_sim spot_sim_cli
-  DEPENDENCIES "Eigen3 3.3 NO_MODULE" "spot_kinematics 0.1" "spot_control 0.1" "terrain_io 0.1")
+  DEPENDENCIES "Eigen3 3.3 NO_MODULE" "spot_kinematics 0.1" "spot_control 0.1" "terrain_io 0.1"
+               "spot_io 0.1")
 
 if(BUILD_TESTING)
   enable_testing()
@@ -46,6 +49,7 @@ if(BUILD_TESTING)
   target_compile_definitions(spot_sim_test PRIVATE SPOT_SIM_EXE="$<TARGET_FILE:spot_sim_cli>"
     SPOT_SIM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_out")
   add_dependencies(spot_sim_test spot_sim_cli)
+  include(test/bad_input.cmake)
 endif()
 
 find_package(benchmark QUIET)

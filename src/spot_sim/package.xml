@@ -12,6 +12,7 @@
   <depend>spot_control</depend>
   <depend>terrain_io</depend>
   <depend>spot_view</depend>
+  <depend>spot_io</depend>
   <!-- only bench/spot_sim_fields (plans the benchmark fields); the library does not link it -->
   <build_depend>footstep_planner</build_depend>
   <depend>eigen</depend>

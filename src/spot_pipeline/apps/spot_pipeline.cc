@@ -7,20 +7,29 @@
 //     [--terrain-error M --terrain-error-seed S] [--urdf F] [--quiet]
 // Without --terrain: terrain_io::DefaultTerrain(). Writes run/plan.json, plan.svg, gait.json,
 // gait.svg, traj.json (wbc), sim.csv, summary.json and, once the simulation ran, terrain.json
-// (the stones) and replay.html (spot_view: the run in 3-D with plots), atomically.
+// (the stones) and replay.html (spot_view: the run in 3-D with plots). The folder is one unit: the run is written
+// into a staging folder beside it (".run.staging-*") and moved into place when it ends; a
+// previous run there is kept as run.prev; a second run on the same --out is refused while the
+// first runs (lock ".run.lock" beside it); a non-empty --out that is not a run (no
+// summary.json) is refused. summary.json is always written once the run started, failures and
+// internal errors included; after kill -9 the folder still holds the previous run, whole.
 // Exit codes: 0 Spot arrived; 3 a stage failed (no plan, gait cannot be built, a WBC step
 // failed, Spot fell or did not arrive; the last line says which); 2 bad input (arguments,
-// terrain file: nothing is written); 1 internal error.
+// terrain file, an --out that is locked, not a run or not writable, a full disk: --out is left
+// as it was); 1 internal error (summary.json says where).
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <footstep_planner/cli_options.h>
+#include <spot_io/file.h>
 #include <terrain_io/terrain_error.h>
 #include <terrain_io/terrain_file.h>
 #include <spot_sim/cli_options.h>
 #include <terrain_io/terrain_generator.h>
+#include <spot_kinematics/model.h>
 
 #include "spot_pipeline/pipeline.h"
 
@@ -32,21 +41,15 @@ int main(int argc, char** argv) {
   using namespace spot_pipeline;
   CLI::App app{"spot_pipeline: plan, gait, whole-body trajectory and simulation of Spot on stepping stones"};
   PipelineOptions o;
-  std::string terrain_path, out_dir, heading = footstep_planner::ToString(o.planner.heading);
-  double lr_margin = o.planner.lr_margin.value_or(0.3), time_limit = 0.0;
-  bool no_lr_margin = false, quiet = false;
+  std::string terrain_path, out_dir;
+  footstep_planner::PlannerCliOptions planner_cli;
+  bool quiet = false;
   app.add_option("--terrain", terrain_path, "terrain JSON (default: the built-in default terrain)");
-  app.add_option("--out", out_dir, "output directory (created if missing)")->required();
+  app.add_option("--out", out_dir, "output folder (created if missing; a previous run in it is kept as <out>.prev)")->required();
   app.add_option("--tracker", o.tracker, "gait (default: the reference from the gait, no WBC; the better measured arrival) or wbc (spot_wbc trajectory)")
       ->check(CLI::IsMember({"wbc", "gait"}))
       ->capture_default_str();
-  app.add_option("--step", o.planner.step, "planner: max |dx|, |dy| per step [m]")->capture_default_str();
-  app.add_option("--sprawl-x", o.planner.sprawl_x, "planner: max |x_l - x_r| [m]")->capture_default_str();
-  app.add_option("--sprawl-y", o.planner.sprawl_y, "planner: max |y_l - y_r| [m]")->capture_default_str();
-  app.add_option("--lr-margin", lr_margin, "planner: left-right margin along --heading [m]")->capture_default_str();
-  app.add_flag("--no-lr-margin", no_lr_margin, "planner: no left-right margin (the gait then usually fails)");
-  app.add_option("--heading", heading, "planner: +x, -x, +y or -y")->capture_default_str();
-  app.add_option("--time-limit", time_limit, "planner: time limit [s] (default: none)");
+  footstep_planner::AddPlannerCliOptions(app, o.planner, planner_cli, "planner: ");
   app.add_option("--knots", o.wbc.knots, "wbc: knots per step (>= 4)")->capture_default_str();
   app.add_option("--duration", o.wbc.duration, "wbc: nominal step duration [s]")->capture_default_str();
   app.add_option("--mu", o.wbc.mu, "wbc: PLANNING friction pyramid coefficient (|f_x|, |f_y| <= mu f_z)")
@@ -55,7 +58,7 @@ int main(int argc, char** argv) {
                  "m: plan and gait on the stones shrunk by this, simulate on the stones themselves")
       ->capture_default_str();
   app.add_option("--torque-limit", o.wbc.torque_limit_ratio,
-                 "wbc: stance legs' static joint torques within this x effort (<= 0: off)")->capture_default_str();
+                 "wbc: stance legs' static joint torques within this x effort, in [0, 10] (0: off)")->capture_default_str();
   app.add_flag("--hold-last-forces,!--no-hold-last-forces", o.wbc_hold_last_forces,
                "wbc: knot N-2's forces over each step's last interval")->capture_default_str();
   spot_sim::AddTrackerCliOptions(app, o.control);
@@ -63,7 +66,10 @@ int main(int argc, char** argv) {
   spot_sim::AddSimCliOptions(app, o.sim, sim_cli);
   app.add_option("--terrain-error", o.terrain_error,
                  "m: the planner gets every stone moved by a random offset up to this")->capture_default_str();
-  app.add_option("--terrain-error-seed", o.terrain_error_seed, "seed of the terrain error")->capture_default_str();
+  app.add_option("--terrain-error-seed", o.terrain_error_seed, "seed of the terrain error")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  int max_stones = spot_sim::kDefaultMaxStones;
+  spot_sim::AddMaxStonesCliOption(app, max_stones);
   app.add_option("--urdf", o.urdf_path, "Spot URDF (default: spot_kinematics' installed one)");
   app.add_flag("--quiet", quiet, "only the stage lines and the result");
   try {
@@ -74,12 +80,13 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kBadInput;
   }
-  const auto h = footstep_planner::ParseHeading(heading);
-  if (!h) {
-    std::cerr << "spot_pipeline: --heading must be +x, -x, +y or -y, got \"" << heading << "\"\n";
-    return kBadInput;
+  {
+    const std::string err = footstep_planner::ApplyPlannerCliOptions(planner_cli, &o.planner);
+    if (!err.empty()) {
+      std::cerr << "spot_pipeline: planner: " << err << "\n";
+      return kBadInput;
+    }
   }
-  o.planner.heading = *h;
   {
     // The random push is placed by RunPipeline once the walk's duration is known.
     spot_sim::SimCliOptions no_random = sim_cli;
@@ -93,13 +100,6 @@ int main(int argc, char** argv) {
     o.random_push_duration = sim_cli.random_push_duration;
     o.random_push_seed = sim_cli.random_push_seed;
   }
-  if (no_lr_margin) {
-    o.planner.lr_margin.reset();
-  } else {
-    o.planner.lr_margin = lr_margin;
-  }
-  if (app.count("--time-limit") > 0) o.planner.solve.time_limit = time_limit;
-
   terrain_io::Terrain terrain;
   try {
     CheckPipelineOptions(o);
@@ -109,6 +109,11 @@ int main(int argc, char** argv) {
       terrain = terrain_io::LoadTerrainFile(terrain_path);
       o.terrain_source = terrain_path;
     }
+    const std::string count_error = spot_sim::CheckStoneCount(terrain.stones.size(), max_stones,
+                                                              o.terrain_source);
+    if (!count_error.empty()) throw std::invalid_argument(count_error);
+    // A bad URDF is bad input, found before any work (not an internal error in the gait stage).
+    if (!o.urdf_path.empty()) (void)spot_kinematics::loadModel(o.urdf_path);
   } catch (const terrain_io::TerrainError& e) {
     std::cerr << "spot_pipeline: bad terrain: " << e.what() << "\n";
     return kBadInput;
@@ -145,8 +150,14 @@ int main(int argc, char** argv) {
     }
   };
   try {
-    const PipelineResult r = RunPipeline(terrain, o, out_dir, progress);
-    std::printf("spot_pipeline: %.0f ms in all; files in %s\n", r.total_ms, out_dir.c_str());
+    const PipelineResult r = RunPipelineInFolder(terrain, o, out_dir, progress);
+    std::printf("spot_pipeline: %.0f ms in all; files in %s%s\n", r.total_ms, out_dir.c_str(),
+                r.previous_run.empty() ? "" : (" (the previous run is now " + r.previous_run + ")").c_str());
+    if (!r.internal_error.empty()) {
+      std::fprintf(stderr, "spot_pipeline: internal error in stage '%s': %s (summary.json says so)\n",
+                   r.failed_stage.c_str(), r.internal_error.c_str());
+      return kInternal;
+    }
     if (r.arrived) {
       std::printf("spot_pipeline: Spot ARRIVED (tracker %s, %d plan steps, %d stances, median "
                   "landing error %.3f m, speed %.3f m/s, real-time factor %.1f wall / %.1f CPU)\n",
@@ -154,11 +165,19 @@ int main(int argc, char** argv) {
                   r.forward_speed, r.real_time_factor, r.real_time_factor_cpu);
       return kArrived;
     }
+    // A failed stage is the run's result (exit 3), said on stdout after the stage lines and on
+    // stderr, like every failure.
     std::printf("spot_pipeline: Spot did NOT arrive: stage '%s' failed: %s\n",
                 r.failed_stage.c_str(), r.failure.c_str());
+    std::fflush(stdout);
+    std::fprintf(stderr, "spot_pipeline: Spot did NOT arrive: stage '%s' failed: %s\n",
+                 r.failed_stage.c_str(), r.failure.c_str());
     return kStageFailed;
   } catch (const PipelineInputError& e) {
     std::cerr << "spot_pipeline: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const spot_io::IoError& e) {
+    std::cerr << "spot_pipeline: --out: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "spot_pipeline: internal error: " << e.what() << "\n";

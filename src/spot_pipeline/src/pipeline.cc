@@ -15,13 +15,18 @@
 #include <footstep_planner/planner.h>
 #include <spot_kinematics/model.h>
 #include <spot_sim/sim_io.h>
+#include <spot_sim/benchmark_field.h>
+#include <spot_sim/cli_options.h>
 #include <spot_sim/simulator.h>
 #include <spot_view/replay.h>
+#include <spot_io/option_range.h>
 #include <spot_wbc/gait_input.h>
 #include <spot_wbc/trajectory.h>
 #include <terrain_io/terrain.h>
 #include <terrain_io/terrain_error.h>
 #include <terrain_io/terrain_file.h>
+#include <spot_io/file.h>
+#include <spot_io/run_folder.h>
 
 #include "spot_pipeline/wbc_to_sim.h"
 
@@ -84,8 +89,16 @@ void CheckPipelineOptions(const PipelineOptions& o) {
   if (o.tracker != "wbc" && o.tracker != "gait") {
     bad("tracker must be \"wbc\" or \"gait\", got \"" + o.tracker + "\"");
   }
-  if (!(o.plan_shrink >= 0) || !std::isfinite(o.plan_shrink)) {
-    bad("plan_shrink must be finite and >= 0, got " + std::to_string(o.plan_shrink));
+  // The documented ranges (README, spot_pipeline --help): every number finite and in range
+  // before any work.
+  {
+    const std::string problem = spot_io::CheckOptionRanges({
+        {"plan_shrink (--plan-shrink)", o.plan_shrink, 0, 0.5, "m"},
+        {"terrain_error (--terrain-error)", o.terrain_error, 0, 1, "m"},
+        {"random push force (--random-push)", o.random_push_force, -1e4, 1e4, "N"},
+        {"random push duration (--random-push-duration)", o.random_push_duration, 0, 100, "s", true},
+    });
+    if (!problem.empty()) bad(problem);
   }
   try {
     footstep_planner::CheckPlannerOptions(o.planner);
@@ -95,23 +108,31 @@ void CheckPipelineOptions(const PipelineOptions& o) {
   if (!(o.gait.body.height > 0) || !(o.gait.com_margin >= 0)) {
     bad("gait: body height must be > 0 and com_margin >= 0");
   }
-  if (o.wbc.knots < 4) bad("wbc: knots must be >= 4, got " + std::to_string(o.wbc.knots));
-  if (!(o.wbc.duration > 0) || !std::isfinite(o.wbc.duration)) bad("wbc: duration must be > 0");
-  if (!(o.wbc.mu >= 0) || !std::isfinite(o.wbc.mu)) bad("wbc: mu must be >= 0");
-  if (!(o.wbc.com_margin >= 0)) bad("wbc: com_margin must be >= 0");
-  if (!(o.wbc_rate_hz > 0) || !std::isfinite(o.wbc_rate_hz)) bad("wbc: rate must be > 0");
-  const auto& c = o.control;
-  if (!(c.kp >= 0) || !std::isfinite(c.kp)) bad("control: kp must be >= 0");
-  if (!(c.kd >= 0) || !std::isfinite(c.kd)) bad("control: kd must be >= 0");
-  if (!(c.rate > 0) || !std::isfinite(c.rate)) bad("control: rate must be > 0");
-  if (!(o.sim.contact.friction >= 0) || !std::isfinite(o.sim.contact.friction)) {
-    bad("sim: friction (sim mu) must be >= 0");
+  {
+    // As spot_wbc's CLI.
+    const std::string problem = spot_io::CheckOptionRanges({
+        {"wbc: knots (--knots)", double(o.wbc.knots), 4, 50},
+        {"wbc: duration (--duration)", o.wbc.duration, 0, 10, "s", true},
+        {"wbc: mu (--mu)", o.wbc.mu, 0, 10},
+        {"wbc: com_margin", o.wbc.com_margin, 0, 0.2, "m"},
+        {"wbc: torque_limit_ratio (--torque-limit)", o.wbc.torque_limit_ratio, 0, 10},
+        {"wbc: rate", o.wbc_rate_hz, 0, 1e4, "Hz", true},
+    });
+    if (!problem.empty()) bad(problem);
   }
-  if (!std::isfinite(o.random_push_force) || !(o.random_push_duration > 0)) {
-    bad("random push: force must be finite and duration > 0");
+  {
+    const std::string problem = spot_sim::CheckTrackerCliOptions(o.control);
+    if (!problem.empty()) bad("control: " + problem);
   }
-  if (!(o.terrain_error >= 0) || !std::isfinite(o.terrain_error)) {
-    bad("terrain_error must be finite and >= 0, got " + std::to_string(o.terrain_error));
+  {
+    // What the CLI's ApplySimCliOptions checks, for callers of the library.
+    const std::string problem = spot_io::CheckOptionRanges({
+        {"sim: friction (--sim-mu)", o.sim.contact.friction, 0, 10},
+        {"sim: command latency (--command-latency)", o.sim.servo.command_latency, 0, 1, "s"},
+        {"sim: payload mass (--payload-mass)", o.sim.perturbation.payload_mass, 0, 100, "kg"},
+        {"sim: settle time", o.run.settle_time, 0, 60, "s"},
+    });
+    if (!problem.empty()) bad(problem);
   }
   if (o.sim.world.solver_iterations < 1) bad("sim: solver_iterations must be >= 1");
   if (!(o.sim.world.time_step > 0)) bad("sim: time_step must be > 0");
@@ -127,21 +148,6 @@ std::string fmt(const char* f, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, x);
   return buf;
-}
-
-spot_kinematics::Terrain toKinematicsTerrain(const terrain_io::Terrain& t) {
-  spot_kinematics::Terrain out;
-  for (const terrain_io::Stone& s : t.stones) {
-    out.stones.push_back({s.name(), s.vertices(), s.z()});
-  }
-  return out;
-}
-
-double median(std::vector<double> x) {
-  if (x.empty()) return 0.0;
-  std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
 }
 
 json optionalNumber(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
@@ -218,20 +224,12 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
 
 }  // namespace
 
-PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOptions& options,
-                           const std::string& out_dir, const ProgressCallback& progress) {
-  CheckPipelineOptions(options);
-  if (out_dir.empty()) throw PipelineInputError("output directory is empty");
-  const Clock::time_point t_total = Clock::now();
-  PipelineResult r;
-  r.tracker = options.tracker;
-  for (const char* name : {"plan", "gait", "trajectory", "sim"}) {
-    StageResult s;
-    s.name = name;
-    r.stages.push_back(s);
-  }
-  const fs::path dir(out_dir);
-  fs::create_directories(dir);
+namespace {
+
+// The stages into r; summary.json on every exit path (RunPipeline adds the internal-error one).
+void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& options,
+               const fs::path& dir, const ProgressCallback& progress, Clock::time_point t_total,
+               PipelineResult& r) {
 
   auto emit = [&](ProgressEvent::Kind kind, const std::string& stage, const std::string& text,
                   const StageResult* result) {
@@ -281,7 +279,7 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
     }
     j["pipeline"] = pipelineJson(r, options);
     const fs::path p = dir / "summary.json";
-    spot_sim::writeFileAtomically(p.string(), j.dump(1) + "\n");
+    spot_io::WriteFileAtomically(p.string(), j.dump(1) + "\n");
     add(p);
   };
 
@@ -296,14 +294,14 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   } catch (const terrain_io::TerrainError& e) {
     finish(false, "the stones shrunk by plan_shrink " + fmt("%g", options.plan_shrink) + " m: " + e.what());
     write_summary();
-    return r;
+    return;
   }
   const footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(plan_terrain, options.planner);
   r.plan_status = gcs::ToString(plan.status);
   if (!plan.is_success()) {
     finish(false, "no plan: " + r.plan_status + (plan.message.empty() ? "" : " (" + plan.message + ")"));
     write_summary();
-    return r;
+    return;
   }
   r.plan_steps = static_cast<int>(plan.steps.size()) - 1;
   r.plan_cost = plan.cost;
@@ -311,19 +309,19 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   r.plan_gap = plan.gap;
   r.plan_violations = footstep_planner::ValidatePlan(plan_terrain, plan, options.planner);
   const std::string plan_json = footstep_planner::PlanToJson(plan, plan_terrain, options.planner);
-  footstep_planner::WriteFileAtomically((dir / "plan.json").string(), plan_json);
+  spot_io::WriteFileAtomically((dir / "plan.json").string(), plan_json);
   add(dir / "plan.json");
-  footstep_planner::WriteFileAtomically((dir / "plan.svg").string(),
+  spot_io::WriteFileAtomically((dir / "plan.svg").string(),
                                         footstep_planner::PlanToSvg(plan, plan_terrain));
   add(dir / "plan.svg");
   if (!r.plan_violations.empty()) {
     finish(false, "the plan fails validation: " + r.plan_violations.front());
     write_summary();
-    return r;
+    return;
   }
   if (!finish(true, std::to_string(r.plan_steps) + " steps, " + r.plan_status + ", cost " +
                         fmt("%g", r.plan_cost) + ", gap " + fmt("%g", r.plan_gap))) {
-    return r;
+    return;
   }
 
   // ---- gait
@@ -331,23 +329,22 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   const spot_kinematics::Model model = options.urdf_path.empty()
                                            ? spot_kinematics::loadDefaultModel()
                                            : spot_kinematics::loadModel(options.urdf_path);
-  const spot_kinematics::Terrain kterrain = toKinematicsTerrain(plan_terrain);
+  const spot_kinematics::Terrain kterrain = spot_sim::ToKinematicsTerrain(plan_terrain);
   const spot_kinematics::PairPlan pair = spot_kinematics::parsePlan(plan_json, &kterrain);
   const spot_kinematics::GaitResult gait =
       spot_kinematics::buildGait(model, pair, kterrain, options.gait);
   r.gait_stances = static_cast<int>(gait.stances.size());
-  // spot_kinematics has no atomic writer (spot_gait uses an ofstream): spot_sim's is used.
-  spot_sim::writeFileAtomically((dir / "gait.json").string(),
+  spot_io::WriteFileAtomically((dir / "gait.json").string(),
                                 spot_kinematics::gaitToJson(model, gait) + "\n");
   add(dir / "gait.json");
-  spot_sim::writeFileAtomically((dir / "gait.svg").string(),
+  spot_io::WriteFileAtomically((dir / "gait.svg").string(),
                                 spot_kinematics::gaitToSvg(model, gait, kterrain));
   add(dir / "gait.svg");
   if (!gait.is_success()) {
     r.gait_message = gait.message;
     finish(false, "gait cannot be built: " + gait.message);
     write_summary();
-    return r;
+    return;
   }
   finish(true, std::to_string(r.gait_stances) + " stances (" +
                    std::to_string(gait.hind_steps_skipped) + " hind steps skipped, " +
@@ -384,10 +381,10 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
                         std::string(spot_kinematics::legName(specs[k].swing)) + "): " +
                         wbc.steps[k].message());
       write_summary();
-      return r;
+      return;
     }
     const std::vector<spot_wbc::DenseSample> dense = spot_wbc::resampleTrajectory(wbc, options.wbc_rate_hz);
-    spot_wbc::writeFileAtomically((dir / "traj.json").string(),
+    spot_io::WriteFileAtomically((dir / "traj.json").string(),
                                   spot_wbc::trajectoryToJson(model, wbc, options.wbc, dense,
                                                              options.wbc_rate_hz));
     add(dir / "traj.json");
@@ -444,12 +441,12 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   r.footholds_measured = static_cast<int>(run.footholds.size());
   std::vector<double> errors;
   for (const auto& f : run.footholds) errors.push_back(f.error);
-  r.median_landing_error = median(errors);
+  r.median_landing_error = spot_sim::Median(errors);
   r.max_landing_error = run.max_landing_error;
-  spot_sim::writeFileAtomically((dir / "sim.csv").string(), spot_sim::logToCsv(run, sim.model()));
+  spot_io::WriteFileAtomically((dir / "sim.csv").string(), spot_sim::logToCsv(run, sim.model()));
   add(dir / "sim.csv");
   spot_sim::RunSummaryInput in;
-  in.gait_file = (dir / "gait.json").string();
+  in.gait_file = "gait.json";  // in the run folder (dir may be a staging folder)
   in.terrain_file = options.terrain_source;
   in.stances = r.gait_stances;
   in.reference = options.tracker;
@@ -474,11 +471,66 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
   }
   // The replay (spot_view): replay.html from the files of this folder and the stones the
   // robot walked on (terrain.json), written after summary.json, which it reads.
-  spot_sim::writeFileAtomically((dir / "terrain.json").string(), terrain_io::TerrainToJson(terrain));
+  spot_io::WriteFileAtomically((dir / "terrain.json").string(), terrain_io::TerrainToJson(terrain));
   add(dir / "terrain.json");
   add(dir / "replay.html");
   write_summary();
   spot_view::WriteReplay(dir.string());
+}
+
+}  // namespace
+
+PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOptions& options,
+                           const std::string& out_dir, const ProgressCallback& progress) {
+  CheckPipelineOptions(options);
+  if (out_dir.empty()) throw PipelineInputError("output directory is empty");
+  const Clock::time_point t_total = Clock::now();
+  PipelineResult r;
+  r.tracker = options.tracker;
+  for (const char* name : {"plan", "gait", "trajectory", "sim"}) {
+    StageResult s;
+    s.name = name;
+    r.stages.push_back(s);
+  }
+  const fs::path dir(out_dir);
+  fs::create_directories(dir);
+  try {
+    RunStages(terrain, options, dir, progress, t_total, r);
+  } catch (const spot_io::IoError&) {
+    throw;  // a file of the run cannot be written (full disk): no summary can be either
+  } catch (const std::exception& e) {
+    // An internal error inside a stage: the summary still says what happened.
+    r.internal_error = e.what();
+    for (StageResult& st : r.stages) {
+      if (st.status != StageStatus::kNotRun) continue;
+      st.status = StageStatus::kFailed;
+      st.message = std::string("internal error: ") + e.what();
+      r.failed_stage = st.name;
+      r.failure = st.message;
+      break;
+    }
+    r.total_ms = msSince(t_total);
+    json j = {{"status", "internal_error"}, {"success", false},
+              {"failure_reason", r.failed_stage + ": " + r.failure}};
+    const fs::path p = dir / "summary.json";
+    j["pipeline"] = pipelineJson(r, options);
+    spot_io::WriteFileAtomically(p.string(), j.dump(1) + "\n");
+    r.files.push_back(p.string());
+  }
+  return r;
+}
+
+PipelineResult RunPipelineInFolder(const terrain_io::Terrain& terrain,
+                                   const PipelineOptions& options, const std::string& out,
+                                   const ProgressCallback& progress,
+                                   const spot_io::RunFolderOptions& folder_options) {
+  CheckPipelineOptions(options);
+  spot_io::RunFolder folder = spot_io::RunFolder::Begin(out, folder_options);
+  PipelineResult r = RunPipeline(terrain, options, folder.staging(), progress);
+  // The file names as they are after the commit.
+  for (std::string& f : r.files) f = (fs::path(out) / fs::path(f).filename()).string();
+  folder.Commit();
+  r.previous_run = folder.previous();
   return r;
 }
 

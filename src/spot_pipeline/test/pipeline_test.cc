@@ -1,4 +1,5 @@
 // RunPipeline end to end with the gait tracker (no WBC) on the small grid, and its failure paths.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -172,11 +173,13 @@ TEST(Pipeline, PlanShrinkKeepsFootholdsOffTheStoneEdges) {
   const json s = readJson(fs::path(dir) / "summary.json");
   EXPECT_DOUBLE_EQ(s["pipeline"]["options"]["plan_shrink"].get<double>(), 0.05);
 
-  o.plan_shrink = 1.0;  // nothing left of 0.3 m stones
+  o.plan_shrink = 0.5;  // nothing left of 0.3 m stones (0.5 m: the documented maximum)
   const auto big = spot_pipeline::RunPipeline(grid, o, outDir("plan_shrink_big"));
   EXPECT_EQ(big.failed_stage, "plan");
   EXPECT_NE(big.failure.find("plan_shrink"), std::string::npos) << big.failure;
   o.plan_shrink = -0.1;
+  EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
+  o.plan_shrink = 0.6;
   EXPECT_THROW(spot_pipeline::CheckPipelineOptions(o), spot_pipeline::PipelineInputError);
 }
 
@@ -201,6 +204,85 @@ TEST(Pipeline, NoPlanStopsAtThePlanStage) {
   EXPECT_EQ(s["status"], "failed");
   EXPECT_EQ(s["success"], false);
   EXPECT_EQ(s["pipeline"]["failed_stage"], "plan");
+}
+
+// An exception inside a stage (here thrown by the progress callback as the gait stage starts)
+// is an internal error: the summary still says what happened and where (issue 15: "on an
+// internal error no summary.json is written although the code says it always is").
+TEST(Pipeline, InternalErrorStillWritesTheSummary) {
+  const std::string dir = outDir("internal_error");
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "gait";
+  const auto r = spot_pipeline::RunPipeline(
+      spot_pipeline_test::SmallGrid(), o, dir, [](const spot_pipeline::ProgressEvent& e) {
+        if (e.kind == spot_pipeline::ProgressEvent::Kind::kStageStarted && e.stage == "gait") {
+          throw std::runtime_error("injected failure");
+        }
+      });
+  EXPECT_EQ(r.internal_error, "injected failure");
+  EXPECT_EQ(r.failed_stage, "gait");
+  EXPECT_EQ(r.stage("plan")->status, StageStatus::kOk);
+  EXPECT_EQ(r.stage("gait")->status, StageStatus::kFailed);
+  EXPECT_EQ(r.stage("sim")->status, StageStatus::kNotRun);
+  const json s = readJson(fs::path(dir) / "summary.json");
+  EXPECT_EQ(s["status"], "internal_error");
+  EXPECT_EQ(s["success"], false);
+  EXPECT_NE(s["failure_reason"].get<std::string>().find("injected failure"), std::string::npos);
+  EXPECT_EQ(s["pipeline"]["failed_stage"], "gait");
+  // The files list names what is there: the plan, and the summary once.
+  const json files = s["pipeline"]["files"];
+  EXPECT_EQ(std::count(files.begin(), files.end(), json("summary.json")), 1);
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "plan.json"));
+}
+
+// RunPipelineInFolder: the folder is replaced as a unit; the previous run is kept whole as
+// .prev, and no file of one run sits beside another's (issue 15: "after kill -9 of a rerun, the
+// new plan and gait sit beside the old trajectory, log and an 'arrived' summary.json").
+TEST(Pipeline, RunInFolderReplacesTheRunAsAUnit) {
+  const std::string out = outDir("unit_run");
+  fs::remove_all(out + ".prev");
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "gait";
+  // A first run that fails at the plan (no plan.json), then one that plans.
+  terrain_io::GridTerrainOptions g;
+  g.rows = 2;
+  g.cols = 3;
+  g.stone_size = 0.3;
+  g.gap = 0.6;
+  const auto first = spot_pipeline::RunPipelineInFolder(terrain_io::GenerateGridTerrain(g), o, out);
+  EXPECT_EQ(first.failed_stage, "plan");
+  EXPECT_TRUE(first.previous_run.empty());
+  ASSERT_TRUE(fs::exists(fs::path(out) / "summary.json"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "plan.json"));
+  // The second run stops after the gait (injected), so it is quick.
+  const auto second = spot_pipeline::RunPipelineInFolder(
+      spot_pipeline_test::SmallGrid(), o, out, [](const spot_pipeline::ProgressEvent& e) {
+        if (e.kind == spot_pipeline::ProgressEvent::Kind::kStageStarted && e.stage == "trajectory") {
+          throw std::runtime_error("stop here");
+        }
+      });
+  EXPECT_EQ(second.previous_run, out + ".prev");
+  EXPECT_TRUE(fs::exists(fs::path(out) / "plan.json"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "gait.json"));
+  EXPECT_EQ(readJson(fs::path(out) / "summary.json")["status"], "internal_error");
+  EXPECT_EQ(readJson(fs::path(out + ".prev") / "summary.json")["pipeline"]["failed_stage"], "plan");
+  EXPECT_FALSE(fs::exists(fs::path(out + ".prev") / "plan.json"));
+  for (const std::string& f : second.files) {
+    EXPECT_EQ(fs::path(f).parent_path(), fs::path(out)) << f;
+    EXPECT_TRUE(fs::exists(f)) << f;
+  }
+  // No staging folder is left beside it.
+  for (const auto& e : fs::directory_iterator(fs::path(out).parent_path())) {
+    EXPECT_EQ(e.path().filename().string().find(".unit_run.staging-"), std::string::npos) << e.path();
+  }
+  // A folder that is not a run is refused and left alone.
+  const std::string other = outDir("not_a_run");
+  fs::create_directories(other);
+  std::ofstream(fs::path(other) / "notes.txt") << "keep me";
+  EXPECT_THROW((void)spot_pipeline::RunPipelineInFolder(spot_pipeline_test::SmallGrid(), o, other),
+               spot_io::IoError);
+  EXPECT_TRUE(fs::exists(fs::path(other) / "notes.txt"));
+  EXPECT_FALSE(fs::exists(fs::path(other) / "summary.json"));
 }
 
 TEST(Pipeline, GaitFailureIsReported) {

@@ -6,6 +6,10 @@
 // Writes run/sim.csv (state at 100 Hz), run/summary.json, run/terrain.json (the stones) and
 // run/replay.html (spot_view: the run in 3-D with plots), all atomically (docs/formats.md).
 // Exit codes: 0 arrived (success); 3 fell or failed; 2 bad input; 1 internal error.
+// Writes run/sim.csv (state at 100 Hz) and run/summary.json as one unit (docs/formats.md).
+// Exit codes: 0 arrived (success); 3 fell or failed; 2 bad input (an option out of its range,
+// a bad file, more stones than --max-stones, an unwritable --out or a full disk: nothing
+// written); 1 internal error.
 //
 // Input: the gait (spot_gait's gait.json) is turned into a joint trajectory by
 // spot_control::trajectoryFromGait (IK of the stances, min-jerk body shifts and foot swings).
@@ -16,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <spot_control/gait_trajectory.h>
 #include <spot_io/file.h>
+#include <spot_io/option_range.h>
 #include <spot_view/replay.h>
 #include <terrain_io/terrain_file.h>
 
@@ -34,6 +39,7 @@ int main(int argc, char** argv) {
   spot_control::GaitTrajectoryOptions go;
   RunOptions ro;
   double duration_per_step = 0.0;
+  int max_stones = kDefaultMaxStones;
   bool quiet = false;
   app.add_option("--gait", gait_path, "gait JSON written by spot_gait")->required();
   app.add_option("--terrain", terrain_path, "terrain JSON (terrain_gen / footstep_plan)")->required();
@@ -47,6 +53,7 @@ int main(int argc, char** argv) {
                  "by the ZMP rule, swing 0.6 s)");
   app.add_option("--swing-height", go.swing_height, "foot lift (m)")->capture_default_str();
   app.add_option("--settle", ro.settle_time, "settling time before the gait (s)")->capture_default_str();
+  AddMaxStonesCliOption(app, max_stones);
   app.add_flag("--quiet", quiet, "no progress output");
   try {
     app.parse(argc, argv);
@@ -59,8 +66,13 @@ int main(int argc, char** argv) {
     std::cerr << "spot_sim: " << tracker_error << "\n";
     return 2;
   }
-  if (duration_per_step < 0 || !(go.swing_height >= 0) || !(ro.settle_time >= 0)) {
-    std::cerr << "spot_sim: --duration-per-step, --swing-height and --settle must be >= 0\n";
+  const std::string range_error = spot_io::CheckOptionRanges({
+      {"--duration-per-step", duration_per_step, 0, 60, "s"},
+      {"--swing-height", go.swing_height, 0, 0.5, "m"},
+      {"--settle", ro.settle_time, 0, 60, "s"},
+  });
+  if (!range_error.empty()) {
+    std::cerr << "spot_sim: " << range_error << "\n";
     return 2;
   }
   if (duration_per_step > 0) {
@@ -74,6 +86,11 @@ int main(int argc, char** argv) {
   spot_control::JointTrajectory traj;
   try {
     terrain = terrain_io::LoadTerrainFile(terrain_path);
+    const std::string count_error = CheckStoneCount(terrain.stones.size(), max_stones, terrain_path);
+    if (!count_error.empty()) {
+      std::cerr << "spot_sim: " << count_error << "\n";
+      return 2;
+    }
     const spot_kinematics::Model model = so.urdf_path.empty() ? spot_kinematics::loadDefaultModel()
                                                               : spot_kinematics::loadModel(so.urdf_path);
     stances = loadGaitFile(gait_path, model);
@@ -89,8 +106,18 @@ int main(int argc, char** argv) {
     std::cerr << "spot_sim: " << e.what() << "\n";
     return 2;
   }
+  const std::filesystem::path dir(out_dir);
   try {
-    std::filesystem::create_directories(out_dir);
+    // The outputs, checked before the simulation (exit 2 like every unwritable output).
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    spot_io::CheckOutputs({{"--out", (dir / "sim.csv").string()}, {"--out", (dir / "summary.json").string()}},
+                          {{"--gait", gait_path}, {"--terrain", terrain_path}});
+  } catch (const spot_io::IoError& e) {
+    std::cerr << "spot_sim: --out: " << e.what() << "\n";
+    return 2;
+  }
+  try {
     ro.goal_polygon = terrain.goal;
     if (!quiet) {
       std::cout << "spot_sim: " << stances.size() << " stances, " << traj.footholds.size()
@@ -108,15 +135,16 @@ int main(int argc, char** argv) {
     in.gait_trajectory = go;
     in.gait_trajectory_stats = stats;
     in.tracker = to;
-    const std::filesystem::path dir(out_dir);
-    writeFileAtomically((dir / "sim.csv").string(), logToCsv(r, sim->model()));
-    writeFileAtomically((dir / "summary.json").string(),
-                        summaryToJson(r, so, ro, in, sim->model()));
-    // The replay (spot_view) reads the run folder: it needs the stones the robot walked on.
+    // sim.csv, summary.json and the stones the robot walked on (the replay reads them) as one
+    // unit: on a full disk none is replaced.
+    const std::string csv = logToCsv(r, sim->model());
+    const std::string summary = summaryToJson(r, so, ro, in, sim->model());
     const std::string terrain_copy = (dir / "terrain.json").string();
-    if (!spot_io::SameFile(terrain_copy, terrain_path)) {
-      writeFileAtomically(terrain_copy, terrain_io::TerrainToJson(terrain));
-    }
+    const std::string terrain_text = terrain_io::TerrainToJson(terrain);
+    std::vector<spot_io::FileContents> files{{(dir / "sim.csv").string(), csv},
+                                             {(dir / "summary.json").string(), summary}};
+    if (!spot_io::SameFile(terrain_copy, terrain_path)) files.push_back({terrain_copy, terrain_text});
+    spot_io::WriteFilesAtomically(files);
     spot_view::WriteReplay(dir.string());
     std::cout << "spot_sim: " << toString(r.status);
     if (r.failure_time) std::cout << " at t = " << *r.failure_time << " s: " << r.failure_reason;
@@ -125,6 +153,9 @@ int main(int argc, char** argv) {
               << " (wall), " << r.real_time_factor_cpu << " (CPU) -> " << (dir / "summary.json").string()
               << "\n";
     return r.is_success() ? 0 : 3;
+  } catch (const spot_io::IoError& e) {
+    std::cerr << "spot_sim: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "spot_sim: internal error: " << e.what() << "\n";
     return 1;

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+#include <spot_io/file.h>
+#include <spot_io/json.h>
 
 namespace spot_sim {
 namespace {
@@ -68,9 +70,9 @@ std::vector<spot_kinematics::Stance> parseGaitJson(const std::string& text,
   const Ctx c{file};
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw SimInputError(file + ": not valid JSON: " + e.what());
+    j = spot_io::ParseJson(text, file);  // line and column; overflow (1e400) included
+  } catch (const spot_io::IoError& e) {
+    throw SimInputError(e.what());
   }
   if (!j.is_object()) c.fail("", "expected an object");
   if (j.contains("status") && j["status"] != "ok") {
@@ -130,11 +132,13 @@ std::vector<spot_kinematics::Stance> parseGaitJson(const std::string& text,
 
 std::vector<spot_kinematics::Stance> loadGaitFile(const std::string& path,
                                                   const spot_kinematics::Model& model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SimInputError(path + ": cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseGaitJson(ss.str(), model, path);
+  std::string text;
+  try {
+    text = spot_io::ReadFile(path, "gait file");  // size-limited (/dev/zero is refused)
+  } catch (const spot_io::IoError& e) {
+    throw SimInputError(e.what());
+  }
+  return parseGaitJson(text, model, path);
 }
 
 std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
@@ -320,22 +324,5 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
   return j.dump(2) + "\n";
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write '" + path + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename the temporary file onto '" + path + "'");
-  }
-}
 
 }  // namespace spot_sim

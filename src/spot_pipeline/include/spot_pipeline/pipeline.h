@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <footstep_planner/planner_options.h>
+#include <spot_io/run_folder.h>
 #include <spot_kinematics/gait.h>
 #include <spot_control/gait_trajectory.h>
 #include <spot_control/tracker.h>
@@ -116,6 +117,12 @@ struct PipelineResult {
   std::string failed_stage, failure;
   std::vector<std::string> files;   ///< files written, in order (full paths)
   double total_ms = 0.0;
+  /// An exception inside a stage (a bug, or a resource that failed): its text; the failed
+  /// stage's message is "internal error: <text>" and summary.json's status "internal_error".
+  std::string internal_error;
+  /// RunPipelineInFolder: where the previous run in the output folder went ("<out>.prev"), or
+  /// empty (there was none).
+  std::string previous_run;
 
   // plan
   std::string plan_status;          ///< gcs status: optimal, feasible, infeasible, ...
@@ -166,18 +173,32 @@ struct ProgressEvent {
 using ProgressCallback = std::function<void(const ProgressEvent&)>;
 
 /// Runs every stage in order and stops at the first that fails (the result says which and why).
-/// Files in out_dir (created if missing), each written atomically with its package's writer:
-/// plan.json, plan.svg (when a plan exists), gait.json, gait.svg (also a partial gait on
-/// failure: its "error" names step, foot, reason), traj.json (tracker "wbc", only when every
-/// step converged, as spot_wbc's CLI), sim.csv and summary.json (always, once the plan stage
-/// ran): spot_sim's summary (docs/formats.md) with a "pipeline" object added (stages, timings,
-/// key numbers, options), or, when the simulation did not run, {"status": "failed", "success":
-/// false, "failure_reason": "<stage>: <reason>", "pipeline": {...}}.
-/// @throws PipelineInputError for bad options (nothing written); std::runtime_error and others
-///   for internal errors (unwritable out_dir, URDF problems).
+/// Files in out_dir (created if missing), each written atomically (spot_io): plan.json,
+/// plan.svg (when a plan exists), gait.json, gait.svg (also a partial gait on failure: its
+/// "error" names step, foot, reason), traj.json (tracker "wbc", only when every step converged,
+/// as spot_wbc's CLI), sim.csv and summary.json, always: spot_sim's summary (docs/formats.md)
+/// with a "pipeline" object added (stages, timings, key numbers, options), or, when the
+/// simulation did not run, {"status": "failed", "success": false, "failure_reason":
+/// "<stage>: <reason>", "pipeline": {...}}; after an exception inside a stage (an internal
+/// error) the same with status "internal_error" (result.internal_error holds the text).
+/// @throws PipelineInputError for bad options (nothing written); spot_io::IoError when a file
+///   cannot be written (full disk; then no summary either).
 [[nodiscard]] PipelineResult RunPipeline(const terrain_io::Terrain& terrain,
                                          const PipelineOptions& options,
                                          const std::string& out_dir,
                                          const ProgressCallback& progress = {});
+
+/// RunPipeline() with the output folder as one unit (spot_io::RunFolder, the CLI's way): the
+/// run is written into a staging folder beside `out` and moved into place when it ends (failed
+/// stages and internal errors included: their summary.json says what happened); a previous run
+/// in `out` is kept as "<out>.prev"; a second run on the same `out` is refused while one runs;
+/// after a crash or kill -9, `out` still holds the previous run, whole. result.files name the
+/// files in `out`.
+/// @throws PipelineInputError for bad options; spot_io::IoError if `out` is locked by another
+///   run, is not a run folder (a non-empty folder without summary.json, a file), or a file
+///   cannot be written (full disk): in every case `out` is as it was.
+[[nodiscard]] PipelineResult RunPipelineInFolder(
+    const terrain_io::Terrain& terrain, const PipelineOptions& options, const std::string& out,
+    const ProgressCallback& progress = {}, const spot_io::RunFolderOptions& folder_options = {});
 
 }  // namespace spot_pipeline

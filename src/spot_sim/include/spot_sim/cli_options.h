@@ -12,10 +12,33 @@
 #include <CLI/CLI.hpp>
 
 #include <spot_control/tracker.h>
+#include <spot_io/option_range.h>
 
 #include "spot_sim/sim_options.h"
 
 namespace spot_sim {
+
+/// The most stones a CLI simulates unless --max-stones says otherwise (a Bullet body each; 10^5
+/// stones took over 60 s to build: issue 15). footstep_plan's default is the same.
+inline constexpr int kDefaultMaxStones = 2000;
+
+/// Adds --max-stones (1 ... 10^6).
+inline void AddMaxStonesCliOption(CLI::App& app, int& max_stones) {
+  app.add_option("--max-stones", max_stones,
+                 "refuse terrains with more stones than this (memory and time grow with them)")
+      ->capture_default_str();
+}
+
+/// "" or the problem: --max-stones out of range, or more stones than it.
+inline std::string CheckStoneCount(std::size_t stones, int max_stones, const std::string& file) {
+  std::string problem = spot_io::CheckOptionRange({"--max-stones", double(max_stones), 1, 1e6});
+  if (!problem.empty()) return problem;
+  if (stones > static_cast<std::size_t>(max_stones)) {
+    return file + ": " + std::to_string(stones) + " stones, more than --max-stones " +
+           std::to_string(max_stones);
+  }
+  return "";
+}
 
 /// The strings and flags the CLI parses before they become SimOptions.
 struct SimCliOptions {
@@ -51,7 +74,8 @@ inline void AddSimCliOptions(CLI::App& app, SimOptions& sim, SimCliOptions& cli)
       ->capture_default_str();
   app.add_option("--accel-bias", sim.sensors.accel_bias, "robot: m/s^2 accelerometer bias (each axis)")
       ->capture_default_str();
-  app.add_option("--sensor-seed", sim.sensors.seed, "robot: sensor noise seed")->capture_default_str();
+  app.add_option("--sensor-seed", sim.sensors.seed, "robot: sensor noise seed")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--contact-threshold", sim.sensors.contact_threshold,
                  "robot: N of normal force that closes a foot's contact switch")->capture_default_str();
   app.add_option("--payload-mass", sim.perturbation.payload_mass,
@@ -63,7 +87,8 @@ inline void AddSimCliOptions(CLI::App& app, SimOptions& sim, SimCliOptions& cli)
   app.add_option("--random-push", cli.random_push_force,
                  "robot: N of one lateral push (sign random) at a random time of the run")->capture_default_str();
   app.add_option("--random-push-duration", cli.random_push_duration, "robot: s")->capture_default_str();
-  app.add_option("--random-push-seed", cli.random_push_seed, "robot: seed of the random push")->capture_default_str();
+  app.add_option("--random-push-seed", cli.random_push_seed, "robot: seed of the random push")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
 /// The controller's options (spot_control::TrackerOptions) on the command line.
@@ -78,13 +103,12 @@ inline void AddTrackerCliOptions(CLI::App& app, spot_control::TrackerOptions& t)
                "controller: body-posture feedback on the estimated pose")->capture_default_str();
 }
 
-/// "" or the problem of a TrackerOptions from the command line.
+/// "" or the problem of a TrackerOptions from the command line. Ranges: --kp [0, 1e5] N m/rad,
+/// --kd [0, 1e4] N m s/rad, --rate [1, 1e4] Hz.
 inline std::string CheckTrackerCliOptions(const spot_control::TrackerOptions& t) {
-  if (!(t.kp >= 0) || !std::isfinite(t.kp) || !(t.kd >= 0) || !std::isfinite(t.kd)) {
-    return "--kp and --kd must be finite and >= 0";
-  }
-  if (!(t.rate > 0) || !std::isfinite(t.rate)) return "--rate must be > 0";
-  return "";
+  return spot_io::CheckOptionRanges({{"--kp", t.kp, 0, 1e5, "N m/rad"},
+                                     {"--kd", t.kd, 0, 1e4, "N m s/rad"},
+                                     {"--rate", t.rate, 1, 1e4, "Hz"}});
 }
 
 /// Comma-separated numbers; false on any bad or missing one.
@@ -117,27 +141,40 @@ inline std::string ApplySimCliOptions(const SimCliOptions& cli, double t0, doubl
   }
   sim->contact.cone_friction = !cli.box_friction;
   sim->contact.self_collision = !cli.no_self_collision;
-  if (!(sim->contact.friction >= 0) || !std::isfinite(sim->contact.friction)) return "--sim-mu must be >= 0";
-  if (!(sim->servo.command_latency >= 0)) return "--command-latency must be >= 0";
-  if (sim->world.solver_iterations < 1) return "--iterations must be >= 1";
+  // The documented ranges (docs/formats.md, spot_sim README): wide enough for every study,
+  // narrow enough that no value reaches Bullet as nonsense.
   const SensorOptions& s = sim->sensors;
-  for (double x : {s.encoder_noise, s.encoder_velocity_noise, s.gyro_noise, s.accel_noise, s.contact_threshold}) {
-    if (!(x >= 0) || !std::isfinite(x)) return "sensor noises and --contact-threshold must be >= 0";
-  }
-  if (!std::isfinite(s.gyro_bias) || !std::isfinite(s.accel_bias)) return "sensor biases must be finite";
-  if (!(sim->perturbation.payload_mass >= 0) || !std::isfinite(sim->perturbation.payload_mass)) {
-    return "--payload-mass must be >= 0";
-  }
+  const std::string problem = spot_io::CheckOptionRanges({
+      {"--sim-mu", sim->contact.friction, 0, 10},
+      {"--command-latency", sim->servo.command_latency, 0, 1, "s"},
+      {"--iterations", double(sim->world.solver_iterations), 1, 10000},
+      {"--encoder-noise", s.encoder_noise, 0, 1, "rad"},
+      {"--encoder-velocity-noise", s.encoder_velocity_noise, 0, 100, "rad/s"},
+      {"--gyro-noise", s.gyro_noise, 0, 10, "rad/s"},
+      {"--gyro-bias", s.gyro_bias, -10, 10, "rad/s"},
+      {"--accel-noise", s.accel_noise, 0, 100, "m/s^2"},
+      {"--accel-bias", s.accel_bias, -100, 100, "m/s^2"},
+      {"--contact-threshold", s.contact_threshold, 0, 1e4, "N"},
+      {"--payload-mass", sim->perturbation.payload_mass, 0, 100, "kg"},
+      {"--random-push", cli.random_push_force, -1e4, 1e4, "N"},
+      {"--random-push-duration", cli.random_push_duration, 0, 100, "s", true},
+  });
+  if (!problem.empty()) return problem;
   std::vector<double> v;
   if (!ParseNumbers(cli.payload_offset, 3, &v)) {
     return "--payload-offset must be x,y,z (three numbers), got '" + cli.payload_offset + "'";
+  }
+  for (double x : v) {
+    if (!(std::fabs(x) <= 1.0)) return "--payload-offset: each of x,y,z must be in [-1, 1] m, got '" + cli.payload_offset + "'";
   }
   sim->perturbation.payload_offset_x = v[0];
   sim->perturbation.payload_offset_y = v[1];
   sim->perturbation.payload_offset_z = v[2];
   for (const std::string& p : cli.pushes) {
-    if (!ParseNumbers(p, 5, &v) || v[1] < 0) {
-      return "--push must be start,duration,fx,fy,fz with duration >= 0, got '" + p + "'";
+    if (!ParseNumbers(p, 5, &v) || !(v[0] >= 0 && v[0] <= 1e5) || !(v[1] >= 0 && v[1] <= 100) ||
+        !(std::fabs(v[2]) <= 1e4 && std::fabs(v[3]) <= 1e4 && std::fabs(v[4]) <= 1e4)) {
+      return "--push must be start,duration,fx,fy,fz with start in [0, 1e5] s, duration in [0, 100] s "
+             "and each force in [-1e4, 1e4] N, got '" + p + "'";
     }
     Push push;
     push.start = v[0];
@@ -148,9 +185,6 @@ inline std::string ApplySimCliOptions(const SimCliOptions& cli, double t0, doubl
     sim->perturbation.pushes.push_back(push);
   }
   if (cli.random_push_force != 0.0) {
-    if (!std::isfinite(cli.random_push_force) || !(cli.random_push_duration > 0)) {
-      return "--random-push needs a finite force and --random-push-duration > 0";
-    }
     sim->perturbation.pushes.push_back(RandomLateralPush(
         cli.random_push_force, cli.random_push_duration, t0, t1, cli.random_push_seed));
   }

@@ -51,9 +51,4 @@ struct RunSummaryInput {
                                         const RunOptions& run, const RunSummaryInput& input,
                                         const spot_kinematics::Model& model);
 
-/// Writes text to path via a temporary file in the same directory, flushed and renamed over
-/// path; on failure the temporary is removed and path is untouched.
-/// @throws std::runtime_error if the file cannot be written.
-void writeFileAtomically(const std::string& path, const std::string& text);
-
 }  // namespace spot_sim
