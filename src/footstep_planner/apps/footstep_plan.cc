@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "footstep_planner/cli_options.h"
 #include "footstep_planner/plan_file.h"
 #include "spot_io/file.h"
 #include "footstep_planner/plan_validator.h"
@@ -26,21 +27,16 @@ constexpr int kDefaultMaxStones = 2000;
 
 int main(int argc, char** argv) {
   CLI::App app{"Plan footsteps for the two front feet across stepping stones (graph of convex sets)."};
-  std::string terrain_path, out_path, svg_path, heading = "+x", cost = "steps", mode = "relax";
+  std::string terrain_path, out_path, svg_path, cost = "steps", mode = "relax";
   fp::PlannerOptions o;
-  double lr_margin = 0;
+  fp::PlannerCliOptions planner_cli;
   bool preprocess = false, verbose = false, no_cycle_cuts = false;
   int rounded = o.solve.max_rounded_paths, trials = o.solve.max_rounding_trials;
   std::uint64_t seed = 0;
-  double time_limit = 0;
   app.add_option("--terrain", terrain_path, "terrain JSON file (default: the built-in default terrain)");
   app.add_option("--out", out_path, "plan JSON file to write")->required();
   app.add_option("--svg", svg_path, "SVG picture of the plan to write");
-  app.add_option("--step", o.step, "max |dx|, |dy| of a swing foot per step [m]")->capture_default_str();
-  app.add_option("--sprawl-x", o.sprawl_x, "max |x_l - x_r| [m]")->capture_default_str();
-  app.add_option("--sprawl-y", o.sprawl_y, "max |y_l - y_r| [m]")->capture_default_str();
-  auto* lr = app.add_option("--lr-margin", lr_margin, "left-right margin delta [m] along --heading");
-  app.add_option("--heading", heading, "+x, -x, +y or -y")->capture_default_str();
+  fp::AddPlannerCliOptions(app, o, planner_cli);
   app.add_option("--cost", cost, "steps or steps+sq")->capture_default_str();
   app.add_option("--sq-weight", o.sq_weight, "weight w of steps+sq")->capture_default_str();
   app.add_option("--max-visits", o.max_visits, "uses allowed per stone pair (vertex copies)")->capture_default_str();
@@ -61,7 +57,6 @@ int main(int argc, char** argv) {
   app.add_flag("--no-two-cycle-cuts", no_cycle_cuts, "leave the two-cycle cuts out of the relaxation");
   bool cbc_only = false;
   app.add_flag("--cbc-only", cbc_only, "with --mode exact: Cbc alone, no path search and no relaxation + rounding first (the plain MICP, for comparisons)");
-  app.add_option("--time-limit", time_limit, "time limit [s] (default: none)");
   app.add_flag("-v,--verbose", verbose, "print solver progress");
   try {
     app.parse(argc, argv);
@@ -72,14 +67,12 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   try {
-    const auto h = fp::ParseHeading(heading);
+    const std::string planner_error = fp::ApplyPlannerCliOptions(planner_cli, &o);
+    if (!planner_error.empty()) throw std::invalid_argument(planner_error);
     const auto c = fp::ParseCostKind(cost);
-    if (!h) { std::cerr << "error: --heading must be +x, -x, +y or -y, got \"" << heading << "\"\n"; return kBadInput; }
     if (!c) { std::cerr << "error: --cost must be steps or steps+sq, got \"" << cost << "\"\n"; return kBadInput; }
     if (mode != "relax" && mode != "exact") { std::cerr << "error: --mode must be relax or exact, got \"" << mode << "\"\n"; return kBadInput; }
-    o.heading = *h;
     o.cost = *c;
-    if (lr->count() > 0) o.lr_margin = lr_margin;
     o.solve.mode = mode == "exact" ? gcs::SolveMode::kExact : gcs::SolveMode::kRelaxation;
     o.solve.max_rounded_paths = rounded;
     o.solve.max_rounding_trials = trials;
@@ -92,14 +85,6 @@ int main(int argc, char** argv) {
       o.solve.max_search_checks = 0;
     }
     o.solve.verbose = verbose;
-    if (app.count("--time-limit") > 0) {
-      // The default (none) is infinity; a given limit must be finite (CheckPlannerOptions).
-      if (!std::isfinite(time_limit)) {
-        throw std::invalid_argument("option time_limit (--time-limit) must be finite, got " +
-                                    std::to_string(time_limit));
-      }
-      o.solve.time_limit = time_limit;
-    }
     fp::CheckPlannerOptions(o);
     if (max_stones < 1 || max_stones > 1000000) {
       throw std::invalid_argument("--max-stones must be in [1, 1000000], got " +

@@ -8,6 +8,8 @@
 #include <map>
 #include <optional>
 #include <tuple>
+#include <unordered_map>
+#include <vector>
 
 namespace footstep_planner {
 namespace {
@@ -78,11 +80,67 @@ bool BoxesWithin(const terrain_io::BoundingBox2d& a, const terrain_io::BoundingB
          b.min.y() <= a.max.y() + d;
 }
 
+// The stones' bounding boxes in a uniform grid of square cells: the stones whose box comes
+// within a distance of a box, without a loop over every stone (the loop made graph building
+// quadratic in the stone count: issue 15).
+class StoneGrid {
+ public:
+  StoneGrid(const std::vector<terrain_io::BoundingBox2d>& boxes, double cell)
+      : boxes_(boxes), cell_(cell > 0 && std::isfinite(cell) ? cell : 1.0) {
+    for (int i = 0; i < static_cast<int>(boxes.size()); ++i) {
+      ForCells(boxes[i], 0.0, [&](std::int64_t key) { cells_[key].push_back(i); });
+    }
+  }
+
+  // The stones whose box lies within d of box (BoxesWithin), ascending (the order of a loop
+  // over all stones, so the graph is the same).
+  void Near(const terrain_io::BoundingBox2d& box, double d, std::vector<int>* out) const {
+    out->clear();
+    ForCells(box, d, [&](std::int64_t key) {
+      const auto it = cells_.find(key);
+      if (it != cells_.end()) out->insert(out->end(), it->second.begin(), it->second.end());
+    });
+    std::sort(out->begin(), out->end());
+    out->erase(std::unique(out->begin(), out->end()), out->end());
+  }
+
+ private:
+  template <typename F>
+  void ForCells(const terrain_io::BoundingBox2d& b, double d, F&& f) const {
+    const auto lo = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell_)); };
+    const std::int64_t x0 = lo(b.min.x() - d), x1 = lo(b.max.x() + d);
+    const std::int64_t y0 = lo(b.min.y() - d), y1 = lo(b.max.y() + d);
+    for (std::int64_t x = x0; x <= x1; ++x)
+      for (std::int64_t y = y0; y <= y1; ++y) f((x << 32) ^ (y & 0xffffffff));
+  }
+
+  const std::vector<terrain_io::BoundingBox2d>& boxes_;
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+};
+
+// The cell size: about the typical stone, at least the step (a query then covers few cells).
+double GridCell(const std::vector<terrain_io::BoundingBox2d>& boxes, double step) {
+  std::vector<double> sizes;
+  for (const auto& b : boxes) sizes.push_back(std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()));
+  double median = step;
+  if (!sizes.empty()) {
+    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+    median = sizes[sizes.size() / 2];
+  }
+  return std::max({step, median, 1e-3});
+}
+
 class Builder {
  public:
-  Builder(const Terrain& t, const PlannerOptions& o) : t_(t), o_(o) {
-    for (const auto& s : t.stones) boxes_.push_back(s.BoundingBox());
+  using Clock = std::chrono::steady_clock;
+  Builder(const Terrain& t, const PlannerOptions& o)
+      : t_(t), o_(o), boxes_(Boxes(t)), grid_(boxes_, GridCell(boxes_, o.step)) {
     for (int k = 0; k < 3; ++k) step_constraints_.push_back(StepConstraint(static_cast<Moved>(k), o.step));
+    if (std::isfinite(o.solve.time_limit)) {
+      deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(o.solve.time_limit));
+    }
   }
 
   FootstepGraph Build() {
@@ -106,7 +164,7 @@ class Builder {
       const auto v = PairVertexId(a0, b0);
       if (v) AddEdge(g_.source, *v, Moved::kNone, false);
     }
-    while (!todo_.empty()) {
+    while (!todo_.empty() && !OutOfTime()) {
       const auto [a, b] = todo_.front();
       todo_.pop_front();
       ++g_.stats.pairs_explored;
@@ -118,12 +176,27 @@ class Builder {
           !X.Intersect(g_.graph.vertex(g_.target).set).IsEmpty())
         AddEdge(exit, g_.target, Moved::kNone, false);
     }
+    g_.stats.timed_out = timed_out_;
     g_.stats.build_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return std::move(g_);
   }
 
  private:
+  static std::vector<terrain_io::BoundingBox2d> Boxes(const Terrain& t) {
+    std::vector<terrain_io::BoundingBox2d> boxes;
+    boxes.reserve(t.stones.size());
+    for (const auto& s : t.stones) boxes.push_back(s.BoundingBox());
+    return boxes;
+  }
+
+  // The wall-clock deadline of options.solve.time_limit (graph building counts against it).
+  bool OutOfTime() {
+    if (!deadline_ || timed_out_) return timed_out_;
+    timed_out_ = Clock::now() > *deadline_;
+    return timed_out_;
+  }
+
   Polytope GoalPolytope() {
     // The goal polygon is convex and CCW (validated): a Stone gives its H-representation.
     const Stone goal("goal", t_.goal);
@@ -234,30 +307,40 @@ class Builder {
 
   // Edges from vertex u (stones a, b; set X_u) moving one foot to another stone.
   void Expand(gcs::VertexId u, const Polytope Xu, int a, int b) {  // a copy: adding vertices moves the graph's sets
-    for (int c = 0; c < static_cast<int>(t_.stones.size()); ++c) {
-      for (Moved moved : {Moved::kLeft, Moved::kRight}) {
-        const int from = moved == Moved::kLeft ? a : b;
-        if (c == from) continue;  // the swing foot lands on another stone (copies handle the rest)
-        ++g_.stats.candidates;
-        if (!BoxesWithin(boxes_[from], boxes_[c], o_.step)) continue;
-        if (std::abs(t_.stones[from].z() - t_.stones[c].z()) > o_.max_step_up + 1e-12) continue;
-        const int na = moved == Moved::kLeft ? c : a, nb = moved == Moved::kLeft ? b : c;
-        const auto v = PairVertexId(na, nb);
-        if (!v) continue;
-        if (Witness(u, *v, moved)) {  // a feasible step found by hand: no LP needed
-          AddEdge(u, *v, moved, true);
-          continue;
-        }
-        ++g_.stats.candidates_lp;
-        const Polytope joint = Polytope::Product(Xu, g_.graph.vertex(*v).set)
-                                   .Intersect(step_constraints_[static_cast<int>(moved)]);
-        // Each foot lies in its stone's bounding box: interval propagation over that box proves
-        // most empty steps without an LP.
-        Eigen::VectorXd lo, hi;
-        StoneBoxes({a, b, na, nb}, &lo, &hi);
-        if (joint.IsEmptyInBox(lo, hi)) continue;
+    for (Moved moved : {Moved::kLeft, Moved::kRight}) {
+      const int from = moved == Moved::kLeft ? a : b;
+      grid_.Near(boxes_[from], o_.step, &near_[static_cast<int>(moved) - 1]);
+    }
+    // Candidates in the order of the loop over all stones (stone, then left before right).
+    std::size_t il = 0, ir = 0;
+    const std::vector<int>& L = near_[0];
+    const std::vector<int>& R = near_[1];
+    while (il < L.size() || ir < R.size()) {
+      if (OutOfTime()) return;
+      const bool take_left = ir >= R.size() || (il < L.size() && L[il] <= R[ir]);
+      const int c = take_left ? L[il++] : R[ir++];
+      const Moved moved = take_left ? Moved::kLeft : Moved::kRight;
+      const int from = moved == Moved::kLeft ? a : b;
+      if (c == from) continue;  // the swing foot lands on another stone (copies handle the rest)
+      if (!BoxesWithin(boxes_[from], boxes_[c], o_.step)) continue;
+      ++g_.stats.candidates;
+      if (std::abs(t_.stones[from].z() - t_.stones[c].z()) > o_.max_step_up + 1e-12) continue;
+      const int na = moved == Moved::kLeft ? c : a, nb = moved == Moved::kLeft ? b : c;
+      const auto v = PairVertexId(na, nb);
+      if (!v) continue;
+      if (Witness(u, *v, moved)) {  // a feasible step found by hand: no LP needed
         AddEdge(u, *v, moved, true);
+        continue;
       }
+      ++g_.stats.candidates_lp;
+      const Polytope joint = Polytope::Product(Xu, g_.graph.vertex(*v).set)
+                                 .Intersect(step_constraints_[static_cast<int>(moved)]);
+      // Each foot lies in its stone's bounding box: interval propagation over that box proves
+      // most empty steps without an LP.
+      Eigen::VectorXd lo, hi;
+      StoneBoxes({a, b, na, nb}, &lo, &hi);
+      if (joint.IsEmptyInBox(lo, hi)) continue;
+      AddEdge(u, *v, moved, true);
     }
   }
 
@@ -317,9 +400,13 @@ class Builder {
 
   const Terrain& t_;
   const PlannerOptions& o_;
+  std::vector<terrain_io::BoundingBox2d> boxes_;
+  StoneGrid grid_;
+  std::vector<int> near_[2];  // Expand's candidates per moved foot (reused)
+  std::optional<Clock::time_point> deadline_;
+  bool timed_out_ = false;
   std::vector<std::optional<Eigen::Vector4d>> centre_;
   FootstepGraph g_;
-  std::vector<terrain_io::BoundingBox2d> boxes_;
   terrain_io::BoundingBox2d goal_box_;
   std::vector<Polytope> step_constraints_;
   std::map<std::pair<int, int>, std::vector<gcs::VertexId>> pairs_;

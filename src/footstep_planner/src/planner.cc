@@ -1,6 +1,9 @@
 #include "footstep_planner/planner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <string>
 
 #include "gcs_core/shortest_path.h"
 
@@ -11,8 +14,24 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
   const FootstepGraph fg = BuildFootstepGraph(terrain, options);
   FootstepPlan plan;
   plan.graph_stats = fg.stats;
+  const auto ms_since_start = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (fg.stats.timed_out) {
+    // options.solve.time_limit is wall clock over the whole plan, graph building included.
+    plan.status = gcs::SolveStatus::kTimeLimit;
+    plan.gcs_stats.build_ms = fg.stats.build_ms;
+    plan.gcs_stats.total_ms = ms_since_start();
+    plan.message = "the time limit of " + std::to_string(options.solve.time_limit) +
+                   " s ran out while building the graph (" + std::to_string(fg.stats.pairs_explored) +
+                   " stone pairs explored, " + std::to_string(fg.graph.num_vertices()) + " vertices)";
+    return plan;
+  }
   gcs::SolveOptions solve = options.solve;
   solve.centering = options.foot_margin;
+  if (std::isfinite(solve.time_limit)) {
+    solve.time_limit = std::max(1e-3, solve.time_limit - fg.stats.build_ms / 1000.0);
+  }
   const gcs::SolveResult r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, solve);
   plan.status = r.status;
   plan.gcs_stats = r.stats;

@@ -1,5 +1,7 @@
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -422,6 +424,83 @@ TEST(PlannerFamilyTest, CbcTimeLimitIsNotInfeasibility) {
   EXPECT_NE(p.status, gcs::SolveStatus::kInfeasible) << p.message;
   if (p.is_success()) {
     ExpectValid(t, p, o);
+  }
+}
+
+}  // namespace
+}  // namespace footstep_planner
+
+namespace footstep_planner {
+namespace {
+
+// The time limit is wall clock over the whole plan, graph building included (issue 15:
+// "footstep_plan on 10^5 stones never finishes building its graph, even with --time-limit 5").
+// A 40 x 50 grid of small close stones (2000, the CLIs' default --max-stones) has tens of
+// thousands of stone pairs to explore; with a 50 ms limit the build stops at the deadline and
+// the plan says so. The bound on the elapsed time is generous (a loaded machine), the property
+// is that the build stops at all rather than running for minutes.
+TEST(PlannerTest, TimeLimitStopsGraphBuilding) {
+  terrain_io::GridTerrainOptions g;
+  g.rows = 40;
+  g.cols = 50;
+  g.stone_size = 0.12;
+  g.gap = 0.03;
+  const terrain_io::Terrain t = terrain_io::GenerateGridTerrain(g);
+  ASSERT_EQ(t.stones.size(), 2000u);
+  PlannerOptions o;
+  o.step = 0.4;
+  o.sprawl_y = 0.6;
+  o.solve.time_limit = 0.05;
+  const auto t0 = std::chrono::steady_clock::now();
+  const FootstepPlan p = PlanFootsteps(t, o);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(p.status, gcs::SolveStatus::kTimeLimit) << p.message;
+  EXPECT_TRUE(p.graph_stats.timed_out);
+  EXPECT_NE(p.message.find("while building the graph"), std::string::npos) << p.message;
+  EXPECT_LT(elapsed, 5.0);
+  EXPECT_TRUE(p.steps.empty());
+}
+
+// The stone grid index finds the same candidates as a loop over every stone: the graph of a
+// random field has exactly the edges that the box test admits, checked pair by pair here
+// against brute force over the terrain's stones.
+TEST(PlannerTest, GridIndexKeepsEveryCandidateStep) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    terrain_io::TerrainFamilyOptions fo;
+    fo.family = terrain_io::TerrainFamily::kField;
+    fo.seed = seed;
+    const terrain_io::Terrain t = terrain_io::GenerateFamilyTerrain(fo);
+    PlannerOptions o;
+    const FootstepGraph fg = BuildFootstepGraph(t, o);
+    // For each explored pair, the candidates (moved foot's stone, landing stone) are exactly
+    // the brute-force combinations whose bounding boxes are within the step.
+    long brute = 0;
+    std::set<std::pair<int, int>> explored;
+    for (const PairVertex& pv : fg.vertices) {
+      if (pv.left_stone < 0 || pv.copy != 0) continue;
+      explored.insert({pv.left_stone, pv.right_stone});
+    }
+    auto within = [&](int i, int j) {
+      const auto a = t.stones[i].BoundingBox(), b = t.stones[j].BoundingBox();
+      return a.min.x() - o.step <= b.max.x() && b.min.x() <= a.max.x() + o.step &&
+             a.min.y() - o.step <= b.max.y() && b.min.y() <= a.max.y() + o.step;
+    };
+    for (const auto& [a, b] : explored) {
+      for (int c = 0; c < static_cast<int>(t.stones.size()); ++c) {
+        if (c != a && within(a, c)) ++brute;
+        if (c != b && within(b, c)) ++brute;
+      }
+    }
+    // The start's expansion counts too: its stones are the start pair's.
+    const int a0 = t.FindStone(t.start.left), b0 = t.FindStone(t.start.right);
+    for (int c = 0; c < static_cast<int>(t.stones.size()); ++c) {
+      if (c != a0 && within(a0, c)) ++brute;
+      if (c != b0 && within(b0, c)) ++brute;
+    }
+    EXPECT_EQ(fg.stats.pairs_explored, static_cast<int>(explored.size())) << "seed " << seed;
+    EXPECT_EQ(fg.stats.candidates, brute) << "seed " << seed << ": the index dropped candidates";
+    EXPECT_GT(brute, 0);
   }
 }
 

@@ -27,9 +27,12 @@ struct StepEdge {
 
 struct FootstepGraphStats {
   int pairs_explored = 0;     ///< stone pairs popped by the exploration
-  int candidates = 0;         ///< candidate edges tested
+  int candidates = 0;         ///< candidate steps: the moved foot's stones' boxes within the step
   int candidates_lp = 0;      ///< candidates that needed an LP (survived the bounding-box test)
   double build_ms = 0;
+  /// The options' solve.time_limit (wall clock) ran out while building: the graph is partial
+  /// and must not be solved (PlanFootsteps reports kTimeLimit).
+  bool timed_out = false;
 };
 
 /// x = [x_left, y_left, x_right, y_right] at every vertex.
