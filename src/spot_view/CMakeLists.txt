@@ -15,23 +15,17 @@ find_program(SPOT_VIEW_NODE node REQUIRED)
 find_program(SPOT_VIEW_NPM npm REQUIRED)
 set(_web ${CMAKE_CURRENT_BINARY_DIR}/web)
 set(_npm_stamp ${_web}/node_modules/.package-lock.json)
-set(_npm_ca "")
-if(EXISTS /etc/ssl/certs/ca-certificates.crt)
-  set(_npm_ca NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt)
-endif()
 add_custom_command(
   OUTPUT ${_npm_stamp}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${_web}
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/web/package.json
           ${CMAKE_CURRENT_SOURCE_DIR}/web/package-lock.json ${_web}/
   # --ignore-scripts: esbuild's postinstall only re-checks its binary (the platform package
-  # @esbuild/linux-x64 has it); npm 9 and 11 then install the same tree.
-  # NODE_EXTRA_CA_CERTS: Debian's node trusts only its bundled roots; the system's store
-  # (ca-certificates) is added, as a machine whose network has its own CA needs (a fresh
-  # Debian 12 root here: "self-signed certificate in certificate chain" without it).
-  COMMAND ${CMAKE_COMMAND} -E env ${_npm_ca}
-          ${SPOT_VIEW_NPM} ci --prefix ${_web} --ignore-scripts --no-audit --no-fund --loglevel=error
+  # @esbuild/linux-x64 has it); npm 9 and 11 then install the same tree. npm_ci.sh says how
+  # a registry certificate this machine cannot verify is handled.
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/web/npm_ci.sh ${_web} ${SPOT_VIEW_NPM}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/package.json ${CMAKE_CURRENT_SOURCE_DIR}/web/package-lock.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/web/npm_ci.sh
   COMMENT "spot_view: npm ci (three, urdf-loader, esbuild, playwright-core from package-lock.json)"
   VERBATIM)
 file(GLOB _web_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/src/*.js)
