@@ -74,3 +74,14 @@ spot_add_cli_test(sim_out_unwritable EXPECT 2 STDERR "--out" ABSENT /proc/spot_s
 spot_add_cli_test(sim_out_full_disk EXPECT 2 STDERR "No space left on device" TIMEOUT 600
   TMPFS 64k KEEP @DIR@/full/run/summary.json KEEP @DIR@/full/run/sim.csv
   COMMAND ${_s} ${_ok} --quiet --out @DIR@/full/run)
+# The gait must stand on the terrain (issue 15: gaits validated against their terrain wherever
+# they are read): a foot 0.5 m off every stone, a foot 0.3 m above its stone.
+spot_add_cli_test(sim_gait_off_terrain EXPECT 2
+  STDERR "gait_off_terrain.json: /stances/3/feet/rear_right .* is on no stone of .*terrain.json" ABSENT @DIR@/run
+  COMMAND ${_s} --gait ${_d}/gait_off_terrain.json --terrain ${_d}/terrain.json --out @DIR@/run)
+spot_add_cli_test(sim_gait_wrong_height EXPECT 2
+  STDERR "gait_wrong_height.json: /stances/2/feet/front_left .* is not at the height of stone" ABSENT @DIR@/run
+  COMMAND ${_s} --gait ${_d}/gait_wrong_height.json --terrain ${_d}/terrain.json --out @DIR@/run)
+# ... and the same gait on another terrain (the default terrain's stones are elsewhere).
+spot_add_cli_test(sim_gait_other_terrain EXPECT 2 STDERR "is on no stone of" ABSENT @DIR@/run
+  COMMAND ${_s} --gait ${_d}/gait.json --terrain ${_h}/terrain/base.json --out @DIR@/run)

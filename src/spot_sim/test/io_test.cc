@@ -200,14 +200,23 @@ TEST(Cli, WalksAGaitFileAndWritesBothOutputs) {
   }
 }
 
-TEST(Cli, FootOffAStoneExitsThreeWithTheFallTime) {
+// A gait with a foothold off every stone is bad input (exit 2, issue 15: the gait is checked
+// against its terrain); a fall of a valid gait (here a 2.5 kN lateral push) is a result: exit 3
+// with the fall time.
+TEST(Cli, FootOffAStoneIsBadInputAndAFallExitsThree) {
   const Cli c("fall");
   c.write("gait.json", spot_kinematics::gaitToJson(model(), flatGait(1, 0.20)));
   terrain_io::SaveTerrainFile(
       terrainWith({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)}, 0.8),
       (c.dir / "t.json").string());
   const std::string d = c.dir.string();
-  ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 3);
+  ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 2);
+  EXPECT_FALSE(fs::exists(c.dir / "out" / "summary.json"));
+  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.8),
+                              (c.dir / "ground.json").string());
+  ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/ground.json --out " + d +
+                  "/out --push 0.6,0.4,0,2500,0"),
+            3);
   const auto j = c.summary();
   EXPECT_EQ(j["status"], "fell");
   EXPECT_TRUE(j["fall_time"].is_number());
