@@ -1,5 +1,7 @@
 #include "spot_io/file.h"
 
+#include "temp_folder_test.h"
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -16,23 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // A fresh folder per test.
-class FileTest : public ::testing::Test {
+class FileTest : public TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("spot_io_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string Slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
   // Names in the folder other than the given ones (temporary files left behind).
   std::vector<std::string> Others(const std::string& keep) const {
     std::vector<std::string> names;
@@ -41,7 +28,6 @@ class FileTest : public ::testing::Test {
     }
     return names;
   }
-  fs::path dir_;
 };
 
 template <typename F>

@@ -1,5 +1,7 @@
 #include "spot_io/run_folder.h"
 
+#include "temp_folder_test.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,24 +17,8 @@ namespace spot_io {
 namespace {
 namespace fs = std::filesystem;
 
-class RunFolderTest : public ::testing::Test {
+class RunFolderTest : public TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("spot_io_run_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string Slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
   static void Put(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
   }
@@ -49,7 +35,6 @@ class RunFolderTest : public ::testing::Test {
     Put((fs::path(f.staging()) / "summary.json").string(), "{\"run\": \"" + tag + "\"}");
     f.Commit();
   }
-  fs::path dir_;
 };
 
 TEST_F(RunFolderTest, NewFolderAppearsOnlyAtCommit) {
