@@ -35,7 +35,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_wbc_test
     SOURCES test/nlp_test.cc test/chain_test.cc test/jacobian_test.cc test/step_test.cc
-            test/gait_test.cc test/cli_test.cc
+            test/gait_test.cc test/dense_test.cc test/cli_test.cc
     LIBS spot_wbc)
   target_compile_definitions(spot_wbc_test PRIVATE
     SPOT_WBC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   app.add_option("--torque-limit", o.wbc.torque_limit_ratio,
                  "wbc: stance legs' static joint torques within this x effort, in [0, 10] (0: off)")->capture_default_str();
   app.add_flag("--hold-last-forces,!--no-hold-last-forces", o.wbc_hold_last_forces,
-               "wbc: knot N-2's forces over each step's last interval")->capture_default_str();
+               "wbc: knot N-2's forces over each step's last interval (off: the exact WBC integration needs knot N-1's)")->capture_default_str();
   spot_sim::AddTrackerCliOptions(app, o.control);
   spot_sim::SimCliOptions sim_cli;
   spot_sim::AddSimCliOptions(app, o.sim, sim_cli);

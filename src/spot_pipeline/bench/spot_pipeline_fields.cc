@@ -246,7 +246,7 @@ int main(int argc, char** argv) {
           }
         }
       }
-      traj = spot_pipeline::jointTrajectoryFromWbc(wbc, spot_wbc::resampleTrajectory(wbc, po.wbc_rate_hz),
+      traj = spot_pipeline::jointTrajectoryFromWbc(wbc, spot_wbc::denseReference(model, wbc, po.wbc_rate_hz),
                                                   po.wbc_hold_last_forces);
     } else {
       traj = spot_control::trajectoryFromGait(model, gait.stances, po.gait_trajectory);

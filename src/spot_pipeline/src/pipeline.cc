@@ -39,9 +39,9 @@ using Clock = std::chrono::steady_clock;
 footstep_planner::PlannerOptions RecommendedPlannerOptions() {
   footstep_planner::PlannerOptions o;
   o.step = 0.4;
-  o.sprawl_x = 0.3;
-  o.sprawl_y = 0.4;
-  o.lr_margin = 0.3;
+  o.sprawl_x = 0.5;
+  o.sprawl_y = 0.5;
+  o.lr_margin = 0.15;
   o.heading = footstep_planner::Heading::kPlusX;
   return o;
 }
@@ -383,7 +383,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
       write_summary();
       return;
     }
-    const std::vector<spot_wbc::DenseSample> dense = spot_wbc::resampleTrajectory(wbc, options.wbc_rate_hz);
+    const std::vector<spot_wbc::DenseSample> dense = spot_wbc::denseReference(model, wbc, options.wbc_rate_hz);
     spot_io::WriteFileAtomically((dir / "traj.json").string(),
                                   spot_wbc::trajectoryToJson(model, wbc, options.wbc, dense,
                                                              options.wbc_rate_hz));

@@ -69,7 +69,11 @@ spot_control::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanRes
       f = knots[i].force;
     }
     out.contact_force.push_back(f);
-    out.in_contact.push_back(knots[i].contact);
+    std::array<bool, 4> contact = knots[i].contact;
+    if (i + 1 < knots.size()) {
+      for (std::size_t l = 0; l < 4; ++l) contact[l] = contact[l] && knots[i + 1].contact[l];
+    }
+    out.in_contact.push_back(contact);
   }
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     spot_control::PlannedFoothold fh;

@@ -146,7 +146,7 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
                         "sim_time", "fell", "fall_time"}) {
     EXPECT_TRUE(p["sim"].contains(k)) << k;
   }
-  EXPECT_EQ(p["options"]["planner"]["lr_margin"], 0.3);
+  EXPECT_EQ(p["options"]["planner"]["lr_margin"], 0.15);
 }
 
 // The plan is made on the stones shrunk by plan_shrink (the simulation on the stones

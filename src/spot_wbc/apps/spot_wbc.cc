@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
                 << " steps failed; " << out_path << " not written\n";
       return 3;
     }
-    const auto dense = spot_wbc::resampleTrajectory(plan, rate);
+    const auto dense = spot_wbc::denseReference(model, plan, rate);
     spot_wbc::writeFileAtomically(out_path, spot_wbc::trajectoryToJson(model, plan, o, dense, rate));
     std::printf("wrote %s: %zu steps, %.3f s, %zu samples at %g Hz\n", out_path.c_str(),
                 plan.steps.size(), plan.duration(), dense.size(), rate);

@@ -369,15 +369,14 @@ double polygonMargin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vect
 // --- dynamics -----------------------------------------------------------------------------------
 
 namespace {
-nlp::Element eulerElement(int a_n, int a_n1, int b_n, int h, int knot) {
+/// [a_n, a_{n+1}, b_n, b_{n+1}, (c_n, c_{n+1},) h] (3 each), nonlinear only in h.
+nlp::Element integrationElement(const std::vector<int>& firsts, int h, int knot, int kind) {
   nlp::Element e;
-  e.vars = range(a_n, 3);
-  append(e.vars, range(a_n1, 3));
-  append(e.vars, range(b_n, 3));
+  for (int first : firsts) append(e.vars, range(first, 3));
   e.vars.push_back(h);
-  e.nonlinear = {9};
+  e.nonlinear = {static_cast<int>(e.vars.size()) - 1};
   e.knot = knot;
-  e.kind = 0;
+  e.kind = kind;
   return e;
 }
 }  // namespace
@@ -385,8 +384,11 @@ nlp::Element eulerElement(int a_n, int a_n1, int b_n, int h, int knot) {
 ComDynamicsConstraint::ComDynamicsConstraint(const StepLayout& L, const ContactSchedule& contact)
     : ElementConstraintSet("com_dynamics") {
   for (int n = 0; n + 1 < L.knots; ++n) {
-    AddElement(eulerElement(L.r(n, 0), L.r(n + 1, 0), L.rd(n, 0), L.h(n), n), zeros(3), zeros(3));
-    AddElement(eulerElement(L.rd(n, 0), L.rd(n + 1, 0), L.rdd(n, 0), L.h(n), n), zeros(3), zeros(3));
+    AddElement(integrationElement({L.r(n, 0), L.r(n + 1, 0), L.rd(n, 0), L.rdd(n, 0), L.rdd(n + 1, 0)},
+                                  L.h(n), n, 0),
+               zeros(3), zeros(3));
+    AddElement(integrationElement({L.rd(n, 0), L.rd(n + 1, 0), L.rdd(n, 0), L.rdd(n + 1, 0)}, L.h(n), n, 2),
+               zeros(3), zeros(3));
   }
   for (int n = 0; n < L.knots; ++n) {
     nlp::Element e;
@@ -406,7 +408,8 @@ AngularMomentumDynamicsConstraint::AngularMomentumDynamicsConstraint(
     const std::vector<std::array<Eigen::Vector3d, 4>>& points)
     : ElementConstraintSet("angular_momentum_dynamics"), contact_(contact), points_(points) {
   for (int n = 0; n + 1 < L.knots; ++n) {
-    AddElement(eulerElement(L.H(n, 0), L.H(n + 1, 0), L.Hd(n, 0), L.h(n), n), zeros(3), zeros(3));
+    AddElement(integrationElement({L.H(n, 0), L.H(n + 1, 0), L.Hd(n, 0), L.Hd(n + 1, 0)}, L.h(n), n, 0),
+               zeros(3), zeros(3));
   }
   for (int n = 0; n < L.knots; ++n) {
     nlp::Element e;

@@ -113,13 +113,22 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
 
   const int N = options_.knots;
   contact_.assign(static_cast<std::size_t>(N), {true, true, true, true});
+  on_foothold_ = contact_;
   contact_points_.assign(static_cast<std::size_t>(N), spec_.start.feet);
   polygons_.resize(static_cast<std::size_t>(N));
+  const int touchdown = N - 1 - options_.landing_knots;  // first knot on the new foothold
   for (int n = 0; n < N; ++n) {
     auto& pts = contact_points_[static_cast<std::size_t>(n)];
-    const int touchdown = N - 1 - options_.landing_knots;  // first knot on the new foothold
     if (n >= touchdown) pts = spec_.end.feet;
-    if (n >= options_.liftoff_knot && n < touchdown) contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(sw)] = false;
+    const auto s = static_cast<std::size_t>(sw);
+    if (n >= options_.liftoff_knot && n < touchdown) on_foothold_[static_cast<std::size_t>(n)][s] = false;
+    contact_[static_cast<std::size_t>(n)][s] = on_foothold_[static_cast<std::size_t>(n)][s];
+    // WbcOptions::unload_at_switch: no force at the last knot before lift-off and at the
+    // touchdown knot (the foot is on its foothold there, unloaded).
+    if (options_.unload_at_switch && ((options_.liftoff_knot >= 2 && n == options_.liftoff_knot - 1) ||
+                                      (options_.landing_knots >= 1 && n == touchdown))) {
+      contact_[static_cast<std::size_t>(n)][s] = false;
+    }
     std::vector<Eigen::Vector2d> p2;
     for (int l = 0; l < kNumLegs; ++l) {
       if (contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(l)]) p2.push_back(pts[static_cast<std::size_t>(l)].head<2>());
@@ -184,10 +193,15 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
   }
   if (options_.rest_at_ends) {
     auto& rds = problem_.Variables("rd");
+    auto& rdds = problem_.Variables("rdd");
     auto& Hs = problem_.Variables("H");
+    auto& Hds = problem_.Variables("Hd");
     for (int c = 0; c < 3; ++c) {
-      rds.Fix(c, 0.0);
-      rds.Fix(3 * (N - 1) + c, 0.0);
+      for (int n : {0, N - 1}) {
+        rds.Fix(3 * n + c, 0.0);
+        rdds.Fix(3 * n + c, 0.0);
+        Hds.Fix(3 * n + c, 0.0);
+      }
       Hs.Fix(3 * (N - 1) + c, 0.0);
     }
   }
@@ -242,10 +256,13 @@ void StepProblem::BuildVariables() {
     for (int n = 0; n < N; ++n) r->SetBounds(3 * n + 2, lo, kInf);
   }
   rd->Fix(2, 0.0);  // paper constraint 9: initial CoM z velocity 0
-  if (options_.rest_at_ends) {  // WbcOptions::rest_at_ends: no free knot-(N-2) forces
+  if (options_.rest_at_ends) {  // WbcOptions::rest_at_ends: at rest and in equilibrium
     for (int c = 0; c < 3; ++c) {
-      rd->Fix(c, 0.0);
-      rd->Fix(3 * (N - 1) + c, 0.0);
+      for (int n : {0, N - 1}) {
+        rd->Fix(3 * n + c, 0.0);
+        rdd->Fix(3 * n + c, 0.0);
+        Hd->Fix(3 * n + c, 0.0);
+      }
       H->Fix(3 * (N - 1) + c, 0.0);
     }
   }
@@ -358,6 +375,13 @@ void StepProblem::BuildCosts() {
   problem_.AddCost(posture);
   problem_.AddCost(velocity);
   if (force->terms() > 0) problem_.AddCost(force);
+  if (w.angular_momentum_rate > 0.0) {
+    auto moment = std::make_shared<nlp::QuadraticCost>("moment");
+    for (int n = 0; n < N; ++n) {
+      for (int c = 0; c < 3; ++c) moment->AddTerm(layout_.Hd(n, c), w.angular_momentum_rate, 0.0);
+    }
+    problem_.AddCost(moment);
+  }
 }
 
 Eigen::VectorXd StepProblem::CompleteGuess(const std::vector<Vector18>& q, const std::vector<double>& h,
@@ -466,7 +490,8 @@ StepSolution StepProblem::Extract(const Eigen::VectorXd& x) const {
     k.v = x.segment<kVSize>(layout_.v(n, 0));
     for (int l = 0; l < kNumLegs; ++l) {
       k.force[static_cast<std::size_t>(l)] = mg * x.segment<3>(layout_.f(n, l, 0));
-      k.contact[static_cast<std::size_t>(l)] = contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(l)];
+      k.contact[static_cast<std::size_t>(l)] = on_foothold_[static_cast<std::size_t>(n)][static_cast<std::size_t>(l)];
+      k.loaded[static_cast<std::size_t>(l)] = contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(l)];
     }
     k.com = x.segment<3>(layout_.r(n, 0));
     k.com_velocity = x.segment<3>(layout_.rd(n, 0));

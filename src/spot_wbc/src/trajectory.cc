@@ -1,5 +1,6 @@
 #include "spot_wbc/trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -7,6 +8,8 @@
 #include <stdexcept>
 
 #include "spot_io/file.h"
+#include "spot_kinematics/inverse_kinematics.h"
+#include "spot_kinematics/kinematics.h"
 #include "spot_wbc/rotation.h"
 
 namespace spot_wbc {
@@ -109,16 +112,18 @@ Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& phi) {
   return Eigen::Matrix3d::Identity() + a * k + b * k * k;
 }
 
-std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan, double rate_hz) {
-  if (!(rate_hz > 0.0)) throw std::invalid_argument("resampleTrajectory: rate must be > 0");
-  if (plan.steps.empty()) throw std::invalid_argument("resampleTrajectory: empty plan");
+namespace {
+
+/// Per step: knot times (global), coordinates (p, phi relative to the heading, joints) and the
+/// Hermite slopes (central differences, across step junctions too; zero at the very ends).
+struct Spline {
+  Eigen::Matrix3d heading;
+  std::vector<double> t;
+  std::vector<Vector18> y, m;
+};
+
+std::vector<Spline> buildSplines(const GaitPlanResult& plan) {
   const std::size_t S = plan.steps.size();
-  // Per step: knot times (global), coordinates and slopes.
-  struct Spline {
-    Eigen::Matrix3d heading;
-    std::vector<double> t;
-    std::vector<Vector18> y, m;
-  };
   std::vector<Spline> sp(S);
   for (std::size_t k = 0; k < S; ++k) {
     const StepSolution& s = plan.steps[k].solution;
@@ -145,26 +150,63 @@ std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan, double r
       c.m[N - 1] = (coords(kn, c.heading) - c.y[N - 2]) / (tn - c.t[N - 2]);
     }
   }
-  const double T = plan.duration();
-  const auto count = static_cast<std::size_t>(std::floor(T * rate_hz + 1e-9)) + 1;
-  std::vector<DenseSample> out;
-  out.reserve(count);
+  return sp;
+}
+
+/// Cubic Hermite basis at s in [0, 1] over an interval of length dt: value and derivative
+/// weights for (y0, m0, y1, m1).
+struct Hermite {
+  double h00, h10, h01, h11, d00, d10, d01, d11;
+  Hermite(double s, double dt) {
+    const double s2 = s * s, s3 = s2 * s;
+    h00 = 2 * s3 - 3 * s2 + 1;
+    h10 = (s3 - 2 * s2 + s) * dt;
+    h01 = -2 * s3 + 3 * s2;
+    h11 = (s3 - s2) * dt;
+    d00 = (6 * s2 - 6 * s) / dt;
+    d10 = 3 * s2 - 4 * s + 1;
+    d01 = (-6 * s2 + 6 * s) / dt;
+    d11 = 3 * s2 - 2 * s;
+  }
+};
+
+/// Walks the samples through the steps and knot intervals: for sample time t, the step k (the
+/// last one starting at or before t) and the interval n of its knots containing t.
+struct Cursor {
   std::size_t k = 0, n = 0;
-  for (std::size_t j = 0; j < count; ++j) {
-    const double t = static_cast<double>(j) / rate_hz;
-    while (k + 1 < S && t >= sp[k + 1].t.front()) {
+  void advance(const std::vector<Spline>& sp, double t) {
+    while (k + 1 < sp.size() && t >= sp[k + 1].t.front()) {
       ++k;
       n = 0;
     }
     const Spline& c = sp[k];
     while (n + 2 < c.t.size() && t >= c.t[n + 1]) ++n;
+  }
+};
+
+std::size_t sampleCount(const GaitPlanResult& plan, double rate_hz) {
+  return static_cast<std::size_t>(std::floor(plan.duration() * rate_hz + 1e-9)) + 1;
+}
+
+}  // namespace
+
+std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan, double rate_hz) {
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("resampleTrajectory: rate must be > 0");
+  if (plan.steps.empty()) throw std::invalid_argument("resampleTrajectory: empty plan");
+  const std::vector<Spline> sp = buildSplines(plan);
+  const std::size_t count = sampleCount(plan, rate_hz);
+  std::vector<DenseSample> out;
+  out.reserve(count);
+  Cursor cur;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double t = static_cast<double>(j) / rate_hz;
+    cur.advance(sp, t);
+    const Spline& c = sp[cur.k];
+    const std::size_t n = cur.n;
     const double dt = c.t[n + 1] - c.t[n];
-    const double s = std::clamp((t - c.t[n]) / dt, 0.0, 1.0);
-    const double s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    const double d00 = (6 * s2 - 6 * s) / dt, d10 = 3 * s2 - 4 * s + 1, d01 = (-6 * s2 + 6 * s) / dt, d11 = 3 * s2 - 2 * s;
-    const Vector18 y = h00 * c.y[n] + h10 * dt * c.m[n] + h01 * c.y[n + 1] + h11 * dt * c.m[n + 1];
-    const Vector18 yd = d00 * c.y[n] + d10 * c.m[n] + d01 * c.y[n + 1] + d11 * c.m[n + 1];
+    const Hermite b(std::clamp((t - c.t[n]) / dt, 0.0, 1.0), dt);
+    const Vector18 y = b.h00 * c.y[n] + b.h10 * c.m[n] + b.h01 * c.y[n + 1] + b.h11 * c.m[n + 1];
+    const Vector18 yd = b.d00 * c.y[n] + b.d10 * c.m[n] + b.d01 * c.y[n + 1] + b.d11 * c.m[n + 1];
     DenseSample d;
     d.t = t;
     d.position = y.head<3>();
@@ -175,6 +217,111 @@ std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan, double r
     d.v.segment<3>(3) = c.heading * leftJacobian(phi) * yd.segment<3>(3);
     d.v.tail<12>() = yd.tail<12>();
     out.push_back(d);
+  }
+  return out;
+}
+
+std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
+                                        const GaitPlanResult& plan, double rate_hz) {
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("denseReference: rate must be > 0");
+  if (plan.steps.empty()) throw std::invalid_argument("denseReference: empty plan");
+  if (plan.specs.size() != plan.steps.size() || plan.step_start.size() != plan.steps.size()) {
+    throw std::invalid_argument("denseReference: specs, steps and step_start sizes differ");
+  }
+  const std::vector<Spline> sp = buildSplines(plan);
+  spot_kinematics::Data data(model);
+  // Swing-foot knot positions (sphere centres by FK of the knots) per step and leg.
+  std::vector<std::vector<std::array<Eigen::Vector3d, kNumLegs>>> foot(plan.steps.size());
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    for (const KnotState& kn : plan.steps[k].solution.knots) {
+      Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+      base.translation() = kn.position;
+      base.linear() = kn.orientation.normalized().toRotationMatrix();
+      foot[k].push_back(spot_kinematics::footPositions(model, data, base, kn.joints));
+    }
+  }
+  const std::size_t count = sampleCount(plan, rate_hz);
+  std::vector<DenseSample> out;
+  out.reserve(count);
+  std::vector<Eigen::Isometry3d> bases;
+  bases.reserve(count);
+  Cursor cur;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double t = static_cast<double>(j) / rate_hz;
+    cur.advance(sp, t);
+    const std::size_t k = cur.k, n = cur.n;
+    const Spline& c = sp[k];
+    const std::vector<KnotState>& knots = plan.steps[k].solution.knots;
+    const StepSpec& spec = plan.specs[k];
+    const double dt = c.t[n + 1] - c.t[n];
+    const double tau = std::clamp(t - c.t[n], 0.0, dt);
+    const Hermite b(tau / dt, dt);
+    const Vector18 y = b.h00 * c.y[n] + b.h10 * c.m[n] + b.h01 * c.y[n + 1] + b.h11 * c.m[n + 1];
+    DenseSample d;
+    d.t = t;
+    // CoM: the exact integral of the linear acceleration between knots n and n+1.
+    const KnotState& a = knots[n];
+    const KnotState& e = knots[n + 1];
+    const Eigen::Vector3d jerk = (e.com_acceleration - a.com_acceleration) / dt;
+    d.com = a.com + tau * a.com_velocity + 0.5 * tau * tau * a.com_acceleration + tau * tau * tau / 6.0 * jerk;
+    d.com_velocity = a.com_velocity + tau * a.com_acceleration + 0.5 * tau * tau * jerk;
+    d.com_acceleration = a.com_acceleration + tau * jerk;
+    const Eigen::Matrix3d R = c.heading * rotationExp<double>(Eigen::Vector3d(y.segment<3>(3)));
+    d.orientation = Eigen::Quaterniond(R).normalized();
+    // Foot targets (sphere centres).
+    std::array<Eigen::Vector3d, kNumLegs> target;
+    const int sw = spot_kinematics::legIndex(spec.swing);
+    for (int l = 0; l < kNumLegs; ++l) {
+      const auto L = static_cast<std::size_t>(l);
+      if (a.contact[L] && e.contact[L]) {
+        // On the foothold over the whole interval: the start stance's, or the end stance's
+        // for the swing foot once it has landed.
+        const bool landed = l == sw && n + 1 > knots.size() / 2;
+        target[L] = spot_kinematics::footTargetFromContact(model, landed ? spec.end.feet[L] : spec.start.feet[L]);
+        continue;
+      }
+      // In the air: Hermite through the knot positions, zero slope where it leaves or reaches
+      // its foothold, central differences elsewhere.
+      const auto& P = foot[k];
+      auto slope = [&](std::size_t i) -> Eigen::Vector3d {
+        if (knots[i].contact[L] || i == 0 || i + 1 >= knots.size()) return Eigen::Vector3d::Zero();
+        return (P[i + 1][L] - P[i - 1][L]) / (c.t[i + 1] - c.t[i - 1]);
+      };
+      target[L] = b.h00 * P[n][L] + b.h10 * slope(n) + b.h01 * P[n + 1][L] + b.h11 * slope(n + 1);
+    }
+    // Base and joints: CoM(base, joints) = d.com with every foot on its target.
+    spot_kinematics::Vector12d q = y.tail<12>();
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.linear() = R;
+    base.translation() = y.head<3>();
+    for (int it = 0; it < 20; ++it) {
+      const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, data, base, q);
+      const Eigen::Vector3d shift = d.com - com;
+      base.translation() += shift;  // the CoM moves with the base one to one
+      const Eigen::Isometry3d inv = base.inverse();
+      for (int l = 0; l < kNumLegs; ++l) {
+        const auto ik = spot_kinematics::legInverseKinematics(
+            model, static_cast<Leg>(l), inv * target[static_cast<std::size_t>(l)],
+            spot_kinematics::KneeBranch::kBackward, 1e-9);
+        if (ik.is_success()) q.segment<3>(3 * l) = ik.q;
+      }
+      if (shift.norm() < 1e-10) break;
+    }
+    d.position = base.translation();
+    d.joints = q;
+    bases.push_back(base);
+    out.push_back(d);
+  }
+  // Velocities by central differences of the samples (one-sided at the ends).
+  const double delta = 1.0 / rate_hz;
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t j0 = j == 0 ? 0 : j - 1, j1 = j + 1 < count ? j + 1 : j;
+    if (j0 == j1) continue;
+    const double span = static_cast<double>(j1 - j0) * delta;
+    DenseSample& d = out[j];
+    d.v.head<3>() = (bases[j1].translation() - bases[j0].translation()) / span;
+    d.v.segment<3>(3) = rotationLog(Eigen::Matrix3d(bases[j1].linear() * bases[j0].linear().transpose())) / span;
+    d.v.tail<12>() = (out[j1].joints - out[j0].joints) / span;
   }
   return out;
 }

@@ -273,8 +273,9 @@ TEST(BlockDerivatives, JointTorqueMatchesSpotKinematicsStaticTorque) {
     }
     ++compared;
   }
-  // Every leg in contact at every knot: 4 legs at 10 knots minus the swing leg's 10 - 3 - 2 air knots.
-  EXPECT_EQ(compared, 4 * 10 - (10 - 3 - 2 - 1));
+  // Every loaded leg at every knot: 4 legs at 10 knots minus the swing leg's 10 - 3 - 2 air knots
+  // and its 2 unloaded knots (WbcOptions::unload_at_switch: the last before lift-off, touchdown).
+  EXPECT_EQ(compared, 4 * 10 - (10 - 3 - 2 - 1) - (o.unload_at_switch ? 2 : 0));
 }
 
 TEST(BlockDerivatives, CostGradientMatchesFiniteDifferences) {

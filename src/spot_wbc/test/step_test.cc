@@ -56,6 +56,11 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     EXPECT_LT(s.knots.front().com_velocity.norm(), 1e-9);
     EXPECT_LT(s.knots.back().com_velocity.norm(), 1e-9);
     EXPECT_LT(s.knots.back().angular_momentum.norm(), 1e-9);
+    // ... and in equilibrium there (the forces of consecutive steps join).
+    for (int e : {0, N - 1}) {
+      EXPECT_LT(s.knots[static_cast<std::size_t>(e)].com_acceleration.norm(), 1e-9);
+      EXPECT_LT(s.knots[static_cast<std::size_t>(e)].angular_momentum_rate.norm(), 1e-9);
+    }
     double fz = 0.0;
     for (const auto& f : s.knots[static_cast<std::size_t>(N - 2)].force) fz += f.z();
     EXPECT_GT(fz, 0.5 * m * g);
@@ -87,7 +92,11 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
       // Swing foot: on its old foothold before liftoff_knot, on its new one from touchdown.
       const bool contact = !(l == sw && n >= o.liftoff_knot && n < touchdown);
       EXPECT_EQ(k.contact[static_cast<std::size_t>(l)], contact);
-      if (contact) {
+      // WbcOptions::unload_at_switch: the swing foot is on its foothold but unloaded at the
+      // last knot before lift-off and at the touchdown knot.
+      const bool unloaded = o.unload_at_switch && l == sw && (n == o.liftoff_knot - 1 || n == touchdown);
+      EXPECT_EQ(k.loaded[static_cast<std::size_t>(l)], contact && !unloaded);
+      if (k.loaded[static_cast<std::size_t>(l)]) {
         EXPECT_GE(f.z(), -kTol * m * g);
         EXPECT_LE(f.z(), o.force_max_factor * m * g * (1 + kTol));
         EXPECT_LE(std::abs(f.x()), o.mu * f.z() + kTol * m * g);
@@ -101,7 +110,8 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     EXPECT_LT((com - k.com).norm(), kTol);
     const auto hg = spot_kinematics::computeCentroidalMomentum(model, data, k.v);
     EXPECT_LT((hg.tail<3>() - k.angular_momentum).norm(), kTol * m);
-    // 10), 11) CoM and angular momentum dynamics (forward Euler).
+    // 10), 11) CoM and angular momentum dynamics (exact integration for forces linear in
+    // time, trapezoidal for the angular momentum; was forward Euler).
     Eigen::Vector3d fsum = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
     for (int l = 0; l < 4; ++l) {
       const Eigen::Vector3d& f = k.force[static_cast<std::size_t>(l)];
@@ -114,9 +124,11 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     if (n + 1 < N) {
       const KnotState& k1 = s.knots[static_cast<std::size_t>(n + 1)];
       const double h = s.h[static_cast<std::size_t>(n)];
-      EXPECT_LT((k1.com - k.com - h * k.com_velocity).norm(), kTol);
-      EXPECT_LT((k1.com_velocity - k.com_velocity - h * k.com_acceleration).norm(), kTol);
-      EXPECT_LT((k1.angular_momentum - k.angular_momentum - h * k.angular_momentum_rate).norm(), kTol * m);
+      EXPECT_LT((k1.com - k.com - h * k.com_velocity -
+                 h * h / 6.0 * (2.0 * k.com_acceleration + k1.com_acceleration)).norm(), kTol);
+      EXPECT_LT((k1.com_velocity - k.com_velocity - 0.5 * h * (k.com_acceleration + k1.com_acceleration)).norm(), kTol);
+      EXPECT_LT((k1.angular_momentum - k.angular_momentum -
+                 0.5 * h * (k.angular_momentum_rate + k1.angular_momentum_rate)).norm(), kTol * m);
     }
     // 12) stance feet fixed at their footholds (stone z), 13) swing clearance.
     const auto& feet = spot_kinematics::footPositions(model, data, basePose(k), k.joints);
@@ -136,7 +148,7 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     // (b) CoM ground projection inside the shrunk support polygon.
     std::vector<Eigen::Vector2d> pts;
     for (int l = 0; l < 4; ++l) {
-      if (!k.contact[static_cast<std::size_t>(l)]) continue;
+      if (!k.loaded[static_cast<std::size_t>(l)]) continue;  // the polygon of the loaded feet
       pts.push_back((n >= touchdown ? spec.end.feet : spec.start.feet)[static_cast<std::size_t>(l)].head<2>());
     }
     EXPECT_GE(polygonMargin(convexHull(pts), com.head<2>()), o.com_margin - kTol);
@@ -148,7 +160,7 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
       spot_kinematics::Vector12d tau = m * g * data.com_jacobian.row(2).tail<12>().transpose();
       for (int l = 0; l < 4; ++l) tau -= data.foot_jacobian[static_cast<std::size_t>(l)].rightCols<12>().transpose() * k.force[static_cast<std::size_t>(l)];
       for (int l = 0; l < 4; ++l) {
-        if (!k.contact[static_cast<std::size_t>(l)]) continue;
+        if (!k.loaded[static_cast<std::size_t>(l)]) continue;
         for (int j = 3 * l; j < 3 * l + 3; ++j) {
           EXPECT_LE(std::abs(tau(j)), o.torque_limit_ratio * model.effort_limit(j) + 1e-5 * model.effort_limit(j))
               << "joint " << model.joint_names[static_cast<std::size_t>(j)];

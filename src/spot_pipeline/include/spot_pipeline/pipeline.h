@@ -29,9 +29,10 @@ class PipelineInputError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// spot_kinematics/README.md "Planner options for the pipeline": step 0.4, sprawl-x 0.3,
-/// sprawl-y 0.4, lr-margin 0.3 heading +x (no meeting/crossing front feet, reachable swings; every
-/// other field is footstep_planner's default).
+/// The envelope derived from what Spot's legs and the crawl realize (docs/planner_envelope.md):
+/// step 0.4, sprawl-x 0.5, sprawl-y 0.5, lr-margin 0.15 heading +x (every other field is
+/// footstep_planner's default). Was step 0.4, sprawl 0.3 x 0.4, lr-margin 0.3 (spot_kinematics'
+/// first validation), under which 113 of 120 runs of the robustness bench had no plan.
 [[nodiscard]] footstep_planner::PlannerOptions RecommendedPlannerOptions();
 
 /// spot_wbc's defaults with the planning friction mu = 0.5: the WBC's pyramid |f_x|, |f_y| <=
@@ -40,8 +41,8 @@ class PipelineInputError : public std::invalid_argument {
 
 /// Every default documented; the defaults are those of each package's CLI pipeline.
 struct PipelineOptions {
-  /// Footstep planner: RecommendedPlannerOptions() (step 0.4, sprawl 0.3 x 0.4, lr_margin 0.3,
-  /// heading +x), as spot_kinematics recommends for gaits.
+  /// Footstep planner: RecommendedPlannerOptions() (step 0.4, sprawl 0.5 x 0.5, lr_margin 0.15,
+  /// heading +x), derived in docs/planner_envelope.md.
   footstep_planner::PlannerOptions planner = RecommendedPlannerOptions();
   /// m: the plan and the gait are made on the stones shrunk by this (terrain_io::ShrinkTerrain,
   /// the paper's conservative terrain, Fig. 3b); the simulation runs on the stones themselves.
@@ -61,9 +62,10 @@ struct PipelineOptions {
   /// spot_wbc's defaults (10 knots, 1.5 s per step, partial Hessian, warm start) with the
   /// planning mu 0.5 (DefaultPipelineWbcOptions: the pyramid inside the simulator's cone).
   spot_wbc::WbcOptions wbc = DefaultPipelineWbcOptions();
-  /// jointTrajectoryFromWbc's hold_last_forces (see there; measured with the WBC torque limits:
-  /// docs/benchmarks_spot_wbc.md).
-  bool wbc_hold_last_forces = true;
+  /// jointTrajectoryFromWbc's hold_last_forces (see there). Off since spot_wbc integrates the
+  /// forces exactly (issue 12): knot N-1's forces act, and holding knot N-2's would break the
+  /// reference's Newton law over the last interval. (It was on with forward Euler.)
+  bool wbc_hold_last_forces = false;
   double wbc_rate_hz = 1000.0;  ///< dense resampling of the WBC trajectory (spot_wbc CLI default)
   /// Reference from the gait (tracker "gait"): spot_control's defaults.
   spot_control::GaitTrajectoryOptions gait_trajectory;

@@ -17,7 +17,9 @@ namespace spot_pipeline {
 ///    runner uses for the start pose and the height-error fall check);
 ///  - contact_force: the knot forces of the step containing t, linear in time between its knots
 ///    (force ON the foot, world: spot_wbc's contact forces);
-///  - in_contact: the contact flags of the step's knot at or before t;
+///  - in_contact: a foot is in contact over a knot interval if it is on its foothold at both
+///    of its knots (KnotState::contact): spot_wbc holds it there over the interval and moves
+///    it otherwise (lift-off and touchdown intervals are in the air);
 ///  - footholds: per step k, its swing leg lands on specs[k].end.feet[leg] at
 ///    step_start[k] + the step's duration (stance index k + 1);
 ///  - final_feet: the last step's end stance feet.
@@ -27,11 +29,11 @@ namespace spot_pipeline {
 ///   step_start differ in size.
 /// @param hold_last_forces over each step's last knot interval [t_{N-2}, t_{N-1}] use the forces
 ///   of knot N-2 instead of interpolating toward knot N-1's (also at knot N-1 itself, i.e. at
-///   the trajectory's last sample, which the runner holds after the end). Why: in spot_wbc's forward-Euler
-///   model the forces of knot n act over interval n, so knot N-1's forces enter no dynamics
-///   constraint and the force cost drives them to ~0; the linear interpolation then ramped the
-///   feed-forward from m g to ~0 over the last 0.15 s of every step (measured on the default
-///   terrain: 170 N instead of 494 N at t = 21.40 s), which the PD had to make up.
+///   the trajectory's last sample, which the runner holds after the end). Why it existed: in
+///   spot_wbc's former forward-Euler model the forces of knot n acted over interval n, so knot
+///   N-1's forces entered no dynamics constraint and the force cost drove them to ~0 (170 N
+///   instead of 494 N measured). Since the exact integration (issue 12) knot N-1's forces act
+///   and the reference is consistent only without it (spot_pipeline's default: off).
 [[nodiscard]] spot_control::JointTrajectory jointTrajectoryFromWbc(
     const spot_wbc::GaitPlanResult& plan, const std::vector<spot_wbc::DenseSample>& dense,
     bool hold_last_forces = false);

@@ -3,9 +3,10 @@
 /// The per-step NLP of paper sec. IV-C built from nlp blocks, its end-state checks, initial
 /// guesses and the extraction of a solution.
 ///
-/// Contact schedule: the stance feet are in contact at every knot; the swing foot is in contact
-/// (on its old / new foothold) at knots 0 and N-1 only, in the air at knots 1..N-2. So the
-/// support polygon is the four-foot hull at the ends and the stance triangle in between.
+/// Contact schedule: the stance feet are in contact at every knot; the swing foot is on its old
+/// foothold at knots 0..liftoff_knot-1 and on its new one from N-1-landing_knots on, in the air
+/// in between, and unloaded (zero force) at the last knot before lift-off and at the touchdown
+/// knot (WbcOptions::unload_at_switch). The support polygon is the hull of the loaded feet.
 /// q_0 = the start stance's configuration and q_{N-1} = the end stance's IK configuration are
 /// fixed (variable bounds lower = upper), so consecutive steps join exactly.
 
@@ -36,7 +37,12 @@ struct KnotState {
   spot_kinematics::Vector12d joints = spot_kinematics::Vector12d::Zero();
   spot_kinematics::Vector18d v = spot_kinematics::Vector18d::Zero();
   std::array<Eigen::Vector3d, kNumLegs> force;  ///< N, world
+  /// Foot on its foothold (stance feet always; the swing foot before lift-off and from
+  /// touchdown on).
   std::array<bool, kNumLegs> contact{};
+  /// Foot may carry force (contact, except the swing foot at the unloaded switch knots,
+  /// WbcOptions::unload_at_switch); force is 0 where false.
+  std::array<bool, kNumLegs> loaded{};
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero(),
                   com_acceleration = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();       ///< kg m^2/s about the CoM
@@ -60,7 +66,10 @@ class StepProblem {
   [[nodiscard]] nlp::Problem& problem() { return problem_; }
   [[nodiscard]] const nlp::Problem& problem() const { return problem_; }
   [[nodiscard]] const StepLayout& layout() const { return layout_; }
+  /// [knot][leg]: the foot may carry force (KnotState::loaded).
   [[nodiscard]] const ContactSchedule& contact() const { return contact_; }
+  /// [knot][leg]: the foot is on its foothold (KnotState::contact).
+  [[nodiscard]] const ContactSchedule& on_foothold() const { return on_foothold_; }
   [[nodiscard]] double heading() const { return heading_; }
   [[nodiscard]] const StepSpec& spec() const { return spec_; }
 
@@ -102,7 +111,8 @@ class StepProblem {
   double heading_ = 0.0;
   Eigen::Matrix3d heading_rotation_ = Eigen::Matrix3d::Identity();
   StepLayout layout_;
-  ContactSchedule contact_;
+  ContactSchedule contact_;      ///< loaded
+  ContactSchedule on_foothold_;  ///< on the foothold
   std::vector<std::array<Eigen::Vector3d, 4>> contact_points_;
   std::vector<std::vector<Eigen::Vector2d>> polygons_;
   nlp::Problem problem_;

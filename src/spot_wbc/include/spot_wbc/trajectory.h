@@ -38,14 +38,40 @@ struct DenseSample {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   spot_kinematics::Vector12d joints = spot_kinematics::Vector12d::Zero();
   spot_kinematics::Vector18d v = spot_kinematics::Vector18d::Zero();  ///< derivative of the spline
+  /// The planned CoM at t and its derivatives (denseReference; zero from resampleTrajectory).
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero(),
+                  com_acceleration = Eigen::Vector3d::Zero();
 };
 
-/// Cubic Hermite in (p, phi, joints) per step (phi in the step's heading frame), knot slopes by
+/// Interpolation of the knots alone (no dynamics; the reference before denseReference, kept for
+/// comparisons): cubic Hermite in (p, phi, joints) per step (phi in the step's heading frame), knot slopes by
 /// central differences over the neighbouring knots (across step junctions too, so the curve is
 /// C1 there), zero at the very first and last knot. Samples t = 0, 1/rate, ... <= duration.
 /// @throws std::invalid_argument if rate_hz <= 0 or the plan is empty.
 [[nodiscard]] std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan,
                                                           double rate_hz = 1000.0);
+
+/// The dense reference taken from the optimizer's solution, consistent with its dynamics:
+///  - CoM: per knot interval the cubic that the exact integration of com_dynamics defines
+///    (r_n, rd_n, rdd_n, rdd_{n+1}: m r'' = sum f + m g at every instant for the contact
+///    forces linear in time between the knots, as spot_pipeline feeds them forward);
+///  - orientation: the cubic Hermite of resampleTrajectory (phi in the step's heading frame);
+///  - feet: every foot that is on its foothold at both ends of a knot interval
+///    (KnotState::contact) is held exactly on it over the interval (sphere centre = foothold +
+///    radius); a swing foot in the air follows the cubic Hermite of its knot positions (FK of
+///    the knots), with zero velocity at the knots where it leaves or reaches its foothold;
+///  - base position so that the whole-body CoM equals the planned CoM, and every leg's joints
+///    by analytic IK on its foot (a fixed-point iteration: the legs' joints move the CoM;
+///    converged to 1e-10 m), the knee-backward branch; a leg whose IK fails keeps the
+///    Hermite joints (none did on the benchmarks);
+///  - v: central differences of the samples (one-sided at the ends), on SO(3) for the
+///    orientation.
+/// At the knots this reproduces the solution (to the NLP's tolerances). Samples t = 0,
+/// 1/rate, ... <= duration; a sample at a step junction belongs to the step that starts there.
+/// @throws std::invalid_argument if rate_hz <= 0, the plan is empty or specs and steps differ.
+[[nodiscard]] std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
+                                                      const GaitPlanResult& plan,
+                                                      double rate_hz = 1000.0);
 
 /// The trajectory file's JSON text (docs/formats.md).
 [[nodiscard]] std::string trajectoryToJson(const spot_kinematics::Model& model,

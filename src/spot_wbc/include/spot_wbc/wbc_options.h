@@ -22,6 +22,13 @@ struct CostWeights {
   /// static joint torques reached 2.9x the hip_y effort; 0.1 gives 1.4x on the default terrain
   /// (1 and 10: 1.2x and 1.6x, but Spot fell earlier, measured). 0 disables it.
   double force = 0.1;
+  /// Beyond the paper: a regularization of the contact forces' moment about the CoM, on Hd / m
+  /// (m^2/s^2) at every knot. Why (issue 12): the trapezoidal rule constrains only the moment's
+  /// integral over each interval, and the solutions alternated it between knots (-31 to +27 N m
+  /// within one interval on a straight walk) while the body's angular momentum stayed ~0.1
+  /// kg m^2/s: Euler's law broke by up to 66 N m between the knots of the dense reference.
+  /// 0.1: 11.6 N m (1 and 10: 15.9 and 16.1 N m; DenseReference test, measured). 0 disables it.
+  double angular_momentum_rate = 0.1;
 };
 
 /// Which second derivatives go into the Lagrangian Hessian (when IpoptOptions::exact_hessian).
@@ -67,7 +74,17 @@ struct WbcOptions {
   /// drove them to ~0: 0.2-0.3 s of planned free fall at the end of every step (sum f_z 15-40 N
   /// instead of m g = 494 N, measured on the default terrain), which the feed-forward then
   /// applied; and consecutive steps joined with a jump of the CoM velocity.
+  /// The ends are also in equilibrium: rdd = 0 and Hd = 0 at knots 0 and N-1, so the CoM
+  /// accelerations and the moments of consecutive steps join continuously (the forces of knot
+  /// N-1 enter the dynamics since the integration is exact, no longer forward Euler).
   bool rest_at_ends = true;
+  /// Beyond the paper: the swing foot carries no force at its last knot on the old foothold
+  /// (liftoff_knot - 1, if >= 1) and at its touchdown knot (N-1-landing_knots, if landing_knots
+  /// >= 1). Why: the forces are linear in time between knots, so a foot that lifts off at knot
+  /// liftoff_knot - 1 while loaded there would carry force in the air over the next interval;
+  /// unloaded, it is on its foothold for as long as it carries force (the dense reference
+  /// holds it there exactly).
+  bool unload_at_switch = true;
   /// Beyond the paper: joint-torque limits (group "joint_torque"). > 0: at every knot, for
   /// every leg in contact, the static torques of its joints (gravity compensation of the leg's
   /// bodies minus J_foot^T f: the joint rows of spot_sim's feed-forward) within
