@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   app.add_option("--step", base.planner.step, "planner: step [m]")->capture_default_str();
   app.add_option("--sprawl-x", base.planner.sprawl_x)->capture_default_str();
   app.add_option("--sprawl-y", base.planner.sprawl_y)->capture_default_str();
-  double lr_margin = base.planner.lr_margin.value_or(0.15);
+  double lr_margin = base.planner.lr_margin.value_or(0.3);
   app.add_option("--lr-margin", lr_margin, "planner: left-right margin along +x [m]")->capture_default_str();
   app.add_option("--plan-shrink", base.plan_shrink, "m: plan on the stones shrunk by this")->capture_default_str();
   app.add_option("--out", out_root, "keep every run's files under this directory (default: a temporary one, removed)");

@@ -39,10 +39,19 @@ using Clock = std::chrono::steady_clock;
 footstep_planner::PlannerOptions RecommendedPlannerOptions() {
   footstep_planner::PlannerOptions o;
   o.step = 0.4;
+  o.sprawl_x = 0.3;
+  o.sprawl_y = 0.4;
+  o.lr_margin = 0.3;
+  o.heading = footstep_planner::Heading::kPlusX;
+  return o;
+}
+
+footstep_planner::PlannerOptions RobotEnvelopePlannerOptions() {
+  footstep_planner::PlannerOptions o = RecommendedPlannerOptions();
+  o.step = 0.4;
   o.sprawl_x = 0.5;
   o.sprawl_y = 0.5;
   o.lr_margin = 0.15;
-  o.heading = footstep_planner::Heading::kPlusX;
   return o;
 }
 
@@ -104,6 +113,13 @@ void CheckPipelineOptions(const PipelineOptions& o) {
     footstep_planner::CheckPlannerOptions(o.planner);
   } catch (const std::invalid_argument& e) {
     bad(std::string("planner: ") + e.what());
+  }
+  if (o.planner_envelope) {
+    try {
+      footstep_planner::CheckPlannerOptions(*o.planner_envelope);
+    } catch (const std::invalid_argument& e) {
+      bad(std::string("planner envelope: ") + e.what());
+    }
   }
   if (!(o.gait.body.height > 0) || !(o.gait.com_margin >= 0)) {
     bad("gait: body height must be > 0 and com_margin >= 0");
@@ -167,7 +183,7 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
   j["stages"] = stages;
   j["plan"] = {{"status", r.plan_status}, {"steps", r.plan_steps}, {"cost", r.plan_cost},
                {"lower_bound", r.plan_lower_bound}, {"gap", r.plan_gap},
-               {"violations", r.plan_violations}};
+               {"violations", r.plan_violations}, {"envelope", r.plan_envelope}};
   j["gait"] = {{"stances", r.gait_stances},
                {"message", r.gait_message.empty() ? json(nullptr) : json(r.gait_message)}};
   j["trajectory"] = {{"tracker", r.tracker}, {"wbc_steps", r.wbc_steps},
@@ -296,7 +312,15 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
     write_summary();
     return;
   }
-  const footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(plan_terrain, options.planner);
+  footstep_planner::PlannerOptions planner = options.planner;
+  footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(plan_terrain, planner);
+  if (!plan.is_success() && options.planner_envelope) {
+    // PipelineOptions::planner_envelope: the robot's whole envelope when the preferred
+    // limits find no plan.
+    planner = *options.planner_envelope;
+    plan = footstep_planner::PlanFootsteps(plan_terrain, planner);
+    r.plan_envelope = "robot";
+  }
   r.plan_status = gcs::ToString(plan.status);
   if (!plan.is_success()) {
     finish(false, "no plan: " + r.plan_status + (plan.message.empty() ? "" : " (" + plan.message + ")"));
@@ -307,8 +331,8 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   r.plan_cost = plan.cost;
   r.plan_lower_bound = plan.lower_bound;
   r.plan_gap = plan.gap;
-  r.plan_violations = footstep_planner::ValidatePlan(plan_terrain, plan, options.planner);
-  const std::string plan_json = footstep_planner::PlanToJson(plan, plan_terrain, options.planner);
+  r.plan_violations = footstep_planner::ValidatePlan(plan_terrain, plan, planner);
+  const std::string plan_json = footstep_planner::PlanToJson(plan, plan_terrain, planner);
   spot_io::WriteFileAtomically((dir / "plan.json").string(), plan_json);
   add(dir / "plan.json");
   spot_io::WriteFileAtomically((dir / "plan.svg").string(),
@@ -320,7 +344,8 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
     return;
   }
   if (!finish(true, std::to_string(r.plan_steps) + " steps, " + r.plan_status + ", cost " +
-                        fmt("%g", r.plan_cost) + ", gap " + fmt("%g", r.plan_gap))) {
+                        fmt("%g", r.plan_cost) + ", gap " + fmt("%g", r.plan_gap) +
+                        (r.plan_envelope == "robot" ? " (robot envelope)" : ""))) {
     return;
   }
 

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <terrain_io/terrain_file.h>
 
+#include <terrain_io/terrain_family.h>
+
 #include "spot_pipeline/pipeline.h"
 #include "test_terrain.h"
 
@@ -146,7 +148,7 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
                         "sim_time", "fell", "fall_time"}) {
     EXPECT_TRUE(p["sim"].contains(k)) << k;
   }
-  EXPECT_EQ(p["options"]["planner"]["lr_margin"], 0.15);
+  EXPECT_EQ(p["options"]["planner"]["lr_margin"], 0.3);
 }
 
 // The plan is made on the stones shrunk by plan_shrink (the simulation on the stones
@@ -283,6 +285,32 @@ TEST(Pipeline, RunInFolderReplacesTheRunAsAUnit) {
                spot_io::IoError);
   EXPECT_TRUE(fs::exists(fs::path(other) / "notes.txt"));
   EXPECT_FALSE(fs::exists(fs::path(other) / "summary.json"));
+}
+
+// PipelineOptions::planner_envelope: a family terrain on which the preferred limits find no
+// plan (field seed 1: 0.42 m pitch, rotated stones) plans with the robot's envelope; without
+// the fallback it stops at the plan stage. (The gait stage is made to fail at once, with a CoM
+// margin no triangle has, to keep the test short.)
+TEST(Pipeline, RobotEnvelopePlansWhereThePreferredLimitsDoNot) {
+  terrain_io::TerrainFamilyOptions fo;
+  fo.family = terrain_io::TerrainFamily::kField;
+  fo.seed = 1;
+  const terrain_io::Terrain terrain = terrain_io::GenerateFamilyTerrain(fo);
+  spot_pipeline::PipelineOptions o;
+  o.tracker = "gait";
+  o.gait.com_margin = 1.0;
+  const auto r = spot_pipeline::RunPipeline(terrain, o, outDir("envelope"));
+  EXPECT_EQ(r.stage("plan")->status, StageStatus::kOk) << r.failure;
+  EXPECT_EQ(r.plan_envelope, "robot");
+  EXPECT_EQ(r.failed_stage, "gait");
+  const json s = readJson(fs::path(outDir("envelope")) / "summary.json");
+  EXPECT_EQ(s["pipeline"]["plan"]["envelope"], "robot");
+  const json plan = readJson(fs::path(outDir("envelope")) / "plan.json");
+  EXPECT_DOUBLE_EQ(plan["options"]["sprawl_x"].get<double>(), 0.5);
+  o.planner_envelope.reset();
+  const auto none = spot_pipeline::RunPipeline(terrain, o, outDir("envelope_none"));
+  EXPECT_EQ(none.failed_stage, "plan");
+  EXPECT_EQ(none.plan_envelope, "preferred");
 }
 
 TEST(Pipeline, GaitFailureIsReported) {

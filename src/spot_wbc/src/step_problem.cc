@@ -41,6 +41,9 @@ void checkOptions(const WbcOptions& o) {
   if (!(o.com_margin >= 0.0)) bad("com_margin must be >= 0");
   if (!(o.min_clearance >= 0.0) || !(o.mid_clearance >= 0.0)) bad("clearances must be >= 0");
   if (!std::isfinite(o.torque_limit_ratio)) bad("torque_limit_ratio must be finite");
+  if (!(o.weights.angular_momentum_rate >= 0.0) || !std::isfinite(o.weights.angular_momentum_rate)) {
+    bad("weights.angular_momentum_rate must be finite and >= 0");
+  }
   if (o.liftoff_knot < 1 || o.liftoff_knot > o.knots / 2) {
     bad("liftoff_knot must be in [1, knots / 2], got " + std::to_string(o.liftoff_knot));
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "spot_kinematics/kinematics.h"
 #include "spot_wbc/constraints/contact_constraints.h"
@@ -300,6 +301,11 @@ TEST(Step, RejectsInconsistentSpecsAndOptions) {
   EXPECT_THROW(StepProblem(model, chain, steps[0], o), std::invalid_argument);
   o = WbcOptions{};
   o.mu = -1.0;
+  EXPECT_THROW(StepProblem(model, chain, steps[0], o), std::invalid_argument);
+  o = WbcOptions{};
+  o.weights.angular_momentum_rate = std::nan("");
+  EXPECT_THROW(StepProblem(model, chain, steps[0], o), std::invalid_argument);
+  o.weights.angular_momentum_rate = -0.1;
   EXPECT_THROW(StepProblem(model, chain, steps[0], o), std::invalid_argument);
 }
 

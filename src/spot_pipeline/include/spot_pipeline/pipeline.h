@@ -29,11 +29,17 @@ class PipelineInputError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-/// The envelope derived from what Spot's legs and the crawl realize (docs/planner_envelope.md):
-/// step 0.4, sprawl-x 0.5, sprawl-y 0.5, lr-margin 0.15 heading +x (every other field is
-/// footstep_planner's default). Was step 0.4, sprawl 0.3 x 0.4, lr-margin 0.3 (spot_kinematics'
-/// first validation), under which 113 of 120 runs of the robustness bench had no plan.
+/// The preferred limits: spot_kinematics/README.md "Planner options for the pipeline": step 0.4,
+/// sprawl-x 0.3, sprawl-y 0.4, lr-margin 0.3 heading +x (no meeting/crossing front feet,
+/// reachable swings with margin: 0 of 10 000 random plans fail; every other field is
+/// footstep_planner's default). Too narrow for most unseen terrains (113 of 120 runs of the
+/// robustness bench had no plan), hence RobotEnvelopePlannerOptions() as the fallback.
 [[nodiscard]] footstep_planner::PlannerOptions RecommendedPlannerOptions();
+
+/// The envelope derived from what Spot's legs and the crawl realize (docs/planner_envelope.md):
+/// step 0.4, sprawl-x 0.5, sprawl-y 0.5, lr-margin 0.15 heading +x, the rest as
+/// RecommendedPlannerOptions().
+[[nodiscard]] footstep_planner::PlannerOptions RobotEnvelopePlannerOptions();
 
 /// spot_wbc's defaults with the planning friction mu = 0.5: the WBC's pyramid |f_x|, |f_y| <=
 /// mu f_z reaches sqrt(2) mu = 0.71 on its diagonals, inside the simulator's cone of 0.8.
@@ -41,9 +47,16 @@ class PipelineInputError : public std::invalid_argument {
 
 /// Every default documented; the defaults are those of each package's CLI pipeline.
 struct PipelineOptions {
-  /// Footstep planner: RecommendedPlannerOptions() (step 0.4, sprawl 0.5 x 0.5, lr_margin 0.15,
-  /// heading +x), derived in docs/planner_envelope.md.
+  /// Footstep planner, preferred limits: RecommendedPlannerOptions() (step 0.4, sprawl 0.3 x
+  /// 0.4, lr_margin 0.3, heading +x).
   footstep_planner::PlannerOptions planner = RecommendedPlannerOptions();
+  /// If set and `planner` finds no plan, the plan stage plans again with these limits (default:
+  /// RobotEnvelopePlannerOptions(), the robot's whole envelope, docs/planner_envelope.md). Why
+  /// two: within the preferred limits the crawl has margin (the default terrain arrives with
+  /// them and falls at 27 s with the envelope's plan, measured), but they find no plan on most
+  /// family terrains; the envelope plans on every family terrain that the robot's limits allow.
+  /// PipelineResult::plan_envelope says which one planned. nullopt: `planner` only.
+  std::optional<footstep_planner::PlannerOptions> planner_envelope = RobotEnvelopePlannerOptions();
   /// m: the plan and the gait are made on the stones shrunk by this (terrain_io::ShrinkTerrain,
   /// the paper's conservative terrain, Fig. 3b); the simulation runs on the stones themselves.
   /// The planner's footholds may lie near stone edges, where a WBC-tracked stance foot slid off
@@ -128,6 +141,8 @@ struct PipelineResult {
 
   // plan
   std::string plan_status;          ///< gcs status: optimal, feasible, infeasible, ...
+  /// "preferred" (PipelineOptions::planner) or "robot" (planner_envelope, after no plan).
+  std::string plan_envelope = "preferred";
   int plan_steps = 0;               ///< footsteps (plan steps after the start)
   double plan_cost = 0.0, plan_lower_bound = 0.0, plan_gap = 0.0;
   std::vector<std::string> plan_violations;  ///< footstep_planner::ValidatePlan (empty = valid)
