@@ -299,13 +299,14 @@ TEST(Pipeline, RobotEnvelopePlansWhereThePreferredLimitsDoNot) {
   spot_pipeline::PipelineOptions o;
   o.tracker = "gait";
   o.gait.com_margin = 1.0;
-  const auto r = spot_pipeline::RunPipeline(terrain, o, outDir("envelope"));
+  const std::string dir = outDir("envelope");
+  const auto r = spot_pipeline::RunPipeline(terrain, o, dir);
   EXPECT_EQ(r.stage("plan")->status, StageStatus::kOk) << r.failure;
   EXPECT_EQ(r.plan_envelope, "robot");
   EXPECT_EQ(r.failed_stage, "gait");
-  const json s = readJson(fs::path(outDir("envelope")) / "summary.json");
+  const json s = readJson(fs::path(dir) / "summary.json");
   EXPECT_EQ(s["pipeline"]["plan"]["envelope"], "robot");
-  const json plan = readJson(fs::path(outDir("envelope")) / "plan.json");
+  const json plan = readJson(fs::path(dir) / "plan.json");
   EXPECT_DOUBLE_EQ(plan["options"]["sprawl_x"].get<double>(), 0.5);
   o.planner_envelope.reset();
   const auto none = spot_pipeline::RunPipeline(terrain, o, outDir("envelope_none"));
