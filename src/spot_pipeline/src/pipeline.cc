@@ -141,16 +141,11 @@ void CheckPipelineOptions(const PipelineOptions& o) {
     if (!problem.empty()) bad("control: " + problem);
   }
   {
-    // What the CLI's ApplySimCliOptions checks, for callers of the library.
-    const std::string problem = spot_io::CheckOptionRanges({
-        {"sim: friction (--sim-mu)", o.sim.contact.friction, 0, 10},
-        {"sim: command latency (--command-latency)", o.sim.servo.command_latency, 0, 1, "s"},
-        {"sim: payload mass (--payload-mass)", o.sim.perturbation.payload_mass, 0, 100, "kg"},
-        {"sim: settle time", o.run.settle_time, 0, 60, "s"},
-    });
-    if (!problem.empty()) bad(problem);
+    // The robot's ranges, as the CLI's ApplySimCliOptions checks them, for callers of the library.
+    std::string problem = spot_sim::CheckSimOptionRanges(o.sim);
+    if (problem.empty()) problem = spot_io::CheckOptionRange({"settle time", o.run.settle_time, 0, 60, "s"});
+    if (!problem.empty()) bad("sim: " + problem);
   }
-  if (o.sim.world.solver_iterations < 1) bad("sim: solver_iterations must be >= 1");
   if (!(o.sim.world.time_step > 0)) bad("sim: time_step must be > 0");
 }
 

@@ -129,6 +129,26 @@ inline bool ParseNumbers(const std::string& text, std::size_t n, std::vector<dou
   return out->size() == n;
 }
 
+/// "" or the first number of `sim` outside its documented range (docs/formats.md, spot_sim
+/// README), named by its option: wide enough for every study, narrow enough that no value
+/// reaches Bullet as nonsense. ApplySimCliOptions and spot_pipeline's CheckPipelineOptions.
+inline std::string CheckSimOptionRanges(const SimOptions& sim) {
+  const SensorOptions& s = sim.sensors;
+  return spot_io::CheckOptionRanges({
+      {"--sim-mu", sim.contact.friction, 0, 10},
+      {"--command-latency", sim.servo.command_latency, 0, 1, "s"},
+      {"--iterations", double(sim.world.solver_iterations), 1, 10000},
+      {"--encoder-noise", s.encoder_noise, 0, 1, "rad"},
+      {"--encoder-velocity-noise", s.encoder_velocity_noise, 0, 100, "rad/s"},
+      {"--gyro-noise", s.gyro_noise, 0, 10, "rad/s"},
+      {"--gyro-bias", s.gyro_bias, -10, 10, "rad/s"},
+      {"--accel-noise", s.accel_noise, 0, 100, "m/s^2"},
+      {"--accel-bias", s.accel_bias, -100, 100, "m/s^2"},
+      {"--contact-threshold", s.contact_threshold, 0, 1e4, "N"},
+      {"--payload-mass", sim.perturbation.payload_mass, 0, 100, "kg"},
+  });
+}
+
 /// Turns the parsed strings into `sim` (the random push needs the run's time span, sim time:
 /// it starts uniformly in [t0, t1 - duration]). Returns an error naming the option, or "".
 inline std::string ApplySimCliOptions(const SimCliOptions& cli, double t0, double t1, SimOptions* sim) {
@@ -141,24 +161,13 @@ inline std::string ApplySimCliOptions(const SimCliOptions& cli, double t0, doubl
   }
   sim->contact.cone_friction = !cli.box_friction;
   sim->contact.self_collision = !cli.no_self_collision;
-  // The documented ranges (docs/formats.md, spot_sim README): wide enough for every study,
-  // narrow enough that no value reaches Bullet as nonsense.
-  const SensorOptions& s = sim->sensors;
-  const std::string problem = spot_io::CheckOptionRanges({
-      {"--sim-mu", sim->contact.friction, 0, 10},
-      {"--command-latency", sim->servo.command_latency, 0, 1, "s"},
-      {"--iterations", double(sim->world.solver_iterations), 1, 10000},
-      {"--encoder-noise", s.encoder_noise, 0, 1, "rad"},
-      {"--encoder-velocity-noise", s.encoder_velocity_noise, 0, 100, "rad/s"},
-      {"--gyro-noise", s.gyro_noise, 0, 10, "rad/s"},
-      {"--gyro-bias", s.gyro_bias, -10, 10, "rad/s"},
-      {"--accel-noise", s.accel_noise, 0, 100, "m/s^2"},
-      {"--accel-bias", s.accel_bias, -100, 100, "m/s^2"},
-      {"--contact-threshold", s.contact_threshold, 0, 1e4, "N"},
-      {"--payload-mass", sim->perturbation.payload_mass, 0, 100, "kg"},
-      {"--random-push", cli.random_push_force, -1e4, 1e4, "N"},
-      {"--random-push-duration", cli.random_push_duration, 0, 100, "s", true},
-  });
+  std::string problem = CheckSimOptionRanges(*sim);
+  if (problem.empty()) {
+    problem = spot_io::CheckOptionRanges({
+        {"--random-push", cli.random_push_force, -1e4, 1e4, "N"},
+        {"--random-push-duration", cli.random_push_duration, 0, 100, "s", true},
+    });
+  }
   if (!problem.empty()) return problem;
   std::vector<double> v;
   if (!ParseNumbers(cli.payload_offset, 3, &v)) {
