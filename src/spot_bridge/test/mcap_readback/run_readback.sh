@@ -13,17 +13,30 @@ if [ -z "${NODE_EXTRA_CA_CERTS:-}" ] && [ -f /etc/ssl/certs/ca-certificates.crt 
 fi
 if ! cmp -s "$src/package-lock.json" "$work/package-lock.json" || [ ! -d "$work/node_modules" ]; then
   cp "$src/package.json" "$src/package-lock.json" "$work/"
-  if ! (cd "$work" && npm ci --no-audit --no-fund --loglevel=error) > "$work/npm.log" 2>&1; then
-    cat "$work/npm.log" >&2
-    # No way to the npm registry (no network, or a TLS proxy this machine does not trust, as in
-    # the fresh-machine root): reported as skipped (exit 77), not as a pass. Any other npm
-    # failure fails the test.
-    if grep -Eq 'SELF_SIGNED_CERT_IN_CHAIN|UNABLE_TO_GET_ISSUER_CERT|UNABLE_TO_VERIFY_LEAF_SIGNATURE|ENOTFOUND|EAI_AGAIN|ECONNREFUSED|ETIMEDOUT|ENETUNREACH' "$work/npm.log"; then
-      echo "run_readback: SKIPPED: npm ci cannot reach the registry (see above)" >&2
-      rm -rf "$work/node_modules"
-      exit 77
+  flags="--no-audit --no-fund --loglevel=error"
+  # shellcheck disable=SC2086
+  if ! (cd "$work" && npm ci $flags) > "$work/npm.log" 2>&1; then
+    # A TLS proxy whose CA this machine lacks (the fresh-machine root of CI): npm ci again without
+    # TLS verification, as spot_view's npm_ci.sh does; every package is still checked against
+    # the sha512 integrity of the committed package-lock.json (a changed package fails).
+    if grep -Eq 'SELF_SIGNED_CERT_IN_CHAIN|UNABLE_TO_GET_ISSUER_CERT|UNABLE_TO_VERIFY_LEAF_SIGNATURE|CERT_UNTRUSTED' "$work/npm.log"; then
+      echo "run_readback: the registry's TLS certificate is not trusted here; npm ci again without TLS verification (integrity still checked)" >&2
+      # shellcheck disable=SC2086
+      (cd "$work" && npm ci $flags --strict-ssl=false) > "$work/npm.log" 2>&1 && ok=1 || ok=0
+    else
+      ok=0
     fi
-    exit 1
+    if [ "$ok" -ne 1 ]; then
+      cat "$work/npm.log" >&2
+      # No way to the npm registry at all (no network): reported as skipped (exit 77), not as a
+      # pass. Any other npm failure fails the test.
+      if grep -Eq 'ENOTFOUND|EAI_AGAIN|ECONNREFUSED|ETIMEDOUT|ENETUNREACH' "$work/npm.log"; then
+        echo "run_readback: SKIPPED: npm ci cannot reach the registry (see above)" >&2
+        rm -rf "$work/node_modules"
+        exit 77
+      fi
+      exit 1
+    fi
   fi
 fi
 cp "$src/readback.mjs" "$work/"
