@@ -13,7 +13,8 @@ TEST(Launch, PipelineLockstepArrivesLikeTheInProcessRunAndSurvivesKillingThePlan
   // spot_launch pipeline --lockstep on the default terrain, with the planner SIGKILLed 1.5 s in
   // (restartable in the description: it comes back, plans the same terrain, the reference is
   // kept). Spot arrives, in >= 5 processes, every landing within 1 cm of the in-process
-  // spot_pipeline run's (same tracker "gait", same options).
+  // spot_pipeline run's (same tracker "gait", same options; the DDS robot's servo at 1 kHz with
+  // 500 Hz commands, the in-process one at spot_sim's 2 ms step).
   const std::string dir = std::string(SPOT_BRIDGE_TEST_OUT) + "/launch";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -45,6 +46,16 @@ TEST(Launch, PipelineLockstepArrivesLikeTheInProcessRunAndSurvivesKillingThePlan
   }
   EXPECT_TRUE(planner_restarted);
   EXPECT_EQ(s["dds"]["robot"]["commands_rejected"], 0);
+  // The robot's joint servo ran at 1 kHz (its physics step) and the controller answered every
+  // sample of the 500 Hz control loop.
+  EXPECT_DOUBLE_EQ(s["options"]["world"]["time_step"].get<double>(), 0.001);
+  const nlohmann::json robot = ReadJson(dir + "/dds/nodes/robot.json"), ctl = ReadJson(dir + "/dds/nodes/controller.json");
+  ASSERT_TRUE(robot.is_object() && ctl.is_object());
+  EXPECT_DOUBLE_EQ(robot["servo_rate_hz"].get<double>(), 1000.0);
+  EXPECT_GE(robot["control_rate_hz"].get<double>(), 250.0);
+  const double sim_time = s["sim_time"];
+  EXPECT_NEAR(robot["commands_accepted"].get<double>(), sim_time * robot["control_rate_hz"].get<double>(), 2.0);
+  EXPECT_EQ(ctl["samples"], robot["commands_accepted"]);
   // The recorder ran and wrote the MCAP (read back by spot_bridge_mcap_readback).
   bool recorder = false;
   for (const auto& p : s["processes"]) recorder = recorder || (p["name"] == "recorder" && p["exit_code"] == 0);

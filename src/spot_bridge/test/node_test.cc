@@ -119,7 +119,7 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
     ASSERT_TRUE(cmd_out.write(shorter));
     ASSERT_TRUE(cmd_out.write(good));
   }
-  // One sample per valid command: one physics step (spot_sim's 2 ms) apart.
+  // One sample per valid command: one control period (500 Hz: two 1 ms servo steps) apart.
   for (std::size_t i = 1; i < stamps.size(); ++i) EXPECT_EQ(stamps[i] - stamps[i - 1], 2000000) << i;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   robot.stop();
@@ -127,6 +127,8 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
   ASSERT_TRUE(rep.is_object()) << robot.output();
   EXPECT_EQ(rep["commands_rejected"], 80);
   EXPECT_EQ(rep["commands_accepted"], 40);
+  EXPECT_DOUBLE_EQ(rep["servo_rate_hz"].get<double>(), 1000.0);
+  EXPECT_EQ(rep["servo_steps_per_command"], 2);
   EXPECT_NE(robot.output().find("not finite"), std::string::npos);
 
   Child rt;
@@ -144,7 +146,7 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
   const nlohmann::json rt_rep = ReadJson(dir + "/robot_rt.json");
   ASSERT_TRUE(rt_rep.is_object()) << rt.output();
   EXPECT_EQ(rt_rep["watchdog_trips"], 1);
-  EXPECT_GT(rt_rep["watchdog_steps"].get<long>(), 500);
+  EXPECT_GT(rt_rep["watchdog_steps"].get<long>(), 900);  // 1 kHz servo steps in the stand
   EXPECT_EQ(rt_rep["commands_accepted"], 0);
   EXPECT_NE(rt.output().find("damped stand"), std::string::npos);
   for (Child* c : {&trajectory, &planner, &terrain}) EXPECT_EQ(c->stop(), 0) << c->output();
@@ -191,4 +193,21 @@ TEST(Nodes, TerrainFromAnOctomapScene) {
                                             nodeArgs(domain, dir + "/bad.json"), dir + "/bad.log");
   EXPECT_EQ(bad.wait(), 2);
   EXPECT_NE(bad.output().find("bad.bt"), std::string::npos) << bad.output();
+}
+
+TEST(Nodes, RobotRefusesAControlRateThatIsNotWholeServoSteps) {
+  // 300 Hz on the 1 kHz servo is 3.33 steps per command: exit 2 with the reason, before any DDS.
+  // 250 Hz on a 2 ms step is 2 steps: accepted (it then waits for a terrain; stopped).
+  const std::string dir = TestDir("robot_rate");
+  Child bad, good;
+  Start(bad, Node("spot_robot_node"), {"--control-rate", "300", "--domain", std::to_string(RandomDomain())},
+        dir + "/bad.log");
+  EXPECT_EQ(bad.wait(), 2);
+  EXPECT_NE(bad.output().find("not a whole number"), std::string::npos) << bad.output();
+  Start(good, Node("spot_robot_node"),
+        {"--control-rate", "250", "--time-step", "0.002", "--domain", std::to_string(RandomDomain()), "--wait-timeout", "30"},
+        dir + "/good.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(good.wait(0.01), -1) << good.output();  // still running: waiting for /terrain
+  good.stop();
 }

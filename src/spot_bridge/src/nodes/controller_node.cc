@@ -3,13 +3,15 @@
 // /joint_command (spot_gcs_msgs/JointCommand, stamped with the sample it answers) and its base
 // estimate /controller/odometry (nav_msgs/Odometry, same stamp). It runs spot_control's
 // TrajectoryTracker on the sensors only (no ground truth), once per sample: at the robot's
-// 1 kHz in either time mode (the robot paces it).
+// control rate (500 Hz by default, 1 kHz in pipeline_1khz) in either time mode (the robot
+// paces it).
 //   spot_controller_node [--start-time 0.5] [--lead 0.002] [--domain N] [--transport ..]
 // Reference clock: the robot stands (the reference's first knot held) while the sample time is
 // before --start-time (the robot's settling time); after it, the reference time is
 // start + (t - start_time) + lead: the command made from the sample at t is applied by the
-// servo over [t, t + dt], so it aims at the reference at t + dt (as spot_sim's runner does;
-// lead = the robot's time step, spot_sim's 2 ms). The estimator starts at the reference's first base pose lifted
+// servo over [t, t + T] (T the robot's control period), so it aims at the reference at t + T
+// (as spot_sim's runner does; lead = T: the default 2 ms is the robot's 500 Hz control period
+// and spot_sim's 2 ms step). The estimator starts at the reference's first base pose lifted
 // by --start-clearance (where the robot is placed).
 // Exit 0 when stopped, 4 no reference within --wait-timeout, 2 bad option, 1 internal error.
 #include <optional>
@@ -33,7 +35,7 @@ int main(int argc, char** argv) {
   CLI::App app{"spot_controller_node: /reference + sensors -> /joint_command"};
   NodeCommon c;
   const spot_sim::RunOptions run_defaults;
-  double start_time = run_defaults.settle_time, lead = spot_sim::SimOptions{}.world.time_step, start_clearance = run_defaults.start_clearance;
+  double start_time = run_defaults.settle_time, lead = 1.0 / 500.0, start_clearance = run_defaults.start_clearance;
   AddCommonOptions(app, c);
   app.add_option("--start-time", start_time, "s of robot time when the reference starts, [0, 60]")
       ->check(CLI::Range(0.0, 60.0))->capture_default_str();

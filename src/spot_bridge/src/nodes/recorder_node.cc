@@ -4,7 +4,7 @@
 // topic, subscribed with the raw type under the topic's ROS 2 type name, so nothing is
 // deserialized). log_time is the reception time, publish_time the writer's source timestamp.
 //   spot_recorder_node --out run.mcap [--decimate N] [--domain N] [--transport ..] [--report F]
-// --decimate N keeps every N-th sample of the 500 Hz streams (/joint_states, /imu,
+// --decimate N keeps every N-th sample of the control-rate streams (500 Hz) (/joint_states, /imu,
 // /foot_contacts, /joint_command, /controller/odometry, /clock), 1: all; latched topics are all
 // kept. The file is written when the node is stopped (SIGINT/SIGTERM), atomically.
 // Exit 0 written, 2 bad option, 1 internal error (the file could not be written).
@@ -28,7 +28,7 @@ struct TopicSpec {
   const char* topic;
   const char* type;  // pkg/msg/Type
   bool latched;
-  bool stream;       // a 500 Hz stream (decimated)
+  bool stream;       // a control-rate stream (500 Hz; decimated)
 };
 constexpr TopicSpec kTopics[] = {
     {"/terrain", "spot_gcs_msgs/msg/SteppingStones", true, false},
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   int decimate = 1;
   AddCommonOptions(app, c);
   app.add_option("--out", out, "the MCAP file")->required();
-  app.add_option("--decimate", decimate, "keep every N-th sample of the 500 Hz streams, [1, 1000]")
+  app.add_option("--decimate", decimate, "keep every N-th sample of the control-rate (500 Hz) streams, [1, 1000]")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   try {
     app.parse(argc, argv);

@@ -1,6 +1,11 @@
-// spot_robot_node: spot_sim's simulated Spot as a ROS 2 robot. It publishes its sensors every
-// physics step (1 kHz): /joint_states (sensor_msgs/JointState: encoders, velocities, servo
-// torques), /imu (sensor_msgs/Imu: gyro and accelerometer, no orientation), /foot_contacts
+// spot_robot_node: spot_sim's simulated Spot as a ROS 2 robot. Its joint servo and physics run
+// at 1 kHz (--time-step 0.001; spot_sim's implicit PD is the servo, one constraint row per joint
+// in every physics step); it exchanges sensors and commands with the controller at
+// --control-rate (500 Hz: every second servo step, Spot's joint-level API streams commands to a
+// faster servo loop in the same way; the servo holds the newest command in between). Every
+// control tick it publishes /joint_states (sensor_msgs/JointState: encoders, velocities, servo
+// torques), /imu (sensor_msgs/Imu: gyro and accelerometer averaged over the servo steps of the
+// tick, no orientation), /foot_contacts
 // (spot_gcs_msgs/FootContacts), the simulator's true pose /odom (nav_msgs/Odometry, world ->
 // body: for viewers and the recorder; the controller never reads it) and /clock
 // (rosgraph_msgs/Clock); it executes /joint_command (spot_gcs_msgs/JointCommand) in its joint
@@ -18,7 +23,8 @@
 // It is also the run's referee: it places the robot at the reference's (/reference) first knot
 // and computes spot_sim's ground-truth metrics (arrived / fell, landing errors, ...) against
 // it, writing DIR/sim.csv and DIR/sim_summary.json (spot_sim's summary) with --out DIR.
-//   spot_robot_node [--out DIR] [--lockstep|--realtime] [--domain N] [--transport shm|udp]
+//   spot_robot_node [--out DIR] [--lockstep|--realtime] [--time-step 0.001] [--control-rate 500]
+//                   [--domain N] [--transport shm|udp]
 // Exit 0 arrived, 3 did not arrive (fell / failed), 4 an input or the controller timed out,
 // 2 bad option, 1 internal error.
 #include <algorithm>
@@ -60,7 +66,8 @@ int main(int argc, char** argv) {
   bool realtime = false, lockstep = false;
   double lockstep_timeout = 10.0, watchdog = 0.05, watchdog_kp = 300.0, watchdog_kd = 30.0;
   double odom_rate = 100.0;
-  double time_step = spot_sim::SimOptions{}.world.time_step;
+  double time_step = 1e-3;  // the 1 kHz servo (spot_sim's default step is 2 ms)
+  double control_rate = 500.0;
   double controller_wait = 10.0;
   AddCommonOptions(app, c);
   app.add_option("--out", out_dir, "write sim.csv and sim_summary.json into this folder");
@@ -74,8 +81,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
   app.add_option("--watchdog-kd", watchdog_kd, "N m s/rad of the damped stand, [0, 500]")
       ->check(CLI::Range(0.0, 500.0))->capture_default_str();
-  app.add_option("--time-step", time_step, "s, the physics and servo step (spot_sim's 0.002; 0.001: 1 kHz), [1e-4, 0.01]")
+  app.add_option("--time-step", time_step, "s, the physics and servo step (1 kHz; spot_sim's default is 0.002), [1e-4, 0.01]")
       ->check(CLI::Range(1e-4, 0.01))->capture_default_str();
+  app.add_option("--control-rate", control_rate,
+                 "Hz of the sensor samples and commands: a whole number of servo steps per tick, [10, 1/time-step]")
+      ->check(CLI::Range(10.0, 1e4))->capture_default_str();
   app.add_option("--controller-wait", controller_wait, "s, realtime: wait this long for a controller before the clock starts, [0, 600]")
       ->check(CLI::Range(0.0, 600.0))->capture_default_str();
   app.add_option("--odom-rate", odom_rate, "Hz of /odom, [1, 1000]")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
@@ -83,6 +93,14 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  // Whole servo steps per control tick: 1 / (control_rate * time_step) must be an integer >= 1.
+  const double steps_per_tick_f = 1.0 / (control_rate * time_step);
+  const long steps_per_tick = std::lround(steps_per_tick_f);
+  if (steps_per_tick < 1 || std::abs(steps_per_tick_f - static_cast<double>(steps_per_tick)) > 1e-6) {
+    std::fprintf(stderr, "spot_robot_node: --control-rate %g Hz is not a whole number of %g s servo steps per tick "
+                 "(1 / (rate * step) = %g)\n", control_rate, time_step, steps_per_tick_f);
+    return 2;
   }
   InstallStopHandlers();
   NodeReport report("robot", c.report);
@@ -117,6 +135,9 @@ int main(int argc, char** argv) {
       report.extra()["watchdog_steps"] = watchdog_steps;
       report.extra()["lockstep_wait_s"] = lockstep_wait_s;
       report.extra()["time_step"] = time_step;
+      report.extra()["servo_rate_hz"] = 1.0 / time_step;
+      report.extra()["control_rate_hz"] = control_rate;
+      report.extra()["servo_steps_per_command"] = steps_per_tick;
       report.extra()["commands_missed"] = missed;
       if (!round_trip_us.empty()) {
         std::vector<double> r = round_trip_us;
@@ -147,12 +168,17 @@ int main(int argc, char** argv) {
     spot_gcs_msgs::msg::JointCommand cm;
     nav_msgs::msg::Odometry em;
     rosgraph_msgs::msg::Clock clk;
-    std::optional<double> last_published;
+    std::optional<double> last_published, last_step;
+    spot_control::ImuReading imu_sum;  // the IMU readings of the servo steps since the last sample
+    imu_sum.linear_acceleration.setZero();
+    imu_sum.angular_velocity.setZero();
+    long imu_steps = 0;
     spot_control::JointCommand current;  // what the servo executes
     bool have_command = false, in_watchdog = false;
     double last_valid_time = 0.0;
     std::optional<spot_control::BaseEstimate> estimate;
-    long odom_every = std::max(1L, std::lround(1.0 / (odom_rate * dt))), tick = 0;
+    const double control_period = dt * static_cast<double>(steps_per_tick);
+    long odom_every = std::max(1L, std::lround(1.0 / (odom_rate * control_period))), tick = 0;
     auto wall0 = std::chrono::steady_clock::now();
     bool clock_started = false;
 
@@ -204,9 +230,19 @@ int main(int argc, char** argv) {
     const spot_sim::Controller remote = [&](const spot_control::SensorData& s, double, bool,
                                             spot_sim::ControllerOutput& out) {
       if (g_stop.load()) throw Stopped("stopped");
-      const bool fresh = !last_published || s.time != *last_published;
-      if (fresh) {
-        if (realtime && !clock_started) {
+      // A new servo step (runTrajectory calls this every servo step, and twice with the same
+      // sample where the trajectory starts); a control tick is a new step at a multiple of the
+      // control period: the sample is published and (lockstep) its command awaited.
+      const bool new_step = !last_step || s.time != *last_step;
+      const bool fresh = new_step && std::lround(s.time / dt) % steps_per_tick == 0;
+      last_step = s.time;
+      if (new_step) {
+        imu_sum.linear_acceleration += s.imu.linear_acceleration;
+        imu_sum.angular_velocity += s.imu.angular_velocity;
+        ++imu_steps;
+      }
+      if (new_step && realtime) {
+        if (!clock_started) {
           // The clock starts when a controller is there: a writer on /joint_command and a reader
           // of /joint_states matched (up to --controller-wait s; then it starts anyway and the
           // watchdog holds the stand).
@@ -218,19 +254,32 @@ int main(int argc, char** argv) {
                                                          std::chrono::duration<double>(s.time));
           clock_started = true;
         }
-        if (realtime) {
-          // Wall-clock pacing: robot time t is due at wall0 + t. Until then, take the commands
-          // that answer earlier samples (their round trip is timed when they arrive).
-          const auto due = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                       std::chrono::duration<double>(s.time));
-          for (auto now = std::chrono::steady_clock::now(); now < due; now = std::chrono::steady_clock::now()) {
-            if (cmd_in.take(cm, std::chrono::duration_cast<std::chrono::microseconds>(due - now)) && accept(cm)) {
-              last_valid_time = FromTime(cm.header().stamp());
-              noteRoundTrip(Nanoseconds(cm.header().stamp()));
-            }
+        // Wall-clock pacing of every servo step: robot time t is due at wall0 + t. Until then,
+        // take the commands that answer earlier samples (their round trip is timed when they
+        // arrive); one that arrives between two control ticks is applied from the next servo
+        // step.
+        const auto due = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(s.time));
+        for (auto now = std::chrono::steady_clock::now(); now < due; now = std::chrono::steady_clock::now()) {
+          if (cmd_in.take(cm, std::chrono::duration_cast<std::chrono::microseconds>(due - now)) && accept(cm)) {
+            last_valid_time = FromTime(cm.header().stamp());
+            noteRoundTrip(Nanoseconds(cm.header().stamp()));
           }
         }
-        ToMsgs(s, model, sm);
+      }
+      if (fresh) {
+        // The sample's IMU is the mean over the servo steps since the last sample (spot_sim
+        // reads it per step: the acceleration is that step's velocity change), as an IMU that
+        // integrates over its output period reports it: a controller sampling every second
+        // step would otherwise see only half of the velocity changes (measured: its estimate
+        // drifted 2.2 cm over the default run instead of 0.5 cm).
+        spot_control::SensorData sample = s;
+        sample.imu.linear_acceleration = imu_sum.linear_acceleration / static_cast<double>(imu_steps);
+        sample.imu.angular_velocity = imu_sum.angular_velocity / static_cast<double>(imu_steps);
+        imu_sum.linear_acceleration.setZero();
+        imu_sum.angular_velocity.setZero();
+        imu_steps = 0;
+        ToMsgs(sample, model, sm);
         js_out.write(sm.joints);
         imu_out.write(sm.imu);
         fc_out.write(sm.contacts);
