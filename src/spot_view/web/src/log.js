@@ -89,5 +89,5 @@ export function supportSeries(log) {
       margin[r] = signedDistanceToPolygon([d[r * w + cx], d[r * w + cy]], hull);
     }
   }
-  return { polygons, margin };
+  return { polygons, margin, polygonAt: (r) => polygons[r] };
 }

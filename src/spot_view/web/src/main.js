@@ -13,6 +13,7 @@ import URDFLoader from 'urdf-loader';
 import { Log, LEGS, supportSeries } from './log.js';
 import { Plot } from './plots.js';
 import { CSS } from './style.js';
+import { RigidBatch, TriangleBuffer, shade } from './batch.js';
 
 const LEG_COLORS = { front_left: '#d03030', front_right: '#3050d0', rear_left: '#e08a2a', rear_right: '#2a9d8f' };
 const FORCE_SCALE = 1 / 400; // m of arrow per N
@@ -24,41 +25,49 @@ function el(tag, attrs = {}, text) {
   return e;
 }
 
-function buildTerrain(scene, data) {
+// Colours are used as written (no sRGB encoding per pixel: one pow() less per fragment on
+// SwiftShader); the scene is lit once on the CPU, never per pixel.
+THREE.ColorManagement.enabled = false;
+
+/** Drops every attribute but position and colour (so that geometries merge). */
+function colored(g, color) {
+  const out = g.index ? g.toNonIndexed() : g;
+  for (const k of Object.keys(out.attributes)) if (k !== 'position' && k !== 'color') out.deleteAttribute(k);
+  if (!out.attributes.color) {
+    const c = new THREE.Color(color);
+    const col = new Float32Array(out.attributes.position.count * 3);
+    for (let i = 0; i < col.length; i += 3) { col[i] = c.r; col[i + 1] = c.g; col[i + 2] = c.b; }
+    out.setAttribute('color', new THREE.BufferAttribute(col, 3));
+  }
+  out.clearGroups();
+  return out;
+}
+
+function buildTerrain(scene, data, opaque) {
   const floor = data.pit_floor_z;
-  // Static scenery is lit once, here: vertex colours from a fixed light and MeshBasicMaterial
-  // (per-pixel lighting of the large stone faces was most of a frame's cost on SwiftShader).
-  const light = new THREE.Vector3(0.35, -0.55, 0.76).normalize();
+  // The stones lit once, here: vertex colours from a fixed light. The pit floor is the
+  // background (the clear colour): no full-view plane to fill every frame.
   const top = new THREE.Color(0xc8bca6), side = new THREE.Color(0x9c8f7a);
   const geoms = [];
+  const bb = new THREE.Box3();
   for (const st of data.terrain.stones) {
     const shape = new THREE.Shape(st.polygon.map(([x, y]) => new THREE.Vector2(x, y)));
     const depth = Math.max(0.01, st.z - floor);
-    const g = new THREE.ExtrudeGeometry(shape, { depth, bevelEnabled: false });
+    const g = new THREE.ExtrudeGeometry(shape, { depth, bevelEnabled: false, curveSegments: 1 });
     g.translate(0, 0, floor);
     const n = g.attributes.normal;
     const colors = new Float32Array(n.count * 3);
     const c = new THREE.Color();
     for (let i = 0; i < n.count; ++i) {
       const nz = n.getZ(i);
-      const lit = 0.55 + 0.45 * Math.max(0, n.getX(i) * light.x + n.getY(i) * light.y + nz * light.z);
-      c.copy(nz > 0.5 ? top : side).multiplyScalar(lit);
+      c.copy(nz > 0.5 ? top : side).multiplyScalar(shade(n.getX(i), n.getY(i), nz));
       colors[3 * i] = c.r; colors[3 * i + 1] = c.g; colors[3 * i + 2] = c.b;
     }
     g.setAttribute('color', new THREE.BufferAttribute(colors, 3));
-    g.clearGroups();
-    geoms.push(g);
+    g.computeBoundingBox();
+    bb.union(g.boundingBox);
+    geoms.push(colored(g));
   }
-  const group = new THREE.Mesh(mergeGeometries(geoms), new THREE.MeshBasicMaterial({ vertexColors: true }));
-  group.name = 'stones';
-  scene.add(group);
-  const bb = new THREE.Box3().setFromObject(group);
-  const size = bb.getSize(new THREE.Vector3());
-  const pit = new THREE.Mesh(new THREE.PlaneGeometry(size.x + 4, size.y + 4),
-    new THREE.MeshBasicMaterial({ color: 0x30343a }));
-  pit.position.set((bb.min.x + bb.max.x) / 2, (bb.min.y + bb.max.y) / 2, floor);
-  pit.renderOrder = 1;  // after the stones: the floor under them fails the depth test early
-  scene.add(pit);
   const zAt = (x, y) => {
     let z = 0, found = false;
     for (const s of data.terrain.stones) {
@@ -72,36 +81,29 @@ function buildTerrain(scene, data) {
     }
     return z;
   };
-  // Rings (the front feet's start, every planned foothold of the four feet) in one mesh, and
-  // the goal: few draw calls, each costs a lot on SwiftShader.
-  const rings = [];
+  // Rings (the front feet's start, every planned foothold of the four feet) and the goal (its
+  // green blended with the stone's top once, here) in the same mesh as the stones.
   const ring = (x, y, z, r0, r1, color) => {
     const g = new THREE.RingGeometry(r0, r1, 20);
     g.translate(x, y, z);
-    const c = new THREE.Color(color);
-    const col = new Float32Array(g.attributes.position.count * 3);
-    for (let i = 0; i < col.length; i += 3) { col[i] = c.r; col[i + 1] = c.g; col[i + 2] = c.b; }
-    g.setAttribute('color', new THREE.BufferAttribute(col, 3));
-    rings.push(g);
+    geoms.push(colored(g, color));
   };
   for (const p of Object.values(data.terrain.start)) ring(p[0], p[1], zAt(p[0], p[1]) + 0.003, 0.03, 0.045, 0x1f9e4a);
   for (const f of data.summary.footholds) ring(f.planned[0], f.planned[1], f.planned[2] + 0.002, 0.012, 0.02, LEG_COLORS[f.leg] || '#888');
-  const ringMesh = new THREE.Mesh(mergeGeometries(rings), new THREE.MeshBasicMaterial({ vertexColors: true }));
-  ringMesh.name = 'start and planned footholds';
-  scene.add(ringMesh);
   if (data.terrain.goal.length >= 3) {
     const g = data.terrain.goal;
     const cx = g.reduce((a, p) => a + p[0], 0) / g.length, cy = g.reduce((a, p) => a + p[1], 0) / g.length;
-    const z = zAt(cx, cy) + 0.004;
     const shape = new THREE.Shape(g.map(([x, y]) => new THREE.Vector2(x, y)));
-    const m = new THREE.Mesh(new THREE.ShapeGeometry(shape),
-      new THREE.MeshBasicMaterial({ color: 0x2ecc71, transparent: true, opacity: 0.35, depthWrite: false }));
-    m.position.z = z;
-    m.name = 'goal';
-    scene.add(m);
+    const goal = new THREE.ShapeGeometry(shape);
+    goal.translate(0, 0, zAt(cx, cy) + 0.004);
+    geoms.push(colored(goal, new THREE.Color(0x2ecc71).lerp(top, 0.6)));
   }
+  const ground = new THREE.Mesh(mergeGeometries(geoms), opaque);
+  ground.name = 'stones, start, goal and planned footholds';
+  ground.matrixAutoUpdate = false;
+  scene.add(ground);
   // The plan's footholds (front feet), numbered as in plan.svg (stance 0 both feet, then the
-  // foot that moved): discs lying on the stones, all in one mesh with one texture atlas.
+  // foot that moved): opaque discs lying on the stones, one mesh with one texture atlas.
   if (data.plan) {
     const labels = [];
     data.plan.steps.forEach((st, i) => {
@@ -115,48 +117,39 @@ function buildTerrain(scene, data) {
     atlas.width = cols * cell; atlas.height = rows * cell;
     const g2 = atlas.getContext('2d');
     const quads = [];
+    g2.font = 'bold 38px sans-serif';
+    g2.textAlign = 'center'; g2.textBaseline = 'middle';
     labels.forEach((l, k) => {
       const cx = (k % cols) * cell, cy = Math.floor(k / cols) * cell;
       g2.fillStyle = l.color;
-      g2.beginPath(); g2.arc(cx + 32, cy + 32, 30, 0, 2 * Math.PI); g2.fill();
+      g2.fillRect(cx, cy, cell, cell);
       g2.fillStyle = 'white';
-      g2.font = 'bold 38px sans-serif';
-      g2.textAlign = 'center'; g2.textBaseline = 'middle';
       g2.fillText(l.text, cx + 32, cy + 34);
-      const q = new THREE.PlaneGeometry(0.1, 0.1);
+      const q = new THREE.CircleGeometry(0.05, 16);
       const uv = q.attributes.uv;
       for (let i = 0; i < uv.count; ++i) {
         uv.setXY(i, (cx + uv.getX(i) * cell) / atlas.width, 1 - (cy + (1 - uv.getY(i)) * cell) / atlas.height);
       }
       q.translate(l.p[0], l.p[1], l.z + 0.004);
+      q.deleteAttribute('normal');
       quads.push(q);
     });
     const tex = new THREE.CanvasTexture(atlas);
-    tex.colorSpace = THREE.SRGBColorSpace;
-    const m = new THREE.Mesh(mergeGeometries(quads), new THREE.MeshBasicMaterial({ map: tex, transparent: true, depthWrite: false }));
+    tex.generateMipmaps = false;
+    tex.minFilter = THREE.LinearFilter;
+    const m = new THREE.Mesh(mergeGeometries(quads), new THREE.MeshBasicMaterial({ map: tex }));
     m.name = 'plan footholds';
-    m.renderOrder = 3;
+    m.matrixAutoUpdate = false;
     scene.add(m);
   }
   return { bb, zAt };
 }
 
-function loadRobot(urdf, ghost) {
+function loadRobot(urdf) {
   const loader = new URDFLoader();
   loader.parseVisual = false;
   loader.parseCollision = true;
-  const robot = loader.parse(urdf);
-  const body = new THREE.MeshLambertMaterial({ color: 0xf2c14e });
-  const leg = new THREE.MeshLambertMaterial({ color: 0x3b3b3b });
-  const ghostMat = new THREE.MeshBasicMaterial({ color: 0x44aaff, transparent: true, opacity: 0.25, depthWrite: false });
-  robot.traverse((o) => {
-    if (o.isMesh) {
-      let link = o.parent;
-      while (link && !link.isURDFLink) link = link.parent;
-      o.material = ghost ? ghostMat : (link && link === robot ? body : leg);
-    }
-  });
-  return robot;
+  return loader.parse(urdf);
 }
 
 function makeLayout() {
@@ -188,46 +181,69 @@ function main() {
   const names = data.joint_names;
   const hasRef = log.has('ref_x') && names.every((n) => log.has(`ref_${n}`));
 
-  // ---- scene
-  const renderer = new THREE.WebGLRenderer({ antialias: false, powerPreference: 'high-performance' });
+  // ---- scene: 3 shader programs, 4 pipelines, 5 draw calls (each costs on SwiftShader)
+  const renderer = new THREE.WebGLRenderer({ antialias: false, alpha: false, stencil: false, powerPreference: 'high-performance' });
   renderer.setPixelRatio(1);
+  renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
   // No synchronous compile-status query per shader (it stalls the first frame on SwiftShader).
   renderer.debug.checkShaderErrors = false;
   ui.view.append(renderer.domElement);
   const scene = new THREE.Scene();
-  scene.background = new THREE.Color(0xe8edf2);
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x555555, 2.2));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
-  sun.position.set(2, -3, 5);
-  scene.add(sun);
-  const terrain = buildTerrain(scene, data);
+  scene.background = new THREE.Color(0x30343a);  // the pit
+  scene.matrixAutoUpdate = false;
+  const opaque = new THREE.MeshBasicMaterial({ vertexColors: true });
+  const terrain = buildTerrain(scene, data, opaque);
   mark('terrain');
   const camera = new THREE.PerspectiveCamera(45, 1, 0.02, 100);
   camera.up.set(0, 0, 1);
   const controls = new OrbitControls(camera, renderer.domElement);
 
-  const robot = loadRobot(data.urdf, false);
+  // The robots: urdf-loader's link trees (posed from the log, read back by pose()), drawn by
+  // one batched mesh each.
+  const robot = loadRobot(data.urdf);
   robot.name = 'spot';
-  scene.add(robot);
-  const ghost = hasRef ? loadRobot(data.urdf, true) : null;
-  if (ghost) { ghost.name = 'reference'; scene.add(ghost); }
+  const bodyColor = new THREE.Color(0xf2c14e), legColor = new THREE.Color(0x3b3b3b);
+  const robotBatch = new RigidBatch(robot, {
+    lit: true, material: opaque,
+    colorOf: (o) => { let link = o.parent; while (link && !link.isURDFLink) link = link.parent; return link === robot ? bodyColor : legColor; },
+  });
+  robotBatch.mesh.name = 'spot';
+  scene.add(robotBatch.mesh);
+  const ghost = hasRef ? loadRobot(data.urdf) : null;
+  let ghostBatch = null;
+  if (ghost) {
+    const ghostColor = new THREE.Color(0x44aaff);
+    ghostBatch = new RigidBatch(ghost, {
+      lit: false, colorOf: () => ghostColor,
+      material: new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.25, depthWrite: false }),
+    });
+    ghostBatch.mesh.name = 'reference';
+    ghostBatch.mesh.renderOrder = 2;
+    scene.add(ghostBatch.mesh);
+  }
   mark('robots');
 
-  const comMarker = new THREE.Mesh(new THREE.CircleGeometry(0.02, 20), new THREE.MeshBasicMaterial({ color: 0xd400d4, depthTest: false }));
-  comMarker.renderOrder = 5;
-  const comLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
-    new THREE.LineBasicMaterial({ color: 0xd400d4 }));
-  if (log.has('com_x')) scene.add(comMarker, comLine);
-  const polyGeom = new THREE.BufferGeometry();
-  polyGeom.setAttribute('position', new THREE.BufferAttribute(new Float32Array(5 * 3), 3));
-  const polyLine = new THREE.Line(polyGeom, new THREE.LineBasicMaterial({ color: 0x00a000, depthTest: false }));
-  polyLine.renderOrder = 4;
-  scene.add(polyLine);
-  const arrows = LEGS.map((l) => {
-    const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, new THREE.Color(LEG_COLORS[l]), 0.04, 0.025);
-    scene.add(a);
-    return a;
-  });
+  // CoM (ground projection and a stick up to it), support polygon and contact forces: one
+  // triangle list drawn over everything (no depth test), rebuilt each frame.
+  const overlay = new TriangleBuffer(4096, new THREE.MeshBasicMaterial({ vertexColors: true, depthTest: false, depthWrite: false }));
+  overlay.mesh.name = 'CoM, support polygon, contact forces';
+  overlay.mesh.renderOrder = 5;
+  scene.add(overlay.mesh);
+  const COM_COLOR = new THREE.Color(0xd400d4), SUPPORT_COLOR = new THREE.Color(0x00a000);
+  const legColors = LEGS.map((l) => new THREE.Color(LEG_COLORS[l]));
+  const hasCom = log.has('com_x');
+  const col = (name) => log.index.get(name);
+  const C = {
+    x: col('x'), y: col('y'), z: col('z'), qx: col('qx'), qy: col('qy'), qz: col('qz'), qw: col('qw'),
+    joints: names.map(col),
+    ref: hasRef ? { x: col('ref_x'), y: col('ref_y'), z: col('ref_z'), qx: col('ref_qx'), qy: col('ref_qy'), qz: col('ref_qz'), qw: col('ref_qw'), joints: names.map((n) => col(`ref_${n}`)) } : null,
+    com: hasCom ? [col('com_x'), col('com_y'), col('com_z')] : null,
+    legs: LEGS.map((l) => ({
+      contact: col(`contact_${l}`),
+      foot: [col(`foot_${l}_x`), col(`foot_${l}_y`), col(`foot_${l}_z`)],
+      force: [col(`force_${l}_x`), col(`force_${l}_y`), col(`force_${l}_z`)],
+    })),
+  };
 
   const startRow = 0;
   const bx = log.value(startRow, 'x'), by = log.value(startRow, 'y'), bz = log.value(startRow, 'z');
@@ -239,49 +255,51 @@ function main() {
   const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
     frames: 0, frameTimes: [], workMs: 0, lastUi: -Infinity, lastBase: new THREE.Vector3(bx, by, bz) };
 
+  function poseTree(tree, at, r, cols) {
+    tree.position.set(at(r, cols.x), at(r, cols.y), at(r, cols.z));
+    tree.quaternion.set(at(r, cols.qx), at(r, cols.qy), at(r, cols.qz), at(r, cols.qw));
+    names.forEach((n, k) => tree.setJointValue(n, at(r, cols.joints[k])));
+  }
   function poseRobot(r) {
-    robot.position.set(log.value(r, 'x'), log.value(r, 'y'), log.value(r, 'z'));
-    robot.quaternion.set(log.value(r, 'qx'), log.value(r, 'qy'), log.value(r, 'qz'), log.value(r, 'qw'));
-    for (const n of names) robot.setJointValue(n, log.value(r, n));
+    const at = (row, c) => log.data[row * log.width + c];
+    poseTree(robot, at, r, C);
+    robotBatch.update();
     if (ghost) {
-      const gx = log.value(r, 'ref_x');
-      ghost.visible = Number.isFinite(gx);
-      if (ghost.visible) {
-        ghost.position.set(gx, log.value(r, 'ref_y'), log.value(r, 'ref_z'));
-        ghost.quaternion.set(log.value(r, 'ref_qx'), log.value(r, 'ref_qy'), log.value(r, 'ref_qz'), log.value(r, 'ref_qw'));
-        for (const n of names) ghost.setJointValue(n, log.value(r, `ref_${n}`));
+      ghostBatch.mesh.visible = Number.isFinite(at(r, C.ref.x));
+      if (ghostBatch.mesh.visible) {
+        poseTree(ghost, at, r, C.ref);
+        ghostBatch.update();
       }
     }
-    const hull = support.polygons[r];
-    const pos = polyGeom.attributes.position;
+    overlay.clear();
+    const hull = support.polygonAt(r);
     let zg = Infinity;
     for (const p of hull) zg = Math.min(zg, p[2]);
-    if (!Number.isFinite(zg)) zg = terrain.zAt(log.value(r, 'x'), log.value(r, 'y'));
+    if (!Number.isFinite(zg)) zg = terrain.zAt(at(r, C.x), at(r, C.y));
     const m = hull.length;
-    // up to 4 hull points as a closed loop of 5 (fewer points repeat: a segment or a dot)
-    for (let i = 0; i < 5; ++i) {
-      const q = m ? hull[i % m] : [0, 0, zg];
-      pos.setXYZ(i, q[0], q[1], q[2] + 0.004);
-    }
-    pos.needsUpdate = true;
-    polyLine.visible = m >= 2;
-    if (log.has('com_x')) {
-      const cx = log.value(r, 'com_x'), cy = log.value(r, 'com_y'), cz = log.value(r, 'com_z');
-      comMarker.position.set(cx, cy, zg + 0.005);
-      const lp = comLine.geometry.attributes.position;
-      lp.setXYZ(0, cx, cy, cz); lp.setXYZ(1, cx, cy, zg + 0.005);
-      lp.needsUpdate = true;
-    }
-    LEGS.forEach((l, i) => {
-      const f = new THREE.Vector3(log.value(r, `force_${l}_x`), log.value(r, `force_${l}_y`), log.value(r, `force_${l}_z`));
-      const len = f.length();
-      arrows[i].visible = log.value(r, `contact_${l}`) > 0.5 && len > 1;
-      if (arrows[i].visible) {
-        arrows[i].position.set(log.value(r, `foot_${l}_x`), log.value(r, `foot_${l}_y`), log.value(r, `foot_${l}_z`));
-        arrows[i].setDirection(f.clone().divideScalar(len));
-        arrows[i].setLength(Math.max(0.05, len * FORCE_SCALE), 0.04, 0.025);
+    overlay.setColor(SUPPORT_COLOR);
+    if (m >= 2) {
+      for (let i = 0; i < (m === 2 ? 1 : m); ++i) {
+        const a = hull[i], b = hull[(i + 1) % m];
+        overlay.band([a[0], a[1], a[2] + 0.004], [b[0], b[1], b[2] + 0.004], 0.008);
       }
+    }
+    if (C.com) {
+      const cx = at(r, C.com[0]), cy = at(r, C.com[1]), cz = at(r, C.com[2]);
+      overlay.setColor(COM_COLOR);
+      overlay.disc(cx, cy, zg + 0.005, 0.02, 20);
+      overlay.arrow([cx, cy, zg + 0.005], [cx, cy, cz], 0.004);
+    }
+    C.legs.forEach((L, i) => {
+      const fx = at(r, L.force[0]), fy = at(r, L.force[1]), fz = at(r, L.force[2]);
+      const len = Math.hypot(fx, fy, fz);
+      if (!(at(r, L.contact) > 0.5 && len > 1)) return;
+      const px = at(r, L.foot[0]), py = at(r, L.foot[1]), pz = at(r, L.foot[2]);
+      const k = Math.max(0.05, len * FORCE_SCALE) / len;
+      overlay.setColor(legColors[i]);
+      overlay.arrow([px, py, pz], [px + fx * k, py + fy * k, pz + fz * k], 0.008, 0.04, 0.0125);
     });
+    overlay.finish();
   }
 
   // ---- timeline
@@ -370,16 +388,19 @@ function main() {
 
   // ---- time and drawing
   mark('plots');
+  const dbg = { mode: 'base', empty: new THREE.Scene() };
+  const followStep = new THREE.Vector3();
   function render() {
+    if (dbg.mode === 'norender') return;
     if (state.follow) {
       const p = robot.position;
-      const d = new THREE.Vector3().subVectors(p, state.lastBase);
+      const d = followStep.subVectors(p, state.lastBase);
       camera.position.add(d);
       controls.target.add(d);
       state.lastBase.copy(p);
     }
     controls.update();
-    renderer.render(scene, camera);
+    renderer.render(dbg.mode === 'empty' ? dbg.empty : scene, camera);
   }
   function setTime(tt) {
     state.t = Math.min(log.t1, Math.max(log.t0, tt));
@@ -495,6 +516,21 @@ function main() {
     /** ms from the navigation's start until the browser had shown that frame (set a frame later). */
     firstFrameMs: null,
     timings,
+    /**
+     * Profiling (the bench's floor): 'base' (the page), 'empty' (an empty scene cleared and
+     * shown each frame: what WebGL costs here at all), 'norender' (no 3-D drawing),
+     * 'hide=a+b' / 'only=a+b' (scene objects by name), 'scale50' (half resolution).
+     */
+    profileVariant: (v) => {
+      dbg.mode = v;
+      document.getElementById('plots').style.display = v === 'noplots' ? 'none' : '';
+      ui.info.style.display = v === 'noinfo' ? 'none' : '';
+      const hide = v.startsWith('hide=') ? v.slice(5).split('+') : [];
+      const only = v.startsWith('only=') ? v.slice(5).split('+') : null;
+      scene.children.forEach((o, i) => { const n = o.name || `${o.type}${i}`; o.visible = only ? only.includes(n) : !hide.includes(n); });
+      renderer.setPixelRatio(v === 'scale50' ? 0.5 : 1); resize();
+      return [scene.children.map((o, i) => o.name || `${o.type}${i}`).join(' '), JSON.stringify(renderer.info.render), renderer.info.programs.length];
+    },
   };
 }
 
