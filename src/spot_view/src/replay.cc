@@ -161,12 +161,18 @@ CsvLog ParseLog(const std::string& path, const std::string& text,
   return log;
 }
 
-std::string FloatsBase64(const std::vector<float>& values) {
-  std::string bytes(values.size() * 4, '\0');
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    std::uint32_t u;
-    std::memcpy(&u, &values[i], 4);
-    for (int b = 0; b < 4; ++b) bytes[4 * i + static_cast<std::size_t>(b)] = static_cast<char>((u >> (8 * b)) & 0xff);
+// The log's float32 values column after column (little endian): the page reads a column as
+// one contiguous view, with no copy and no pass over the rows.
+std::string ColumnsBase64(const CsvLog& log) {
+  const std::size_t width = log.columns.size();
+  std::string bytes(log.data.size() * 4, '\0');
+  std::size_t o = 0;
+  for (std::size_t k = 0; k < width; ++k) {
+    for (std::size_t i = 0; i < log.rows; ++i) {
+      std::uint32_t u;
+      std::memcpy(&u, &log.data[i * width + k], 4);
+      for (int b = 0; b < 4; ++b) bytes[o++] = static_cast<char>((u >> (8 * b)) & 0xff);
+    }
   }
   return Base64Encode(bytes);
 }
@@ -370,7 +376,7 @@ std::string BuildReplayHtml(const std::string& run_dir, const ReplayOptions& opt
   csv.shrink_to_fit();
 
   json data;
-  data["format"] = "spot_view replay 1";
+  data["format"] = "spot_view replay 2";
   const std::string title = options.title.empty() ? "Spot replay: " + fs::absolute(dir, ec).lexically_normal().string() : options.title;
   data["title"] = title;
   data["urdf"] = urdf;
@@ -381,7 +387,8 @@ std::string BuildReplayHtml(const std::string& run_dir, const ReplayOptions& opt
   data["summary"] = summary;
   const fs::path plan_path = dir / "plan.json";
   data["plan"] = fs::exists(plan_path, ec) ? PlanData(plan_path.string()) : json(nullptr);
-  data["log"] = {{"rows", log.rows}, {"columns", log.columns}};  // the rows: #spot-replay-log
+  // the values: #spot-replay-log, column-major
+  data["log"] = {{"rows", log.rows}, {"columns", log.columns}, {"layout", "column-major"}};
 
   std::string html;
   html.reserve(bundle.size() + log.data.size() * 6 + urdf.size() * 2 + 4096);
@@ -396,10 +403,10 @@ std::string BuildReplayHtml(const std::string& run_dir, const ReplayOptions& opt
   html += "<script type=\"application/json\" id=\"spot-replay-data\">";
   html += ScriptSafeJson(data);
   html += "</script>\n";
-  // The log's float32 rows (little endian, row-major) as base64: its own element, so that the
-  // page parses the small JSON above without scanning megabytes of it.
+  // The log's float32 values (little endian, column after column) as base64: its own element,
+  // so that the page parses the small JSON above without scanning megabytes of it.
   html += "<script type=\"text/plain\" id=\"spot-replay-log\">";
-  html += FloatsBase64(log.data);
+  html += ColumnsBase64(log);
   html += "</script>\n<script>\n";
   html += bundle;
   html += "\n</script>\n</body>\n</html>\n";

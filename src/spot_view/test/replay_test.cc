@@ -120,7 +120,8 @@ TEST(Replay, InlinesEveryLoggedValueAsFloat32) {
   EXPECT_DOUBLE_EQ(r.t0, csv.rows.front()[0]);
   EXPECT_DOUBLE_EQ(r.t1, csv.rows.back()[0]);
   const json data = PageData(html);
-  EXPECT_EQ(data["format"], "spot_view replay 1");
+  EXPECT_EQ(data["format"], "spot_view replay 2");
+  EXPECT_EQ(data["log"]["layout"], "column-major");
   EXPECT_EQ(data["log"]["rows"], csv.rows.size());
   const auto columns = data["log"]["columns"].get<std::vector<std::string>>();
   EXPECT_EQ(columns.size(), r.log_columns);
@@ -134,7 +135,7 @@ TEST(Replay, InlinesEveryLoggedValueAsFloat32) {
     ASSERT_GE(c, 0) << columns[k];
     for (std::size_t i = 0; i < csv.rows.size(); ++i) {
       float f;
-      std::memcpy(&f, &bytes[4 * (i * columns.size() + k)], 4);  // little endian, as x86
+      std::memcpy(&f, &bytes[4 * (k * csv.rows.size() + i)], 4);  // column-major, little endian as x86
       const double want = csv.rows[i][static_cast<std::size_t>(c)];
       if (std::isnan(want)) {
         EXPECT_TRUE(std::isnan(f)) << columns[k] << " row " << i;

@@ -1,6 +1,6 @@
 // The run's data as the C++ writer (spot_view/replay.h) inlines it: the 100 Hz log as float32
-// rows (base64, little endian, row-major) with named columns, and the derived series the
-// plots and the scene share (support polygon, CoM margin).
+// values (base64, little endian, column after column) with named columns, and the derived
+// series the plots and the scene share (support polygon, CoM margin).
 
 import { convexHull, signedDistanceToPolygon } from './geometry.js';
 
@@ -21,10 +21,11 @@ function decodeFloat32(base64, count) {
   return new Float32Array(bytes.buffer, bytes.byteOffset, count);
 }
 
-/** The log: rows x columns, column(name) gives a strided view as a Float64Array copy. */
+/** The log: columns of rows values; column(name) is a view (no copy). */
 export class Log {
-  /** spec: {rows, columns}; base64: the float32 rows. */
+  /** spec: {rows, columns, layout: "column-major"}; base64: the float32 values. */
   constructor(spec, base64) {
+    if (spec.layout !== 'column-major') throw new Error(`log: unknown layout ${spec.layout}`);
     this.columns = spec.columns;
     this.rows = spec.rows;
     this.width = spec.columns.length;
@@ -38,11 +39,11 @@ export class Log {
   column(name) {
     const c = this.index.get(name);
     if (c === undefined) throw new Error(`log: no column "${name}"`);
-    const out = new Float64Array(this.rows);
-    for (let r = 0; r < this.rows; ++r) out[r] = this.data[r * this.width + c];
-    return out;
+    return this.data.subarray(c * this.rows, (c + 1) * this.rows);
   }
-  value(row, name) { return this.data[row * this.width + this.index.get(name)]; }
+  /** The value of column index c at row r. */
+  at(r, c) { return this.data[c * this.rows + r]; }
+  value(row, name) { return this.data[this.index.get(name) * this.rows + row]; }
   /** The last row with t <= time (clamped to the log). */
   rowAt(time) {
     const t = this.t;
@@ -68,25 +69,25 @@ export function supportSeries(log) {
   const margin = new Float64Array(n).fill(NaN);
   const hasCom = log.has('com_x') && log.has('com_y');
   const cols = LEGS.map((l) => ({
-    c: log.index.get(`contact_${l}`),
-    x: log.index.get(`foot_${l}_x`),
-    y: log.index.get(`foot_${l}_y`),
-    z: log.index.get(`foot_${l}_z`),
+    c: log.column(`contact_${l}`),
+    x: log.column(`foot_${l}_x`),
+    y: log.column(`foot_${l}_y`),
+    z: log.column(`foot_${l}_z`),
   }));
-  const cx = hasCom ? log.index.get('com_x') : -1;
-  const cy = hasCom ? log.index.get('com_y') : -1;
-  const w = log.width;
-  const d = log.data;
+  const cx = hasCom ? log.column('com_x') : null;
+  const cy = hasCom ? log.column('com_y') : null;
   const polygons = new Array(n);
+  const q = [0, 0];
   for (let r = 0; r < n; ++r) {
     const pts = [];
     for (const c of cols) {
-      if (d[r * w + c.c] > 0.5) pts.push([d[r * w + c.x], d[r * w + c.y], d[r * w + c.z]]);
+      if (c.c[r] > 0.5) pts.push([c.x[r], c.y[r], c.z[r]]);
     }
     const hull = convexHull(pts);
     polygons[r] = hull;
     if (hasCom && hull.length > 0) {
-      margin[r] = signedDistanceToPolygon([d[r * w + cx], d[r * w + cy]], hull);
+      q[0] = cx[r]; q[1] = cy[r];
+      margin[r] = signedDistanceToPolygon(q, hull);
     }
   }
   return { polygons, margin, polygonAt: (r) => polygons[r] };

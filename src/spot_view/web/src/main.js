@@ -11,6 +11,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import URDFLoader from 'urdf-loader';
 import { Log, LEGS, supportSeries } from './log.js';
+import { convexHull } from './geometry.js';
 import { Plot } from './plots.js';
 import { CSS } from './style.js';
 import { RigidBatch, TriangleBuffer, shade } from './batch.js';
@@ -29,44 +30,56 @@ function el(tag, attrs = {}, text) {
 // SwiftShader); the scene is lit once on the CPU, never per pixel.
 THREE.ColorManagement.enabled = false;
 
-/** Drops every attribute but position and colour (so that geometries merge). */
-function colored(g, color) {
-  const out = g.index ? g.toNonIndexed() : g;
-  for (const k of Object.keys(out.attributes)) if (k !== 'position' && k !== 'color') out.deleteAttribute(k);
-  if (!out.attributes.color) {
-    const c = new THREE.Color(color);
-    const col = new Float32Array(out.attributes.position.count * 3);
-    for (let i = 0; i < col.length; i += 3) { col[i] = c.r; col[i + 1] = c.g; col[i + 2] = c.b; }
-    out.setAttribute('color', new THREE.BufferAttribute(col, 3));
+/** Vertex-coloured triangles appended to flat arrays (one static mesh). */
+class Triangles {
+  constructor() { this.p = []; this.c = []; }
+  vertex(x, y, z, col) { this.p.push(x, y, z); this.c.push(col.r, col.g, col.b); }
+  /** A polygon [[x, y], ...] at height z, facing up (triangulated; convex or not). */
+  polygon(pts, z, col) {
+    const v = pts.map(([x, y]) => new THREE.Vector2(x, y));
+    if (THREE.ShapeUtils.isClockWise(v)) v.reverse();
+    for (const [i, j, k] of THREE.ShapeUtils.triangulateShape(v, [])) {
+      for (const q of [v[i], v[j], v[k]]) this.vertex(q.x, q.y, z, col);
+    }
   }
-  out.clearGroups();
-  return out;
+  /** A flat ring around (x, y) at height z. */
+  ring(x, y, z, r0, r1, col, segments = 20) {
+    for (let i = 0; i < segments; ++i) {
+      const a0 = 2 * Math.PI * i / segments, a1 = 2 * Math.PI * (i + 1) / segments;
+      const p = [[r0, a0], [r1, a0], [r1, a1], [r0, a1]].map(([r, a]) => [x + r * Math.cos(a), y + r * Math.sin(a)]);
+      for (const q of [p[0], p[1], p[2], p[0], p[2], p[3]]) this.vertex(q[0], q[1], z, col);
+    }
+  }
+  geometry() {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(this.p), 3));
+    g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(this.c), 3));
+    return g;
+  }
 }
 
-function buildTerrain(scene, data, opaque) {
+function buildTerrain(scene, data, opaque, mark = () => {}) {
   const floor = data.pit_floor_z;
-  // The stones lit once, here: vertex colours from a fixed light. The pit floor is the
-  // background (the clear colour): no full-view plane to fill every frame.
+  // The stones as prisms from the pit floor up, lit once here (vertex colours from a fixed
+  // light). The pit floor is the background (the clear colour): no full-view plane to fill
+  // every frame.
   const top = new THREE.Color(0xc8bca6), side = new THREE.Color(0x9c8f7a);
-  const geoms = [];
+  const tris = new Triangles();
   const bb = new THREE.Box3();
+  const c = new THREE.Color();
   for (const st of data.terrain.stones) {
-    const shape = new THREE.Shape(st.polygon.map(([x, y]) => new THREE.Vector2(x, y)));
-    const depth = Math.max(0.01, st.z - floor);
-    const g = new THREE.ExtrudeGeometry(shape, { depth, bevelEnabled: false, curveSegments: 1 });
-    g.translate(0, 0, floor);
-    const n = g.attributes.normal;
-    const colors = new Float32Array(n.count * 3);
-    const c = new THREE.Color();
-    for (let i = 0; i < n.count; ++i) {
-      const nz = n.getZ(i);
-      c.copy(nz > 0.5 ? top : side).multiplyScalar(shade(n.getX(i), n.getY(i), nz));
-      colors[3 * i] = c.r; colors[3 * i + 1] = c.g; colors[3 * i + 2] = c.b;
+    const z0 = floor, z1 = Math.max(floor + 0.01, st.z);
+    const poly = st.polygon.slice();
+    if (THREE.ShapeUtils.isClockWise(poly.map(([x, y]) => new THREE.Vector2(x, y)))) poly.reverse();
+    tris.polygon(poly, z1, c.copy(top).multiplyScalar(shade(0, 0, 1)));
+    for (let i = 0; i < poly.length; ++i) {
+      const a = poly[i], b = poly[(i + 1) % poly.length];
+      const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
+      if (!(len > 0)) continue;
+      c.copy(side).multiplyScalar(shade((b[1] - a[1]) / len, -(b[0] - a[0]) / len, 0));  // outward normal of a CCW edge
+      for (const [q, z] of [[a, z0], [b, z0], [b, z1], [a, z0], [b, z1], [a, z1]]) tris.vertex(q[0], q[1], z, c);
+      bb.expandByPoint(new THREE.Vector3(a[0], a[1], z0)).expandByPoint(new THREE.Vector3(a[0], a[1], z1));
     }
-    g.setAttribute('color', new THREE.BufferAttribute(colors, 3));
-    g.computeBoundingBox();
-    bb.union(g.boundingBox);
-    geoms.push(colored(g));
   }
   const zAt = (x, y) => {
     let z = 0, found = false;
@@ -83,22 +96,19 @@ function buildTerrain(scene, data, opaque) {
   };
   // Rings (the front feet's start, every planned foothold of the four feet) and the goal (its
   // green blended with the stone's top once, here) in the same mesh as the stones.
-  const ring = (x, y, z, r0, r1, color) => {
-    const g = new THREE.RingGeometry(r0, r1, 20);
-    g.translate(x, y, z);
-    geoms.push(colored(g, color));
-  };
-  for (const p of Object.values(data.terrain.start)) ring(p[0], p[1], zAt(p[0], p[1]) + 0.003, 0.03, 0.045, 0x1f9e4a);
-  for (const f of data.summary.footholds) ring(f.planned[0], f.planned[1], f.planned[2] + 0.002, 0.012, 0.02, LEG_COLORS[f.leg] || '#888');
+  const startColor = new THREE.Color(0x1f9e4a);
+  for (const p of Object.values(data.terrain.start)) tris.ring(p[0], p[1], zAt(p[0], p[1]) + 0.003, 0.03, 0.045, startColor);
+  const legColor = Object.fromEntries(Object.entries(LEG_COLORS).map(([k, v]) => [k, new THREE.Color(v)]));
+  for (const f of data.summary.footholds) {
+    tris.ring(f.planned[0], f.planned[1], f.planned[2] + 0.002, 0.012, 0.02, legColor[f.leg] || new THREE.Color(0x888888));
+  }
   if (data.terrain.goal.length >= 3) {
     const g = data.terrain.goal;
     const cx = g.reduce((a, p) => a + p[0], 0) / g.length, cy = g.reduce((a, p) => a + p[1], 0) / g.length;
-    const shape = new THREE.Shape(g.map(([x, y]) => new THREE.Vector2(x, y)));
-    const goal = new THREE.ShapeGeometry(shape);
-    goal.translate(0, 0, zAt(cx, cy) + 0.004);
-    geoms.push(colored(goal, new THREE.Color(0x2ecc71).lerp(top, 0.6)));
+    tris.polygon(g, zAt(cx, cy) + 0.004, new THREE.Color(0x2ecc71).lerp(top, 0.6));
   }
-  const ground = new THREE.Mesh(mergeGeometries(geoms), opaque);
+  mark('terrain: geometry');
+  const ground = new THREE.Mesh(tris.geometry(), opaque);
   ground.name = 'stones, start, goal and planned footholds';
   ground.matrixAutoUpdate = false;
   scene.add(ground);
@@ -134,6 +144,7 @@ function buildTerrain(scene, data, opaque) {
       q.deleteAttribute('normal');
       quads.push(q);
     });
+    mark('terrain: labels');
     const tex = new THREE.CanvasTexture(atlas);
     tex.generateMipmaps = false;
     tex.minFilter = THREE.LinearFilter;
@@ -168,6 +179,14 @@ function makeLayout() {
   return { root, view, side, bar, info };
 }
 
+/** k * a (or k * |a|), a new array: plain loops, no callback per sample. */
+function scaled(a, k, abs) {
+  const out = new Float32Array(a.length);
+  if (abs) for (let i = 0; i < a.length; ++i) out[i] = Math.abs(a[i]) * k;
+  else for (let i = 0; i < a.length; ++i) out[i] = a[i] * k;
+  return out;
+}
+
 function main() {
   const timings = [];
   let tMark = performance.now();
@@ -176,8 +195,7 @@ function main() {
   const log = new Log(data.log, document.getElementById('spot-replay-log').textContent);
   mark('parse');
   const ui = makeLayout();
-  const support = supportSeries(log);
-  mark('support');
+  mark('layout');
   const names = data.joint_names;
   const hasRef = log.has('ref_x') && names.every((n) => log.has(`ref_${n}`));
 
@@ -192,7 +210,7 @@ function main() {
   scene.background = new THREE.Color(0x30343a);  // the pit
   scene.matrixAutoUpdate = false;
   const opaque = new THREE.MeshBasicMaterial({ vertexColors: true });
-  const terrain = buildTerrain(scene, data, opaque);
+  const terrain = buildTerrain(scene, data, opaque, mark);
   mark('terrain');
   const camera = new THREE.PerspectiveCamera(45, 1, 0.02, 100);
   camera.up.set(0, 0, 1);
@@ -229,6 +247,11 @@ function main() {
   overlay.mesh.name = 'CoM, support polygon, contact forces';
   overlay.mesh.renderOrder = 5;
   scene.add(overlay.mesh);
+  // Shaders compiled and linked in the GPU process from now on, while this script builds the
+  // rest (no status query until they are first used).
+  renderer.compile(scene, camera);
+  renderer.getContext().flush();
+  mark('compile issued');
   const COM_COLOR = new THREE.Color(0xd400d4), SUPPORT_COLOR = new THREE.Color(0x00a000);
   const legColors = LEGS.map((l) => new THREE.Color(LEG_COLORS[l]));
   const hasCom = log.has('com_x');
@@ -254,6 +277,8 @@ function main() {
   // ---- state
   const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
     frames: 0, frameTimes: [], workMs: 0, lastUi: -Infinity, lastBase: new THREE.Vector3(bx, by, bz) };
+  const dbg = { mode: 'base', empty: new THREE.Scene() };
+  const followStep = new THREE.Vector3();
 
   function poseTree(tree, at, r, cols) {
     tree.position.set(at(r, cols.x), at(r, cols.y), at(r, cols.z));
@@ -261,7 +286,7 @@ function main() {
     names.forEach((n, k) => tree.setJointValue(n, at(r, cols.joints[k])));
   }
   function poseRobot(r) {
-    const at = (row, c) => log.data[row * log.width + c];
+    const at = (row, c) => log.data[c * log.rows + row];
     poseTree(robot, at, r, C);
     robotBatch.update();
     if (ghost) {
@@ -272,7 +297,9 @@ function main() {
       }
     }
     overlay.clear();
-    const hull = support.polygonAt(r);
+    const pts = [];
+    for (const L of C.legs) if (at(r, L.contact) > 0.5) pts.push([at(r, L.foot[0]), at(r, L.foot[1]), at(r, L.foot[2])]);
+    const hull = convexHull(pts);
     let zg = Infinity;
     for (const p of hull) zg = Math.min(zg, p[2]);
     if (!Number.isFinite(zg)) zg = terrain.zAt(at(r, C.x), at(r, C.y));
@@ -301,6 +328,7 @@ function main() {
     });
     overlay.finish();
   }
+
 
   // ---- timeline
   const duration = log.t1 - log.t0;
@@ -340,56 +368,8 @@ function main() {
   const outcomeLabel = el('span', { id: 'outcome-text', class: `outcome-text ${s.status}` }, outcomeText);
   ui.bar.append(play, speed, followLabel, clock, track, outcomeLabel);
 
-  // ---- plots
-  const t = log.t;
-  const seek = (tt) => setTime(tt);
   const plots = [];
-  // every plot marks the fall (or failure) time
-  const failAt = s.status !== 'arrived' && (s.fall_time ?? s.failure_time);
-  const vlines = failAt != null && failAt !== false ? [{ x: failAt, color: '#e0301e' }] : [];
-  const effort = names.map((n) => {
-    const j = robot.joints[n];
-    return j && j.limit && j.limit.effort > 0 ? Number(j.limit.effort) : NaN;
-  });
-  const jointColors = ['#d03030', '#e07070', '#800000', '#3050d0', '#7090f0', '#001870', '#e08a2a', '#f0b070', '#8a4a00', '#2a9d8f', '#70c0b0', '#005a50'];
-  plots.push(new Plot(ui.side, {
-    id: 'torque', title: '|joint torque| / limit (12 joints)', unit: '', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
-    series: names.map((n, i) => {
-      const tau = log.column(`tau_${n}`);
-      return { name: n, color: jointColors[i], x: t, y: tau.map((v) => Math.abs(v) / effort[i]), label: false };
-    }),
-    hlines: [{ y: 1, color: '#c00', label: 'limit' }, { y: s.torque_limit_ratio ?? 0.98, color: '#f80', label: '' }],
-  }));
-  plots.push(new Plot(ui.side, {
-    id: 'height', title: 'base height', unit: 'm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
-    series: [{ name: 'z', color: '#333', x: t, y: log.column('z') }].concat(hasRef ? [{ name: 'z ref', color: '#44aaff', x: t, y: log.column('ref_z') }] : []),
-  }));
-  const deg = (a) => a.map((v) => v * 180 / Math.PI);
-  plots.push(new Plot(ui.side, {
-    id: 'attitude', title: 'base roll / pitch', unit: 'deg', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
-    series: [{ name: 'roll', color: '#d03030', x: t, y: deg(log.column('roll')) }, { name: 'pitch', color: '#3050d0', x: t, y: deg(log.column('pitch')) }],
-  }));
-  plots.push(new Plot(ui.side, {
-    id: 'margin', title: 'CoM margin to the support polygon', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
-    series: [{ name: 'margin', color: '#d400d4', x: t, y: support.margin.map((v) => 1000 * v) }],
-  }));
-  plots.push(new Plot(ui.side, {
-    id: 'forces', title: 'contact force |f|', unit: 'N', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
-    series: LEGS.map((l) => {
-      const fx = log.column(`force_${l}_x`), fy = log.column(`force_${l}_y`), fz = log.column(`force_${l}_z`);
-      return { name: l, color: LEG_COLORS[l], x: t, y: fx.map((v, i) => Math.hypot(v, fy[i], fz[i])) };
-    }),
-  }));
-  plots.push(new Plot(ui.side, {
-    id: 'landing', title: 'landing error per step', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
-    series: [],
-    stems: s.footholds.map((f) => ({ x: f.measured_time, y: 1000 * f.error, color: LEG_COLORS[f.leg] || '#888' })),
-  }));
-
   // ---- time and drawing
-  mark('plots');
-  const dbg = { mode: 'base', empty: new THREE.Scene() };
-  const followStep = new THREE.Vector3();
   function render() {
     if (dbg.mode === 'norender') return;
     if (state.follow) {
@@ -417,11 +397,14 @@ function main() {
     render();
     return state.row;
   }
-  function resize() {
+  function sizeView() {
     const w = ui.view.clientWidth, h = ui.view.clientHeight;
     renderer.setSize(w, h, true);
     camera.aspect = w / Math.max(1, h);
     camera.updateProjectionMatrix();
+  }
+  function resize() {
+    sizeView();
     for (const p of plots) p.resize();
     render();
   }
@@ -463,11 +446,72 @@ function main() {
   ui.info.innerHTML = '';
   for (const l of infoLines) ui.info.append(el('div', {}, l));
 
-  resize();
+  sizeView();
+  mark('layout');
   setTime(log.t0);
   mark('first render');
+  const shown = { scriptMs: performance.now(), firstFrameMs: null, firstPaintMs: null, readyMs: null };
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) if (e.name === 'first-contentful-paint') shown.firstPaintMs = e.startTime;
+      if (window.spotReplay && window.spotReplay.ready) window.spotReplay.firstPaintMs = shown.firstPaintMs;
+    }).observe({ type: 'paint', buffered: true });
+  } catch { /* no paint timing: firstPaintMs stays null */ }
+  // ---- plots: built after the first frame is on screen (the 3-D view shows first)
+  function buildPlots() {
+  const support = supportSeries(log);
+  mark('support');
+  const t = log.t;
+  const seek = (tt) => setTime(tt);
+  // every plot marks the fall (or failure) time
+  const failAt = s.status !== 'arrived' && (s.fall_time ?? s.failure_time);
+  const vlines = failAt != null && failAt !== false ? [{ x: failAt, color: '#e0301e' }] : [];
+  const effort = names.map((n) => {
+    const j = robot.joints[n];
+    return j && j.limit && j.limit.effort > 0 ? Number(j.limit.effort) : NaN;
+  });
+  const jointColors = ['#d03030', '#e07070', '#800000', '#3050d0', '#7090f0', '#001870', '#e08a2a', '#f0b070', '#8a4a00', '#2a9d8f', '#70c0b0', '#005a50'];
+  plots.push(new Plot(ui.side, {
+    id: 'torque', title: '|joint torque| / limit (12 joints)', unit: '', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
+    series: names.map((n, i) => {
+      const tau = log.column(`tau_${n}`);
+      return { name: n, color: jointColors[i], x: t, y: scaled(tau, 1 / effort[i], true), label: false };
+    }),
+    hlines: [{ y: 1, color: '#c00', label: 'limit' }, { y: s.torque_limit_ratio ?? 0.98, color: '#f80', label: '' }],
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'height', title: 'base height', unit: 'm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
+    series: [{ name: 'z', color: '#333', x: t, y: log.column('z') }].concat(hasRef ? [{ name: 'z ref', color: '#44aaff', x: t, y: log.column('ref_z') }] : []),
+  }));
+  const deg = (a) => scaled(a, 180 / Math.PI, false);
+  plots.push(new Plot(ui.side, {
+    id: 'attitude', title: 'base roll / pitch', unit: 'deg', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
+    series: [{ name: 'roll', color: '#d03030', x: t, y: deg(log.column('roll')) }, { name: 'pitch', color: '#3050d0', x: t, y: deg(log.column('pitch')) }],
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'margin', title: 'CoM margin to the support polygon', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
+    series: [{ name: 'margin', color: '#d400d4', x: t, y: scaled(support.margin, 1000, false) }],
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'forces', title: 'contact force |f|', unit: 'N', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
+    series: LEGS.map((l) => {
+      const fx = log.column(`force_${l}_x`), fy = log.column(`force_${l}_y`), fz = log.column(`force_${l}_z`);
+      const f = new Float32Array(log.rows);
+      for (let i = 0; i < f.length; ++i) f[i] = Math.sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]);
+      return { name: l, color: LEG_COLORS[l], x: t, y: f };
+    }),
+  }));
+  plots.push(new Plot(ui.side, {
+    id: 'landing', title: 'landing error per step', unit: 'mm', t0: log.t0, t1: log.t1, onSeek: seek, vlines,
+    series: [],
+    stems: s.footholds.map((f) => ({ x: f.measured_time, y: 1000 * f.error, color: LEG_COLORS[f.leg] || '#888' })),
+  }));
+  mark('plots');
+  for (const p of plots) p.resize();
+  mark('plots drawn');
+  }
 
-  window.spotReplay = {
+  const api = {
     ready: true,
     rows: log.rows,
     t0: log.t0,
@@ -511,10 +555,13 @@ function main() {
       for (let i = 0; i < out.length; ++i) out[i] = Math.round((px[4 * i] + px[4 * i + 1] + px[4 * i + 2]) / 3);
       return out;
     },
-    /** ms from the navigation's start until the page was ready (its first frame drawn). */
-    loadMs: performance.now(),
-    /** ms from the navigation's start until the browser had shown that frame (set a frame later). */
-    firstFrameMs: null,
+    /**
+     * ms from the navigation's start: scriptMs, the 3-D view's first frame (robot posed)
+     * submitted; firstFrameMs, the next animation frame after it (that frame produced);
+     * firstPaintMs, the browser's first-contentful-paint (the presentation of that frame);
+     * readyMs, the plots drawn too and this API set.
+     */
+    ...shown,
     timings,
     /**
      * Profiling (the bench's floor): 'base' (the page), 'empty' (an empty scene cleared and
@@ -532,13 +579,27 @@ function main() {
       return [scene.children.map((o, i) => o.name || `${o.type}${i}`).join(' '), JSON.stringify(renderer.info.render), renderer.info.programs.length];
     },
   };
+  // The plots once the first frame is out (two animation frames later), then the page API.
+  requestAnimationFrame(() => requestAnimationFrame(() => {
+    shown.firstFrameMs = performance.now();
+    setTimeout(() => guarded(() => {
+      buildPlots();
+      for (const p of plots) p.drawCursor(state.t);
+      shown.readyMs = performance.now();
+      Object.assign(api, shown);
+      window.spotReplay = api;
+    }), 0);
+  }));
 }
 
-try {
-  main();
-  requestAnimationFrame(() => requestAnimationFrame(() => { window.spotReplay.firstFrameMs = performance.now(); }));
-} catch (e) {
-  document.body.textContent = `spot_view: the replay could not be shown: ${e && e.message}`;
-  window.spotReplay = { ready: false, error: String(e && e.stack) };
-  throw e;
+function guarded(f) {
+  try {
+    f();
+  } catch (e) {
+    document.body.textContent = `spot_view: the replay could not be shown: ${e && e.message}`;
+    window.spotReplay = { ready: false, error: String(e && e.stack) };
+    throw e;
+  }
 }
+
+guarded(main);

@@ -103,15 +103,7 @@ export class Plot {
       c.strokeStyle = s.color;
       c.lineWidth = 1;
       c.beginPath();
-      let pen = false, drawn = 0;
-      for (let i = 0; i < s.y.length; ++i) {
-        const v = s.y[i];
-        if (!Number.isFinite(v)) { pen = false; continue; }
-        const x = this.xOf(s.x[i], w), y = this.yOf(v, h);
-        if (pen) c.lineTo(x, y); else c.moveTo(x, y);
-        pen = true;
-        ++drawn;
-      }
+      const drawn = this.strokeSeries(c, s, w, h);
       c.stroke();
       s.drawn = drawn;
       if (s.label !== false && spec.series.length <= 6) {
@@ -132,6 +124,46 @@ export class Plot {
       c.lineWidth = 2;
       c.beginPath(); c.moveTo(x, this.yOf(0, h)); c.lineTo(x, this.yOf(st.y, h)); c.stroke();
     }
+  }
+
+  /**
+   * The series as a path, one pixel column at a time (M4: each column's first, min, max and
+   * last sample), the picture of drawing every sample at this width with a few hundred
+   * segments instead of thousands. Returns the samples drawn (the finite ones).
+   */
+  strokeSeries(c, s, w, h) {
+    const n = s.y.length;
+    const k = (w - PAD.l - PAD.r) / ((this.spec.t1 - this.spec.t0) || 1);
+    const t0 = this.spec.t0;
+    let drawn = 0, col = NaN, first = 0, last = 0, lo = 0, hi = 0, pen = false;
+    const flush = () => {
+      const x = col + 0.5;
+      if (pen) c.lineTo(x, this.yOf(first, h)); else c.moveTo(x, this.yOf(first, h));
+      if (hi !== lo) { c.lineTo(x, this.yOf(lo, h)); c.lineTo(x, this.yOf(hi, h)); }
+      c.lineTo(x, this.yOf(last, h));
+      pen = true;
+    };
+    for (let i = 0; i < n; ++i) {
+      const v = s.y[i];
+      if (!Number.isFinite(v)) {  // a gap: the pen lifts
+        if (col === col) flush();
+        col = NaN;
+        pen = false;
+        continue;
+      }
+      ++drawn;
+      const px = Math.floor(PAD.l + (s.x[i] - t0) * k);
+      if (px !== col) {
+        if (col === col) flush();
+        col = px; first = last = lo = hi = v;
+      } else {
+        last = v;
+        if (v < lo) lo = v;
+        if (v > hi) hi = v;
+      }
+    }
+    if (col === col) flush();
+    return drawn;
   }
 
   drawCursor(t) {
