@@ -109,7 +109,7 @@ function buildTerrain(scene, data, opaque, mark = () => {}) {
   }
   mark('terrain: geometry');
   const ground = new THREE.Mesh(tris.geometry(), opaque);
-  ground.name = 'stones, start, goal and planned footholds';
+  ground.name = 'ground';  // stones, start, goal, planned footholds
   ground.matrixAutoUpdate = false;
   scene.add(ground);
   // The plan's footholds (front feet), numbered as in plan.svg (stance 0 both feet, then the
@@ -149,7 +149,7 @@ function buildTerrain(scene, data, opaque, mark = () => {}) {
     tex.generateMipmaps = false;
     tex.minFilter = THREE.LinearFilter;
     const m = new THREE.Mesh(mergeGeometries(quads), new THREE.MeshBasicMaterial({ map: tex }));
-    m.name = 'plan footholds';
+    m.name = 'labels';  // the plan's numbered footholds
     m.matrixAutoUpdate = false;
     scene.add(m);
   }
@@ -244,7 +244,7 @@ function main() {
   // CoM (ground projection and a stick up to it), support polygon and contact forces: one
   // triangle list drawn over everything (no depth test), rebuilt each frame.
   const overlay = new TriangleBuffer(4096, new THREE.MeshBasicMaterial({ vertexColors: true, depthTest: false, depthWrite: false }));
-  overlay.mesh.name = 'CoM, support polygon, contact forces';
+  overlay.mesh.name = 'overlay';  // CoM, support polygon, contact forces
   overlay.mesh.renderOrder = 5;
   scene.add(overlay.mesh);
   // Shaders compiled and linked in the GPU process from now on, while this script builds the
@@ -276,7 +276,8 @@ function main() {
 
   // ---- state
   const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
-    frames: 0, frameTimes: [], workMs: 0, lastUi: -Infinity, lastBase: new THREE.Vector3(bx, by, bz) };
+    frames: 0, frameTimes: [], workMs: 0, lastUi: -Infinity, lastBase: new THREE.Vector3(bx, by, bz),
+    scale: 1, scaleMin: 1, adaptive: true, intervals: [], good: 0 };
   const dbg = { mode: 'base', empty: new THREE.Scene() };
   const followStep = new THREE.Vector3();
 
@@ -408,8 +409,30 @@ function main() {
     for (const p of plots) p.resize();
     render();
   }
+  // Dynamic resolution while playing: when the last 30 frames came slower than 50 per second
+  // (the display's 60 Hz missed), the 3-D view renders fewer pixels (down to half its size in each direction, the
+  // browser scales it up); it goes back up after two windows at 60 Hz, and a paused or
+  // scrubbed view is always drawn at full resolution.
+  function setScale(r) {
+    if (r === state.scale) return;
+    state.scale = r;
+    state.scaleMin = Math.min(state.scaleMin, r);
+    renderer.setPixelRatio(r);
+  }
+  function adaptResolution(interval) {
+    const w = state.intervals;
+    w.push(interval);
+    if (w.length < 30) return;
+    const mean = w.reduce((p, q) => p + q, 0) / w.length;
+    state.intervals = [];
+    if (!state.adaptive) return;
+    if (mean > 20 && state.scale > 0.5) { setScale(state.scale - 0.125); state.good = 0; }
+    else if (mean < 17.5 && state.scale < 1 && ++state.good >= 2) { setScale(state.scale + 0.125); state.good = 0; }
+  }
   function setPlaying(on) {
     state.playing = on;
+    state.intervals = [];
+    if (!on && state.scale !== 1) { setScale(1); render(); }
     if (!on) { state.lastUi = -Infinity; slider.value = String(state.t); clock.textContent = `t = ${state.t.toFixed(2)} / ${log.t1.toFixed(2)} s`; }
     state.lastWall = null;
     play.textContent = on ? '❚❚ pause' : '▶ play';
@@ -427,6 +450,7 @@ function main() {
     if (state.playing) {
       if (state.lastWall !== null) {
         const dt = (now - state.lastWall) / 1000;
+        adaptResolution(now - state.lastWall);
         state.frameTimes.push(now);
         if (state.frameTimes.length > 600) state.frameTimes.shift();
         state.frames += 1;
@@ -538,11 +562,14 @@ function main() {
       const ft = state.frameTimes;
       const span = ft.length > 1 ? (ft[ft.length - 1] - ft[0]) / 1000 : 0;
       return { frames: state.frames, fps: span > 0 ? (ft.length - 1) / span : 0,
-        work_ms_per_frame: state.frames ? state.workMs / state.frames : 0 };
+        work_ms_per_frame: state.frames ? state.workMs / state.frames : 0,
+        render_scale: state.scale, render_scale_min: state.scaleMin };
     },
     /** The 3-D view's resolution relative to its CSS size (default 1). */
-    setRenderScale: (r) => { renderer.setPixelRatio(r); resize(); },
-    resetFrameStats: () => { state.frames = 0; state.frameTimes = []; state.workMs = 0; },
+    setRenderScale: (r) => { state.adaptive = false; setScale(r); resize(); },
+    resetFrameStats: () => { state.frames = 0; state.frameTimes = []; state.workMs = 0; state.scaleMin = state.scale; },
+    /** Dynamic resolution while playing (default on); off: always full resolution. */
+    setAdaptiveResolution: (on) => { state.adaptive = !!on; if (!on) setScale(1); },
     /** The 3-D view as 160 x 90 grey levels (for comparing two times). */
     snapshot: () => {
       const c = document.createElement('canvas');
@@ -566,7 +593,8 @@ function main() {
     /**
      * Profiling (the bench's floor): 'base' (the page), 'empty' (an empty scene cleared and
      * shown each frame: what WebGL costs here at all), 'norender' (no 3-D drawing),
-     * 'hide=a+b' / 'only=a+b' (scene objects by name), 'scale50' (half resolution).
+     * 'hide=a+b' / 'only=a+b' (scene objects by name), 'scale=0.5' (render scale); each
+     * turns the dynamic resolution off (setAdaptiveResolution turns it back on).
      */
     profileVariant: (v) => {
       dbg.mode = v;
@@ -575,7 +603,8 @@ function main() {
       const hide = v.startsWith('hide=') ? v.slice(5).split('+') : [];
       const only = v.startsWith('only=') ? v.slice(5).split('+') : null;
       scene.children.forEach((o, i) => { const n = o.name || `${o.type}${i}`; o.visible = only ? only.includes(n) : !hide.includes(n); });
-      renderer.setPixelRatio(v === 'scale50' ? 0.5 : 1); resize();
+      state.adaptive = false;
+      setScale(v.startsWith('scale=') ? Number(v.slice(6)) : 1); resize();
       return [scene.children.map((o, i) => o.name || `${o.type}${i}`).join(' '), JSON.stringify(renderer.info.render), renderer.info.programs.length];
     },
   };

@@ -30,10 +30,10 @@ export const CHROMIUM_FLAGS = [
   '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
 ];
 
-/** Launches Chromium (a fresh temporary profile: playwright's default). */
-export async function launch(executablePath, viewport = { width: 1280, height: 720 }) {
+/** Launches Chromium (a fresh temporary profile: playwright's default); extraArgs after the flags above. */
+export async function launch(executablePath, viewport = { width: 1280, height: 720 }, extraArgs = []) {
   const { chromium } = loadPlaywright();
-  const browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_FLAGS, timeout: 60000 });
+  const browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_FLAGS.concat(extraArgs), timeout: 60000 });
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1, serviceWorkers: 'block' });
   return { browser, context };
 }
