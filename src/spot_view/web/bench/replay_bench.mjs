@@ -27,7 +27,11 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { launch, openReplay } from '../test/chromium.mjs';
+import { fileURLToPath } from 'node:url';
+
+// chromium.mjs: beside this script where installed (share/spot_view/browser/), else ../test/
+const here = path.dirname(fileURLToPath(import.meta.url));
+const { launch, openReplay } = await import(fs.existsSync(path.join(here, 'chromium.mjs')) ? './chromium.mjs' : '../test/chromium.mjs');
 
 const a = { chromium: '/usr/bin/chromium', run: null, cut: 0, 'spot-view': 'spot_view', loads: 5, play: 6, flags: '', width: 1280, height: 720, idle: 3 };
 const v = process.argv.slice(2);
@@ -101,10 +105,14 @@ try {
     if (!record.ready || record.consoleErrors.length || record.pageErrors.length || record.requests.length) {
       throw new Error(`page not ready: ${record.pageErrors.concat(record.consoleErrors, record.requests).join('; ')}`);
     }
-    await page.waitForFunction(() => window.spotReplay.firstPaintMs !== null, null, { timeout: 30000 }).catch(() => {});
+    // the browser's own first-contentful-paint entry (presentation time of the first frame)
+    await page.waitForFunction(() => performance.getEntriesByName('first-contentful-paint').length > 0, null, { timeout: 30000 });
     const m = await page.evaluate(() => {
       const r = window.spotReplay;
-      return { paint: r.firstPaintMs, frame: r.firstFrameMs, ready: r.readyMs, script: r.scriptMs };
+      return {
+        paint: performance.getEntriesByName('first-contentful-paint')[0].startTime,
+        frame: r.firstFrameMs, ready: r.readyMs ?? r.loadMs, script: r.scriptMs ?? r.loadMs,
+      };
     });
     return { page, m };
   };
@@ -126,8 +134,14 @@ try {
 
   // playback: this bench's own requestAnimationFrame loop records every frame's timestamp
   const playback = async (variant, adaptive = true) => {
-    await page.evaluate((vv) => window.spotReplay.profileVariant(vv), variant);
-    await page.evaluate((on) => window.spotReplay.setAdaptiveResolution(on), adaptive);
+    const ok = await page.evaluate(([vv, on]) => {
+      const r = window.spotReplay;
+      if (!r.profileVariant) return vv === 'base' && on === false;  // an older page: as it is
+      r.profileVariant(vv);
+      r.setAdaptiveResolution(on);
+      return true;
+    }, [variant, adaptive]);
+    if (!ok) return null;
     await page.evaluate(() => {
       const r = window.spotReplay;
       r.pause(); r.setTime(r.t0); r.setSpeed(1); r.resetFrameStats(); r.play();
@@ -149,7 +163,7 @@ try {
       const f = window.spotReplay.frameStats();
       const playing = window.spotReplay.playing();
       window.spotReplay.pause();
-      return { ts, moved: f.frames, work: f.work_ms_per_frame, playing, scale: [f.render_scale_min, f.render_scale] };
+      return { ts, moved: f.frames, work: f.work_ms_per_frame, playing, scale: [f.render_scale_min ?? 1, f.render_scale ?? 1] };
     });
     const n = r.ts.length;
     const span = (r.ts[n - 1] - r.ts[0]) / 1000;
@@ -170,7 +184,7 @@ try {
   const playFull = await playback('base', false);
   const floorEmpty = await playback('empty', false);
   const floorNone = await playback('norender', false);
-  await page.evaluate(() => window.spotReplay.profileVariant('base'));
+  await page.evaluate(() => window.spotReplay.profileVariant && window.spotReplay.profileVariant('base'));
 
   const stat = (k) => {
     const x = loads.map((l) => l[k]);
@@ -185,11 +199,13 @@ try {
   };
   console.log(JSON.stringify(out, null, 1));
   const L = out.load_ms;
+  const fpsOf = (p) => (p ? `${p.fps} fps` : 'n/a');
   console.log(`spot_view bench: ${(out.bytes / 1e6).toFixed(2)} MB, ${out.rows} samples (${out.duration_s} s); `
     + `first paint ${L.first_paint.median} ms (${L.first_paint.min}..${L.first_paint.max}), ready ${L.ready.median} ms, median of ${a.loads}, load avg ${L.load_avg.join('->')}; `
-    + `cold ${out.cold_load_ms.first_paint} ms; playing ${play.fps} fps (render scale ${play.render_scale_min_last.join('/')}, p50 ${play.interval_ms.p50} ms, p90 ${play.interval_ms.p90} ms; gpu ${play.cpu_ms_per_frame['gpu-process']} + renderer ${play.cpu_ms_per_frame.renderer} ms CPU/frame; load avg ${play.load_avg.join('->')}), `
-    + `at full resolution ${playFull.fps} fps (gpu ${playFull.cpu_ms_per_frame['gpu-process']} + renderer ${playFull.cpu_ms_per_frame.renderer} ms); `
-    + `floor: empty scene ${floorEmpty.fps} fps, no 3-D ${floorNone.fps} fps (${out.viewport}${extra.length ? `, ${extra.join(' ')}` : ''})`);
+    + `cold ${out.cold_load_ms.first_paint} ms; `
+    + (play ? `playing ${play.fps} fps (render scale ${play.render_scale_min_last.join('/')}, p50 ${play.interval_ms.p50} ms, p90 ${play.interval_ms.p90} ms; gpu ${play.cpu_ms_per_frame['gpu-process']} + renderer ${play.cpu_ms_per_frame.renderer} ms CPU/frame; load avg ${play.load_avg.join('->')}), ` : '')
+    + `at full resolution ${fpsOf(playFull)} (gpu ${playFull.cpu_ms_per_frame['gpu-process']} + renderer ${playFull.cpu_ms_per_frame.renderer} ms; load avg ${playFull.load_avg.join('->')}); `
+    + `floor: empty scene ${fpsOf(floorEmpty)}, no 3-D ${fpsOf(floorNone)} (${out.viewport}${extra.length ? `, ${extra.join(' ')}` : ''})`);
 } finally {
   await browser.close();
 }

@@ -432,7 +432,8 @@ function main() {
   function setPlaying(on) {
     state.playing = on;
     state.intervals = [];
-    if (!on && state.scale !== 1) { setScale(1); render(); }
+    // back to full resolution in the next frame, not inside this (input) handler
+    if (!on && state.scale !== 1) requestAnimationFrame(() => { if (!state.playing && state.scale !== 1) { setScale(1); render(); } });
     if (!on) { state.lastUi = -Infinity; slider.value = String(state.t); clock.textContent = `t = ${state.t.toFixed(2)} / ${log.t1.toFixed(2)} s`; }
     state.lastWall = null;
     play.textContent = on ? '❚❚ pause' : '▶ play';
