@@ -13,7 +13,7 @@
 //    the timeline and the outcome), to the animation frame after it, and to the page ready
 //    (plots drawn, page API set); the page's script time; the first load of the browser (its
 //    own start-up still running) apart;
-//  - playback at 1x for --play s (>= 5), with the page's dynamic resolution and pinned at full
+//  - playback at 1x for --play s (>= 5), with the page's dynamic resolution turned on and at full
 //    resolution: frames presented = requestAnimationFrame callbacks
 //    (their timestamps, a loop of this bench's own), the frame-interval percentiles, the frames
 //    in which the replay moved, and the CPU time of Chromium's processes per frame by process
@@ -180,6 +180,11 @@ try {
       load_avg: [l0, loadavg()],
     };
   };
+  // 3 s of playing first, not measured: the page's per-frame code gets compiled (tiered up by
+  // V8) before any of the measured intervals, whichever comes first
+  await page.evaluate(() => { const r = window.spotReplay; r.setTime(r.t0); r.setSpeed(1); r.play(); });
+  await sleep(3000);
+  await page.evaluate(() => window.spotReplay.pause());
   const play = await playback('base');
   const playFull = await playback('base', false);
   const floorEmpty = await playback('empty', false);

@@ -277,7 +277,7 @@ function main() {
   // ---- state
   const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
     frames: 0, frameTimes: [], workMs: 0, lastUi: -Infinity, lastBase: new THREE.Vector3(bx, by, bz),
-    scale: 1, scaleMin: 1, adaptive: true, intervals: [], good: 0 };
+    scale: 1, scaleMin: 1, adaptive: false, intervals: [], good: 0 };
   const dbg = { mode: 'base', empty: new THREE.Scene() };
   const followStep = new THREE.Vector3();
 
@@ -409,8 +409,9 @@ function main() {
     for (const p of plots) p.resize();
     render();
   }
-  // Dynamic resolution while playing: when the last 30 frames came slower than 50 per second
-  // (the display's 60 Hz missed), the 3-D view renders fewer pixels (down to half its size in each direction, the
+  // Dynamic resolution while playing (off by default: setAdaptiveResolution(true); measured on
+  // this machine's software compositing it saved no CPU per frame, docs/benchmarks_spot_view.md):
+  // when the last 30 frames came slower than 50 per second, the 3-D view renders fewer pixels (down to half its size in each direction, the
   // browser scales it up); it goes back up after two windows at 60 Hz, and a paused or
   // scrubbed view is always drawn at full resolution.
   function setScale(r) {
@@ -569,7 +570,7 @@ function main() {
     /** The 3-D view's resolution relative to its CSS size (default 1). */
     setRenderScale: (r) => { state.adaptive = false; setScale(r); resize(); },
     resetFrameStats: () => { state.frames = 0; state.frameTimes = []; state.workMs = 0; state.scaleMin = state.scale; },
-    /** Dynamic resolution while playing (default on); off: always full resolution. */
+    /** Dynamic resolution while playing (default off: always full resolution). */
     setAdaptiveResolution: (on) => { state.adaptive = !!on; if (!on) setScale(1); },
     /** The 3-D view as 160 x 90 grey levels (for comparing two times). */
     snapshot: () => {
