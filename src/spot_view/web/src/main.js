@@ -410,10 +410,11 @@ function main() {
     render();
   }
   // Dynamic resolution while playing (off by default: setAdaptiveResolution(true); measured on
-  // this machine's software compositing it saved no CPU per frame, docs/benchmarks_spot_view.md):
-  // when the last 30 frames came slower than 50 per second, the 3-D view renders fewer pixels (down to half its size in each direction, the
-  // browser scales it up); it goes back up after two windows at 60 Hz, and a paused or
-  // scrubbed view is always drawn at full resolution.
+  // this machine's software compositing, a few fps either way, docs/benchmarks_spot_view.md):
+  // when the last 30 frames came slower than 50 per second, the 3-D view renders fewer pixels
+  // (down to half its size in each direction, the browser scales it up); it goes back up
+  // after two windows at 60 Hz, and a paused or scrubbed view is always drawn at full
+  // resolution.
   function setScale(r) {
     if (r === state.scale) return;
     state.scale = r;
