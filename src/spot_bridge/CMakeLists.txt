@@ -11,6 +11,7 @@ find_package(spot_kinematics 0.1 REQUIRED)
 find_package(spot_control 0.1 REQUIRED)
 find_package(spot_sim 0.1 REQUIRED)
 find_package(spot_pipeline 0.1 REQUIRED)
+find_package(spot_view 0.1 REQUIRED)    # replay.html of launch runs and of run.mcap
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fastcdr REQUIRED)    # target fastcdr (no namespace)
@@ -90,6 +91,7 @@ add_library(spot_bridge_core STATIC
   src/convert.cc
   src/node_common.cc
   src/mcap_writer.cc
+  src/mcap_reader.cc
   ${CMAKE_CURRENT_BINARY_DIR}/msg_definitions.cc)
 target_include_directories(spot_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(spot_bridge_core
@@ -105,8 +107,10 @@ foreach(n IN LISTS NODES)
   install(TARGETS spot_${n}_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
 add_executable(spot_launch src/spot_launch.cc)
-target_link_libraries(spot_launch PRIVATE spot_bridge_core)
-install(TARGETS spot_launch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+target_link_libraries(spot_launch PRIVATE spot_bridge_core spot_view::spot_view)
+add_executable(spot_mcap_replay src/spot_mcap_replay.cc)
+target_link_libraries(spot_mcap_replay PRIVATE spot_bridge_core spot_view::spot_view)
+install(TARGETS spot_launch spot_mcap_replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY launch/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_bridge/launch)
 install(DIRECTORY msg/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_bridge/msg)
 install(FILES package.xml README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_bridge)
@@ -137,7 +141,36 @@ if(BUILD_TESTING)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/mcap_readback/run_readback.sh
             ${CMAKE_CURRENT_SOURCE_DIR}/test/mcap_readback ${CMAKE_CURRENT_BINARY_DIR}/mcap_readback
             ${CMAKE_CURRENT_BINARY_DIR}/test_out/launch/dds/run.mcap
-            --expect-topics /terrain,/footstep_plan,/plan/front_left_path,/reference,/reference/joint_trajectory,/joint_states,/imu,/foot_contacts,/joint_command,/controller/odometry,/odom,/clock)
+            --expect-topics /terrain,/footstep_plan,/plan/front_left_path,/reference,/reference/joint_trajectory,/joint_states,/imu,/foot_contacts,/joint_command,/controller/odometry,/odom,/clock,/sim/run_record)
   set_tests_properties(spot_bridge_mcap_readback PROPERTIES TIMEOUT 180 FIXTURES_REQUIRED bridge_run
     SKIP_RETURN_CODE 77)
+  # The replays: the launch run's DIR/replay.html, and one rebuilt from its run.mcap alone by
+  # spot_mcap_replay (test/replay_test.cc: same log rows and values as the run's sim.csv, bad
+  # inputs); both opened in headless Debian Chromium by spot_view's browser check
+  # (share/spot_view/browser/replay_check.mjs: no console error, no network request, every plot
+  # has one sample per log row, scrubbing shows the logged pose, the outcome marker).
+  add_executable(spot_bridge_replay_test test/replay_test.cc)
+  target_link_libraries(spot_bridge_replay_test PRIVATE spot_bridge_core GTest::gtest_main)
+  target_compile_definitions(spot_bridge_replay_test PRIVATE ${_test_defs})
+  add_dependencies(spot_bridge_replay_test spot_mcap_replay)
+  add_test(NAME spot_bridge_mcap_replay COMMAND spot_bridge_replay_test)
+  set_tests_properties(spot_bridge_mcap_replay PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED bridge_run
+    FIXTURES_SETUP bridge_replay)
+  find_program(SPOT_BRIDGE_NODE node REQUIRED)
+  find_program(SPOT_BRIDGE_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT SPOT_BRIDGE_CHROMIUM)
+    set(SPOT_BRIDGE_CHROMIUM /usr/bin/chromium)  # the browser tests then fail and say so
+  endif()
+  get_filename_component(_spot_view_share "${spot_view_DIR}/../../../share/spot_view" ABSOLUTE)
+  foreach(_r launch:dds mcap:mcap_replay)
+    string(REPLACE ":" ";" _r "${_r}")
+    list(GET _r 0 _name)
+    list(GET _r 1 _sub)
+    set(_dir ${CMAKE_CURRENT_BINARY_DIR}/test_out/launch/${_sub})
+    add_test(NAME spot_bridge_${_name}_replay_browser
+      COMMAND ${SPOT_BRIDGE_NODE} ${_spot_view_share}/browser/replay_check.mjs
+              --chromium ${SPOT_BRIDGE_CHROMIUM} --run ${_dir} --shots ${_dir}/shots)
+    set_tests_properties(spot_bridge_${_name}_replay_browser PROPERTIES
+      FIXTURES_REQUIRED bridge_replay TIMEOUT 180 RUN_SERIAL TRUE LABELS browser)
+  endforeach()
 endif()

@@ -17,6 +17,7 @@
   <depend>spot_control</depend>
   <depend>spot_sim</depend>
   <depend>spot_pipeline</depend>
+  <depend>spot_view</depend>
   <depend>libfastrtps-dev</depend>
   <depend>libfastcdr-dev</depend>
   <build_depend>nlohmann-json3-dev</build_depend>

@@ -1,6 +1,9 @@
 #include "convert.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 namespace spot_bridge {
@@ -366,6 +369,63 @@ nav_msgs::msg::Odometry ToOdometry(double stamp, const Eigen::Isometry3d& base,
   o.twist().twist().angular().y(a.y());
   o.twist().twist().angular().z(a.z());
   return o;
+}
+
+spot_gcs_msgs::msg::RunRecord ToRunRecord(const std::string& csv, const std::string& summary_json, double stamp) {
+  spot_gcs_msgs::msg::RunRecord m;
+  m.header().stamp(ToTime(stamp));
+  m.header().frame_id("world");
+  std::istringstream in(csv);
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) throw std::invalid_argument("run record: the log has no header line");
+  {
+    std::istringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) m.columns().push_back(c);
+  }
+  const std::size_t n = m.columns().size();
+  std::vector<double>& v = m.values();
+  v.reserve(n * 8192);
+  std::uint32_t rows = 0;
+  for (std::size_t lineno = 2; std::getline(in, line); ++lineno) {
+    if (line.empty()) continue;
+    const char* p = line.c_str();
+    for (std::size_t k = 0; k < n; ++k) {
+      char* end = nullptr;
+      const double x = std::strtod(p, &end);
+      if (end == p || (*end != ',' && *end != '\0') || (k + 1 < n) != (*end == ',')) {
+        throw std::invalid_argument("run record: log line " + std::to_string(lineno) + ", column " +
+                                    m.columns()[k] + ": not a number or wrong column count");
+      }
+      v.push_back(x);
+      p = end + (*end == ',' ? 1 : 0);
+    }
+    ++rows;
+  }
+  m.rows(rows);
+  m.summary_json(summary_json);
+  return m;
+}
+
+std::string RunRecordCsv(const spot_gcs_msgs::msg::RunRecord& m) {
+  const std::size_t n = m.columns().size();
+  if (n == 0) throw std::invalid_argument("run record: no columns");
+  if (m.values().size() != n * static_cast<std::size_t>(m.rows())) {
+    throw std::invalid_argument("run record: " + std::to_string(m.values().size()) + " values for " +
+                                std::to_string(m.rows()) + " rows x " + std::to_string(n) + " columns");
+  }
+  std::string out;
+  out.reserve(m.values().size() * 12);
+  for (std::size_t k = 0; k < n; ++k) out += (k ? "," : "") + m.columns()[k];
+  out += "\n";
+  char buf[40];
+  for (std::size_t r = 0; r < m.rows(); ++r) {
+    for (std::size_t k = 0; k < n; ++k) {
+      std::snprintf(buf, sizeof buf, "%s%.9g", k ? "," : "", m.values()[r * n + k]);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace spot_bridge

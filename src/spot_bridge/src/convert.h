@@ -17,6 +17,7 @@
 #include <spot_gcs_msgs/msg/FootstepPlan.h>
 #include <spot_gcs_msgs/msg/JointCommand.h>
 #include <spot_gcs_msgs/msg/ReferenceTrajectory.h>
+#include <spot_gcs_msgs/msg/RunRecord.h>
 #include <spot_gcs_msgs/msg/SteppingStones.h>
 #include <trajectory_msgs/msg/JointTrajectory.h>
 
@@ -84,5 +85,13 @@ nav_msgs::msg::Odometry ToOdometry(double stamp, const Eigen::Isometry3d& base,
                                    const Eigen::Vector3d& linear_velocity_world,
                                    const Eigen::Vector3d& angular_velocity_world,
                                    const std::string& frame, const std::string& child_frame);
+
+/// The referee's record of a run: sim.csv's text (a header line, then rows of numbers, "nan"
+/// allowed) and sim_summary.json's, stamped with the run's end.
+/// @throws std::invalid_argument naming the line if the CSV is not such a table.
+spot_gcs_msgs::msg::RunRecord ToRunRecord(const std::string& csv, const std::string& summary_json, double stamp);
+/// sim.csv's text of a record (every value with 9 significant digits, as spot_sim writes it).
+/// @throws std::invalid_argument if values is not rows x columns or there are no columns.
+std::string RunRecordCsv(const spot_gcs_msgs::msg::RunRecord& m);
 
 }  // namespace spot_bridge

@@ -8,7 +8,9 @@
 // Writes DIR/summary.json: spot_sim's summary of the run (as spot_pipeline) with "pipeline"
 // (stages and their numbers, from the nodes' reports), "processes" [{name, pid, exit_code,
 // signal, restarts}] and "dds" (every node's endpoints: topic, type, samples, matches); the
-// nodes write plan.json, plan.svg, gait.json, gait.svg, sim.csv, sim_summary.json, nodes/*.json.
+// nodes write terrain.json, plan.json, plan.svg, gait.json, gait.svg, sim.csv, sim_summary.json,
+// nodes/*.json, run.mcap; when the robot ran, DIR/replay.html (spot_view's replay, as
+// spot_pipeline's run folders have it) is made from them after summary.json.
 // Exit codes as spot_pipeline's: 0 arrived, 3 a stage failed (no plan, no gait, Spot did not
 // arrive), 4 time limit (a node timed out), 2 bad input, 1 internal error (a node crashed).
 // --kill NAME:S (fault injection for tests): SIGKILL node NAME S seconds after the start.
@@ -35,6 +37,7 @@
 #include <nlohmann/json.hpp>
 #include <spot_io/file.h>
 #include <spot_io/json.h>
+#include <spot_view/replay.h>
 
 extern char** environ;
 
@@ -252,6 +255,11 @@ int main(int argc, char** argv) {
   std::vector<Proc> procs;
   try {
     fs::create_directories(out / "nodes");
+    // A previous run's results in the folder never pass for this run's (the replay is made
+    // from what the nodes write now).
+    for (const char* f : {"summary.json", "sim_summary.json", "sim.csv", "terrain.json", "plan.json", "replay.html"}) {
+      fs::remove(out / f);
+    }
     std::map<std::string, std::vector<std::string>> subst = {
         {"{out}", {out.string()}},
         {"{terrain_args}", terrain.empty() ? std::vector<std::string>{} : std::vector<std::string>{"--terrain", terrain}},
@@ -381,7 +389,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception&) {
     summary = {{"status", "failed"}, {"success", false}, {"failure_reason", reason.empty() ? "the robot wrote no summary" : reason}};
   }
-  const int code = result.value_or(1);
+  int code = result.value_or(1);
   auto rep = [&](const std::string& n, const std::string& k) -> json {
     const json& r = reports[n];
     return r.is_object() && r.contains(k) ? r[k] : json(nullptr);
@@ -429,6 +437,16 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "spot_launch: cannot write summary.json: " << e.what() << "\n";
     return 1;
+  }
+  // The replay (spot_view) of the folder's sim.csv, summary.json, terrain.json and plan.json.
+  if (fs::exists(out / "sim.csv") && fs::exists(out / "terrain.json")) {
+    try {
+      const spot_view::ReplayResult r = spot_view::WriteReplay(out.string());
+      std::cout << "spot_launch: replay " << r.path << " (" << r.log_rows << " samples)\n";
+    } catch (const std::exception& e) {
+      std::cerr << "spot_launch: cannot write replay.html: " << e.what() << "\n";
+      if (code == 0) code = 1;
+    }
   }
   std::cout << "spot_launch: " << (code == 0 ? "Spot ARRIVED" : "failed: " + (reason.empty() ? summary.value("failure_reason", std::string("?")) : reason))
             << " (exit " << code << "), " << out.string() << "/summary.json\n";

@@ -1,9 +1,12 @@
 // The MCAP writer's layout against the spec, and rosbag2's schema text. (The npm MCAP and CDR
 // libraries read a whole recorded run back in spot_bridge_mcap_readback.)
+#include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
 
+#include "convert.h"
+#include "mcap_reader.h"
 #include "mcap_writer.h"
 
 using namespace spot_bridge;
@@ -73,4 +76,58 @@ TEST(Mcap, Ros2SchemaCarriesEachDependencyOnce) {
     EXPECT_EQ(s.find(m, first + 1), std::string::npos) << dep << " twice";
   }
   EXPECT_THROW(Ros2MsgSchema("sensor_msgs/msg/Nope"), std::invalid_argument);
+}
+
+TEST(Mcap, ReaderReadsWhatTheWriterWrites) {
+  McapWriter w("test");
+  const auto s = w.addSchema("rosgraph_msgs/msg/Clock", "ros2msg", Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
+  const auto a = w.addChannel(s, "/clock", "cdr", {{"offered_qos_profiles", OfferedQosYaml(false, 10)}});
+  const auto b = w.addChannel(s, "/other", "cdr");
+  const std::uint8_t one[5] = {0, 1, 0, 0, 7}, two[3] = {9, 8, 7};
+  w.addMessage(a, 2000, 1500, one, sizeof one);
+  w.addMessage(b, 2100, 1600, two, sizeof two);
+  w.addMessage(a, 3000, 2500, two, sizeof two);
+  const std::string bytes = w.finish();
+  const McapFile f = ParseMcap(bytes, "t.mcap");
+  EXPECT_EQ(f.profile, "ros2");
+  ASSERT_EQ(f.schemas.size(), 1u);
+  EXPECT_EQ(f.schemas.at(s).name, "rosgraph_msgs/msg/Clock");
+  EXPECT_EQ(f.schemas.at(s).data, Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
+  ASSERT_EQ(f.channels.size(), 2u);
+  EXPECT_EQ(f.channels.at(a).metadata.at("offered_qos_profiles"), OfferedQosYaml(false, 10));
+  ASSERT_EQ(f.messages.size(), 3u);  // the summary's records repeat no message
+  const auto clock = f.onTopic("/clock");
+  ASSERT_EQ(clock.size(), 2u);
+  EXPECT_EQ(clock[0]->log_time, 2000u);
+  EXPECT_EQ(clock[0]->publish_time, 1500u);
+  EXPECT_EQ(clock[0]->data, std::vector<std::uint8_t>(one, one + 5));
+  EXPECT_EQ(clock[1]->data, std::vector<std::uint8_t>(two, two + 3));
+  EXPECT_TRUE(f.onTopic("/none").empty());
+  // Cut short, no magic, a record running past the end: McapError naming the file.
+  for (const std::string& bad : {bytes.substr(0, bytes.size() / 2), std::string("not an mcap file at all"),
+                                 bytes.substr(0, 8) + std::string("\x05\xff\xff\xff\x00\x00\x00\x00\x00", 9) + bytes.substr(bytes.size() - 8)}) {
+    try {
+      (void)ParseMcap(bad, "bad.mcap");
+      ADD_FAILURE() << "accepted a bad file of " << bad.size() << " bytes";
+    } catch (const McapError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.mcap"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Mcap, RunRecordCarriesTheLogExactly) {
+  const std::string csv = "t,x,contact_front_left,ref_x\n0,0.235713731,1,nan\n0.01,-8.96639013e-06,0,1.5\n";
+  const spot_gcs_msgs::msg::RunRecord m = ToRunRecord(csv, "{\"status\": \"arrived\"}\n", 80.2);
+  EXPECT_EQ(m.rows(), 2u);
+  ASSERT_EQ(m.columns().size(), 4u);
+  EXPECT_EQ(m.columns()[3], "ref_x");
+  EXPECT_EQ(m.values()[1], 0.235713731);
+  EXPECT_TRUE(std::isnan(m.values()[3]));
+  EXPECT_EQ(RunRecordCsv(m), csv);  // spot_sim's 9 significant digits, byte for byte
+  EXPECT_THROW(ToRunRecord("t,x\n0,1\n0.01\n", "{}", 0), std::invalid_argument);      // a short row
+  EXPECT_THROW(ToRunRecord("t,x\n0,1,2\n", "{}", 0), std::invalid_argument);          // a long one
+  EXPECT_THROW(ToRunRecord("t,x\n0,abc\n", "{}", 0), std::invalid_argument);          // not a number
+  spot_gcs_msgs::msg::RunRecord bad = m;
+  bad.values().pop_back();
+  EXPECT_THROW((void)RunRecordCsv(bad), std::invalid_argument);
 }

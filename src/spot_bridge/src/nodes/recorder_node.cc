@@ -44,6 +44,7 @@ constexpr TopicSpec kTopics[] = {
     {"/controller/odometry", "nav_msgs/msg/Odometry", false, true},
     {"/odom", "nav_msgs/msg/Odometry", false, false},
     {"/clock", "rosgraph_msgs/msg/Clock", false, true},
+    {"/sim/run_record", "spot_gcs_msgs/msg/RunRecord", true, false},
 };
 std::string ddsTypeName(const std::string& ros) {  // pkg/msg/T -> pkg::msg::dds_::T_
   const auto a = ros.find('/'), b = ros.rfind('/');

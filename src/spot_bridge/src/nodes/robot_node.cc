@@ -39,6 +39,7 @@
 #include <spot_gcs_msgs/msg/FootContactsPubSubTypes.h>
 #include <spot_gcs_msgs/msg/JointCommandPubSubTypes.h>
 #include <spot_gcs_msgs/msg/ReferenceTrajectoryPubSubTypes.h>
+#include <spot_gcs_msgs/msg/RunRecordPubSubTypes.h>
 #include <spot_gcs_msgs/msg/SteppingStonesPubSubTypes.h>
 #include <spot_io/file.h>
 #include <spot_sim/runner.h>
@@ -115,6 +116,7 @@ int main(int argc, char** argv) {
     Writer<spot_gcs_msgs::msg::FootContactsPubSubType> fc_out(p, "/foot_contacts", Qos::kStream);
     Writer<nav_msgs::msg::OdometryPubSubType> odom_out(p, "/odom", Qos::kStream);
     Writer<rosgraph_msgs::msg::ClockPubSubType> clock_out(p, "/clock", Qos::kStream);
+    Writer<spot_gcs_msgs::msg::RunRecordPubSubType> record_out(p, "/sim/run_record", Qos::kLatched);
     long rejected = 0, accepted = 0, watchdog_trips = 0, watchdog_steps = 0;
     std::string last_rejection;
     // Round trip: sample published -> the command answering it received (wall clock).
@@ -124,7 +126,7 @@ int main(int argc, char** argv) {
     double lockstep_wait_s = 0.0;
     auto finish = [&](int code, const std::string& msg) {
       for (auto s : {terrain_in.stats(), ref_in.stats(), cmd_in.stats(), est_in.stats(), js_out.stats(),
-                     imu_out.stats(), fc_out.stats(), odom_out.stats(), clock_out.stats()}) {
+                     imu_out.stats(), fc_out.stats(), odom_out.stats(), clock_out.stats(), record_out.stats()}) {
         report.add(s);
       }
       report.extra()["mode"] = realtime ? "realtime" : "lockstep";
@@ -354,15 +356,24 @@ int main(int argc, char** argv) {
     report.extra()["sim"] = {{"status", spot_sim::toString(run.status)}, {"arrived", run.is_success()},
                              {"sim_time", run.sim_time}, {"wall_time", wall},
                              {"footholds", run.footholds.size()}, {"max_landing_error", run.max_landing_error}};
+    spot_sim::RunSummaryInput in;
+    in.gait_file = (std::filesystem::path(out_dir) / "gait.json").string();
+    in.terrain_file = "/terrain";
+    in.reference = "gait";
+    const std::string summary = spot_sim::summaryToJson(run, so, ro, in, model) + "\n";
+    const std::string csv = spot_sim::logToCsv(run, model);
     if (!out_dir.empty()) {
       std::filesystem::create_directories(out_dir);
-      spot_sim::RunSummaryInput in;
-      in.gait_file = (std::filesystem::path(out_dir) / "gait.json").string();
-      in.terrain_file = "/terrain";
-      in.reference = "gait";
-      const std::string summary = spot_sim::summaryToJson(run, so, ro, in, model);
-      spot_io::WriteFilesAtomically({{(std::filesystem::path(out_dir) / "sim.csv").string(), spot_sim::logToCsv(run, model)},
-                                     {(std::filesystem::path(out_dir) / "sim_summary.json").string(), summary + "\n"}});
+      spot_io::WriteFilesAtomically({{(std::filesystem::path(out_dir) / "sim.csv").string(), csv},
+                                     {(std::filesystem::path(out_dir) / "sim_summary.json").string(), summary}});
+    }
+    // The referee's record (the log and the summary, latched) for the recorder: run.mcap then
+    // holds everything the run's replay needs (spot_mcap_replay). Waits until the readers have
+    // it, so the recorder stopped after this node ends still writes it.
+    spot_gcs_msgs::msg::RunRecord record = ToRunRecord(csv, summary, run.sim_time);
+    record_out.write(record);
+    if (record_out.matched() > 0 && !record_out.waitAcknowledged(std::chrono::seconds(10))) {
+      std::fprintf(stderr, "robot: /sim/run_record (%u log rows) not acknowledged by every reader within 10 s\n", record.rows());
     }
     std::fprintf(stderr, "robot: %s after %.1f s simulated (%.1f s wall), max landing error %.4f m%s\n",
                  spot_sim::toString(run.status), run.sim_time, wall, run.max_landing_error,

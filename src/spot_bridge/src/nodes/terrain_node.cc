@@ -1,17 +1,20 @@
 // spot_terrain_node: the terrain (a terrain file or the built-in default) as the latched topic
 // /terrain (spot_gcs_msgs/SteppingStones, RELIABLE + TRANSIENT_LOCAL), held until SIGINT/SIGTERM
 // so that late joiners get it.
-//   spot_terrain_node [--terrain T.json] [--republish-after S] [--domain N] [--transport shm|udp]
-//                     [--report F]
+//   spot_terrain_node [--terrain T.json] [--out DIR] [--republish-after S] [--domain N]
+//                     [--transport shm|udp] [--report F]
 //   spot_terrain_node --octomap scene.bt --start-left x,y --start-right x,y --goal x0,y0,x1,y1
 // --octomap: the stones extracted from an OctoMap (.bt/.ot) with terrain_io's defaults (as
 // octomap_to_terrain without options), with the given start feet and goal rectangle.
 // --republish-after S: publish the terrain once more after S s (a terrain change: the planner
-// re-plans). Exit 0 when stopped, 2 bad terrain file, 1 internal error.
+// re-plans). --out DIR: the terrain also written to DIR/terrain.json (terrain_io's format, as
+// spot_pipeline's run folder has it). Exit 0 when stopped, 2 bad terrain file, 1 internal error.
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include <spot_gcs_msgs/msg/SteppingStonesPubSubTypes.h>
+#include <spot_io/file.h>
 #include <terrain_io/octomap_io.h>
 #include <terrain_io/stone_extraction.h>
 #include <terrain_io/terrain_error.h>
@@ -26,7 +29,7 @@ using namespace spot_bridge;
 int main(int argc, char** argv) {
   CLI::App app{"spot_terrain_node: the terrain as the latched ROS 2 topic /terrain"};
   NodeCommon c;
-  std::string terrain_path, octomap_path;
+  std::string terrain_path, octomap_path, out_dir;
   std::vector<double> start_left, start_right, goal;
   double republish_after = 0.0;
   AddCommonOptions(app, c);
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
   sl->needs(oct);
   sr->needs(oct);
   g->needs(oct);
+  app.add_option("--out", out_dir, "write the terrain to this folder's terrain.json");
   app.add_option("--republish-after", republish_after, "s, publish again after this (0: never), [0, 3600]")
       ->check(CLI::Range(0.0, 3600.0));
   try {
@@ -72,6 +76,10 @@ int main(int argc, char** argv) {
     return report.finish(2, "bad terrain " + src + ": " + e.what());
   }
   try {
+    if (!out_dir.empty()) {
+      std::filesystem::create_directories(out_dir);
+      spot_io::WriteFileAtomically((std::filesystem::path(out_dir) / "terrain.json").string(), terrain_io::TerrainToJson(terrain));
+    }
     Participant p(MakeParticipantOptions(c, "terrain"));
     Writer<spot_gcs_msgs::msg::SteppingStonesPubSubType> w(p, "/terrain", Qos::kLatched);
     spot_gcs_msgs::msg::SteppingStones m = ToMsg(terrain);

@@ -36,6 +36,7 @@ const checks = {
   "nav_msgs/msg/Odometry": (m) => m.child_frame_id === "body" && Number.isFinite(m.pose.pose.position.x),
   "trajectory_msgs/msg/JointTrajectory": (m) => m.joint_names.length === 12 && m.points.length > 1,
   "rosgraph_msgs/msg/Clock": (m) => m.clock.sec >= 0,
+  "spot_gcs_msgs/msg/RunRecord": (m) => m.rows > 0 && m.columns[0] === "t" && m.values.length === m.rows * m.columns.length && JSON.parse(m.summary_json).status !== undefined,
 };
 for (let rec; (rec = reader.nextRecord()) != undefined; ) {
   switch (rec.type) {
