@@ -4,7 +4,7 @@
 //   footstep_families [--seeds N=50] [--first-seed S=1000] [--families field,narrow,...]
 //                     [--scaled 30,60,120,240,480] [--scaled-seeds N=5] [--cbc-every K=0]
 //                     [--cbc-limit 60] [--time-limit 60] [--per-field] [--no-reach]
-//                     [--reach-boxes B]
+//                     [--reach-boxes B] [--moat]
 //
 // Families: terrain_io/terrain_family.h (field, narrow, wide, symmetric, heights), seeds
 // S .. S+N-1; the developers tuned on seeds 0..19 only, so S >= 1000 are held out. "scaled" are
@@ -13,9 +13,14 @@
 // mixed-integer program alone (search and warm start off, --cbc-limit seconds): the speed-up
 // column is Cbc's time over the planner's, on the terrains where Cbc proved its optimum, and
 // Cbc's optimum checks the planner's certified cost. Per family: terrains, plans, certified
-// (gap 0), infeasible proofs, max gap, median / p95 total time, median vertices / edges, and the
-// process's peak memory at the end.
+// (gap 0), infeasible proofs (of them by the stone reachability pre-check), max gap, median / p95
+// total wall time and process CPU time of PlanFootsteps (graph building included), median
+// vertices / edges, and the process's peak memory at the end. --moat adds, for every family and
+// scaled size, the same terrains with every stone whose bounding box meets a band of 0.5 m (more
+// than the 0.4 m step) across the middle of the grid removed: terrains without a plan ("moat ..."
+// rows), for the time to prove it.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,16 +56,45 @@ std::vector<std::string> Split(const std::string& s) {
 
 struct Row {
   std::string name;
-  int terrains = 0, plans = 0, certified = 0, infeasible = 0, timeouts = 0, cbc_runs = 0,
-      cbc_optimal = 0, cbc_disagree = 0;
+  int terrains = 0, plans = 0, certified = 0, infeasible = 0, prechecked = 0, timeouts = 0,
+      cbc_runs = 0, cbc_optimal = 0, cbc_disagree = 0;
   double max_gap = 0;
-  std::vector<double> ms, vertices, edges, speedup, cbc_ms;
+  std::vector<double> ms, cpu_ms, vertices, edges, speedup, cbc_ms;
 };
 
+double CpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
+}
+
+// The terrain without the stones whose bounding box meets the band |x - x_mid| <= 0.25 m, x_mid
+// the middle of the stones' x range (start and goal platforms kept): no step of at most 0.4 m
+// crosses it.
+terrain_io::Terrain WithMoat(const terrain_io::Terrain& t) {
+  double lo = 1e300, hi = -1e300;
+  for (const auto& s : t.stones) {
+    const auto b = s.BoundingBox();
+    lo = std::min(lo, b.min.x());
+    hi = std::max(hi, b.max.x());
+  }
+  const double mid = 0.5 * (lo + hi);
+  terrain_io::Terrain m = t;
+  m.stones.clear();
+  for (const auto& s : t.stones) {
+    const auto b = s.BoundingBox();
+    const bool keep = s.name() == "start" || s.name() == "goal" || b.max.x() < mid - 0.25 ||
+                      b.min.x() > mid + 0.25;
+    if (keep) m.stones.push_back(s);
+  }
+  return m;
+}
+
 void Print(const Row& r) {
-  std::printf("%-12s %4d %5d %9d %6d %5d %7.3f %9.1f %9.1f %7.0f %7.0f", r.name.c_str(),
-              r.terrains, r.plans, r.certified, r.infeasible, r.timeouts, r.max_gap,
-              Quantile(r.ms, 0.5), Quantile(r.ms, 0.95), Quantile(r.vertices, 0.5),
+  std::printf("%-14s %4d %5d %9d %4d/%-4d %5d %7.3f %9.1f %9.1f %8.1f %8.1f %7.0f %7.0f",
+              r.name.c_str(), r.terrains, r.plans, r.certified, r.infeasible, r.prechecked,
+              r.timeouts, r.max_gap, Quantile(r.ms, 0.5), Quantile(r.ms, 0.95),
+              Quantile(r.cpu_ms, 0.5), Quantile(r.cpu_ms, 0.95), Quantile(r.vertices, 0.5),
               Quantile(r.edges, 0.5));
   if (r.cbc_runs > 0) {
     std::printf("   cbc %d/%d optimal, median %.0f ms, speed-up median %.0fx (min %.0fx)%s",
@@ -79,7 +113,7 @@ int main(int argc, char** argv) {
   std::uint64_t first = 1000;
   double cbc_limit = 60, time_limit = 60;
   bool per_field = false;
-  bool reach = true;
+  bool reach = true, moat = false;
   int reach_boxes = gcs::SolveOptions{}.reach_max_boxes;
   std::vector<std::string> families{"field", "narrow", "wide", "symmetric", "heights"};
   std::vector<int> scaled{30, 60, 120, 240, 480};
@@ -104,27 +138,34 @@ int main(int argc, char** argv) {
     else if (a == "--time-limit") time_limit = std::atof(next().c_str());
     else if (a == "--per-field") per_field = true;
     else if (a == "--no-reach") reach = false;
+    else if (a == "--moat") moat = true;
     else if (a == "--reach-boxes") reach_boxes = std::atoi(next().c_str());
     else {
       std::fprintf(stderr, "footstep_families: unknown argument %s\n", a.c_str());
       return 2;
     }
   }
-  std::printf("%-12s %4s %5s %9s %6s %5s %7s %9s %9s %7s %7s\n", "family", "n", "plans",
-              "certified", "infeas", "tlim", "max gap", "med ms", "p95 ms", "med V", "med E");
-  auto run = [&](const std::string& name, const std::vector<terrain_io::TerrainFamilyOptions>& cases) {
+  std::printf("%-14s %4s %5s %9s %9s %5s %7s %9s %9s %8s %8s %7s %7s\n", "family", "n", "plans",
+              "certified", "inf/pre", "tlim", "max gap", "med ms", "p95 ms", "med cpu", "p95 cpu",
+              "med V", "med E");
+  auto run = [&](const std::string& name, const std::vector<terrain_io::TerrainFamilyOptions>& cases,
+                 bool with_moat) {
     Row row;
     row.name = name;
     int k = 0;
     for (const auto& c : cases) {
-      const terrain_io::Terrain terrain = terrain_io::GenerateFamilyTerrain(c);
+      const terrain_io::Terrain generated = terrain_io::GenerateFamilyTerrain(c);
+      const terrain_io::Terrain terrain = with_moat ? WithMoat(generated) : generated;
       fp::PlannerOptions o;
       o.solve.time_limit = time_limit;
       o.solve.reach_heuristic = reach;
       o.solve.reach_max_boxes = reach_boxes;
+      const double cpu0 = CpuMs();
       const fp::FootstepPlan p = fp::PlanFootsteps(terrain, o);
+      row.cpu_ms.push_back(CpuMs() - cpu0);
       ++row.terrains;
-      row.ms.push_back(p.gcs_stats.total_ms + p.graph_stats.build_ms);
+      // gcs_stats.total_ms is the whole PlanFootsteps, graph building included.
+      row.ms.push_back(p.gcs_stats.total_ms);
       row.vertices.push_back(p.gcs_stats.vertices);
       row.edges.push_back(p.gcs_stats.edges);
       if (p.is_success()) {
@@ -133,19 +174,21 @@ int main(int argc, char** argv) {
         row.max_gap = std::max(row.max_gap, p.gap);
       } else if (p.status == gcs::SolveStatus::kInfeasible) {
         ++row.infeasible;
+        if (p.graph_stats.unreachable) ++row.prechecked;
       } else if (p.status == gcs::SolveStatus::kTimeLimit) {
         ++row.timeouts;
       }
       std::string cbc;
-      if (cbc_every > 0 && k % cbc_every == 0) {
+      if (!with_moat && cbc_every > 0 && k % cbc_every == 0) {
         fp::PlannerOptions x = o;
         x.solve.mode = gcs::SolveMode::kExact;
         x.solve.exact_warm_start = false;
         x.solve.max_search_checks = 0;
         x.solve.time_limit = cbc_limit;
+        x.reachability_precheck = false;  // the plain MICP: none of the planner's own proofs
         const fp::FootstepPlan q = fp::PlanFootsteps(terrain, x);
         ++row.cbc_runs;
-        const double q_ms = q.gcs_stats.total_ms + q.graph_stats.build_ms;
+        const double q_ms = q.gcs_stats.total_ms;
         const bool proved = q.status == gcs::SolveStatus::kOptimal ||
                             q.status == gcs::SolveStatus::kInfeasible;
         if (proved) {
@@ -186,12 +229,14 @@ int main(int argc, char** argv) {
     }
     std::vector<terrain_io::TerrainFamilyOptions> cases;
     for (int s = 0; s < seeds; ++s) cases.push_back({*fam, first + s, 0, 0});
-    run(f, cases);
+    run(f, cases, false);
+    if (moat) run("moat " + f, cases, true);
   }
   for (int n : scaled) {
     std::vector<terrain_io::TerrainFamilyOptions> cases;
     for (int s = 0; s < scaled_seeds; ++s) cases.push_back(terrain_io::ScaledFieldOptions(n, first + s));
-    run("scaled " + std::to_string(n), cases);
+    run("scaled " + std::to_string(n), cases, false);
+    if (moat) run("moat " + std::to_string(n), cases, true);
   }
   struct rusage ru {};
   getrusage(RUSAGE_SELF, &ru);

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <deque>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <optional>
 #include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace footstep_planner {
@@ -131,6 +133,41 @@ double GridCell(const std::vector<terrain_io::BoundingBox2d>& boxes, double step
   return std::max({step, median, 1e-3});
 }
 
+
+// Can a foot step from stone a to stone b, i.e. are there points p in a, q in b with
+// |p - q|_inf <= step? Exactly: b meets a + [-step, step]^2, a convex polygon whose edge normals
+// are a's and the two axes, with support h(n) = h_a(n) + step |n|_1. Two convex polygons are
+// disjoint iff some edge normal of one of them separates them (tolerance towards "they meet").
+bool StepPossible(const Stone& a, const Stone& b, double step) {
+  auto separated = [&](const Eigen::Vector2d& n) {
+    double amax = -std::numeric_limits<double>::infinity(), amin = -amax;
+    double bmax = amax, bmin = amin;
+    for (const auto& v : a.vertices()) {
+      amax = std::max(amax, n.dot(v));
+      amin = std::min(amin, n.dot(v));
+    }
+    for (const auto& v : b.vertices()) {
+      bmax = std::max(bmax, n.dot(v));
+      bmin = std::min(bmin, n.dot(v));
+    }
+    const double grow = step * n.cwiseAbs().sum();
+    const double tol = 1e-9 * (1.0 + std::abs(amax) + std::abs(bmin) + std::abs(amin) + std::abs(bmax));
+    return amax + grow < bmin - tol || bmax < amin - grow - tol;
+  };
+  for (int i = 0; i < a.A().rows(); ++i)
+    if (separated(a.A().row(i).transpose())) return false;
+  for (int i = 0; i < b.A().rows(); ++i)
+    if (separated(b.A().row(i).transpose())) return false;
+  return !separated(Eigen::Vector2d(1, 0)) && !separated(Eigen::Vector2d(0, 1));
+}
+
+// max over the stone of n . p.
+double Support(const Stone& s, const Eigen::Vector2d& n) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const auto& v : s.vertices()) m = std::max(m, n.dot(v));
+  return m;
+}
+
 class Builder {
  public:
   using Clock = std::chrono::steady_clock;
@@ -152,6 +189,17 @@ class Builder {
     g_.target = AddVertex(Polytope::Product(goal_poly, goal_poly), {-1, -1, 0}, "goal");
     const int a0 = t_.FindStone(t_.start.left), b0 = t_.FindStone(t_.start.right);
     const Polytope start_set = Polytope::Point(start);
+    if (o_.reachability_precheck) {
+      const auto tp = Clock::now();
+      const bool reachable = GoalReachableOnStones(goal_poly, a0, b0);
+      g_.stats.precheck_ms = std::chrono::duration<double, std::milli>(Clock::now() - tp).count();
+      if (!reachable && !timed_out_) {
+        g_.stats.unreachable = true;
+        g_.stats.build_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        return std::move(g_);
+      }
+    }
 
     // The start itself may already be in the goal.
     if (goal_poly.Contains(t_.start.left, 1e-9) && goal_poly.Contains(t_.start.right, 1e-9)) {
@@ -183,6 +231,72 @@ class Builder {
   }
 
  private:
+  // PlannerOptions::reachability_precheck: breadth-first search over stone pairs (left, right)
+  // with necessary conditions only (no LP), from the start pair to a pair of stones that both
+  // meet the goal's box. Every vertex and edge of the graph maps to a pair and a move of it, so
+  // false proves that the graph has no path. Stops (returning true) at the time limit.
+  bool GoalReachableOnStones(const Polytope& goal_poly, int a0, int b0) {
+    if (goal_poly.Contains(t_.start.left, 1e-9) && goal_poly.Contains(t_.start.right, 1e-9)) return true;
+    // The search below never tests the start pair itself for the goal (a path may come back to it).
+    if (BoxesWithin(boxes_[a0], goal_box_, 0) && BoxesWithin(boxes_[b0], goal_box_, 0)) return true;
+    const int n = static_cast<int>(t_.stones.size());
+    std::vector<std::vector<int>> steps(n);  // stones a foot on stone i can step to
+    std::vector<char> steps_done(n, 0);
+    std::vector<int> near;
+    auto steps_from = [&](int a) -> const std::vector<int>& {
+      if (!steps_done[a]) {
+        steps_done[a] = 1;
+        grid_.Near(boxes_[a], o_.step, &near);
+        for (int c : near)
+          if (c != a && BoxesWithin(boxes_[a], boxes_[c], o_.step) &&
+              std::abs(t_.stones[a].z() - t_.stones[c].z()) <= o_.max_step_up + 1e-12 &&
+              StepPossible(t_.stones[a], t_.stones[c], o_.step))
+            steps[a].push_back(c);
+      }
+      return steps[a];
+    };
+    std::optional<Eigen::Vector2d> normal;
+    if (o_.lr_margin) normal = LeftNormal(o_.heading);
+    // A stance on (a, b) is possible only if (PairVertexId's tests without the LP, and the lr
+    // margin by the stones' extreme points).
+    auto stance_possible = [&](int a, int b) {
+      if (std::abs(t_.stones[a].z() - t_.stones[b].z()) > o_.max_step_up + 1e-12) return false;
+      const auto& ba = boxes_[a];
+      const auto& bb = boxes_[b];
+      if (ba.min.x() - o_.sprawl_x > bb.max.x() || bb.min.x() - o_.sprawl_x > ba.max.x() ||
+          ba.min.y() - o_.sprawl_y > bb.max.y() || bb.min.y() - o_.sprawl_y > ba.max.y())
+        return false;
+      if (!SeparationPossible(t_.stones[a], t_.stones[b])) return false;
+      if (normal && Support(t_.stones[a], *normal) + Support(t_.stones[b], -*normal) <
+                        *o_.lr_margin - 1e-9)
+        return false;
+      return true;
+    };
+    auto in_goal = [&](int a) { return BoxesWithin(boxes_[a], goal_box_, 0); };
+    std::unordered_set<std::int64_t> seen;
+    std::deque<std::pair<int, int>> queue{{a0, b0}};
+    seen.insert(static_cast<std::int64_t>(a0) * n + b0);
+    while (!queue.empty()) {
+      if ((seen.size() & 255) == 0 && OutOfTime()) return true;
+      const auto [a, b] = queue.front();
+      queue.pop_front();
+      for (int side = 0; side < 2; ++side) {
+        for (int c : steps_from(side == 0 ? a : b)) {
+          const int na = side == 0 ? c : a, nb = side == 0 ? b : c;
+          if (!seen.insert(static_cast<std::int64_t>(na) * n + nb).second) continue;
+          if (!stance_possible(na, nb)) continue;
+          if (in_goal(na) && in_goal(nb)) {
+            g_.stats.precheck_pairs = static_cast<int>(seen.size());
+            return true;
+          }
+          queue.push_back({na, nb});
+        }
+      }
+    }
+    g_.stats.precheck_pairs = static_cast<int>(seen.size());
+    return false;
+  }
+
   static std::vector<terrain_io::BoundingBox2d> Boxes(const Terrain& t) {
     std::vector<terrain_io::BoundingBox2d> boxes;
     boxes.reserve(t.stones.size());

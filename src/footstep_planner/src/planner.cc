@@ -27,6 +27,17 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
                    " stone pairs explored, " + std::to_string(fg.graph.num_vertices()) + " vertices)";
     return plan;
   }
+  if (fg.stats.unreachable) {
+    plan.status = gcs::SolveStatus::kInfeasible;
+    plan.gcs_stats.build_ms = fg.stats.build_ms;
+    plan.gcs_stats.vertices = fg.graph.num_vertices();
+    plan.gcs_stats.total_ms = ms_since_start();
+    plan.message = "infeasible: the goal cannot be reached from the start on the stones (" +
+                   std::to_string(fg.stats.precheck_pairs) +
+                   " stone pairs reachable by steps within the step, sprawl and height limits, none "
+                   "with both feet on the goal), proven before building the graph";
+    return plan;
+  }
   gcs::SolveOptions solve = options.solve;
   solve.centering = options.foot_margin;
   if (std::isfinite(solve.time_limit)) {

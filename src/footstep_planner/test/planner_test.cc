@@ -506,3 +506,109 @@ TEST(PlannerTest, GridIndexKeepsEveryCandidateStep) {
 
 }  // namespace
 }  // namespace footstep_planner
+
+namespace footstep_planner {
+namespace {
+
+// The stone reachability pre-check (PlannerOptions::reachability_precheck) may only say "no plan"
+// when the graph has none: on random terrains with many missing stones (small grids, rotated,
+// some 2.5-D, some with the lr margin), whenever it proves the goal unreachable, the planner with
+// the pre-check off (the whole graph, then the search or the relaxation) finds no plan either;
+// wherever that planner finds a plan, the pre-check let it through and the planner with the
+// pre-check finds the same cost.
+TEST(PlannerPrecheckTest, NeverRejectsAPlannableTerrain) {
+  int proven = 0, plannable = 0, infeasible_not_proven = 0;
+  for (std::uint64_t seed = 0; seed < 36; ++seed) {
+    terrain_io::GridTerrainOptions g;
+    g.rows = 2 + static_cast<int>(seed % 2);
+    g.cols = 3;
+    g.seed = 500 + seed;
+    g.missing_probability = 0.35;
+    g.max_rotation_deg = 30;
+    g.size_jitter = 0.3;
+    g.gap = 0.1 + 0.02 * static_cast<double>(seed % 4);
+    const Terrain t = terrain_io::GenerateGridTerrain(g);
+    PlannerOptions on;
+    if (seed % 3 == 1) on.lr_margin = 0.1;
+    if (seed % 5 == 2) on.max_step_up = 0.0;  // every grid stone at z 0: no effect, but exercised
+    PlannerOptions off = on;
+    off.reachability_precheck = false;
+    const FootstepPlan a = PlanFootsteps(t, on);
+    const FootstepPlan b = PlanFootsteps(t, off);
+    SCOPED_TRACE("seed " + std::to_string(seed) + ": " + a.message + " | " + b.message);
+    EXPECT_FALSE(b.graph_stats.unreachable);
+    if (a.graph_stats.unreachable) {
+      ++proven;
+      EXPECT_EQ(a.status, gcs::SolveStatus::kInfeasible);
+      EXPECT_EQ(a.graph_stats.candidates_lp, 0);  // proven without building the graph
+      EXPECT_EQ(b.status, gcs::SolveStatus::kInfeasible);
+    }
+    if (b.is_success()) {
+      ++plannable;
+      EXPECT_FALSE(a.graph_stats.unreachable);
+      ASSERT_TRUE(a.is_success());
+      EXPECT_NEAR(a.cost, b.cost, 1e-9);
+      ExpectValid(t, a, on);
+    } else if (b.status == gcs::SolveStatus::kInfeasible && !a.graph_stats.unreachable) {
+      ++infeasible_not_proven;  // the pre-check is only a necessary condition
+    }
+  }
+  EXPECT_GE(proven, 3) << "too few unreachable terrains to mean anything";
+  EXPECT_GE(plannable, 5) << "too few plannable terrains to mean anything";
+  RecordProperty("infeasible_not_proven_by_the_precheck", infeasible_not_proven);
+}
+
+// The step test is exact on the polygons, not on their bounding boxes: two diamonds whose boxes
+// are 0.1 m apart in x and y but whose nearest points need |dx|, |dy| >= 0.3 m. With a step of
+// 0.31 m the pre-check lets the terrain through (and the plan steps across), with 0.29 m it
+// proves it unplannable, as does the full planner.
+TEST(PlannerPrecheckTest, StepTestUsesThePolygonsNotTheirBoxes) {
+  auto diamond = [](const std::string& name, double x, double y, double r) {
+    return Stone(name, {{x + r, y}, {x, y + r}, {x - r, y}, {x, y - r}});
+  };
+  Terrain t;
+  t.stones.push_back(Square("start", -0.3, -0.3, 0.6));
+  t.stones.push_back(diamond("a", 0.5, 0.0, 0.2));
+  t.stones.push_back(diamond("b", 1.0, 0.5, 0.2));
+  t.stones.push_back(diamond("c", 1.0, -0.5, 0.2));
+  t.start.left = {0.0, 0.1};
+  t.start.right = {0.0, -0.1};
+  // The goal covers b and c; from the start square a foot reaches them only through a.
+  t.goal = {{0.8, -0.7}, {1.2, -0.7}, {1.2, 0.7}, {0.8, 0.7}};
+  PlannerOptions o;
+  o.sprawl_x = 1.5;
+  o.sprawl_y = 1.5;
+  o.step = 0.31;
+  const FootstepPlan ok = PlanFootsteps(t, o);
+  EXPECT_FALSE(ok.graph_stats.unreachable) << ok.message;
+  o.step = 0.29;
+  const FootstepPlan no = PlanFootsteps(t, o);
+  EXPECT_TRUE(no.graph_stats.unreachable) << no.message;
+  EXPECT_EQ(no.status, gcs::SolveStatus::kInfeasible);
+  o.reachability_precheck = false;
+  const FootstepPlan full = PlanFootsteps(t, o);
+  EXPECT_EQ(full.status, gcs::SolveStatus::kInfeasible) << full.message;
+}
+
+// A scaled field with a 0.5 m moat across it (no stone meets the band): the pre-check proves
+// it unplannable before the graph is built (no LP, source and target only).
+TEST(PlannerPrecheckTest, MoatIsProvenBeforeTheGraph) {
+  Terrain t = terrain_io::GenerateFamilyTerrain(terrain_io::ScaledFieldOptions(120, 3));
+  const size_t before = t.stones.size();
+  std::vector<Stone> kept;
+  for (const auto& s : t.stones) {
+    const auto b = s.BoundingBox();
+    if (s.name() == "start" || s.name() == "goal" || b.max.x() < 2.0 || b.min.x() > 2.5) kept.push_back(s);
+  }
+  t.stones = kept;
+  ASSERT_LT(t.stones.size(), before);
+  const FootstepPlan p = PlanFootsteps(t, PlannerOptions{});
+  EXPECT_EQ(p.status, gcs::SolveStatus::kInfeasible) << p.message;
+  EXPECT_TRUE(p.graph_stats.unreachable);
+  EXPECT_EQ(p.graph_stats.candidates_lp, 0);
+  EXPECT_EQ(p.gcs_stats.vertices, 2);
+  EXPECT_GT(p.graph_stats.precheck_pairs, 10);
+}
+
+}  // namespace
+}  // namespace footstep_planner

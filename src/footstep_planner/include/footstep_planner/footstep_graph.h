@@ -33,6 +33,11 @@ struct FootstepGraphStats {
   /// The options' solve.time_limit (wall clock) ran out while building: the graph is partial
   /// and must not be solved (PlanFootsteps reports kTimeLimit).
   bool timed_out = false;
+  /// PlannerOptions::reachability_precheck proved the goal unreachable: the graph holds only the
+  /// source and the target, no edge (PlanFootsteps reports kInfeasible without solving).
+  bool unreachable = false;
+  int precheck_pairs = 0;     ///< stone pairs the pre-check reached
+  double precheck_ms = 0;     ///< time of the pre-check (part of build_ms)
 };
 
 /// x = [x_left, y_left, x_right, y_right] at every vertex.

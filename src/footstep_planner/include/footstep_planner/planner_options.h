@@ -47,6 +47,14 @@ struct PlannerOptions {
   /// rather than on an edge, where a foot would slip [m]. 0: any point (LP vertices, on edges).
   /// Sets solve.centering. Default 0.05 m.
   double foot_margin = 0.05;
+  /// Before the graph is built, a breadth-first search over stone pairs proves the goal
+  /// unreachable without a single LP where it can: its pairs and steps are a superset of the
+  /// graph's (a stance needs its stones within the sprawl and the step-up of each other, a step
+  /// needs the two stones of the swing foot within `step` in x and y, exactly, by the polygons,
+  /// and within max_step_up in height; the lr margin and the separation by their extreme
+  /// points), so if it finds no way to the goal, neither can the graph. If it finds one, the
+  /// graph is built as usual. Costs a few ms at 500 stones. Default on.
+  bool reachability_precheck = true;
   /// The GCS solver's options (mode, rounding, preprocessing, time limit, ...).
   gcs::SolveOptions solve;
 };
