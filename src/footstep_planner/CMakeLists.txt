@@ -14,6 +14,7 @@ spot_add_library(footstep_planner
   src/planner_options.cc
   src/footstep_graph.cc
   src/planner.cc
+  src/foot_reach.cc
   src/plan_validator.cc
   src/plan_file.cc)
 target_link_libraries(footstep_planner PUBLIC gcs_core::gcs_core terrain_io::terrain_io Eigen3::Eigen

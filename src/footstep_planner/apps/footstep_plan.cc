@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-two-cycle-cuts", no_cycle_cuts, "leave the two-cycle cuts out of the relaxation");
   bool cbc_only = false;
   app.add_flag("--cbc-only", cbc_only, "with --mode exact: Cbc alone, no path search and no relaxation + rounding first (the plain MICP, for comparisons)");
+  bool no_precheck = false, no_foot_reach = false, no_reach_boxes = false;
+  app.add_flag("--no-precheck", no_precheck, "no stone-pair reachability pre-check before the graph");
+  app.add_flag("--no-foot-reach", no_foot_reach, "no per-foot step bounds (pre-check and the search's cost-to-go)");
+  app.add_flag("--no-reach-boxes", no_reach_boxes, "no reachability boxes in the path search");
   app.add_flag("-v,--verbose", verbose, "print solver progress");
   try {
     app.parse(argc, argv);
@@ -83,7 +87,12 @@ int main(int argc, char** argv) {
       if (mode != "exact") { std::cerr << "error: --cbc-only needs --mode exact\n"; return kBadInput; }
       o.solve.exact_warm_start = false;
       o.solve.max_search_checks = 0;
+      o.reachability_precheck = false;  // none of the planner's own proofs
+      o.foot_reach_bound = false;
     }
+    if (no_precheck) o.reachability_precheck = false;
+    if (no_foot_reach) o.foot_reach_bound = false;
+    if (no_reach_boxes) o.solve.reach_heuristic = false;
     o.solve.verbose = verbose;
     fp::CheckPlannerOptions(o);
     if (max_stones < 1 || max_stones > 1000000) {

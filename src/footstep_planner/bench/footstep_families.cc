@@ -4,7 +4,7 @@
 //   footstep_families [--seeds N=50] [--first-seed S=1000] [--families field,narrow,...]
 //                     [--scaled 30,60,120,240,480] [--scaled-seeds N=5] [--cbc-every K=0]
 //                     [--cbc-limit 60] [--time-limit 60] [--per-field] [--no-reach]
-//                     [--reach-boxes B] [--moat]
+//                     [--reach-boxes B] [--moat] [--baseline]
 //
 // Families: terrain_io/terrain_family.h (field, narrow, wide, symmetric, heights), seeds
 // S .. S+N-1; the developers tuned on seeds 0..19 only, so S >= 1000 are held out. "scaled" are
@@ -18,7 +18,9 @@
 // vertices / edges, and the process's peak memory at the end. --moat adds, for every family and
 // scaled size, the same terrains with every stone whose bounding box meets a band of 0.5 m (more
 // than the 0.4 m step) across the middle of the grid removed: terrains without a plan ("moat ..."
-// rows), for the time to prove it.
+// rows), for the time to prove it. --baseline: the planner without its stone pre-check and
+// per-foot step bounds (PlannerOptions::reachability_precheck, foot_reach_bound off), as it was
+// before them, for before/after on the same terrains.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -113,7 +115,7 @@ int main(int argc, char** argv) {
   std::uint64_t first = 1000;
   double cbc_limit = 60, time_limit = 60;
   bool per_field = false;
-  bool reach = true, moat = false;
+  bool reach = true, moat = false, baseline = false;
   int reach_boxes = gcs::SolveOptions{}.reach_max_boxes;
   std::vector<std::string> families{"field", "narrow", "wide", "symmetric", "heights"};
   std::vector<int> scaled{30, 60, 120, 240, 480};
@@ -139,6 +141,7 @@ int main(int argc, char** argv) {
     else if (a == "--per-field") per_field = true;
     else if (a == "--no-reach") reach = false;
     else if (a == "--moat") moat = true;
+    else if (a == "--baseline") baseline = true;
     else if (a == "--reach-boxes") reach_boxes = std::atoi(next().c_str());
     else {
       std::fprintf(stderr, "footstep_families: unknown argument %s\n", a.c_str());
@@ -160,6 +163,10 @@ int main(int argc, char** argv) {
       o.solve.time_limit = time_limit;
       o.solve.reach_heuristic = reach;
       o.solve.reach_max_boxes = reach_boxes;
+      if (baseline) {  // the planner before the pre-check and the per-foot bounds
+        o.reachability_precheck = false;
+        o.foot_reach_bound = false;
+      }
       const double cpu0 = CpuMs();
       const fp::FootstepPlan p = fp::PlanFootsteps(terrain, o);
       row.cpu_ms.push_back(CpuMs() - cpu0);
@@ -186,6 +193,7 @@ int main(int argc, char** argv) {
         x.solve.max_search_checks = 0;
         x.solve.time_limit = cbc_limit;
         x.reachability_precheck = false;  // the plain MICP: none of the planner's own proofs
+        x.foot_reach_bound = false;
         const fp::FootstepPlan q = fp::PlanFootsteps(terrain, x);
         ++row.cbc_runs;
         const double q_ms = q.gcs_stats.total_ms;

@@ -49,6 +49,8 @@ std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terr
                 {"lp_cols", g.lp_cols},
                 {"build_ms", g.build_ms},
                 {"graph_build_ms", plan.graph_stats.build_ms},
+                {"foot_reach_ms", plan.foot_reach_ms},
+                {"precheck_ms", plan.graph_stats.precheck_ms},
                 {"preprocessing_ms", g.preprocessing_ms},
                 {"search_ms", g.search_ms},
                 {"search_checks", g.search_checks},

@@ -3,20 +3,43 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "gcs_core/shortest_path.h"
+#include "foot_reach.h"
 
 namespace footstep_planner {
 
 FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  const FootstepGraph fg = BuildFootstepGraph(terrain, options);
-  FootstepPlan plan;
-  plan.graph_stats = fg.stats;
   const auto ms_since_start = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   };
+  CheckPlannerOptions(options);
+  FootstepPlan plan;
+  // The per-foot step bounds first (cheap): if a start foot cannot reach the goal at all, no plan
+  // exists, and the graph is never built.
+  std::optional<internal::FootReach> reach;
+  const int a0 = terrain.FindStone(terrain.start.left), b0 = terrain.FindStone(terrain.start.right);
+  if (options.foot_reach_bound && !options.solve.cost_to_go) {
+    reach.emplace(terrain, options.step, options.max_step_up);
+    plan.foot_reach_ms = ms_since_start();
+    plan.foot_reach_levels = reach->levels();
+    const int left = reach->Steps(a0, terrain.start.left, terrain.start.left);
+    const int right = reach->Steps(b0, terrain.start.right, terrain.start.right);
+    if (left >= internal::FootReach::kUnreachable || right >= internal::FootReach::kUnreachable) {
+      plan.status = gcs::SolveStatus::kInfeasible;
+      plan.graph_stats.unreachable = true;
+      plan.gcs_stats.total_ms = ms_since_start();
+      plan.message = std::string("infeasible: the ") + (left >= internal::FootReach::kUnreachable ? "left" : "right") +
+                     " foot cannot reach the goal from its start by steps within the step and height "
+                     "limits, proven before building the graph";
+      return plan;
+    }
+  }
+  const FootstepGraph fg = BuildFootstepGraph(terrain, options);
+  plan.graph_stats = fg.stats;
   if (fg.stats.timed_out) {
     // options.solve.time_limit is wall clock over the whole plan, graph building included.
     plan.status = gcs::SolveStatus::kTimeLimit;
@@ -40,6 +63,17 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
   }
   gcs::SolveOptions solve = options.solve;
   solve.centering = options.foot_margin;
+  if (reach) {
+    // Every step edge costs at least 1 (both cost kinds), the edges into the target 0: the
+    // per-foot step counts bound the cost to go.
+    solve.cost_to_go = [&fg, &reach, a0, b0](int v, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+      if (v == fg.target) return 0.0;
+      const PairVertex& pv = fg.vertices[v];
+      const int a = v == fg.source ? a0 : pv.left_stone, b = v == fg.source ? b0 : pv.right_stone;
+      return static_cast<double>(reach->Steps(a, lo.head<2>(), hi.head<2>())) +
+             static_cast<double>(reach->Steps(b, lo.segment<2>(2), hi.segment<2>(2)));
+    };
+  }
   if (std::isfinite(solve.time_limit)) {
     solve.time_limit = std::max(1e-3, solve.time_limit - fg.stats.build_ms / 1000.0);
   }

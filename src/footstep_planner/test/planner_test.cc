@@ -1,5 +1,7 @@
 #include <chrono>
+#include <functional>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -510,8 +512,9 @@ TEST(PlannerTest, GridIndexKeepsEveryCandidateStep) {
 namespace footstep_planner {
 namespace {
 
-// The stone reachability pre-check (PlannerOptions::reachability_precheck) may only say "no plan"
-// when the graph has none: on random terrains with many missing stones (small grids, rotated,
+// The stone reachability pre-check (PlannerOptions::reachability_precheck) and the per-foot step
+// bounds (foot_reach_bound: before the graph, and as the search's cost-to-go) may only say "no
+// plan" when the graph has none, and change no optimum: on random terrains with many missing stones (small grids, rotated,
 // some 2.5-D, some with the lr margin), whenever it proves the goal unreachable, the planner with
 // the pre-check off (the whole graph, then the search or the relaxation) finds no plan either;
 // wherever that planner finds a plan, the pre-check let it through and the planner with the
@@ -533,6 +536,7 @@ TEST(PlannerPrecheckTest, NeverRejectsAPlannableTerrain) {
     if (seed % 5 == 2) on.max_step_up = 0.0;  // every grid stone at z 0: no effect, but exercised
     PlannerOptions off = on;
     off.reachability_precheck = false;
+    off.foot_reach_bound = false;
     const FootstepPlan a = PlanFootsteps(t, on);
     const FootstepPlan b = PlanFootsteps(t, off);
     SCOPED_TRACE("seed " + std::to_string(seed) + ": " + a.message + " | " + b.message);
@@ -590,8 +594,8 @@ TEST(PlannerPrecheckTest, StepTestUsesThePolygonsNotTheirBoxes) {
   EXPECT_EQ(full.status, gcs::SolveStatus::kInfeasible) << full.message;
 }
 
-// A scaled field with a 0.5 m moat across it (no stone meets the band): the pre-check proves
-// it unplannable before the graph is built (no LP, source and target only).
+// A scaled field with a 0.5 m moat across it (no stone meets the band): the pre-checks prove
+// it unplannable before the graph is built (no LP).
 TEST(PlannerPrecheckTest, MoatIsProvenBeforeTheGraph) {
   Terrain t = terrain_io::GenerateFamilyTerrain(terrain_io::ScaledFieldOptions(120, 3));
   const size_t before = t.stones.size();
@@ -602,12 +606,105 @@ TEST(PlannerPrecheckTest, MoatIsProvenBeforeTheGraph) {
   }
   t.stones = kept;
   ASSERT_LT(t.stones.size(), before);
+  // By default the per-foot step bounds see it first (no graph at all) ...
   const FootstepPlan p = PlanFootsteps(t, PlannerOptions{});
   EXPECT_EQ(p.status, gcs::SolveStatus::kInfeasible) << p.message;
   EXPECT_TRUE(p.graph_stats.unreachable);
   EXPECT_EQ(p.graph_stats.candidates_lp, 0);
-  EXPECT_EQ(p.gcs_stats.vertices, 2);
-  EXPECT_GT(p.graph_stats.precheck_pairs, 10);
+  EXPECT_EQ(p.gcs_stats.vertices, 0);
+  // ... without them the stone-pair search does (source and target only).
+  PlannerOptions o;
+  o.foot_reach_bound = false;
+  const FootstepPlan q = PlanFootsteps(t, o);
+  EXPECT_EQ(q.status, gcs::SolveStatus::kInfeasible) << q.message;
+  EXPECT_TRUE(q.graph_stats.unreachable);
+  EXPECT_EQ(q.graph_stats.candidates_lp, 0);
+  EXPECT_EQ(q.gcs_stats.vertices, 2);
+  EXPECT_GT(q.graph_stats.precheck_pairs, 10);
+}
+
+}  // namespace
+}  // namespace footstep_planner
+
+namespace footstep_planner {
+namespace {
+
+// An exact optimum of a footstep graph that shares nothing with the planner's bounds: iterative
+// deepening over simple paths from the source, every prefix checked by its convex restriction
+// (gcs::SolveRestriction, the definition of a feasible path), no heuristic, no relaxation.
+// Returns the fewest steps of a feasible path to the target; -1 if there is none; -2 if the
+// budget of restriction LPs ran out first.
+int BruteForceSteps(const FootstepGraph& fg, int max_steps, long budget) {
+  const gcs::GraphOfConvexSets& g = fg.graph;
+  std::vector<bool> on(g.num_vertices(), false);
+  std::vector<gcs::EdgeId> path;
+  long lps = 0;
+  std::function<bool(gcs::VertexId, int)> dfs = [&](gcs::VertexId v, int left) {
+    if (v == fg.target) return true;
+    for (gcs::EdgeId e : g.vertex(v).out) {
+      const gcs::VertexId w = g.edge(e).v;
+      const int cost = fg.edges[e].moved == Moved::kNone ? 0 : 1;
+      if (on[w] || cost > left || lps > budget) continue;
+      path.push_back(e);
+      ++lps;
+      if (gcs::SolveRestriction(g, path, gcs::SolveOptions{}, false).is_success()) {
+        on[w] = true;
+        const bool found = dfs(w, left - cost);
+        on[w] = false;
+        if (found) return true;
+      }
+      path.pop_back();
+    }
+    return false;
+  };
+  on[fg.source] = true;
+  for (int steps = 0; steps <= max_steps; ++steps) {
+    path.clear();
+    if (dfs(fg.source, steps)) return steps;
+    if (lps > budget) return -2;
+  }
+  return -1;
+}
+
+// lower_bound never exceeds the true optimum, and a certified plan has the optimal step count:
+// small family terrains (3 x 2 grids of each family, seeds 0-3; 8 of the 20 are small enough
+// to enumerate within the budget, 1 has no plan), each solved by the planner with
+// its defaults (pre-checks, per-foot bounds, path search, relaxation) and by brute force on the
+// graph built without any pre-check.
+TEST(PlannerBoundTest, BoundNeverExceedsTheBruteForceOptimum) {
+  int compared = 0, infeasible = 0, certified = 0;
+  for (terrain_io::TerrainFamily f : terrain_io::AllFamilies()) {
+    for (std::uint64_t seed = 0; seed < 4; ++seed) {
+      const Terrain t = terrain_io::GenerateFamilyTerrain({f, seed, 0, 2});
+      SCOPED_TRACE(terrain_io::FamilyName(f) + " seed " + std::to_string(seed));
+      PlannerOptions o;
+      const FootstepPlan p = PlanFootsteps(t, o);
+      PlannerOptions plain = o;
+      plain.reachability_precheck = false;
+      const FootstepGraph fg = BuildFootstepGraph(t, plain);
+      const int opt = BruteForceSteps(fg, 16, 6000);
+      if (opt == -2) continue;  // too many paths to enumerate: not compared
+      if (opt == -1) {
+        ++infeasible;
+        EXPECT_EQ(p.status, gcs::SolveStatus::kInfeasible) << p.message;
+        continue;
+      }
+      ++compared;
+      ASSERT_TRUE(p.is_success()) << p.message;
+      ExpectValid(t, p, o);
+      EXPECT_LE(p.lower_bound, opt + 1e-9) << p.message;
+      EXPECT_GE(p.cost, opt - 1e-9) << p.message;
+      if (p.status == gcs::SolveStatus::kOptimal) {
+        ++certified;
+        EXPECT_NEAR(p.cost, opt, 1e-9) << p.message;
+      }
+    }
+  }
+  EXPECT_GE(compared, 6) << "too few terrains compared to mean anything";
+  RecordProperty("compared", compared);
+  RecordProperty("infeasible", infeasible);
+  RecordProperty("certified", certified);
+  std::printf("brute force: %d terrains compared (%d certified), %d infeasible\n", compared, certified, infeasible);
 }
 
 }  // namespace

@@ -267,6 +267,21 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
   SearchOutcome out;
   std::vector<Node> nodes;
   nodes.push_back(MakeNode(-1, -1, s, 0.0, reach != nullptr ? std::max(h[s], reach->VertexBound(s)) : h[s]));
+  if (o.cost_to_go) {
+    // The root's box (the source set's, by propagation) for the caller's cost-to-go.
+    Node& root = nodes.back();
+    const Polytope& set = g.vertex(s).set;
+    root.lo = Eigen::VectorXd::Constant(set.dim(), -kInf);
+    root.hi = Eigen::VectorXd::Constant(set.dim(), kInf);
+    bool empty = false;
+    for (int sweep = 0; sweep < 3 && !empty; ++sweep) empty = !PropagateSet(set, 0, &root.lo, &root.hi);
+    if (empty) {
+      out.lower_bound = kInf;
+      out.settled = true;
+      return out;
+    }
+    root.f = std::max(root.f, o.cost_to_go(s, root.lo, root.hi));
+  }
   // Open prefixes: smallest f first; ties: the larger g (nearer the target), then the newest
   // (depth-first among equals, which also keeps the LP stack short).
   auto worse = [&](int a, int b) {
@@ -314,14 +329,15 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
       const double gc = g0 + std::max(0.0, lower_bounds[e]);
       double hv = h[v];
       Node child = MakeNode(n, e, v, gc, gc + hv);
-      if (reach != nullptr && nodes[n].lo.size() > 0) {
+      if ((reach != nullptr || o.cost_to_go) && nodes[n].lo.size() > 0) {
         // The child's box now (the check would propagate it anyway), and the reachability
-        // bound of the points in it.
+        // bound and the caller's cost-to-go of the points in it.
         if (!HeadBox(g, e, nodes[n].lo, nodes[n].hi, &child.lo, &child.hi)) {
           ++boxed_out;
           continue;
         }
-        hv = std::max(hv, reach->Bound(v, child.lo, child.hi));
+        if (reach != nullptr) hv = std::max(hv, reach->Bound(v, child.lo, child.hi));
+        if (o.cost_to_go) hv = std::max(hv, o.cost_to_go(v, child.lo, child.hi));
         if (!std::isfinite(hv)) {
           ++boxed_out;
           continue;

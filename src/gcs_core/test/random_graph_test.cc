@@ -1,5 +1,6 @@
 // Property tests on random graphs of boxes: bound <= exact <= rounded, and the exact program
 // against brute-force enumeration of every simple path (each solved by its convex restriction).
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -235,6 +236,47 @@ TEST(RandomGraphFormulationTest, RedundantRowsCrossoverAndLazyCutsLeaveTheRelaxa
   }
   EXPECT_GE(compared, 3);
   EXPECT_GT(dropped, 0);
+}
+
+}  // namespace
+}  // namespace gcs
+
+namespace gcs {
+namespace {
+
+// SolveOptions::cost_to_go: a caller's point-dependent admissible bound. On random unit-step
+// graphs (every edge costs 1 and moves at most 1.6 in x and y, the target is the point (4, 1)),
+// ceil(|4 - x| / 1.6) edges at least are left from x, so over a box the bound is that at its
+// corner nearest the target. With it the solve still certifies the brute-force optimum, the
+// bound never exceeds it, and it is used (called per prefix).
+TEST(RandomGraphCostToGoTest, CallerBoundKeepsTheOptimumAndTheBoundValid) {
+  int checked = 0;
+  long calls = 0;
+  for (unsigned seed = 0; seed < 30; ++seed) {
+    const RandomProblem p = MakeProblem(9, 3, 2, 9100 + seed);
+    int feasible = 0;
+    const double brute = BruteForce(p, &feasible);
+    SolveOptions o;
+    const VertexId t = p.t;
+    o.cost_to_go = [&calls, t](int v, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+      ++calls;
+      if (v == t) return 0.0;
+      const double dx = std::max({0.0, 4.0 - hi(0), lo(0) - 4.0});
+      const double dy = std::max({0.0, 1.0 - hi(1), lo(1) - 1.0});
+      return std::max(1.0, std::ceil(std::max(dx, dy) / 1.6 - 1e-9));  // v != t: one edge at least
+    };
+    const SolveResult r = SolveShortestPath(p.g, p.s, p.t, o);
+    if (!std::isfinite(brute)) {
+      EXPECT_EQ(r.status, SolveStatus::kInfeasible) << "seed " << seed << ": " << r.message;
+      continue;
+    }
+    ++checked;
+    ASSERT_EQ(r.status, SolveStatus::kOptimal) << "seed " << seed << ": " << r.message;
+    EXPECT_NEAR(r.cost, brute, 1e-9) << "seed " << seed;
+    EXPECT_LE(r.lower_bound, brute + 1e-9) << "seed " << seed;
+  }
+  EXPECT_GE(checked, 10) << "too few feasible random instances to mean anything";
+  EXPECT_GT(calls, 0);
 }
 
 }  // namespace

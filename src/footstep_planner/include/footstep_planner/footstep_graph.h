@@ -34,7 +34,8 @@ struct FootstepGraphStats {
   /// and must not be solved (PlanFootsteps reports kTimeLimit).
   bool timed_out = false;
   /// PlannerOptions::reachability_precheck proved the goal unreachable: the graph holds only the
-  /// source and the target, no edge (PlanFootsteps reports kInfeasible without solving).
+  /// source and the target, no edge (PlanFootsteps reports kInfeasible without solving). In a
+  /// FootstepPlan also set when PlannerOptions::foot_reach_bound proved it before the graph.
   bool unreachable = false;
   int precheck_pairs = 0;     ///< stone pairs the pre-check reached
   double precheck_ms = 0;     ///< time of the pre-check (part of build_ms)

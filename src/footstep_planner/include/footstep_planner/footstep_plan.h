@@ -29,6 +29,8 @@ struct FootstepPlan {
   std::vector<Stance> steps;  ///< steps[0] is the start
   gcs::SolveStats gcs_stats;
   FootstepGraphStats graph_stats;
+  double foot_reach_ms = 0;   ///< building the per-foot step bounds (PlannerOptions::foot_reach_bound)
+  int foot_reach_levels = 0;  ///< their step counts (levels) up to the fixpoint
   std::string message;
   [[nodiscard]] bool is_success() const {
     return status == gcs::SolveStatus::kOptimal || status == gcs::SolveStatus::kFeasible;

@@ -55,6 +55,14 @@ struct PlannerOptions {
   /// points), so if it finds no way to the goal, neither can the graph. If it finds one, the
   /// graph is built as usual. Costs a few ms at 500 stones. Default on.
   bool reachability_precheck = true;
+  /// The path search's cost-to-go (gcs::SolveOptions::cost_to_go, unless the caller set one):
+  /// per foot, the steps it needs at least from where it stands to the goal, by a union of boxes
+  /// per stone and step count, backwards from the goal (each foot alone, so the sum bounds
+  /// every plan: every step moves one foot and costs at least 1). Knows that a foot at the back
+  /// of a stone may need one more step than at its front, which the graph's step counts cannot.
+  /// If a start foot cannot reach the goal at all, PlanFootsteps reports kInfeasible before
+  /// building the graph. A few ms per plan at 500 stones. Default on.
+  bool foot_reach_bound = true;
   /// The GCS solver's options (mode, rounding, preprocessing, time limit, ...).
   gcs::SolveOptions solve;
 };

@@ -3,7 +3,10 @@
 /// @brief Options of SolveShortestPath, a plain struct with a documented default on every field.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
+
+#include <Eigen/Core>
 
 namespace gcs {
 
@@ -71,6 +74,14 @@ struct SolveOptions {
   /// problem within this many prefix checks: on sets that chain easily it settles at once, in
   /// less time than the boxes take. 0: build them before any search. >= 0. Default 200.
   int reach_after_checks = 200;
+  /// An admissible cost-to-go that the caller knows from its problem (gcs_core knows none):
+  /// cost_to_go(v, lo, hi) must be at most the cost of every path from any point x of X_v with
+  /// lo <= x <= hi to the target (+inf if there is none; 0 is always valid). The path search
+  /// keys each prefix by the largest of its own bounds and this one at the box it has
+  /// propagated for the prefix's head, so a stronger value only prunes more; a value above the
+  /// true cost-to-go would make lower_bound invalid. Called once per prefix the search makes
+  /// (should take microseconds). Default: none.
+  std::function<double(int v, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)> cost_to_go;
   /// Exact mode: run relaxation + rounding first (its path seeds the branch and bound; when its
   /// bound already certifies the path, Cbc never runs). Off: Cbc alone, the plain MICP (for
   /// comparisons). Default on.
