@@ -61,7 +61,7 @@ struct Row {
   int terrains = 0, plans = 0, certified = 0, infeasible = 0, prechecked = 0, timeouts = 0,
       cbc_runs = 0, cbc_optimal = 0, cbc_disagree = 0;
   double max_gap = 0;
-  std::vector<double> ms, cpu_ms, vertices, edges, speedup, cbc_ms;
+  std::vector<double> ms, cpu_ms, vertices, edges, speedup, cbc_ms, speedup_cpu;
 };
 
 double CpuMs() {
@@ -99,9 +99,12 @@ void Print(const Row& r) {
               Quantile(r.cpu_ms, 0.5), Quantile(r.cpu_ms, 0.95), Quantile(r.vertices, 0.5),
               Quantile(r.edges, 0.5));
   if (r.cbc_runs > 0) {
-    std::printf("   cbc %d/%d optimal, median %.0f ms, speed-up median %.0fx (min %.0fx)%s",
+    std::printf("   cbc %d/%d optimal, median %.0f ms, speed-up median %.0fx (min %.0fx), CPU time "
+                "%.0fx (min %.0fx)%s",
                 r.cbc_optimal, r.cbc_runs, Quantile(r.cbc_ms, 0.5), Quantile(r.speedup, 0.5),
                 r.speedup.empty() ? NAN : *std::min_element(r.speedup.begin(), r.speedup.end()),
+                Quantile(r.speedup_cpu, 0.5),
+                r.speedup_cpu.empty() ? NAN : *std::min_element(r.speedup_cpu.begin(), r.speedup_cpu.end()),
                 r.cbc_disagree ? "  COST MISMATCH" : "");
   }
   std::printf("\n");
@@ -194,7 +197,9 @@ int main(int argc, char** argv) {
         x.solve.time_limit = cbc_limit;
         x.reachability_precheck = false;  // the plain MICP: none of the planner's own proofs
         x.foot_reach_bound = false;
+        const double qcpu0 = CpuMs();
         const fp::FootstepPlan q = fp::PlanFootsteps(terrain, x);
+        const double q_cpu = CpuMs() - qcpu0;
         ++row.cbc_runs;
         const double q_ms = q.gcs_stats.total_ms;
         const bool proved = q.status == gcs::SolveStatus::kOptimal ||
@@ -203,6 +208,7 @@ int main(int argc, char** argv) {
           ++row.cbc_optimal;
           row.cbc_ms.push_back(q_ms);
           row.speedup.push_back(q_ms / std::max(1e-3, row.ms.back()));
+          row.speedup_cpu.push_back(q_cpu / std::max(1e-3, row.cpu_ms.back()));
           // Cbc's proof must match: infeasible both, or a plan whose cost, if certified, is Cbc's.
           bool agree = p.status == gcs::SolveStatus::kInfeasible;
           if (q.status != gcs::SolveStatus::kInfeasible) {
