@@ -60,9 +60,11 @@ bool Inside(const Eigen::Vector2d& alo, const Eigen::Vector2d& ahi, const Eigen:
 
 }  // namespace
 
-FootReach::FootReach(const terrain_io::Terrain& t, double step, double max_step_up, int max_boxes,
+FootReach::FootReach(const terrain_io::Terrain& t, double step, double max_step_up,
+                     std::optional<std::chrono::steady_clock::time_point> deadline, int max_boxes,
                      int max_level) {
   const int n = static_cast<int>(t.stones.size());
+  auto late = [&] { return deadline && std::chrono::steady_clock::now() > *deadline; };
   history_.resize(n);
   std::vector<Poly> polys(n);
   std::vector<Eigen::Vector2d> blo(n), bhi(n);
@@ -74,12 +76,27 @@ FootReach::FootReach(const terrain_io::Terrain& t, double step, double max_step_
   }
   // Which stones a foot on stone j may have come from in one step (j itself included): i with
   // the boxes within the step (a superset of the exact test) and heights within max_step_up.
+  // A sweep over the stones sorted by their boxes' lowest x: only those whose x ranges come
+  // within the step are compared.
   std::vector<std::vector<int>> from(n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (Meets(blo[i].array() - step, bhi[i].array() + step, blo[j], bhi[j]) &&
-          std::abs(t.stones[i].z() - t.stones[j].z()) <= max_step_up + 1e-12)
-        from[j].push_back(i);
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return blo[a].x() < blo[b].x(); });
+  for (int a = 0; a < n; ++a) {
+    if ((a & 1023) == 0 && late()) {
+      history_.assign(n, {});  // no bound at all: Steps() is 0
+      return;
+    }
+    const int i = order[a];
+    for (int b = a; b < n && blo[order[b]].x() <= bhi[i].x() + step + 1e-12; ++b) {
+      const int j = order[b];
+      if (!Meets(blo[i].array() - step, bhi[i].array() + step, blo[j], bhi[j]) ||
+          std::abs(t.stones[i].z() - t.stones[j].z()) > max_step_up + 1e-12)
+        continue;
+      from[j].push_back(i);
+      if (j != i) from[i].push_back(j);
+    }
+  }
   std::vector<std::vector<Box>> current(n);
   auto grow = [&](int i, Box add) {
     auto& u = current[i];
@@ -134,7 +151,7 @@ FootReach::FootReach(const terrain_io::Terrain& t, double step, double max_step_
       fixpoint_ = true;
       break;
     }
-    if (k + 1 > max_level) break;
+    if (k + 1 > max_level || late()) break;
     // Level k + 1: from every union that changed at level k (its snapshot of level k, not the
     // union growing now), one step back. Unions that did not change were pulled before.
     std::vector<char> next(n, 0);

@@ -13,6 +13,8 @@
 // bounding box of stone i clipped to a grown box; the closest two are hulled when there are more),
 // so the bound only gets weaker, never invalid. Computed once per plan, levels until a fixpoint.
 
+#include <chrono>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,13 +25,18 @@ namespace footstep_planner::internal {
 
 class FootReach {
  public:
-  FootReach(const terrain_io::Terrain& terrain, double step, double max_step_up, int max_boxes = 8,
-            int max_level = 1000);
+  /// Stops at `deadline` (between levels: the bounds computed so far stay valid; before the
+  /// first level: no bound at all, Steps() is 0).
+  FootReach(const terrain_io::Terrain& terrain, double step, double max_step_up,
+            std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt,
+            int max_boxes = 8, int max_level = 1000);
 
   /// Steps a foot on `stone` somewhere in the box [lo, hi] needs at least to reach the goal;
   /// a large number (1e9) if it cannot at all.
   [[nodiscard]] int Steps(int stone, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const;
   [[nodiscard]] int levels() const { return levels_; }
+  /// Every level was built (no deadline hit): kUnreachable from Steps() is then a proof.
+  [[nodiscard]] bool fixpoint() const { return fixpoint_; }
 
   static constexpr int kUnreachable = 1000000000;
 

@@ -23,12 +23,17 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
   std::optional<internal::FootReach> reach;
   const int a0 = terrain.FindStone(terrain.start.left), b0 = terrain.FindStone(terrain.start.right);
   if (options.foot_reach_bound && !options.solve.cost_to_go) {
-    reach.emplace(terrain, options.step, options.max_step_up);
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    if (std::isfinite(options.solve.time_limit))
+      deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(options.solve.time_limit));
+    reach.emplace(terrain, options.step, options.max_step_up, deadline);
     plan.foot_reach_ms = ms_since_start();
     plan.foot_reach_levels = reach->levels();
     const int left = reach->Steps(a0, terrain.start.left, terrain.start.left);
     const int right = reach->Steps(b0, terrain.start.right, terrain.start.right);
-    if (left >= internal::FootReach::kUnreachable || right >= internal::FootReach::kUnreachable) {
+    if (reach->fixpoint() &&
+        (left >= internal::FootReach::kUnreachable || right >= internal::FootReach::kUnreachable)) {
       plan.status = gcs::SolveStatus::kInfeasible;
       plan.graph_stats.unreachable = true;
       plan.gcs_stats.total_ms = ms_since_start();
