@@ -2,6 +2,8 @@
 // simulation, in one process through the libraries.
 //   spot_pipeline [--terrain T.json] --out run/ [--tracker wbc|gait] [--step --sprawl-x
 //     --sprawl-y --lr-margin --no-lr-margin --heading --time-limit] [--knots --duration --mu]
+//     [--com-margin --max-crouch --support-com-margin --swing-height --swing-duration
+//     --shift-duration --pre-swing-hold --zmp-excursion]
 //     [--kp --kd --rate --[no-]feedforward --[no-]posture] [--sim-mu --command-latency
 //     --payload-mass --payload-offset --push --random-push --encoder-noise --gyro-noise ...]
 //     [--terrain-error M --terrain-error-seed S] [--urdf F] [--quiet]
@@ -31,6 +33,7 @@
 #include <terrain_io/terrain_generator.h>
 #include <spot_kinematics/model.h>
 
+#include "spot_pipeline/crawl_cli.h"
 #include "spot_pipeline/pipeline.h"
 
 namespace {
@@ -61,6 +64,7 @@ int main(int argc, char** argv) {
                  "wbc: stance legs' static joint torques within this x effort, in [0, 10] (0: off)")->capture_default_str();
   app.add_flag("--hold-last-forces,!--no-hold-last-forces", o.wbc_hold_last_forces,
                "wbc: knot N-2's forces over each step's last interval (off: the exact WBC integration needs knot N-1's)")->capture_default_str();
+  AddCrawlCliOptions(app, o);
   spot_sim::AddTrackerCliOptions(app, o.control);
   spot_sim::SimCliOptions sim_cli;
   spot_sim::AddSimCliOptions(app, o.sim, sim_cli);

@@ -31,9 +31,11 @@
 
 #include <CLI/CLI.hpp>
 #include <spot_sim/benchmark_field.h>
+#include <spot_sim/cli_options.h>
 #include <terrain_io/terrain.h>
 #include <terrain_io/terrain_family.h>
 
+#include "spot_pipeline/crawl_cli.h"
 #include "spot_pipeline/pipeline.h"
 
 namespace {
@@ -132,6 +134,8 @@ int main(int argc, char** argv) {
   double lr_margin = base.planner.lr_margin.value_or(0.3);
   app.add_option("--lr-margin", lr_margin, "planner: left-right margin along +x [m]")->capture_default_str();
   app.add_option("--plan-shrink", base.plan_shrink, "m: plan on the stones shrunk by this")->capture_default_str();
+  spot_pipeline::AddCrawlCliOptions(app, base);
+  spot_sim::AddTrackerCliOptions(app, base.control);
   app.add_option("--out", out_root, "keep every run's files under this directory (default: a temporary one, removed)");
   app.add_flag("-v,--verbose", verbose, "one line per run");
   try {
@@ -272,6 +276,12 @@ int main(int argc, char** argv) {
               "time some joint is at >= 98 %% of its limit; slip = median of the per-run max slip "
               "[mm]; drift = median final estimator position error [mm] (simulated runs)\n\n",
               seeds.size(), seeds_text.c_str());
+  std::printf("crawl: com-margin %.3f, max-crouch %.3f, support-com-margin %.3f, swing %.2f s x "
+              "%.3f m, shift >= %.2f s, pre-swing hold %.2f s, zmp excursion %.3f m; kp %.0f kd %.0f\n\n",
+              base.gait.com_margin, base.gait.max_crouch, base.gait_trajectory.support_com_margin,
+              base.gait_trajectory.swing_duration, base.gait_trajectory.swing_height,
+              base.gait_trajectory.shift_duration, base.gait_trajectory.pre_swing_hold,
+              base.gait_trajectory.zmp_excursion, base.control.kp, base.control.kd);
   std::printf("| family | perturbation |");
   for (const auto& t : trackers) std::printf(" %s arrived (planned) | speed | landing | torque@limit | slip | drift |", t.c_str());
   std::printf("\n|---|---|");

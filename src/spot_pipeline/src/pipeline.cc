@@ -93,6 +93,20 @@ const StageResult* PipelineResult::stage(const std::string& name) const {
   return nullptr;
 }
 
+std::string CheckCrawlOptionRanges(const PipelineOptions& o) {
+  return spot_io::CheckOptionRanges({
+      {"gait: com_margin (--com-margin)", o.gait.com_margin, 0, 1, "m"},
+      {"gait: max_crouch (--max-crouch)", o.gait.max_crouch, 0, 0.15, "m"},
+      {"gait reference: support_com_margin (--support-com-margin)",
+       o.gait_trajectory.support_com_margin, 0, 0.2, "m"},
+      {"gait reference: swing_height (--swing-height)", o.gait_trajectory.swing_height, 0.01, 0.3, "m"},
+      {"gait reference: swing_duration (--swing-duration)", o.gait_trajectory.swing_duration, 0.1, 5, "s"},
+      {"gait reference: shift_duration (--shift-duration)", o.gait_trajectory.shift_duration, 0.1, 5, "s"},
+      {"gait reference: pre_swing_hold (--pre-swing-hold)", o.gait_trajectory.pre_swing_hold, 0, 5, "s"},
+      {"gait reference: zmp_excursion (--zmp-excursion)", o.gait_trajectory.zmp_excursion, 0, 0.2, "m"},
+  });
+}
+
 void CheckPipelineOptions(const PipelineOptions& o) {
   auto bad = [](const std::string& what) { throw PipelineInputError(what); };
   if (o.tracker != "wbc" && o.tracker != "gait") {
@@ -123,6 +137,10 @@ void CheckPipelineOptions(const PipelineOptions& o) {
   }
   if (!(o.gait.body.height > 0) || !(o.gait.com_margin >= 0)) {
     bad("gait: body height must be > 0 and com_margin >= 0");
+  }
+  {
+    const std::string problem = CheckCrawlOptionRanges(o);
+    if (!problem.empty()) bad(problem);
   }
   {
     // As spot_wbc's CLI.
@@ -212,7 +230,14 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
                    {"heading", footstep_planner::ToString(o.planner.heading)},
                    {"time_limit", std::isfinite(o.planner.solve.time_limit)
                                       ? json(o.planner.solve.time_limit) : json(nullptr)}}},
-      {"gait", {{"height", o.gait.body.height}, {"com_margin", o.gait.com_margin}}},
+      {"gait", {{"height", o.gait.body.height}, {"com_margin", o.gait.com_margin},
+                {"max_crouch", o.gait.max_crouch}}},
+      {"gait_reference", {{"support_com_margin", o.gait_trajectory.support_com_margin},
+                          {"swing_height", o.gait_trajectory.swing_height},
+                          {"swing_duration", o.gait_trajectory.swing_duration},
+                          {"shift_duration", o.gait_trajectory.shift_duration},
+                          {"pre_swing_hold", o.gait_trajectory.pre_swing_hold},
+                          {"zmp_excursion", o.gait_trajectory.zmp_excursion}}},
       {"wbc", {{"knots", o.wbc.knots}, {"duration", o.wbc.duration}, {"mu", o.wbc.mu},
                {"rate_hz", o.wbc_rate_hz}, {"torque_limit_ratio", o.wbc.torque_limit_ratio},
                {"hold_last_forces", o.wbc_hold_last_forces}}},

@@ -112,6 +112,11 @@ struct PipelineOptions {
 [[nodiscard]] terrain_io::Terrain WithTerrainError(const terrain_io::Terrain& terrain,
                                                    double max_offset, unsigned long seed);
 
+/// "" or the first crawl option (gait com_margin, max_crouch; gait reference support_com_margin,
+/// swing_height, swing_duration, shift_duration, pre_swing_hold, zmp_excursion) outside its
+/// documented range (crawl_cli.h: the CLI flags and their ranges).
+[[nodiscard]] std::string CheckCrawlOptionRanges(const PipelineOptions& options);
+
 /// Throws PipelineInputError naming the first bad option (tracker, planner, WBC, rate, sim).
 void CheckPipelineOptions(const PipelineOptions& options);
 

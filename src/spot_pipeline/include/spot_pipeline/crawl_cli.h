@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// The crawl's options on the command line (spot_pipeline and spot_pipeline_robustness): the
+/// gait's CoM margin and crouch (spot_kinematics::GaitOptions) and the gait reference's support
+/// margin, swing and shift timing (spot_control::GaitTrajectoryOptions). Their ranges are
+/// checked by CheckPipelineOptions (CheckCrawlOptionRanges, pipeline.h).
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "spot_pipeline/pipeline.h"
+
+namespace spot_pipeline {
+
+inline void AddCrawlCliOptions(CLI::App& app, PipelineOptions& o) {
+  app.add_option("--com-margin", o.gait.com_margin,
+                 "gait: m, CoM inside the support triangle of every swing, in [0, 1]")
+      ->capture_default_str();
+  app.add_option("--max-crouch", o.gait.max_crouch,
+                 "gait: m, how far a support pose may lower the body, in [0, 0.15]")
+      ->capture_default_str();
+  app.add_option("--support-com-margin", o.gait_trajectory.support_com_margin,
+                 "gait reference: m, wanted CoM margin of the searched support poses, in [0, 0.2]")
+      ->capture_default_str();
+  app.add_option("--swing-height", o.gait_trajectory.swing_height,
+                 "gait reference: m, foot lift at mid-swing, in [0.01, 0.3]")
+      ->capture_default_str();
+  app.add_option("--swing-duration", o.gait_trajectory.swing_duration,
+                 "gait reference: s per swing, in [0.1, 5]")
+      ->capture_default_str();
+  app.add_option("--shift-duration", o.gait_trajectory.shift_duration,
+                 "gait reference: s, minimum body shift before each swing, in [0.1, 5]")
+      ->capture_default_str();
+  app.add_option("--pre-swing-hold", o.gait_trajectory.pre_swing_hold,
+                 "gait reference: s at the support pose before the foot lifts, in [0, 5]")
+      ->capture_default_str();
+  app.add_option("--zmp-excursion", o.gait_trajectory.zmp_excursion,
+                 "gait reference: m, the shifts' ZMP excursion bound (0: off), in [0, 0.2]")
+      ->capture_default_str();
+}
+
+}  // namespace spot_pipeline
