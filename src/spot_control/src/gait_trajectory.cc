@@ -26,6 +26,7 @@ struct Phase {
   int swing = -1;                  // leg index swinging in this phase, -1 none
   int unloading = -1, loading = -1;  // legs whose weight ramps down / up in this phase
   int weights_zero = -1;           // leg carrying no weight (still in contact)
+  Eigen::Vector2d bulge = Eigen::Vector2d::Zero();  // swing: outward offset at mid-swing (world)
   Vector12d q0 = Vector12d::Zero(), q1 = Vector12d::Zero();  // joint-space fallback ends
 };
 
@@ -38,7 +39,37 @@ BodyPose lerpBody(const BodyPose& a, const BodyPose& b, double s) {
   return p;
 }
 
+/// Distance from p to the segment ab (x-y).
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d e = b - a;
+  const double t = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * e - p).norm();
+}
+
 }  // namespace
+
+Eigen::Vector2d swingBulge(const std::array<Eigen::Vector3d, 4>& feet_before,
+                           const std::array<Eigen::Vector3d, 4>& feet_after, Leg swing,
+                           const spot_kinematics::BodyPose& body, double clearance,
+                           double max_bulge) {
+  if (!(clearance > 0) || !(max_bulge > 0)) return Eigen::Vector2d::Zero();
+  const int L = legIndex(swing);
+  const bool left = swing == Leg::kFrontLeft || swing == Leg::kRearLeft;
+  const Eigen::Vector2d lateral(-std::sin(body.yaw), std::cos(body.yaw));  // body +y, world
+  const Eigen::Vector2d out = left ? lateral : Eigen::Vector2d(-lateral);
+  const Eigen::Vector2d a = feet_before[static_cast<std::size_t>(L)].head<2>();
+  const Eigen::Vector2d b = feet_after[static_cast<std::size_t>(L)].head<2>();
+  double need = 0.0;
+  for (int l = 0; l < kNumLegs; ++l) {
+    if (l == L) continue;
+    const Eigen::Vector2d p = feet_before[static_cast<std::size_t>(l)].head<2>();
+    // Only feet on the path's inner side: bulging outward moves away from them.
+    const double side = (p - 0.5 * (a + b)).dot(out);
+    if (side > 0.0) continue;
+    need = std::max(need, clearance - segmentDistance(p, a, b));
+  }
+  return std::min(need, max_bulge) * out;
+}
 
 double minJerk(double u) {
   u = std::clamp(u, 0.0, 1.0);
@@ -269,7 +300,8 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
                                    const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats) {
   if (stances.empty()) throw std::invalid_argument("trajectoryFromGait: expected >= 1 stance, got 0");
   if (!(o.shift_duration > 0) || !(o.swing_duration > 0) || !(o.final_shift_duration > 0) ||
-      !(o.knot_dt > 0) || o.initial_hold < 0 || o.final_hold < 0 || o.swing_height < 0) {
+      !(o.knot_dt > 0) || o.initial_hold < 0 || o.final_hold < 0 || o.swing_height < 0 ||
+      !(o.swing_clearance >= 0) || !(o.swing_max_bulge >= 0)) {
     throw std::invalid_argument("trajectoryFromGait: durations and knot_dt must be positive");
   }
   for (std::size_t k = 1; k < stances.size(); ++k) {
@@ -360,6 +392,12 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
     swing.feet0 = prev.feet;
     swing.feet1 = st.feet;
     swing.swing = L;
+    swing.bulge = swingBulge(prev.feet, st.feet, *st.swing, support, o.swing_clearance,
+                             o.swing_max_bulge);
+    if (swing.bulge.norm() > 0) {
+      ++search_stats.bulged_swings;
+      search_stats.max_swing_bulge = std::max(search_stats.max_swing_bulge, swing.bulge.norm());
+    }
     swing.q0 = q_lift;
     swing.q1 = q_touch;
     add(swing);
@@ -424,6 +462,7 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
       contact[L] = a + s * (b - a);
       const double lift = o.swing_height + std::abs(b.z() - a.z());
       contact[L].z() = a.z() + s * (b.z() - a.z()) + lift * 64.0 * std::pow(u * (1.0 - u), 3);
+      contact[L].head<2>() += 16.0 * std::pow(u * (1.0 - u), 2) * p.bulge;
     }
     // Stance feet roll: the sphere is rigid on the lower leg, so a change of the lower leg's
     // world orientation by a rotation vector dtheta moves its centre by r (dtheta_y, -dtheta_x)
@@ -515,6 +554,8 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
   st.min_support_com_margin = search_stats.min_support_com_margin;
   st.min_support_leg_margin = search_stats.min_support_leg_margin;
   st.max_support_torque_ratio = search_stats.max_support_torque_ratio;
+  st.bulged_swings = search_stats.bulged_swings;
+  st.max_swing_bulge = search_stats.max_swing_bulge;
   if (stats != nullptr) *stats = st;
   traj.validate();
   return traj;

@@ -183,5 +183,56 @@ TEST(GaitTrajectoryRolling, SwingStartsWhereTheStanceFootRolledTo) {
   EXPECT_GT(largest_roll, 2e-3);
 }
 
+
+// A swing foot whose straight path passes another foot closer than swing_clearance (front feet
+// 0.13 m apart) bulges outward, away from the body's midline, by at most swing_max_bulge; with
+// the feet at hip width (0.34 m apart) nothing bulges; swing_clearance 0 gives the straight path.
+TEST(GaitTrajectory, SwingPathsBulgeOutwardPastNearbyFeet) {
+  spot_kinematics::Data data(model());
+  {
+    const auto wide = spot_kinematics::buildGait(model(), test::straightPlan(2, 0.15),
+                                                 test::flatKinematicsTerrain());
+    ASSERT_TRUE(wide.is_success()) << wide.message;
+    GaitTrajectoryStats st;
+    (void)trajectoryFromGait(model(), wide.stances, {}, &st);
+    EXPECT_EQ(st.bulged_swings, 0);
+  }
+  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(3, 0.15, 0.065),
+                                            test::flatKinematicsTerrain());
+  ASSERT_TRUE(g.is_success()) << g.message;
+  GaitTrajectoryOptions bulged, straight;
+  straight.swing_clearance = 0.0;
+  GaitTrajectoryStats st;
+  const JointTrajectory tb = trajectoryFromGait(model(), g.stances, bulged, &st);
+  const JointTrajectory ts = trajectoryFromGait(model(), g.stances, straight);
+  ASSERT_EQ(tb.footholds.size(), ts.footholds.size());
+  EXPECT_GT(st.bulged_swings, 0);
+  EXPECT_LE(st.max_swing_bulge, bulged.swing_max_bulge + 1e-12);
+  int outward = 0;
+  for (const PlannedFoothold& f : tb.footholds) {
+    const auto L = static_cast<std::size_t>(spot_kinematics::legIndex(f.leg));
+    const double t_mid = f.touchdown_time - bulged.swing_duration / 2;
+    const auto mb = tb.sample(t_mid);
+    const auto ms = ts.sample(t_mid);
+    const Eigen::Vector3d pb = spot_kinematics::footPositions(model(), data, *mb.base, mb.q)[L];
+    const Eigen::Vector3d ps = spot_kinematics::footPositions(model(), data, *ms.base, ms.q)[L];
+    // Outward: along the body's y (the swing's support pose), + for the left legs.
+    const double sign = (f.leg == Leg::kFrontLeft || f.leg == Leg::kRearLeft) ? 1.0 : -1.0;
+    const Eigen::Vector3d body_x = mb.base->linear().col(0), body_y = mb.base->linear().col(1);
+    const double off = sign * (pb - ps).dot(body_y);
+    EXPECT_GE(off, -1e-6);
+    EXPECT_LE(off, bulged.swing_max_bulge + 1e-6);
+    EXPECT_NEAR((pb - ps).dot(body_x), 0.0, 1e-6);
+    EXPECT_NEAR(pb.z(), ps.z(), 1e-6);
+    if (off > 0.01) ++outward;
+    // Both land on the foothold.
+    const auto eb = tb.sample(f.touchdown_time);
+    EXPECT_LT((spot_kinematics::footPositions(model(), data, *eb.base, eb.q)[L] -
+               spot_kinematics::footTargetFromContact(model(), f.contact)).norm(), 1e-6);
+  }
+  EXPECT_GT(outward, 0);
+  EXPECT_EQ(st.ik_fallbacks, 0);
+}
+
 }  // namespace
 }  // namespace spot_control

@@ -46,6 +46,16 @@ struct GaitTrajectoryOptions {
   double pre_swing_hold = 0.2;        ///< s at the support pose before the foot lifts
   double swing_duration = 0.6;        ///< s, each swing
   double swing_height = 0.08;         ///< m, foot lift at mid-swing (plus any height difference)
+  /// m: the swing foot's straight path (lift-off to touch-down, x-y) should pass every other
+  /// foot on the side of the body's sagittal plane at least this far away. Where it does not,
+  /// the path bulges outward (away from the body's midline) by the shortfall at mid-swing
+  /// (16 u^2 (1-u)^2, zero velocity at both ends), at most swing_max_bulge. Why: on narrow
+  /// stones the crawl puts feet near the midline and a swing foot passed 3-5 cm from a stance
+  /// foot: the lower legs collided (6 of 25 falls on development seeds 0-3, summary.json
+  /// self_collision_links), the swing leg's hip_x saturated against the other leg and its
+  /// reaction rolled the body. 0 disables the bulge.
+  double swing_clearance = 0.15;
+  double swing_max_bulge = 0.08;      ///< m, see swing_clearance
   double final_shift_duration = 0.5;  ///< s
   double final_hold = 0.5;            ///< s
   double knot_dt = 0.005;             ///< s between knots
@@ -72,6 +82,8 @@ struct GaitTrajectoryOptions {
 struct GaitTrajectoryStats {
   int knots = 0;
   int ik_fallbacks = 0;  ///< leg-knots interpolated in joint space because IK failed
+  int bulged_swings = 0;         ///< swings whose path bulges outward (swing_clearance)
+  double max_swing_bulge = 0.0;  ///< m, the largest bulge
   /// Over the support poses used (with search_support): the smallest CoM margin in the support
   /// triangle (m), the smallest leg workspace margin (rad), the largest static torque ratio.
   double min_support_com_margin = std::numeric_limits<double>::infinity();
@@ -93,6 +105,15 @@ struct SupportPoseScore {
                                                  const std::vector<spot_kinematics::Stance>& stances,
                                                  const GaitTrajectoryOptions& options = {},
                                                  GaitTrajectoryStats* stats = nullptr);
+
+/// The outward offset (world x-y, at mid-swing) of the swing of `swing` from feet_before to
+/// feet_after with the body at `body`: along the body's y away from its midline (+y for the
+/// left legs), by the largest shortfall of clearance - distance(other foot, straight path) over
+/// the other feet on the path's inner side, at most max_bulge; zero if none falls short.
+[[nodiscard]] Eigen::Vector2d swingBulge(const std::array<Eigen::Vector3d, 4>& feet_before,
+                                         const std::array<Eigen::Vector3d, 4>& feet_after, Leg swing,
+                                         const spot_kinematics::BodyPose& body, double clearance,
+                                         double max_bulge);
 
 /// Min-jerk progress s(u), u clamped to [0, 1].
 [[nodiscard]] double minJerk(double u);
