@@ -9,6 +9,8 @@ last time before the fall that |roll|, |pitch| < 0.05 rad):
   torque_sat       some joint at >= 98 % of its effort limit >= 30 % of the last 0.5 s
   slip             a loaded foot moved > 20 mm horizontally while in contact
   swing_clip       a foot touched a stone while it should swing (contact earlier than planned)
+  leg_collision    two legs touched (summary.json self_collision_time, in the window)
+  leg_on_stone     the fall itself: a lower leg on a stone (no earlier event)
   estimator        estimator position error > 30 mm
 and a one-word cause: the earliest of them.  Ground truth only for this diagnosis (never the
 controller's).
@@ -140,12 +142,17 @@ def diagnose(d):
     # swing clipping: landing records whose touchdown is well before the planned time
     for fh in s.get("footholds", []):
         td = fh.get("touchdown_time")
-        if td is not None and fh["planned_time"] - td > 0.15 and td <= out["onset"] + 0.3:
+        if td is not None and fh["planned_time"] - td > 0.15 and out["onset"] - 2.0 <= td <= out["onset"] + 0.3:
             events.append((td, "swing_clip", f"{fh['leg']} touched {fh['planned_time']-td:.2f} s early"))
         if fh.get("stone", 0) != fh.get("planned_stone", 0) or not fh.get("in_contact", True):
-            if fh["measured_time"] <= out["onset"] + 0.3:
+            if out["onset"] - 2.0 <= fh["measured_time"] <= out["onset"] + 0.3:
                 events.append((fh["measured_time"], "foot_off_stone",
                                f"{fh['leg']} landed off its stone (stone {fh.get('stone')}, planned {fh.get('planned_stone')}, err {1e3*fh['error']:.0f} mm)"))
+    sc = s.get("self_collision_time")
+    if sc is not None and out["onset"] - 2.0 <= sc <= tf:
+        events.append((sc, "leg_collision", s.get("self_collision_links") or ""))
+    if "touched stone" in (s.get("failure_reason") or "") and not any(e[1] == "leg_collision" for e in events):
+        events.append((tf - 1e-6, "leg_on_stone", s.get("failure_reason")))
     events.sort()
     # a single-sample CoM blip is noise: require it persists 0.1 s
     out["events"] = []

@@ -277,11 +277,14 @@ int main(int argc, char** argv) {
               "[mm]; drift = median final estimator position error [mm] (simulated runs)\n\n",
               seeds.size(), seeds_text.c_str());
   std::printf("crawl: com-margin %.3f, max-crouch %.3f, support-com-margin %.3f, swing %.2f s x "
-              "%.3f m, shift >= %.2f s, pre-swing hold %.2f s, zmp excursion %.3f m; kp %.0f kd %.0f\n\n",
+              "%.3f m, shift >= %.2f s, pre-swing hold %.2f s, zmp excursion %.3f m, support torque ratio %.2f, "
+              "swing clearance %.3f m (bulge <= %.3f m); kp %.0f kd %.0f\n\n",
               base.gait.com_margin, base.gait.max_crouch, base.gait_trajectory.support_com_margin,
               base.gait_trajectory.swing_duration, base.gait_trajectory.swing_height,
               base.gait_trajectory.shift_duration, base.gait_trajectory.pre_swing_hold,
-              base.gait_trajectory.zmp_excursion, base.control.kp, base.control.kd);
+              base.gait_trajectory.zmp_excursion, base.gait_trajectory.support_torque_ratio,
+              base.gait_trajectory.swing_clearance, base.gait_trajectory.swing_max_bulge,
+              base.control.kp, base.control.kd);
   std::printf("| family | perturbation |");
   for (const auto& t : trackers) std::printf(" %s arrived (planned) | speed | landing | torque@limit | slip | drift |", t.c_str());
   std::printf("\n|---|---|");

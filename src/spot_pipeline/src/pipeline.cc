@@ -93,17 +93,33 @@ const StageResult* PipelineResult::stage(const std::string& name) const {
   return nullptr;
 }
 
+spot_kinematics::GaitOptions DefaultPipelineGaitOptions() {
+  spot_kinematics::GaitOptions g;
+  g.com_margin = 0.04;
+  return g;
+}
+
+spot_control::GaitTrajectoryOptions DefaultPipelineGaitTrajectoryOptions() {
+  spot_control::GaitTrajectoryOptions g;
+  g.support_com_margin = 0.08;
+  return g;
+}
+
 std::string CheckCrawlOptionRanges(const PipelineOptions& o) {
   return spot_io::CheckOptionRanges({
       {"gait: com_margin (--com-margin)", o.gait.com_margin, 0, 1, "m"},
       {"gait: max_crouch (--max-crouch)", o.gait.max_crouch, 0, 0.15, "m"},
       {"gait reference: support_com_margin (--support-com-margin)",
        o.gait_trajectory.support_com_margin, 0, 0.2, "m"},
+      {"gait reference: support_torque_ratio (--support-torque-ratio)",
+       o.gait_trajectory.support_torque_ratio, 0.1, 1},
       {"gait reference: swing_height (--swing-height)", o.gait_trajectory.swing_height, 0.01, 0.3, "m"},
       {"gait reference: swing_duration (--swing-duration)", o.gait_trajectory.swing_duration, 0.1, 5, "s"},
       {"gait reference: shift_duration (--shift-duration)", o.gait_trajectory.shift_duration, 0.1, 5, "s"},
       {"gait reference: pre_swing_hold (--pre-swing-hold)", o.gait_trajectory.pre_swing_hold, 0, 5, "s"},
       {"gait reference: zmp_excursion (--zmp-excursion)", o.gait_trajectory.zmp_excursion, 0, 0.2, "m"},
+      {"gait reference: swing_clearance (--swing-clearance)", o.gait_trajectory.swing_clearance, 0, 0.5, "m"},
+      {"gait reference: swing_max_bulge (--swing-max-bulge)", o.gait_trajectory.swing_max_bulge, 0, 0.15, "m"},
   });
 }
 
@@ -233,11 +249,14 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
       {"gait", {{"height", o.gait.body.height}, {"com_margin", o.gait.com_margin},
                 {"max_crouch", o.gait.max_crouch}}},
       {"gait_reference", {{"support_com_margin", o.gait_trajectory.support_com_margin},
+                          {"support_torque_ratio", o.gait_trajectory.support_torque_ratio},
                           {"swing_height", o.gait_trajectory.swing_height},
                           {"swing_duration", o.gait_trajectory.swing_duration},
                           {"shift_duration", o.gait_trajectory.shift_duration},
                           {"pre_swing_hold", o.gait_trajectory.pre_swing_hold},
-                          {"zmp_excursion", o.gait_trajectory.zmp_excursion}}},
+                          {"zmp_excursion", o.gait_trajectory.zmp_excursion},
+                          {"swing_clearance", o.gait_trajectory.swing_clearance},
+                          {"swing_max_bulge", o.gait_trajectory.swing_max_bulge}}},
       {"wbc", {{"knots", o.wbc.knots}, {"duration", o.wbc.duration}, {"mu", o.wbc.mu},
                {"rate_hz", o.wbc_rate_hz}, {"torque_limit_ratio", o.wbc.torque_limit_ratio},
                {"hold_last_forces", o.wbc_hold_last_forces}}},
@@ -442,6 +461,11 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   r.trajectory_knots = static_cast<int>(traj.size());
   finish(true, options.tracker + ": " + fmt("%.2f", r.trajectory_duration) + " s, " +
                    std::to_string(r.trajectory_knots) + " knots" +
+                   (options.tracker == "gait"
+                        ? ", " + std::to_string(gt_stats.bulged_swings) + " swings bulged (max " +
+                              fmt("%.3f", gt_stats.max_swing_bulge) + " m), min support CoM margin " +
+                              fmt("%.3f", gt_stats.min_support_com_margin) + " m"
+                        : std::string()) +
                    (options.tracker == "wbc" ? ", " + std::to_string(r.wbc_converged) + "/" +
                                                    std::to_string(r.wbc_steps) + " steps converged"
                                              : ""));

@@ -23,6 +23,9 @@ inline void AddCrawlCliOptions(CLI::App& app, PipelineOptions& o) {
   app.add_option("--support-com-margin", o.gait_trajectory.support_com_margin,
                  "gait reference: m, wanted CoM margin of the searched support poses, in [0, 0.2]")
       ->capture_default_str();
+  app.add_option("--support-torque-ratio", o.gait_trajectory.support_torque_ratio,
+                 "gait reference: wanted max |static torque| / effort of the searched support poses, in [0.1, 1]")
+      ->capture_default_str();
   app.add_option("--swing-height", o.gait_trajectory.swing_height,
                  "gait reference: m, foot lift at mid-swing, in [0.01, 0.3]")
       ->capture_default_str();
@@ -37,6 +40,12 @@ inline void AddCrawlCliOptions(CLI::App& app, PipelineOptions& o) {
       ->capture_default_str();
   app.add_option("--zmp-excursion", o.gait_trajectory.zmp_excursion,
                  "gait reference: m, the shifts' ZMP excursion bound (0: off), in [0, 0.2]")
+      ->capture_default_str();
+  app.add_option("--swing-clearance", o.gait_trajectory.swing_clearance,
+                 "gait reference: m, a swing path closer than this to another foot bulges outward (0: off), in [0, 0.5]")
+      ->capture_default_str();
+  app.add_option("--swing-max-bulge", o.gait_trajectory.swing_max_bulge,
+                 "gait reference: m, the largest outward bulge of a swing, in [0, 0.15]")
       ->capture_default_str();
 }
 

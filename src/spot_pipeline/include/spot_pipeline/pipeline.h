@@ -45,6 +45,17 @@ class PipelineInputError : public std::invalid_argument {
 /// mu f_z reaches sqrt(2) mu = 0.71 on its diagonals, inside the simulator's cone of 0.8.
 [[nodiscard]] spot_wbc::WbcOptions DefaultPipelineWbcOptions();
 
+/// spot_kinematics' GaitOptions with the CoM kept 0.04 m (not 0.02) inside every support
+/// triangle. Measured (docs/benchmarks_spot_sim.md, issue 12): on development seeds 0-3 of the
+/// five families (17 terrains with a plan, nominal) the gait tracker arrived on 1 with 0.02 /
+/// 0.05 (support_com_margin) and on 6 with 0.04 / 0.08; most falls with the smaller margins
+/// tipped over the diagonal of the two loaded feet while the third stance foot unloaded.
+[[nodiscard]] spot_kinematics::GaitOptions DefaultPipelineGaitOptions();
+
+/// spot_control's GaitTrajectoryOptions with support_com_margin 0.08 m (not 0.05): see
+/// DefaultPipelineGaitOptions().
+[[nodiscard]] spot_control::GaitTrajectoryOptions DefaultPipelineGaitTrajectoryOptions();
+
 /// Every default documented; the defaults are those of each package's CLI pipeline.
 struct PipelineOptions {
   /// Footstep planner, preferred limits: RecommendedPlannerOptions() (step 0.4, sprawl 0.3 x
@@ -63,8 +74,9 @@ struct PipelineOptions {
   /// (default terrain: front-left 6 mm inside an edge, Spot fell at 22 s; with 0.03 it arrives,
   /// measured). The success benchmarks use 0.05. 0: plan on the stones as they are.
   double plan_shrink = 0.03;
-  /// Crawl gait: spot_kinematics' defaults (body height 0.45 m, CoM margin 0.02 m, ...).
-  spot_kinematics::GaitOptions gait;
+  /// Crawl gait: DefaultPipelineGaitOptions() (spot_kinematics' defaults, body height 0.45 m,
+  /// with the CoM margin 0.04 m).
+  spot_kinematics::GaitOptions gait = DefaultPipelineGaitOptions();
   /// "gait" (default): the reference from the gait (no WBC; seconds instead of ~1.5 s per step).
   /// "wbc": spot_wbc's per-step whole-body trajectory, resampled at `wbc_rate_hz`, is tracked.
   /// The default is the tracker with the better measured arrival since the controller sees only
@@ -80,8 +92,9 @@ struct PipelineOptions {
   /// reference's Newton law over the last interval. (It was on with forward Euler.)
   bool wbc_hold_last_forces = false;
   double wbc_rate_hz = 1000.0;  ///< dense resampling of the WBC trajectory (spot_wbc CLI default)
-  /// Reference from the gait (tracker "gait"): spot_control's defaults.
-  spot_control::GaitTrajectoryOptions gait_trajectory;
+  /// Reference from the gait (tracker "gait"): DefaultPipelineGaitTrajectoryOptions()
+  /// (spot_control's defaults with support_com_margin 0.08 m; swings bulge past nearby feet).
+  spot_control::GaitTrajectoryOptions gait_trajectory = DefaultPipelineGaitTrajectoryOptions();
   /// The controller (spot_control's tracker: Kp 2000, Kd 100, 1 kHz, feed-forward, posture
   /// feedback on the estimated pose, the state estimator).
   spot_control::TrackerOptions control;
@@ -113,8 +126,9 @@ struct PipelineOptions {
                                                    double max_offset, unsigned long seed);
 
 /// "" or the first crawl option (gait com_margin, max_crouch; gait reference support_com_margin,
-/// swing_height, swing_duration, shift_duration, pre_swing_hold, zmp_excursion) outside its
-/// documented range (crawl_cli.h: the CLI flags and their ranges).
+/// swing_height, swing_duration, shift_duration, pre_swing_hold, zmp_excursion, swing_clearance,
+/// swing_max_bulge) outside its
+/// documented range, support_torque_ratio too (crawl_cli.h: the CLI flags and their ranges).
 [[nodiscard]] std::string CheckCrawlOptionRanges(const PipelineOptions& options);
 
 /// Throws PipelineInputError naming the first bad option (tracker, planner, WBC, rate, sim).
