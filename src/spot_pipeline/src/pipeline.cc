@@ -102,6 +102,7 @@ spot_kinematics::GaitOptions DefaultPipelineGaitOptions() {
 spot_control::GaitTrajectoryOptions DefaultPipelineGaitTrajectoryOptions() {
   spot_control::GaitTrajectoryOptions g;
   g.support_com_margin = 0.08;
+  g.support_torque_ratio = 0.7;
   return g;
 }
 

@@ -52,8 +52,11 @@ class PipelineInputError : public std::invalid_argument {
 /// tipped over the diagonal of the two loaded feet while the third stance foot unloaded.
 [[nodiscard]] spot_kinematics::GaitOptions DefaultPipelineGaitOptions();
 
-/// spot_control's GaitTrajectoryOptions with support_com_margin 0.08 m (not 0.05): see
-/// DefaultPipelineGaitOptions().
+/// spot_control's GaitTrajectoryOptions with support_com_margin 0.08 m (not 0.05) and
+/// support_torque_ratio 0.7 (not 0.85): see DefaultPipelineGaitOptions(). The torque ratio:
+/// development seeds 0-3, 7 of 18 simulated terrains arrived with 0.7, 6 with 0.85 (field:
+/// some joint at its torque limit 0.9 % of the time instead of 6.5 %, median largest slip 19
+/// instead of 97 mm); a loaded hind leg's hip_y at its 45 N m limit was one way the crawl fell.
 [[nodiscard]] spot_control::GaitTrajectoryOptions DefaultPipelineGaitTrajectoryOptions();
 
 /// Every default documented; the defaults are those of each package's CLI pipeline.
@@ -93,7 +96,7 @@ struct PipelineOptions {
   bool wbc_hold_last_forces = false;
   double wbc_rate_hz = 1000.0;  ///< dense resampling of the WBC trajectory (spot_wbc CLI default)
   /// Reference from the gait (tracker "gait"): DefaultPipelineGaitTrajectoryOptions()
-  /// (spot_control's defaults with support_com_margin 0.08 m; swings bulge past nearby feet).
+  /// (spot_control's defaults with support_com_margin 0.08 m, support_torque_ratio 0.7).
   spot_control::GaitTrajectoryOptions gait_trajectory = DefaultPipelineGaitTrajectoryOptions();
   /// The controller (spot_control's tracker: Kp 2000, Kd 100, 1 kHz, feed-forward, posture
   /// feedback on the estimated pose, the state estimator).
