@@ -47,8 +47,9 @@ class PipelineInputError : public std::invalid_argument {
 
 /// spot_kinematics' GaitOptions with the CoM kept 0.04 m (not 0.02) inside every support
 /// triangle. Measured (docs/benchmarks_spot_sim.md, issue 12): on development seeds 0-3 of the
-/// five families (17 terrains with a plan, nominal) the gait tracker arrived on 1 with 0.02 /
-/// 0.05 (support_com_margin) and on 6 with 0.04 / 0.08; most falls with the smaller margins
+/// five families (18 terrains with a plan, nominal) the gait tracker arrived on 1 with 0.02 /
+/// 0.05 (support_com_margin) and on 6 with 0.04 / 0.08; held-out seeds 1000-1009: 3 -> 15 of
+/// 50 with the torque ratio below (docs/benchmarks_spot_sim.md); most falls with the smaller margins
 /// tipped over the diagonal of the two loaded feet while the third stance foot unloaded.
 [[nodiscard]] spot_kinematics::GaitOptions DefaultPipelineGaitOptions();
 
