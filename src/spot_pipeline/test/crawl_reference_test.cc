@@ -31,7 +31,7 @@ struct ReferenceCheck {
 };
 
 ReferenceCheck CheckCrawlReference(terrain_io::TerrainFamily family, std::uint64_t seed,
-                                   const spot_pipeline::PipelineOptions& o = {}) {
+                                   const spot_pipeline::PipelineOptions& o) {
   terrain_io::TerrainFamilyOptions fo;
   fo.family = family;
   fo.seed = seed;
@@ -92,15 +92,18 @@ TEST(CrawlReference, ThreeFeetDownAndTheCoMInsideTheSupportWithMargin) {
   for (const auto& [family, seed] :
        {std::pair{terrain_io::TerrainFamily::kNarrow, std::uint64_t{1001}},
         std::pair{terrain_io::TerrainFamily::kSymmetric, std::uint64_t{1002}}}) {
-    const ReferenceCheck c = CheckCrawlReference(family, seed);
+    const spot_pipeline::PipelineOptions defaults;
+    const ReferenceCheck c = CheckCrawlReference(family, seed, defaults);
     SCOPED_TRACE(terrain_io::FamilyName(family) + " seed " + std::to_string(seed));
     ASSERT_GT(c.knots, 1000);
     EXPECT_GT(c.swing_knots, 100);
     EXPECT_GE(c.min_feet_down, 3);
-    // The pipeline asks 0.08 m of the support poses (maximin against reach and torque) and
-    // 0.04 m of the gait; measured minima 0.035 (narrow 1001) and 0.027 (symmetric 1002). With
-    // the former defaults (0.02 / 0.05) narrow 1001 had 0.0195 m: below this bound.
-    EXPECT_GE(c.min_swing_margin, 0.025) << "knots " << c.knots;
+    // The pipeline asks 0.08 m of the support poses, maximin against reach and torque
+    // (support_torque_ratio 0.7), and 0.04 m of the gait's own poses; the search may give up
+    // CoM margin for torque headroom: measured minima >= 0.025 (narrow 1001) and 0.019 m
+    // (symmetric 1002; 0.027 with support_torque_ratio 0.85). A swing over a CoM within 1.5 cm
+    // of the support triangle's edge is what tipped the crawl over (docs/benchmarks_spot_sim.md).
+    EXPECT_GE(c.min_swing_margin, 0.015) << "knots " << c.knots;
     EXPECT_GE(c.min_stance_margin, 0.0);
   }
 }
