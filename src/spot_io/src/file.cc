@@ -121,7 +121,10 @@ void WriteFilesAtomically(const std::vector<FileContents>& files) {
       if (path.empty()) throw IoError("<empty path>", "no output file given");
       std::error_code ec;
       if (fs::is_directory(path, ec)) throw IoError(path, "cannot write: it is a directory");
-      auto [fd, temp] = MakeTemporary(path);
+      // Named, not a structured binding: C++17 lambdas cannot capture bindings (clang rejects it).
+      const auto made = MakeTemporary(path);
+      const int fd = made.first;
+      const std::string temp = made.second;
       temps.push_back(temp);
       auto fail = [&, temp_name = temp](const std::string& step, int error) {
         ::close(fd);
