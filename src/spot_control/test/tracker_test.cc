@@ -15,7 +15,7 @@ namespace {
 using test::model;
 
 JointTrajectory oneStep() {
-  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(1, 0.15),
+  const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(1, 0.15),
                                             test::flatKinematicsTerrain());
   EXPECT_TRUE(g.is_success()) << g.message;
   return trajectoryFromGait(model(), g.stances);

@@ -82,7 +82,7 @@ TEST(GaitTrajectory, MinJerkAndStaticForces) {
 class FromGait : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto g = spot_kinematics::buildGait(model(), test::straightPlan(2, 0.15),
+    const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(2, 0.15),
                                               test::flatKinematicsTerrain());
     ASSERT_TRUE(g.is_success()) << g.message;
     stances_ = g.stances;
@@ -139,7 +139,7 @@ TEST_F(FromGait, StanceFeetOnlyRollAndTheBodyShiftObeysTheZmpRule) {
 }
 
 TEST(GaitTrajectoryErrors, RejectsStancesWithoutSupportAndBadOptions) {
-  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(1, 0.15), test::flatKinematicsTerrain());
+  const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(1, 0.15), test::flatKinematicsTerrain());
   ASSERT_TRUE(g.is_success());
   auto st = g.stances;
   EXPECT_THROW((void)trajectoryFromGait(model(), {}), std::invalid_argument);
@@ -154,7 +154,7 @@ TEST(GaitTrajectoryErrors, RejectsStancesWithoutSupportAndBadOptions) {
 // foothold: dropping the rolling offset at lift-off made the reference jump by it, up to 0.14
 // rad at a knee on the default terrain) and still lands on its planned foothold.
 TEST(GaitTrajectoryRolling, SwingStartsWhereTheStanceFootRolledTo) {
-  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(4, 0.25),
+  const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(4, 0.25),
                                             test::flatKinematicsTerrain());
   ASSERT_TRUE(g.is_success()) << g.message;
   const GaitTrajectoryOptions opt;

@@ -80,27 +80,6 @@ void BM_CentroidalMap(benchmark::State& state) {
 }
 BENCHMARK(BM_CentroidalMap);
 
-/// 30 alternating front steps of `step` m on flat ground, front feet 0.34 m apart.
-PairPlan straightPlan(double step) {
-  PairPlan plan;
-  plan.status = "optimal";
-  PlanStep s;
-  s.left = Eigen::Vector3d(0.3, 0.17, 0);
-  s.right = Eigen::Vector3d(0.3, -0.17, 0);
-  plan.steps.push_back(s);
-  for (int i = 0; i < 30; ++i) {
-    if (i % 2 == 0) {
-      s.left.x() += step;
-      s.moved = Side::kLeft;
-    } else {
-      s.right.x() += step;
-      s.moved = Side::kRight;
-    }
-    plan.steps.push_back(s);
-  }
-  return plan;
-}
-
 void runGait(benchmark::State& state, const PairPlan& plan, const Terrain& terrain) {
   const Model& m = model();
   std::size_t stances = 0;
@@ -114,11 +93,11 @@ void runGait(benchmark::State& state, const PairPlan& plan, const Terrain& terra
 }
 
 /// The target: a 30-step gait (0.15 m steps, the old benchmark's plan).
-void BM_Gait30Steps(benchmark::State& state) { runGait(state, straightPlan(0.15), Terrain{}); }
+void BM_Gait30Steps(benchmark::State& state) { runGait(state, StraightPairPlan(30, 0.15), Terrain{}); }
 BENCHMARK(BM_Gait30Steps)->Unit(benchmark::kMicrosecond);
 
 /// 30 steps of the pipeline's longest step (0.4 m).
-void BM_Gait30Steps04(benchmark::State& state) { runGait(state, straightPlan(0.4), Terrain{}); }
+void BM_Gait30Steps04(benchmark::State& state) { runGait(state, StraightPairPlan(30, 0.4), Terrain{}); }
 BENCHMARK(BM_Gait30Steps04)->Unit(benchmark::kMicrosecond);
 
 /// footstep_plan's output on the built-in default terrain with the pipeline's options (16 steps).

@@ -22,7 +22,7 @@ const spot_kinematics::Model& model() {
 void run(benchmark::State& state, PdMode mode, int iterations, int steps, bool feedforward) {
   spot_kinematics::Terrain kt;
   kt.stones.push_back({"ground", {{-1.5, -1.0}, {3.0, -1.0}, {3.0, 1.0}, {-1.5, 1.0}}, 0.0});
-  const auto gait = spot_kinematics::buildGait(model(), test::straightPlan(steps, 0.15), kt);
+  const auto gait = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(steps, 0.15), kt);
   if (!gait.is_success()) {
     state.SkipWithError("gait failed");
     return;

@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
                                                                          {6.0, 1.0}, {-1.5, 1.0}},
                                   0.0);
       plan_terrain = terrain;
-      plan = test::straightPlan(flat_steps, flat_step);
+      plan = spot_kinematics::StraightPairPlan(flat_steps, flat_step);
     } else {
       try {
         BenchmarkField f = MakeBenchmarkField(field, seed);

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using test::model;
 
 spot_kinematics::GaitResult flatGait(int n, double step) {
-  return spot_kinematics::buildGait(model(), test::straightPlan(n, step), test::flatKinematicsTerrain());
+  return spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(n, step), test::flatKinematicsTerrain());
 }
 
 TEST(GaitJson, RoundTripsSpotGaitOutput) {

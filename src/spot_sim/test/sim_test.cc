@@ -16,7 +16,7 @@ using test::model;
 
 /// Crawl gait on flat ground (spot_kinematics::buildGait) for a straight plan.
 std::vector<spot_kinematics::Stance> flatGait(int n_steps, double step) {
-  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(n_steps, step),
+  const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(n_steps, step),
                                             test::flatKinematicsTerrain());
   EXPECT_TRUE(g.is_success()) << g.message;
   return g.stances;

@@ -28,29 +28,6 @@ inline terrain_io::Stone square(const std::string& name, double x0, double x1, d
   return terrain_io::Stone(name, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, z);
 }
 
-/// A straight front-foot pair plan: the front feet start at x = 0.3, y = +-0.17 and alternate
-/// steps of `step` (left first), `n_steps` steps in total.
-inline spot_kinematics::PairPlan straightPlan(int n_steps, double step, double y = 0.17) {
-  spot_kinematics::PairPlan plan;
-  plan.status = "optimal";
-  spot_kinematics::PlanStep s;
-  s.left = Eigen::Vector3d(0.3, y, 0.0);
-  s.right = Eigen::Vector3d(0.3, -y, 0.0);
-  s.left_stone = s.right_stone = "ground";
-  plan.steps.push_back(s);
-  for (int i = 0; i < n_steps; ++i) {
-    if (i % 2 == 0) {
-      s.left.x() += step;
-      s.moved = spot_kinematics::Side::kLeft;
-    } else {
-      s.right.x() += step;
-      s.moved = spot_kinematics::Side::kRight;
-    }
-    plan.steps.push_back(s);
-  }
-  return plan;
-}
-
 /// spot_kinematics terrain of one big flat stone for buildGait.
 inline spot_kinematics::Terrain flatKinematicsTerrain(double x0 = -1.5, double x1 = 3.0) {
   spot_kinematics::Terrain t;
