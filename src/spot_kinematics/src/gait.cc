@@ -659,8 +659,13 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
   for (double f : {0.7, 0.85, 1.0, 0.55, 1.15}) {
     const auto cl = nearby(s0.left.head<2>() - f * spacing * heading, s0.left.z());
     const auto cr = nearby(s0.right.head<2>() - f * spacing * heading, s0.right.z());
-    for (const auto& [dl, pl] : cl) {
-      for (const auto& [dr, pr] : cr) {
+    for (const auto& candidate_l : cl) {
+      // Named references, not structured bindings: a C++17 lambda below cannot capture those.
+      const double dl = candidate_l.first;
+      const Eigen::Vector3d& pl = candidate_l.second;
+      for (const auto& candidate_r : cr) {
+        const double dr = candidate_r.first;
+        const Eigen::Vector3d& pr = candidate_r.second;
         auto far = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
           return (a - b).head<2>().norm() >= options.min_foot_separation;
         };
