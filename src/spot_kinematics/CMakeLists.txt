@@ -17,7 +17,8 @@ spot_add_library(spot_kinematics
   src/body_pose.cc
   src/gait.cc
   src/gait_io.cc
-  src/gait_svg.cc)
+  src/gait_svg.cc
+  src/straight_plan.cc)
 target_link_libraries(spot_kinematics PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model nlohmann_json::nlohmann_json spot_io::spot_io
           terrain_io::terrain_io)

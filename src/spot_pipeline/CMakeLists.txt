@@ -17,6 +17,7 @@ find_package(CLI11 REQUIRED)
 
 spot_add_library(spot_pipeline
   src/wbc_to_sim.cc
+  src/pair_plan.cc
   src/pipeline.cc)
 target_link_libraries(spot_pipeline
   PUBLIC Eigen3::Eigen terrain_io::terrain_io footstep_planner::footstep_planner
@@ -36,6 +37,11 @@ install(TARGETS spot_pipeline_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
 add_executable(spot_pipeline_robustness bench/spot_pipeline_robustness.cc)
 target_link_libraries(spot_pipeline_robustness PRIVATE spot_pipeline CLI11::CLI11)
 install(TARGETS spot_pipeline_robustness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The gait tracker's success benchmark on random fields, without the WBC (docs/benchmarks_spot_sim.md):
+# here and not in spot_sim because it plans with footstep_planner.
+add_executable(spot_sim_fields bench/spot_sim_fields.cc)
+target_link_libraries(spot_sim_fields PRIVATE spot_pipeline CLI11::CLI11)
+install(TARGETS spot_sim_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_pipeline)
 spot_install_package(TARGETS spot_pipeline spot_pipeline_cli

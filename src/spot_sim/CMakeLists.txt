@@ -60,13 +60,3 @@ if(benchmark_FOUND)
   install(TARGETS spot_sim_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-# The success benchmark on random fields plans with footstep_planner: the bench links it, the
-# library never does.
-find_package(footstep_planner 0.1 QUIET)
-if(footstep_planner_FOUND)
-  add_executable(spot_sim_fields bench/spot_sim_fields.cc)
-  target_link_libraries(spot_sim_fields PRIVATE spot_sim footstep_planner::footstep_planner
-    CLI11::CLI11)
-  target_include_directories(spot_sim_fields PRIVATE test)
-  install(TARGETS spot_sim_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()

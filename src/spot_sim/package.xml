@@ -14,7 +14,6 @@
   <depend>spot_view</depend>
   <depend>spot_io</depend>
   <!-- only bench/spot_sim_fields (plans the benchmark fields); the library does not link it -->
-  <build_depend>footstep_planner</build_depend>
   <depend>eigen</depend>
   <build_depend>libbullet-dev</build_depend>
   <build_depend>liburdfdom-dev</build_depend>

@@ -6,6 +6,7 @@
 
 #include "spot_kinematics/data.h"
 #include "spot_kinematics/gait.h"
+#include "spot_kinematics/straight_plan.h"
 #include "spot_kinematics/inverse_kinematics.h"
 #include "spot_kinematics/kinematics.h"
 

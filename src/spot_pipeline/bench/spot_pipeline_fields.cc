@@ -27,7 +27,7 @@
 #include <spot_kinematics/gait.h>
 #include <spot_kinematics/kinematics.h>
 #include <spot_sim/benchmark_field.h>
-#include <spot_sim/benchmark_plan.h>
+#include "spot_pipeline/pair_plan.h"
 #include <spot_control/feedforward.h>
 #include <spot_control/gait_trajectory.h>
 #include <spot_sim/runner.h>
@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
       std::printf("%6llu no plan: %s\n", sd, fp.message.c_str());
       finish({}, {});
     }
-    const spot_kinematics::PairPlan plan = spot_sim::ToPairPlan(fp, plan_terrain);
+    const spot_kinematics::PairPlan plan = spot_pipeline::ToPairPlan(fp, plan_terrain);
     const spot_kinematics::GaitResult gait =
         spot_kinematics::buildGait(model, plan, spot_sim::ToKinematicsTerrain(plan_terrain), po.gait);
     const std::size_t n_steps = plan.steps.empty() ? 0 : plan.steps.size() - 1;

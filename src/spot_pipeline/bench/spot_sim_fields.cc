@@ -27,23 +27,26 @@
 #include <footstep_planner/planner.h>
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/gait.h>
+#include <spot_kinematics/straight_plan.h>
 #include <spot_kinematics/kinematics.h>
 #include <terrain_io/terrain.h>
 #include <terrain_io/terrain_file.h>
 #include <terrain_io/terrain_generator.h>
 
-#include "spot_sim/benchmark_field.h"
-#include "spot_sim/benchmark_plan.h"
+#include <spot_sim/benchmark_field.h>
+#include "spot_pipeline/pair_plan.h"
 #include <spot_control/feedforward.h>
 #include <spot_control/gait_trajectory.h>
-#include "spot_sim/runner.h"
-#include "spot_sim/sim_io.h"
-#include "spot_sim/simulator.h"
-#include "test_util.h"  // straightPlan, shared with the tests
+#include <spot_sim/runner.h>
+#include <spot_sim/sim_io.h>
+#include <spot_sim/simulator.h>
 
 namespace {
 
 using namespace spot_sim;
+using spot_control::GaitTrajectoryOptions;
+using spot_control::GaitTrajectoryStats;
+using spot_control::trajectoryFromGait;
 
 struct FieldReport {
   int kind = 0;  // 0 no plan, 1 no gait, 2 simulated
@@ -207,7 +210,7 @@ int main(int argc, char** argv) {
         std::printf("%6llu no plan: %s\n", static_cast<unsigned long long>(seed), fp.message.c_str());
         finish(0, 0, 0, 0, {});
       }
-      plan = ToPairPlan(fp, plan_terrain);
+      plan = spot_pipeline::ToPairPlan(fp, plan_terrain);
     }
     spot_kinematics::GaitResult gait;
     if (!gait_file.empty()) {

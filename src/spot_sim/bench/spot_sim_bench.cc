@@ -7,7 +7,7 @@
 #include <spot_control/gait_trajectory.h>
 #include "spot_sim/runner.h"
 #include "spot_sim/simulator.h"
-#include "test_util.h"  // straightPlan, shared with the tests
+#include "test_util.h"  // model(), flatKinematicsTerrain(), shared with the tests
 
 namespace {
 

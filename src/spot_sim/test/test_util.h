@@ -3,6 +3,7 @@
 #include <vector>
 
 #include <spot_kinematics/gait.h>
+#include <spot_kinematics/straight_plan.h>
 #include <spot_kinematics/model.h>
 #include <terrain_io/stone.h>
 

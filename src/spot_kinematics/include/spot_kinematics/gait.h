@@ -61,12 +61,6 @@ struct PairPlan {
   std::vector<PlanStep> steps;  ///< steps[0] is the start
 };
 
-/// A straight walk on flat ground ("ground" stones, z = 0): the front feet start at
-/// (x0, +-half_width) and alternate steps of `step` along +x, left first, `n_steps` steps.
-/// For tests and benchmarks that need a plan without a planner.
-[[nodiscard]] PairPlan StraightPairPlan(int n_steps, double step, double half_width = 0.17,
-                                        double x0 = 0.3);
-
 struct Stone {
   std::string name;
   std::vector<Eigen::Vector2d> polygon;  ///< convex, either orientation

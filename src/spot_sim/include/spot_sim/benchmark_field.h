@@ -6,8 +6,8 @@
 /// by `plan_shrink` for the planner and the gait (GCS optima lie on stone edges; the simulation
 /// runs on the full-size stones). Also the small helpers both benches share.
 ///
-/// The footstep plan's conversion to spot_kinematics' pair plan needs footstep_planner, which
-/// the spot_sim library does not link: it is the header-only spot_sim/benchmark_plan.h.
+/// Both benches are built by spot_pipeline (they plan with footstep_planner, which spot_sim does
+/// not depend on); the plan's conversion to a pair plan is spot_pipeline::ToPairPlan.
 
 #include <sys/types.h>
 #include <sys/wait.h>
