@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <spot_kinematics/gait.h>
+#include <spot_kinematics/straight_plan.h>
 #include <spot_kinematics/model.h>
 
 #include "spot_control/gait_trajectory.h"
