@@ -190,14 +190,14 @@ TEST(GaitTrajectoryRolling, SwingStartsWhereTheStanceFootRolledTo) {
 TEST(GaitTrajectory, SwingPathsBulgeOutwardPastNearbyFeet) {
   spot_kinematics::Data data(model());
   {
-    const auto wide = spot_kinematics::buildGait(model(), test::straightPlan(2, 0.15),
+    const auto wide = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(2, 0.15),
                                                  test::flatKinematicsTerrain());
     ASSERT_TRUE(wide.is_success()) << wide.message;
     GaitTrajectoryStats st;
     (void)trajectoryFromGait(model(), wide.stances, {}, &st);
     EXPECT_EQ(st.bulged_swings, 0);
   }
-  const auto g = spot_kinematics::buildGait(model(), test::straightPlan(3, 0.15, 0.065),
+  const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(3, 0.15, 0.065),
                                             test::flatKinematicsTerrain());
   ASSERT_TRUE(g.is_success()) << g.message;
   GaitTrajectoryOptions bulged, straight;
