@@ -126,7 +126,11 @@ if(BUILD_TESTING)
     SOURCES test/wire_test.cc test/mcap_test.cc test/node_test.cc
     LIBS spot_bridge_core)
   target_compile_definitions(spot_bridge_test PRIVATE ${_test_defs})
-  add_dependencies(spot_bridge_test spot_robot_node spot_planner_node spot_terrain_node spot_trajectory_node)
+  # A /terrain subscriber whose receive thread blocks (the restart tests kill it in that state).
+  add_executable(spot_bridge_stall_node test/stall_node.cc)
+  target_link_libraries(spot_bridge_stall_node PRIVATE spot_bridge_core)
+  add_dependencies(spot_bridge_test spot_robot_node spot_planner_node spot_terrain_node spot_trajectory_node
+                   spot_bridge_stall_node)
   # The whole pipeline through spot_launch (about 30 s of wall clock), then its MCAP read back
   # by the npm MCAP and ROS 2 CDR libraries (package-lock.json pinned, `npm ci`).
   find_package(GTest REQUIRED)

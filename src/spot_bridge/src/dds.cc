@@ -1,5 +1,6 @@
 #include "dds.h"
 
+#include <algorithm>
 #include <mutex>
 #include <thread>
 
@@ -27,15 +28,26 @@ std::string DdsTopicName(const std::string& ros_name) {
   return "rt/" + (ros_name.rfind('/', 0) == 0 ? ros_name.substr(1) : ros_name);
 }
 
+int MaxParticipantId(int domain) {
+  // Fast DDS's (and RTPS's) well-known ports: PB 7400, DG 250, PG 2, d1 10, d3 11: the user
+  // unicast port of id i is 7400 + 250 domain + 11 + 2 i.
+  return std::min(119, (65535 - (7400 + 250 * domain + 11)) / 2);
+}
+
 Participant::Participant(const ParticipantOptions& o) : options_(o) {
   if (o.domain < 0 || o.domain > 232) {
     throw std::invalid_argument("--domain: expected 0..232, got " + std::to_string(o.domain));
+  }
+  if (o.participant_id < -1 || o.participant_id > MaxParticipantId(o.domain)) {
+    throw std::invalid_argument("--participant-id: expected -1..." + std::to_string(MaxParticipantId(o.domain)) +
+                                " on domain " + std::to_string(o.domain) + ", got " + std::to_string(o.participant_id));
   }
   DomainParticipantQos qos = PARTICIPANT_QOS_DEFAULT;
   qos.name(o.name);
   // ROS 2 (rmw_fastrtps) puts the security enclave into the participant's user data.
   const std::string enclave = "enclave=/;";
   qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  if (o.participant_id >= 0) qos.wire_protocol().participant_id = o.participant_id;
   qos.transport().use_builtin_transports = false;
   if (o.drop_percent > 0) {
     auto t = std::make_shared<test_UDPv4TransportDescriptor>();

@@ -7,8 +7,12 @@
 /// VOLATILE, KEEP_LAST 10), kLatched is spot_ros2's latched topics (RELIABLE, TRANSIENT_LOCAL,
 /// KEEP_LAST 1).
 ///
-/// Transports stay on this machine: kShm is shared memory plus UDPv4 on 127.0.0.1 (discovery
-/// and a fallback); kUdp is UDPv4 on 127.0.0.1 only. Nothing goes out of a network interface.
+/// Transports stay on this machine: kShm is shared memory plus UDPv4 on 127.0.0.1; kUdp is UDPv4
+/// on 127.0.0.1 only. Nothing goes out of a network interface. With kShm a participant announces
+/// only its shared-memory unicast locators (Fast DDS 2.9 drops the loopback UDP ones when shared
+/// memory is there; checked): every unicast message between the nodes (discovery's endpoint
+/// exchange, data, heartbeats, acknowledgements) goes through shared memory, UDP carries only
+/// the multicast participant announcements. No UDP fallback when a shared-memory port breaks.
 
 #include <atomic>
 #include <chrono>
@@ -42,12 +46,21 @@ struct ParticipantOptions {
   int domain = 0;                       ///< DDS domain id, [0, 232] (ROS_DOMAIN_ID)
   Transport transport = Transport::kShm;
   std::string name = "spot_bridge";     ///< participant name (the node's)
+  /// The participant id, which fixes its unicast ports (7410 + 250 domain + 2 id and the next
+  /// one, UDP and shared memory alike); -1: Fast DDS takes the lowest id whose ports are free.
+  /// [-1, MaxParticipantId(domain)]. Why a process restarted after a crash must not take its
+  /// predecessor's id: see spot_launch.cc ("participant ids").
+  int participant_id = -1;
   /// Loss tests only: UDP through Fast DDS's test transport, dropping this percentage of every
   /// outgoing RTPS packet (its per-packet knob; the per-DATA one starves repairs), [0, 100].
   int drop_percent = 0;
   /// Heartbeat period of every reliable writer, s (Fast DDS default 3 s; short for loss tests).
   double heartbeat_period = 0.1;
 };
+
+/// The largest participant id whose ports fit the domain: 119 (ROS 2's limit: the ports of id 120
+/// are the next domain's), less where the ports would pass 65535 (62 on domain 232).
+int MaxParticipantId(int domain);
 
 /// One DDS participant with a publisher and a subscriber (the nodes take --domain and
 /// --transport, node_common.h).

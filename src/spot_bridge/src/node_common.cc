@@ -23,6 +23,9 @@ void AddCommonOptions(CLI::App& app, NodeCommon& c) {
       ->check(CLI::Range(0, 232));
   app.add_option("--transport", c.transport, "shm (shared memory + UDP on 127.0.0.1) or udp (UDP on 127.0.0.1)")
       ->check(CLI::IsMember({"shm", "udp"}));
+  app.add_option("--participant-id", c.participant_id,
+                 "DDS participant id (fixes the unicast ports), -1..119 (-1: the lowest free one)")
+      ->check(CLI::Range(-1, 119));
   app.add_option("--report", c.report, "write the node's report (JSON) here when it ends");
   app.add_option("--wait-timeout", c.wait_timeout, "s to wait for an input topic, (0, 3600]")
       ->check(CLI::Range(1e-3, 3600.0));
@@ -33,6 +36,7 @@ ParticipantOptions MakeParticipantOptions(const NodeCommon& c, const std::string
   o.domain = c.domain;
   o.transport = ParseTransport(c.transport);
   o.name = node_name;
+  o.participant_id = c.participant_id;
   return o;
 }
 

@@ -29,8 +29,9 @@ struct NodeCommon {
   std::string transport = "shm";
   std::string report;           ///< path of the node's report, empty: none
   double wait_timeout = 60.0;   ///< s to wait for an input topic, then exit 4
+  int participant_id = -1;      ///< ParticipantOptions::participant_id (spot_launch sets it)
 };
-/// Adds --domain, --transport, --report, --wait-timeout (checked ranges) to the app.
+/// Adds --domain, --transport, --participant-id, --report, --wait-timeout (checked ranges).
 void AddCommonOptions(CLI::App& app, NodeCommon& c);
 ParticipantOptions MakeParticipantOptions(const NodeCommon& c, const std::string& node_name);
 

@@ -6,14 +6,30 @@
 //   spot_launch pipeline [--terrain T.json] --out DIR [--domain N] [--transport shm|udp]
 //               [--lockstep|--realtime] [--launch-dir D] [--bin-dir D] [--kill NAME:S]
 // Writes DIR/summary.json: spot_sim's summary of the run (as spot_pipeline) with "pipeline"
-// (stages and their numbers, from the nodes' reports), "processes" [{name, pid, exit_code,
-// signal, restarts}] and "dds" (every node's endpoints: topic, type, samples, matches); the
+// (stages and their numbers, from the nodes' reports), "processes" [{name, pid, pids,
+// exit_code, signal, restarts, participant_ids}] and "dds" (every node's endpoints: topic, type,
+// samples, matches; replaced_shm_ports: see replacedShmPorts below); the
 // nodes write terrain.json, plan.json, plan.svg, gait.json, gait.svg, sim.csv, sim_summary.json,
 // nodes/*.json, run.mcap; when the robot ran, DIR/replay.html (spot_view's replay, as
 // spot_pipeline's run folders have it) is made from them after summary.json.
 // Exit codes as spot_pipeline's: 0 arrived, 3 a stage failed (no plan, no gait, Spot did not
 // arrive), 4 time limit (a node timed out), 2 bad input, 1 internal error (a node crashed).
 // --kill NAME:S (fault injection for tests): SIGKILL node NAME S seconds after the start.
+//
+// Participant ids: every process started gets its own DDS participant id (--participant-id:
+// the nodes in description order 0, 1, ..., every restart the next unused one), never the id of
+// a process that died in this run. Left to Fast DDS, a restarted node takes the lowest id whose
+// ports are free, which is its dead predecessor's, and with the shared-memory transport (unicast
+// between the nodes is shared memory only, dds.h) it can then stay deaf for good: Fast DDS 2.9
+// finds the dead process's port segment unlocked ("zombie"), unlinks it and creates a new one
+// under the same name, while every live process that had written to the old port keeps its
+// mapping of the old segment and keeps pushing into it. A live writer drops its mapping only when
+// its shared-memory watchdog flags the old port, which it does only for a listener that died
+// *waiting* (a frozen wait counter); a receive thread killed while it was processing a message
+// is never flagged. Killed in discovery processing (the planner 1.5 s in, while the six nodes
+// discover each other), the restarted node matches no endpoint; killed in data processing, it
+// matches but never gets a sample (spot_bridge_test Restart.*, reproduced deterministically; the
+// launch test's flake). A fresh id has fresh ports that no live process has mapped.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -27,9 +43,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +56,8 @@
 #include <spot_io/file.h>
 #include <spot_io/json.h>
 #include <spot_view/replay.h>
+
+#include "dds.h"
 
 extern char** environ;
 
@@ -65,6 +85,8 @@ struct Proc {
   std::optional<int> exit_code, signal;
   int restarts = 0;
   std::vector<pid_t> pids;
+  int participant_id = -1;            ///< of the running (or last) process
+  std::vector<int> participant_ids;   ///< one per process started, as pids
 };
 
 std::string exeDir() {
@@ -116,7 +138,8 @@ std::vector<NodeSpec> loadDescription(const std::string& path, const std::map<st
   return out;
 }
 
-void spawn(Proc& p, const std::string& bin_dir, const std::vector<std::string>& common) {
+void spawn(Proc& p, int participant_id, const std::string& bin_dir, std::vector<std::string> common) {
+  common.insert(common.end(), {"--participant-id", std::to_string(participant_id)});
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe: " + std::string(std::strerror(errno)));
   posix_spawn_file_actions_t fa;
@@ -146,6 +169,8 @@ void spawn(Proc& p, const std::string& bin_dir, const std::vector<std::string>& 
   }
   p.pid = pid;
   p.pids.push_back(pid);
+  p.participant_id = participant_id;
+  p.participant_ids.push_back(participant_id);
   p.out_fd = fds[0];
   p.running = true;
   p.exit_code.reset();
@@ -192,6 +217,23 @@ void readOutput(std::vector<Proc>& procs, int timeout_ms) {
       flushLines(*owners[i], true);
     }
   }
+}
+
+// The shared-memory port segments that process `pid` still maps although their name was unlinked
+// ("/dev/shm/fastrtps_port7412 (deleted)" in /proc/PID/maps): a port that Fast DDS replaced
+// under the same name while this process kept writing into the old one, which nobody reads (the
+// header's "Participant ids"). Empty in a healthy run.
+std::vector<std::string> replacedShmPorts(pid_t pid) {
+  static const std::string deleted = " (deleted)";
+  std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
+  std::set<std::string> found;
+  for (std::string line; std::getline(maps, line);) {
+    const std::size_t path = line.find(" /");
+    if (path == std::string::npos || line.find("/fastrtps_port", path) == std::string::npos) continue;
+    if (line.size() < deleted.size() || line.compare(line.size() - deleted.size(), deleted.size(), deleted) != 0) continue;
+    found.insert(line.substr(path + 1, line.size() - deleted.size() - path - 1));
+  }
+  return {found.begin(), found.end()};
 }
 
 json readReport(const fs::path& p) {
@@ -274,6 +316,14 @@ int main(int argc, char** argv) {
       }
       procs.push_back(p);
     }
+    // Every process of the run its own participant id (the header's "Participant ids").
+    int ids_needed = 0;
+    for (const Proc& p : procs) ids_needed += 1 + (p.spec.restart ? p.spec.max_restarts : 0);
+    if (ids_needed - 1 > spot_bridge::MaxParticipantId(domain)) {
+      std::cerr << "spot_launch: " << desc_path << ": the nodes and their restarts need " << ids_needed
+                << " DDS participant ids, domain " << domain << " has " << spot_bridge::MaxParticipantId(domain) + 1 << "\n";
+      return 2;
+    }
     if (!kill_name.empty() && std::none_of(procs.begin(), procs.end(), [&](const Proc& p) { return p.spec.name == kill_name; })) {
       std::cerr << "spot_launch: --kill: no node named '" << kill_name << "' in " << desc_path << "\n";
       return 2;
@@ -293,10 +343,12 @@ int main(int argc, char** argv) {
   auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   std::cout << "spot_launch: " << desc_path << ", domain " << domain << ", transport " << transport << ", "
             << (realtime ? "realtime" : "lockstep") << ", " << procs.size() << " processes\n";
+  int next_participant_id = 0;
   try {
     for (Proc& p : procs) {
-      spawn(p, bin_dir, common(p));
-      std::cout << "spot_launch: started " << p.spec.name << " (pid " << p.pid << ")\n";
+      spawn(p, next_participant_id++, bin_dir, common(p));
+      std::cout << "spot_launch: started " << p.spec.name << " (pid " << p.pid << ", participant id "
+                << p.participant_id << ")\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "spot_launch: " << e.what() << "\n";
@@ -307,7 +359,22 @@ int main(int argc, char** argv) {
   std::string reason;
   bool killed_injected = false;
   std::optional<double> shutdown_at;
+  // Checked once, when the run ends (before the nodes are stopped): which live node writes into a
+  // replaced shared-memory port.
+  json replaced_shm_ports = json::array();
+  bool shm_checked = false;
   auto shutdownAll = [&](int sig) {
+    if (!shm_checked) {
+      shm_checked = true;
+      for (const Proc& p : procs) {
+        if (!p.running) continue;
+        for (const std::string& seg : replacedShmPorts(p.pid)) {
+          std::cout << "spot_launch: warning: " << p.spec.name << " (pid " << p.pid << ") still writes into "
+                    << seg << ", a shared-memory port replaced since (a participant restarted on a dead one's port)\n";
+          replaced_shm_ports.push_back({{"node", p.spec.name}, {"pid", p.pid}, {"segment", seg}});
+        }
+      }
+    }
     for (Proc& p : procs) {
       if (p.running) kill(p.pid, sig);
     }
@@ -357,8 +424,9 @@ int main(int argc, char** argv) {
           p.out_fd = -1;
         }
         try {
-          spawn(p, bin_dir, common(p));
-          std::cout << "spot_launch: restarted " << p.spec.name << " (pid " << p.pid << ", restart " << p.restarts << ")\n";
+          spawn(p, next_participant_id++, bin_dir, common(p));
+          std::cout << "spot_launch: restarted " << p.spec.name << " (pid " << p.pid << ", restart " << p.restarts
+                    << ", participant id " << p.participant_id << ")\n";
         } catch (const std::exception& e) {
           std::cerr << "spot_launch: " << e.what() << "\n";
         }
@@ -421,7 +489,8 @@ int main(int argc, char** argv) {
     processes.push_back({{"name", p.spec.name}, {"pid", p.pid}, {"pids", p.pids},
                          {"exit_code", p.exit_code ? json(*p.exit_code) : json(nullptr)},
                          {"signal", p.signal ? json(*p.signal) : json(nullptr)},
-                         {"restarts", p.restarts}, {"required", p.spec.required}});
+                         {"restarts", p.restarts}, {"required", p.spec.required},
+                         {"participant_ids", p.participant_ids}});
   }
   summary["processes"] = processes;
   json dds = {{"domain", domain}, {"transport", transport}, {"nodes", json::object()}};
@@ -431,6 +500,7 @@ int main(int argc, char** argv) {
                   {"watchdog_trips", rep("robot", "watchdog_trips")},
                   {"lockstep_wait_s", rep("robot", "lockstep_wait_s")}};
   dds["controller_rate_hz"] = rep("controller", "rate_hz");
+  dds["replaced_shm_ports"] = replaced_shm_ports;
   summary["dds"] = dds;
   try {
     spot_io::WriteJsonFile((out / "summary.json").string(), summary, 1);

@@ -45,6 +45,27 @@ TEST(Launch, PipelineLockstepArrivesLikeTheInProcessRunAndSurvivesKillingThePlan
     if (p["name"] == "planner") planner_restarted = p["restarts"].get<int>() >= 1 && p["pids"].size() >= 2;
   }
   EXPECT_TRUE(planner_restarted);
+  // Every process had its own DDS participant id, the restarted planner too (a restart on its
+  // dead predecessor's id can stay deaf for good: spot_launch.cc, "Participant ids"), and the
+  // restarted planner (it wrote the report: the killed one never did) got the terrain and planned.
+  std::set<int> ids;
+  std::size_t processes = 0;
+  for (const auto& p : s["processes"]) {
+    ASSERT_EQ(p["participant_ids"].size(), p["pids"].size()) << p.dump();
+    for (const auto& id : p["participant_ids"]) ids.insert(id.get<int>());
+    processes += p["pids"].size();
+  }
+  EXPECT_EQ(ids.size(), processes) << s["processes"].dump();
+  // No node was left writing into a replaced shared-memory port when the run ended.
+  EXPECT_EQ(s["dds"]["replaced_shm_ports"], nlohmann::json::array()) << s["dds"]["replaced_shm_ports"].dump();
+  const nlohmann::json planner = ReadJson(dir + "/dds/nodes/planner.json");
+  ASSERT_TRUE(planner.is_object()) << out;
+  EXPECT_EQ(planner["exit_code"], 0) << planner.dump();
+  EXPECT_EQ(planner["plan"]["status"], "optimal") << planner.dump();
+  EXPECT_GE(planner["plan"]["plans"].get<int>(), 1);
+  for (const auto& e : planner["dds"]) {
+    if (e["topic"] == "/terrain") EXPECT_GE(e["samples"].get<int>(), 1) << planner.dump();
+  }
   EXPECT_EQ(s["dds"]["robot"]["commands_rejected"], 0);
   // The robot's joint servo ran at 1 kHz (its physics step) and the controller answered every
   // sample of the 500 Hz control loop.

@@ -211,3 +211,60 @@ TEST(Nodes, RobotRefusesAControlRateThatIsNotWholeServoSteps) {
   EXPECT_EQ(good.wait(0.01), -1) << good.output();  // still running: waiting for /terrain
   good.stop();
 }
+
+namespace {
+bool WaitForOutput(const Child& c, const std::string& text, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (c.output().find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+// The terrain node (participant id 0) and a /terrain subscriber (id 1) whose discovery or data
+// receive thread is blocked in a callback when it is SIGKILLed (spot_bridge_stall_node). Then a
+// planner (--once) on the dead subscriber's id, the one Fast DDS picks by itself (the lowest
+// free), and one on a fresh id, the one spot_launch gives a restarted node.
+void KillWhileBusyThenStartPlanners(const std::string& kind) {
+  const std::string dir = TestDir("restart_" + kind);
+  const int domain = RandomDomain();
+  Child terrain, stall;
+  Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--participant-id", "0"} + nodeArgs(domain, dir + "/terrain.json"),
+        dir + "/terrain.log");
+  Start(stall, Node("spot_bridge_stall_node"),
+        {"--stall", kind, "--domain", std::to_string(domain), "--transport", "shm", "--participant-id", "1"}, dir + "/stall.log");
+  ASSERT_TRUE(WaitForOutput(stall, "stalled in " + kind, 60)) << stall.output();
+  kill(stall.pid, SIGKILL);
+  ASSERT_EQ(stall.wait(10), 128 + SIGKILL);
+  // On the dead one's ports: the terrain node still writes into the old port segment that the
+  // newcomer's Fast DDS replaced, it never hears the terrain (exit 4). If this passes, the
+  // fault was not set up (or Fast DDS learnt to recover): the check below would prove nothing.
+  Child same;
+  Start(same, Node("spot_planner_node"),
+        std::vector<std::string>{"--once", "--wait-timeout", "10", "--participant-id", "1"} + nodeArgs(domain, dir + "/same.json"),
+        dir + "/same.log");
+  EXPECT_EQ(same.wait(120), 4) << "a planner on the ports of the node killed with its " << kind
+                               << " thread busy got the terrain:\n" << same.output();
+  // On a fresh id: it gets the terrain and plans.
+  Child fresh;
+  Start(fresh, Node("spot_planner_node"),
+        std::vector<std::string>{"--once", "--wait-timeout", "30", "--participant-id", "2", "--out", dir} +
+            nodeArgs(domain, dir + "/fresh.json"),
+        dir + "/fresh.log");
+  EXPECT_EQ(fresh.wait(180), 0) << fresh.output();
+  EXPECT_TRUE(std::filesystem::exists(dir + "/plan.json"));
+  EXPECT_EQ(terrain.stop(), 0) << terrain.output();
+}
+}  // namespace
+
+// Why spot_launch gives every restarted node a fresh participant id (spot_launch.cc,
+// "Participant ids"): the two ways a SIGKILL leaves a shared-memory port that Fast DDS 2.9 never
+// repairs, made deterministic (the launch test hit them about once in six runs).
+TEST(Restart, KilledWhileProcessingDiscoveryItsIdIsDeafAFreshIdHears) {
+  KillWhileBusyThenStartPlanners("discovery");
+}
+
+TEST(Restart, KilledWhileProcessingDataItsIdIsDeafAFreshIdHears) {
+  KillWhileBusyThenStartPlanners("data");
+}
