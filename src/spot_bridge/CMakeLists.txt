@@ -92,6 +92,7 @@ add_library(spot_bridge_core STATIC
   src/node_common.cc
   src/mcap_writer.cc
   src/mcap_reader.cc
+  src/shm_ports.cc
   ${CMAKE_CURRENT_BINARY_DIR}/msg_definitions.cc)
 target_include_directories(spot_bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(spot_bridge_core

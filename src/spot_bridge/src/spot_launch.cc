@@ -8,7 +8,7 @@
 // Writes DIR/summary.json: spot_sim's summary of the run (as spot_pipeline) with "pipeline"
 // (stages and their numbers, from the nodes' reports), "processes" [{name, pid, pids,
 // exit_code, signal, restarts, participant_ids}] and "dds" (every node's endpoints: topic, type,
-// samples, matches; replaced_shm_ports: see replacedShmPorts below); the
+// samples, matches; replaced_shm_ports: shm_ports.h); the
 // nodes write terrain.json, plan.json, plan.svg, gait.json, gait.svg, sim.csv, sim_summary.json,
 // nodes/*.json, run.mcap; when the robot ran, DIR/replay.html (spot_view's replay, as
 // spot_pipeline's run folders have it) is made from them after summary.json.
@@ -58,6 +58,7 @@
 #include <spot_view/replay.h>
 
 #include "dds.h"
+#include "shm_ports.h"
 
 extern char** environ;
 
@@ -219,23 +220,6 @@ void readOutput(std::vector<Proc>& procs, int timeout_ms) {
   }
 }
 
-// The shared-memory port segments that process `pid` still maps although their name was unlinked
-// ("/dev/shm/fastrtps_port7412 (deleted)" in /proc/PID/maps): a port that Fast DDS replaced
-// under the same name while this process kept writing into the old one, which nobody reads (the
-// header's "Participant ids"). Empty in a healthy run.
-std::vector<std::string> replacedShmPorts(pid_t pid) {
-  static const std::string deleted = " (deleted)";
-  std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
-  std::set<std::string> found;
-  for (std::string line; std::getline(maps, line);) {
-    const std::size_t path = line.find(" /");
-    if (path == std::string::npos || line.find("/fastrtps_port", path) == std::string::npos) continue;
-    if (line.size() < deleted.size() || line.compare(line.size() - deleted.size(), deleted.size(), deleted) != 0) continue;
-    found.insert(line.substr(path + 1, line.size() - deleted.size() - path - 1));
-  }
-  return {found.begin(), found.end()};
-}
-
 json readReport(const fs::path& p) {
   try {
     return spot_io::ReadJsonFile(p.string(), "node report");
@@ -368,9 +352,9 @@ int main(int argc, char** argv) {
       shm_checked = true;
       for (const Proc& p : procs) {
         if (!p.running) continue;
-        for (const std::string& seg : replacedShmPorts(p.pid)) {
+        for (const std::string& seg : spot_bridge::ReplacedShmPorts(p.pid)) {
           std::cout << "spot_launch: warning: " << p.spec.name << " (pid " << p.pid << ") still writes into "
-                    << seg << ", a shared-memory port replaced since (a participant restarted on a dead one's port)\n";
+                    << seg << ", a shared-memory port a live participant has replaced since: what it sends there is lost\n";
           replaced_shm_ports.push_back({{"node", p.spec.name}, {"pid", p.pid}, {"segment", seg}});
         }
       }

@@ -1,4 +1,5 @@
 // The nodes as processes on a random domain (shared memory + UDP on 127.0.0.1).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -14,6 +15,7 @@
 
 #include "convert.h"
 #include "dds.h"
+#include "shm_ports.h"
 #include "test_util.h"
 
 using namespace spot_bridge;
@@ -244,8 +246,21 @@ void KillWhileBusyThenStartPlanners(const std::string& kind) {
   Start(same, Node("spot_planner_node"),
         std::vector<std::string>{"--once", "--wait-timeout", "10", "--participant-id", "1"} + nodeArgs(domain, dir + "/same.json"),
         dir + "/same.log");
+  // spot_launch's check sees it: the terrain node maps the replaced segment of the port that
+  // was being processed (id 1's discovery port 7412 + 250 domain, data port 7413 + 250 domain)
+  // while the newcomer owns the port.
+  const std::string port = "/dev/shm/fastrtps_port" + std::to_string(7400 + 250 * domain + (kind == "discovery" ? 12 : 13));
+  bool seen = false;
+  for (int i = 0; i < 400 && !seen && same.pid > 0; ++i) {
+    const std::vector<std::string> replaced = ReplacedShmPorts(terrain.pid);
+    seen = std::find(replaced.begin(), replaced.end(), port) != replaced.end();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(seen) << port;
   EXPECT_EQ(same.wait(120), 4) << "a planner on the ports of the node killed with its " << kind
                                << " thread busy got the terrain:\n" << same.output();
+  // Its owner gone, the old mapping is harmless and no longer reported.
+  EXPECT_EQ(ReplacedShmPorts(terrain.pid), std::vector<std::string>{});
   // On a fresh id: it gets the terrain and plans.
   Child fresh;
   Start(fresh, Node("spot_planner_node"),
