@@ -30,7 +30,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(footstep_planner_test
     SOURCES test/planner_test.cc
-    LIBS footstep_planner)
+    LIBS footstep_planner nlohmann_json::nlohmann_json)
   spot_add_gtest(octomap_terrain_test
     SOURCES test/octomap_terrain_test.cc
     LIBS footstep_planner terrain_io::terrain_io)

@@ -38,7 +38,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_kinematics_test
     SOURCES test/model_test.cc test/kinematics_test.cc test/ik_test.cc test/gait_test.cc
-      test/gait_limits_test.cc
+      test/gait_limits_test.cc test/gait_file_test.cc
     LIBS spot_kinematics)
   target_compile_definitions(spot_kinematics_test PRIVATE
     SPOT_KINEMATICS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

@@ -82,64 +82,6 @@ std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terr
   return j.dump(2) + "\n";
 }
 
-FootstepPlan ParsePlanJson(const std::string& text, const terrain_io::Terrain& terrain,
-                           const std::string& file) {
-  auto err = [&](const std::string& path, const std::string& what) {
-    return std::runtime_error(file + ": " + path + ": " + what);
-  };
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw err("", std::string("invalid JSON: ") + e.what());
-  }
-  if (!j.is_object()) throw err("", "the plan must be a JSON object");
-  FootstepPlan plan;
-  const std::string status = j.value("status", "");
-  if (status == "optimal") plan.status = gcs::SolveStatus::kOptimal;
-  else if (status == "feasible") plan.status = gcs::SolveStatus::kFeasible;
-  else throw err("/status", "must be \"optimal\" or \"feasible\"");
-  auto number = [&](const char* key) {
-    if (!j.contains(key) || !j[key].is_number()) throw err(std::string("/") + key, "must be a number");
-    return j[key].get<double>();
-  };
-  plan.cost = number("cost");
-  plan.lower_bound = number("lower_bound");
-  plan.gap = number("gap");
-  if (!j.contains("steps") || !j["steps"].is_array() || j["steps"].empty())
-    throw err("/steps", "must be a non-empty array");
-  auto point = [&](const json& v, const std::string& path) {
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      throw err(path, "must be [x, y]");
-    const Eigen::Vector2d p(v[0].get<double>(), v[1].get<double>());
-    if (!p.allFinite()) throw err(path, "must be finite");
-    return p;
-  };
-  auto stone = [&](const json& v, const std::string& path) {
-    if (!v.is_string()) throw err(path, "must be a stone name");
-    for (size_t k = 0; k < terrain.stones.size(); ++k)
-      if (terrain.stones[k].name() == v.get<std::string>()) return static_cast<int>(k);
-    throw err(path, "unknown stone \"" + spot_io::Printable(v.get<std::string>()) + "\"");
-  };
-  for (size_t i = 0; i < j["steps"].size(); ++i) {
-    const json& s = j["steps"][i];
-    const std::string base = "/steps/" + std::to_string(i);
-    if (!s.is_object()) throw err(base, "must be an object");
-    Stance st;
-    st.left = point(s.value("left", json()), base + "/left");
-    st.right = point(s.value("right", json()), base + "/right");
-    st.left_stone = stone(s.value("left_stone", json()), base + "/left_stone");
-    st.right_stone = stone(s.value("right_stone", json()), base + "/right_stone");
-    const json m = s.value("moved", json());
-    if (m.is_null()) st.moved = Moved::kNone;
-    else if (m == "left") st.moved = Moved::kLeft;
-    else if (m == "right") st.moved = Moved::kRight;
-    else throw err(base + "/moved", "must be null, \"left\" or \"right\"");
-    plan.steps.push_back(st);
-  }
-  return plan;
-}
-
 std::string PlanToSvg(const FootstepPlan& plan, const terrain_io::Terrain& terrain) {
   auto box = terrain.BoundingBox();
   for (const auto& p : terrain.goal) {

@@ -6,6 +6,7 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "footstep_planner/plan_file.h"
 #include "footstep_planner/plan_validator.h"
@@ -326,25 +327,26 @@ TEST(PlannerTest, PlanFileRoundTrip) {
   o.step = 0.5;
   const FootstepPlan p = PlanFootsteps(t, o);
   ASSERT_TRUE(p.is_success());
-  const std::string json = PlanToJson(p, t, o);
-  const FootstepPlan q = ParsePlanJson(json, t, "plan.json");
-  ASSERT_EQ(q.steps.size(), p.steps.size());
+  // The file has the documented keys and the plan's values (spot_kinematics::parsePlan, the
+  // one reader, is tested against this writer in spot_pipeline's wbc_to_sim_test).
+  const nlohmann::json j = nlohmann::json::parse(PlanToJson(p, t, o));
+  EXPECT_TRUE(j.at("status") == "optimal" || j.at("status") == "feasible") << j.at("status");
+  EXPECT_NEAR(j.at("cost").get<double>(), p.cost, 1e-12);
+  EXPECT_NEAR(j.at("lower_bound").get<double>(), p.lower_bound, 1e-12);
+  ASSERT_EQ(j.at("steps").size(), p.steps.size());
   for (size_t i = 0; i < p.steps.size(); ++i) {
-    EXPECT_TRUE(q.steps[i].left.isApprox(p.steps[i].left, 1e-12));
-    EXPECT_EQ(q.steps[i].right_stone, p.steps[i].right_stone);
-    EXPECT_EQ(q.steps[i].moved, p.steps[i].moved);
+    const nlohmann::json& s = j["steps"][i];
+    EXPECT_NEAR(s.at("left")[0].get<double>(), p.steps[i].left.x(), 1e-12);
+    EXPECT_NEAR(s.at("left")[1].get<double>(), p.steps[i].left.y(), 1e-12);
+    EXPECT_NEAR(s.at("right")[0].get<double>(), p.steps[i].right.x(), 1e-12);
+    EXPECT_NEAR(s.at("right")[1].get<double>(), p.steps[i].right.y(), 1e-12);
+    EXPECT_EQ(s.at("left_stone"), t.stones[static_cast<size_t>(p.steps[i].left_stone)].name());
+    EXPECT_EQ(s.at("right_stone"), t.stones[static_cast<size_t>(p.steps[i].right_stone)].name());
+    EXPECT_TRUE(j["stats"].contains("vertices"));
   }
-  EXPECT_TRUE(ValidatePlan(t, q, o).empty());
   const std::string svg = PlanToSvg(p, t);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("#d03030"), std::string::npos);  // left feet red
-  try {
-    (void)ParsePlanJson("{\"status\": \"optimal\", \"cost\": 1, \"lower_bound\": 1, \"gap\": 0, \"steps\": [{\"left\": [0, \"x\"]}]}", t, "p.json");
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("p.json: /steps/0/left"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(ParsePlanJson("{not json", t, "p.json"), std::runtime_error);
 }
 
 // Stone names go into plan.svg escaped (issue 15: "<script>" passed, the file stopped being XML).

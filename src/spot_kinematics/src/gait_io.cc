@@ -66,13 +66,13 @@ const Stone* Terrain::find(const std::string& name) const {
   return nullptr;
 }
 
-namespace {
-
 Terrain fromTerrainIo(const terrain_io::Terrain& t) {
   Terrain out;
   for (const terrain_io::Stone& s : t.stones) out.stones.push_back({s.name(), s.vertices(), s.z()});
   return out;
 }
+
+namespace {
 
 std::string formatPoint(const Eigen::Vector2d& p) {
   char buffer[80];
@@ -272,6 +272,176 @@ std::string gaitToJson(const Model& model, const GaitResult& gait) {
                     {"reason", gait.message}};
   }
   return out.dump(2);
+}
+
+namespace {
+
+// The gait reader's context: every error names the source and the JSON path.
+struct GaitReader {
+  std::string source;
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw InputError(source + ": " + (where.empty() ? std::string("/") : where) + ": " + what);
+  }
+  const json& field(const json& j, const char* key, const std::string& where) const {
+    if (!j.is_object()) fail(where, "expected an object");
+    if (!j.contains(key)) fail(where, std::string("missing \"") + key + "\"");
+    return j[key];
+  }
+  double number(const json& j, const std::string& where) const {
+    if (!j.is_number()) fail(where, "expected a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(where, "not finite");
+    if (std::abs(v) > 1e6) fail(where, "magnitude above 10^6");
+    return v;
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> vec(const json& j, const std::string& where) const {
+    if (!j.is_array() || static_cast<int>(j.size()) != N) {
+      fail(where, "expected an array of " + std::to_string(N) + " numbers");
+    }
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) out(i) = number(j[static_cast<std::size_t>(i)], where + "/" + std::to_string(i));
+    return out;
+  }
+  BodyPose pose(const json& j, const std::string& where) const {
+    BodyPose p;
+    p.xyz = vec<3>(field(j, "xyz", where), where + "/xyz");
+    p.yaw = number(field(j, "yaw", where), where + "/yaw");
+    return p;
+  }
+  bool has(const json& j, const char* key) const { return j.contains(key) && !j[key].is_null(); }
+};
+
+}  // namespace
+
+std::vector<Stance> parseGait(const std::string& json_text, const Model* model, const std::string& source) {
+  const GaitReader r{source};
+  json j;
+  try {
+    j = spot_io::ParseJson(json_text, source.c_str());  // line and column; overflow (1e400) included
+  } catch (const spot_io::IoError& e) {
+    throw InputError(e.what());
+  }
+  if (!j.is_object()) r.fail("", "expected an object");
+  if (j.contains("status") && j["status"] != "ok") {
+    r.fail("/status", "the gait's status is " + spot_io::Printable(j["status"].dump(), 60) +
+                          " (a partial gait: spot_gait could not build it), expected \"ok\"");
+  }
+  if (model != nullptr && j.contains("joint_names")) {
+    const json& names = j["joint_names"];
+    if (!names.is_array() || names.size() != model->joint_names.size()) {
+      r.fail("/joint_names", "expected the model's " + std::to_string(model->joint_names.size()) + " joint names");
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (!names[i].is_string() || names[i].get<std::string>() != model->joint_names[i]) {
+        r.fail("/joint_names/" + std::to_string(i), "expected \"" + model->joint_names[i] + "\"");
+      }
+    }
+  }
+  const json& stances = r.field(j, "stances", "");
+  if (!stances.is_array() || stances.empty()) r.fail("/stances", "expected a non-empty array");
+  std::vector<Stance> out;
+  out.reserve(stances.size());
+  for (std::size_t k = 0; k < stances.size(); ++k) {
+    const std::string w = "/stances/" + std::to_string(k);
+    const json& s = stances[k];
+    Stance st;
+    const json& feet = r.field(s, "feet", w);
+    for (Leg leg : kAllLegs) {
+      const std::string name(legName(leg));
+      st.feet[static_cast<std::size_t>(legIndex(leg))] =
+          r.vec<3>(r.field(feet, name.c_str(), w + "/feet"), w + "/feet/" + name);
+    }
+    if (r.has(s, "swing")) {
+      if (!s["swing"].is_string()) r.fail(w + "/swing", "expected a leg name or null");
+      try {
+        st.swing = legFromName(s["swing"].get<std::string>());
+      } catch (const std::invalid_argument&) {
+        r.fail(w + "/swing", "unknown leg " + spot_io::Printable(s["swing"].dump(), 60));
+      }
+    }
+    if (k == 0 && st.swing) r.fail(w + "/swing", "the first stance has no swing leg (expected null)");
+    if (k > 0 && !st.swing) r.fail(w + "/swing", "a stance after the first needs its swing leg");
+    st.body = r.pose(r.field(s, "body", w), w + "/body");
+    st.q = r.vec<12>(r.field(s, "q", w), w + "/q");
+    if (r.has(s, "com")) st.com = r.vec<3>(s["com"], w + "/com");
+    if (s.contains("body_adjusted") && s["body_adjusted"].is_boolean()) {
+      st.body_adjusted = s["body_adjusted"].get<bool>();
+    }
+    if (r.has(s, "support")) {
+      const json& sp = s["support"];
+      const std::string ws = w + "/support";
+      SupportPhase p;
+      p.body = r.pose(r.field(sp, "body", ws), ws + "/body");
+      p.q_liftoff = r.vec<12>(r.field(sp, "q_liftoff", ws), ws + "/q_liftoff");
+      p.q_touchdown = r.vec<12>(r.field(sp, "q_touchdown", ws), ws + "/q_touchdown");
+      if (r.has(sp, "com_liftoff")) p.com_liftoff = r.vec<3>(sp["com_liftoff"], ws + "/com_liftoff");
+      if (r.has(sp, "com_touchdown")) p.com_touchdown = r.vec<3>(sp["com_touchdown"], ws + "/com_touchdown");
+      if (r.has(sp, "margin")) p.margin = r.number(sp["margin"], ws + "/margin");
+      if (r.has(sp, "leg_margin")) p.leg_margin = r.number(sp["leg_margin"], ws + "/leg_margin");
+      st.support = p;
+    }
+    if (k > 0 && !st.support) r.fail(w + "/support", "a stance after the first needs its support phase");
+    if (k > 0) {
+      for (Leg leg : kAllLegs) {
+        if (leg == *st.swing) continue;
+        const auto l = static_cast<std::size_t>(legIndex(leg));
+        if ((st.feet[l] - out.back().feet[l]).norm() > 1e-9) {
+          r.fail(w + "/feet/" + std::string(legName(leg)),
+                 "moved, but this stance's swing leg is " + std::string(legName(*st.swing)));
+        }
+      }
+    }
+    out.push_back(std::move(st));
+  }
+  return out;
+}
+
+std::vector<Stance> loadGait(const std::string& path, const Model* model) {
+  std::string text;
+  try {
+    text = spot_io::ReadFile(path, "gait file");  // size-limited (/dev/zero is refused)
+  } catch (const spot_io::IoError& e) {
+    throw InputError(e.what());
+  }
+  return parseGait(text, model, path);
+}
+
+void checkGaitOnTerrain(const std::vector<Stance>& stances, const Terrain& terrain,
+                        const std::string& source, const std::string& terrain_source) {
+  for (std::size_t k = 0; k < stances.size(); ++k) {
+    for (Leg leg : kAllLegs) {
+      const Eigen::Vector3d& p = stances[k].feet[static_cast<std::size_t>(legIndex(leg))];
+      const Stone* on = nullptr;
+      for (const Stone& s : terrain.stones) {
+        if (outsideDistance(s.polygon, p.head<2>()) <= kGaitFootTolerance &&
+            std::abs(p.z() - s.z) <= kGaitHeightTolerance) {
+          on = &s;
+          break;
+        }
+      }
+      if (on != nullptr) continue;
+      char where[200];
+      std::snprintf(where, sizeof(where), "/stances/%zu/feet/%s (%.4g, %.4g, %.4g)", k,
+                    std::string(legName(leg)).c_str(), p.x(), p.y(), p.z());
+      // Name the nearest stone in x-y to say what is wrong.
+      const Stone* near = nullptr;
+      double best = std::numeric_limits<double>::infinity();
+      for (const Stone& s : terrain.stones) {
+        const double d = outsideDistance(s.polygon, p.head<2>());
+        if (d < best) { best = d; near = &s; }
+      }
+      if (near != nullptr && best <= kGaitFootTolerance) {
+        char what[160];
+        std::snprintf(what, sizeof(what), "is not at the height of stone '%s' (z %.4g, off by more than %g m) of ",
+                      spot_io::Printable(near->name, 60).c_str(), near->z, kGaitHeightTolerance);
+        throw InputError(source + ": " + where + " " + what + terrain_source);
+      }
+      char within[48];
+      std::snprintf(within, sizeof(within), " (within %g m)", kGaitFootTolerance);
+      throw InputError(source + ": " + where + " is on no stone of " + terrain_source + within);
+    }
+  }
 }
 
 }  // namespace spot_kinematics

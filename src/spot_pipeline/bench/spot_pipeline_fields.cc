@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
     }
     const spot_kinematics::PairPlan plan = spot_pipeline::ToPairPlan(fp, plan_terrain);
     const spot_kinematics::GaitResult gait =
-        spot_kinematics::buildGait(model, plan, spot_sim::ToKinematicsTerrain(plan_terrain), po.gait);
+        spot_kinematics::buildGait(model, plan, spot_kinematics::fromTerrainIo(plan_terrain), po.gait);
     const std::size_t n_steps = plan.steps.empty() ? 0 : plan.steps.size() - 1;
     if (!gait.is_success()) {
       std::printf("%6llu %5zu no gait: %s\n", sd, n_steps, gait.message.c_str());

@@ -216,13 +216,13 @@ int main(int argc, char** argv) {
     if (!gait_file.empty()) {
       try {
         terrain = terrain_io::LoadTerrainFile(terrain_file);
-        gait.stances = loadGaitFile(gait_file, model);
+        gait.stances = spot_kinematics::loadGait(gait_file, &model);
         gait.status = spot_kinematics::GaitStatus::kSuccess;
       } catch (const std::exception& e) {
         gait.message = e.what();
       }
     } else {
-      gait = spot_kinematics::buildGait(model, plan, ToKinematicsTerrain(plan_terrain), gopt);
+      gait = spot_kinematics::buildGait(model, plan, spot_kinematics::fromTerrainIo(plan_terrain), gopt);
     }
     if (!gait.is_success()) {
       std::printf("%6llu %5zu no gait: %s\n", static_cast<unsigned long long>(seed),

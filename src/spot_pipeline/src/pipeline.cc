@@ -394,7 +394,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   const spot_kinematics::Model model = options.urdf_path.empty()
                                            ? spot_kinematics::loadDefaultModel()
                                            : spot_kinematics::loadModel(options.urdf_path);
-  const spot_kinematics::Terrain kterrain = spot_sim::ToKinematicsTerrain(plan_terrain);
+  const spot_kinematics::Terrain kterrain = spot_kinematics::fromTerrainIo(plan_terrain);
   const spot_kinematics::PairPlan pair = spot_kinematics::parsePlan(plan_json, &kterrain);
   const spot_kinematics::GaitResult gait =
       spot_kinematics::buildGait(model, pair, kterrain, options.gait);

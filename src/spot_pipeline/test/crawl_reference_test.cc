@@ -49,7 +49,7 @@ ReferenceCheck CheckCrawlReference(terrain_io::TerrainFamily family, std::uint64
   ReferenceCheck c;
   if (r.stage("gait")->status != spot_pipeline::StageStatus::kOk) return c;
   const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
-  const auto stances = spot_sim::loadGaitFile((dir / "gait.json").string(), model);
+  const auto stances = spot_kinematics::loadGait((dir / "gait.json").string(), &model);
   spot_control::GaitTrajectoryStats stats;
   const spot_control::JointTrajectory traj =
       spot_control::trajectoryFromGait(model, stances, o.gait_trajectory, &stats);

@@ -31,38 +31,6 @@
 #include "spot_sim/sim_io.h"
 #include "spot_sim/simulator.h"
 
-namespace {
-
-// The gait must stand on the terrain it is simulated on (issue 15: a gait is validated against
-// its terrain wherever it is read): every foot of every stance within kFootTolerance of a
-// stone in x-y, at that stone's height. "" or the first problem (stance, leg, point).
-std::string CheckGaitOnTerrain(const std::vector<spot_kinematics::Stance>& stances,
-                               const terrain_io::Terrain& terrain, const std::string& gait_file,
-                               const std::string& terrain_file) {
-  constexpr double kFootTolerance = 0.005;  // m in x-y (the gait's contact points are on stones)
-  constexpr double kHeightTolerance = 0.02;  // m (foot radius and rounding)
-  for (std::size_t k = 0; k < stances.size(); ++k) {
-    for (spot_kinematics::Leg leg : spot_kinematics::kAllLegs) {
-      const Eigen::Vector3d& p = stances[k].feet[static_cast<std::size_t>(leg)];
-      const int stone = terrain.FindStone(p.head<2>(), kFootTolerance);
-      char where[160];
-      std::snprintf(where, sizeof(where), "/stances/%zu/feet/%s (%.3f, %.3f, %.3f)", k,
-                    std::string(spot_kinematics::legName(leg)).c_str(), p.x(), p.y(), p.z());
-      if (stone < 0) {
-        return gait_file + ": " + where + " is on no stone of " + terrain_file;
-      }
-      const double z = terrain.stones[static_cast<std::size_t>(stone)].z();
-      if (std::abs(p.z() - z) > kHeightTolerance) {
-        return gait_file + ": " + where + " is not at the height of stone '" +
-               terrain.stones[static_cast<std::size_t>(stone)].name() + "' of " + terrain_file;
-      }
-    }
-  }
-  return "";
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   using namespace spot_sim;
   CLI::App app{"Simulate Spot walking a gait on stepping stones (Bullet robot, spot_control tracker)"};
@@ -127,12 +95,11 @@ int main(int argc, char** argv) {
     }
     const spot_kinematics::Model model = so.urdf_path.empty() ? spot_kinematics::loadDefaultModel()
                                                               : spot_kinematics::loadModel(so.urdf_path);
-    stances = loadGaitFile(gait_path, model);
-    const std::string on_terrain = CheckGaitOnTerrain(stances, terrain, gait_path, terrain_path);
-    if (!on_terrain.empty()) {
-      std::cerr << "spot_sim: " << on_terrain << "\n";
-      return 2;
-    }
+    stances = spot_kinematics::loadGait(gait_path, &model);
+    // The gait must stand on the terrain it is simulated on (issue 15: a gait is validated
+    // against its terrain wherever it is read).
+    spot_kinematics::checkGaitOnTerrain(stances, spot_kinematics::fromTerrainIo(terrain),
+                                        gait_path, terrain_path);
     traj = spot_control::trajectoryFromGait(model, stances, go, &stats);
     const std::string sim_error = ApplySimCliOptions(
         sim_cli, ro.settle_time, ro.settle_time + traj.endTime() - traj.startTime(), &so);

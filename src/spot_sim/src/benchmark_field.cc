@@ -60,12 +60,6 @@ terrain_io::Terrain WithStartPlatform(const terrain_io::Terrain& t, double lengt
   return out;
 }
 
-spot_kinematics::Terrain ToKinematicsTerrain(const terrain_io::Terrain& t) {
-  spot_kinematics::Terrain k;
-  for (const auto& s : t.stones) k.stones.push_back({s.name(), s.vertices(), s.z()});
-  return k;
-}
-
 bool ParseSeedList(const std::string& text, std::vector<std::uint64_t>* seeds) {
   std::stringstream ss(text);
   std::string item;

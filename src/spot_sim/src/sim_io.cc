@@ -20,39 +20,6 @@ using json = nlohmann::json;
 using spot_kinematics::BodyPose;
 using spot_kinematics::Vector12d;
 
-struct Ctx {
-  std::string file;
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw SimInputError(file + ": " + where + ": " + what);
-  }
-  const json& field(const json& j, const char* key, const std::string& where) const {
-    if (!j.is_object() || !j.contains(key)) fail(where, std::string("missing \"") + key + "\"");
-    return j[key];
-  }
-  double number(const json& j, const std::string& where) const {
-    if (!j.is_number()) fail(where, "expected a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(where, "not finite");
-    return v;
-  }
-  Eigen::Vector3d vec3(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != 3) fail(where, "expected [x, y, z]");
-    return {number(j[0], where + "/0"), number(j[1], where + "/1"), number(j[2], where + "/2")};
-  }
-  Vector12d vec12(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != 12) fail(where, "expected 12 joint angles");
-    Vector12d q;
-    for (int i = 0; i < 12; ++i) q(i) = number(j[static_cast<std::size_t>(i)], where + "/" + std::to_string(i));
-    return q;
-  }
-  BodyPose pose(const json& j, const std::string& where) const {
-    BodyPose p;
-    p.xyz = vec3(field(j, "xyz", where), where + "/xyz");
-    p.yaw = number(field(j, "yaw", where), where + "/yaw");
-    return p;
-  }
-};
-
 std::string num(double v) {
   std::ostringstream s;
   s << std::setprecision(9) << v;
@@ -63,83 +30,6 @@ json vecJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()
 json optJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 }  // namespace
-
-std::vector<spot_kinematics::Stance> parseGaitJson(const std::string& text,
-                                                   const spot_kinematics::Model& model,
-                                                   const std::string& file) {
-  const Ctx c{file};
-  json j;
-  try {
-    j = spot_io::ParseJson(text, file);  // line and column; overflow (1e400) included
-  } catch (const spot_io::IoError& e) {
-    throw SimInputError(e.what());
-  }
-  if (!j.is_object()) c.fail("", "expected an object");
-  if (j.contains("status") && j["status"] != "ok") {
-    c.fail("/status", "gait status is " + j["status"].dump() + " (a partial gait), expected \"ok\"");
-  }
-  if (j.contains("joint_names")) {
-    const json& names = j["joint_names"];
-    if (!names.is_array() || names.size() != 12) c.fail("/joint_names", "expected 12 names");
-    for (std::size_t i = 0; i < 12; ++i) {
-      if (!names[i].is_string() || names[i].get<std::string>() != model.joint_names[i]) {
-        c.fail("/joint_names/" + std::to_string(i), "expected \"" + model.joint_names[i] + "\"");
-      }
-    }
-  }
-  const json& stances = c.field(j, "stances", "");
-  if (!stances.is_array() || stances.empty()) c.fail("/stances", "expected a non-empty array");
-  std::vector<spot_kinematics::Stance> out;
-  for (std::size_t k = 0; k < stances.size(); ++k) {
-    const std::string w = "/stances/" + std::to_string(k);
-    const json& s = stances[k];
-    spot_kinematics::Stance st;
-    const json& feet = c.field(s, "feet", w);
-    for (spot_kinematics::Leg leg : spot_kinematics::kAllLegs) {
-      const std::string name(spot_kinematics::legName(leg));
-      st.feet[static_cast<std::size_t>(spot_kinematics::legIndex(leg))] =
-          c.vec3(c.field(feet, name.c_str(), w + "/feet"), w + "/feet/" + name);
-    }
-    if (s.contains("swing") && !s["swing"].is_null()) {
-      if (!s["swing"].is_string()) c.fail(w + "/swing", "expected a leg name or null");
-      try {
-        st.swing = spot_kinematics::legFromName(s["swing"].get<std::string>());
-      } catch (const std::invalid_argument&) {
-        c.fail(w + "/swing", "unknown leg " + s["swing"].dump());
-      }
-    }
-    st.body = c.pose(c.field(s, "body", w), w + "/body");
-    st.q = c.vec12(c.field(s, "q", w), w + "/q");
-    if (s.contains("com")) st.com = c.vec3(s["com"], w + "/com");
-    if (s.contains("support") && !s["support"].is_null()) {
-      const json& sp = s["support"];
-      const std::string ws = w + "/support";
-      spot_kinematics::SupportPhase p;
-      p.body = c.pose(c.field(sp, "body", ws), ws + "/body");
-      p.q_liftoff = c.vec12(c.field(sp, "q_liftoff", ws), ws + "/q_liftoff");
-      p.q_touchdown = c.vec12(c.field(sp, "q_touchdown", ws), ws + "/q_touchdown");
-      if (sp.contains("com_liftoff")) p.com_liftoff = c.vec3(sp["com_liftoff"], ws + "/com_liftoff");
-      if (sp.contains("com_touchdown")) p.com_touchdown = c.vec3(sp["com_touchdown"], ws + "/com_touchdown");
-      if (sp.contains("margin")) p.margin = c.number(sp["margin"], ws + "/margin");
-      st.support = p;
-    }
-    if (k > 0 && (!st.swing || !st.support)) c.fail(w, "stances after the first need \"swing\" and \"support\"");
-    if (k == 0 && st.swing) c.fail(w + "/swing", "the first stance has no swing leg");
-    out.push_back(st);
-  }
-  return out;
-}
-
-std::vector<spot_kinematics::Stance> loadGaitFile(const std::string& path,
-                                                  const spot_kinematics::Model& model) {
-  std::string text;
-  try {
-    text = spot_io::ReadFile(path, "gait file");  // size-limited (/dev/zero is refused)
-  } catch (const spot_io::IoError& e) {
-    throw SimInputError(e.what());
-  }
-  return parseGaitJson(text, model, path);
-}
 
 std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
   std::ostringstream o;

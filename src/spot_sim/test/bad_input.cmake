@@ -77,7 +77,7 @@ spot_add_cli_test(sim_out_full_disk EXPECT 2 STDERR "No space left on device" TI
 # The gait must stand on the terrain (issue 15: gaits validated against their terrain wherever
 # they are read): a foot 0.5 m off every stone, a foot 0.3 m above its stone.
 spot_add_cli_test(sim_gait_off_terrain EXPECT 2
-  STDERR "gait_off_terrain.json: /stances/3/feet/rear_right .* is on no stone of .*terrain.json" ABSENT @DIR@/run
+  STDERR "gait_off_terrain.json: /stances/5/feet/rear_right .* is on no stone of .*terrain.json" ABSENT @DIR@/run
   COMMAND ${_s} --gait ${_d}/gait_off_terrain.json --terrain ${_d}/terrain.json --out @DIR@/run)
 spot_add_cli_test(sim_gait_wrong_height EXPECT 2
   STDERR "gait_wrong_height.json: /stances/2/feet/front_left .* is not at the height of stone" ABSENT @DIR@/run

@@ -1,4 +1,4 @@
-// gait.json parsing, sim.csv / summary.json, and the spot_sim CLI (exit codes, atomic outputs).
+// sim.csv / summary.json, and the spot_sim CLI (exit codes, atomic outputs).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,51 +24,7 @@ spot_kinematics::GaitResult flatGait(int n, double step) {
   return spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(n, step), test::flatKinematicsTerrain());
 }
 
-TEST(GaitJson, RoundTripsSpotGaitOutput) {
-  const auto g = flatGait(2, 0.15);
-  ASSERT_TRUE(g.is_success());
-  const auto st = parseGaitJson(spot_kinematics::gaitToJson(model(), g), model());
-  ASSERT_EQ(st.size(), g.stances.size());
-  for (std::size_t k = 0; k < st.size(); ++k) {
-    EXPECT_LT((st[k].q - g.stances[k].q).norm(), 1e-12);
-    EXPECT_LT((st[k].body.xyz - g.stances[k].body.xyz).norm(), 1e-12);
-    EXPECT_EQ(st[k].swing.has_value(), g.stances[k].swing.has_value());
-    for (int l = 0; l < 4; ++l) EXPECT_LT((st[k].feet[l] - g.stances[k].feet[l]).norm(), 1e-12);
-    if (k > 0) {
-      EXPECT_LT((st[k].support->q_liftoff - g.stances[k].support->q_liftoff).norm(), 1e-12);
-      EXPECT_LT((st[k].support->body.xyz - g.stances[k].support->body.xyz).norm(), 1e-12);
-    }
-  }
-}
-
-TEST(GaitJson, RejectsMalformedInputNamingTheField) {
-  const auto g = flatGait(1, 0.15);
-  nlohmann::json j = nlohmann::json::parse(spot_kinematics::gaitToJson(model(), g));
-  auto expectError = [&](const nlohmann::json& bad, const std::string& needle) {
-    try {
-      (void)parseGaitJson(bad.dump(), model(), "g.json");
-      ADD_FAILURE() << "no error for " << needle;
-    } catch (const SimInputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
-  EXPECT_THROW((void)parseGaitJson("{", model()), SimInputError);
-  auto bad = j;
-  bad["stances"][1]["q"].erase(0);
-  expectError(bad, "/stances/1/q");
-  bad = j;
-  bad["status"] = "unreachable";
-  expectError(bad, "/status");
-  bad = j;
-  bad["joint_names"][0] = "x";
-  expectError(bad, "/joint_names/0");
-  bad = j;
-  bad["stances"][1]["support"] = nullptr;
-  expectError(bad, "/stances/1");
-  bad = j;
-  bad["stances"][0]["feet"]["rear_left"] = {1, "a", 2};
-  expectError(bad, "/stances/0/feet/rear_left/1");
-}
+// gait.json reading: spot_kinematics' gait_file_test (the one gait reader).
 
 TEST(SimOutputs, CsvAndSummary) {
   RunResult r;

@@ -1,6 +1,6 @@
 // spot_wbc: whole-body centroidal trajectory per footstep of a gait (docs/formats.md).
 // Exit codes: 0 every step solved and the file written; 1 internal error; 2 bad input (an option
-// outside its range, a bad gait or URDF, an --out that cannot be written or is an input: all
+// outside its range, a bad gait, terrain or URDF, a gait off the --terrain's stones, an --out that cannot be written or is an input: all
 // checked before any step is solved); 3 some step failed (nothing written).
 //
 // Option ranges: --knots [4, 50], --duration (0, 10] s, --mu [0, 10], --com-margin [0, 0.2] m,
@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -56,7 +57,7 @@ std::string checkOptions(const spot_wbc::WbcOptions& o, double rate) {
 
 int main(int argc, char** argv) {
   CLI::App app{"spot_wbc: whole-body centroidal trajectory optimization per footstep (Ipopt)"};
-  std::string gait_path, out_path, urdf;
+  std::string gait_path, out_path, urdf, terrain_path;
   spot_wbc::WbcOptions o;
   bool lbfgs = false, verbose = false, no_warm = false;
   double rate = 1000.0;
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-iter", o.ipopt.max_iter, "Ipopt max_iter per step")->capture_default_str();
   app.add_option("--rate", rate, "dense resampling rate (Hz)")->capture_default_str();
   app.add_option("--urdf", urdf, "robot URDF (default: spot_kinematics' spot.urdf)");
+  app.add_option("--terrain", terrain_path,
+                 "the gait's terrain JSON: every foot of the gait must be on its stones (checked "
+                 "before any step is solved)");
   app.add_flag("--lbfgs", lbfgs, "limited-memory Hessian instead of the exact one");
   std::string hessian = spot_wbc::toString(o.hessian);
   app.add_option("--hessian", hessian,
@@ -94,7 +98,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    spot_io::CheckOutputs({{"--out", out_path}}, {{"--gait", gait_path}, {"--urdf", urdf}});
+    spot_io::CheckOutputs({{"--out", out_path}},
+                          {{"--gait", gait_path}, {"--urdf", urdf}, {"--terrain", terrain_path}});
   } catch (const spot_io::IoError& e) {
     std::cerr << "spot_wbc: bad input: " << e.what() << "\n";
     return 2;
@@ -103,7 +108,16 @@ int main(int argc, char** argv) {
   std::vector<spot_wbc::StepSpec> steps;
   try {
     model = urdf.empty() ? spot_kinematics::loadDefaultModel() : spot_kinematics::loadModel(urdf);
-    steps = spot_wbc::stepsFromStances(spot_wbc::loadGait(gait_path));
+    const auto stances = spot_kinematics::loadGait(gait_path, &model);
+    if (!terrain_path.empty()) {
+      spot_kinematics::checkGaitOnTerrain(stances, spot_kinematics::loadTerrain(terrain_path), gait_path,
+                                          terrain_path);
+    }
+    try {
+      steps = spot_wbc::stepsFromStances(stances);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(gait_path + ": " + e.what());
+    }
   } catch (const std::exception& e) {
     std::cerr << "spot_wbc: " << e.what() << "\n";
     return 2;

@@ -29,10 +29,10 @@ function(variant name re from to)
   spot_add_cli_test(wbc_gait_${name} EXPECT 2 STDERR "${name}.json: .*${re}" KEEP @DIR@/traj.json
     COMMAND ${_w} --gait ${_g}/${name}.json --out @DIR@/traj.json)
 endfunction()
-variant(status_unreachable "not \"ok\"" "\"status\": \"ok\"" "\"status\": \"unreachable\"")
+variant(status_unreachable "/status: the gait.s status is \"unreachable\"" "\"status\": \"ok\"" "\"status\": \"unreachable\"")
 variant(swing_unknown "swing" "\"swing\": \"front_left\"" "\"swing\": \"tail\"")
 variant(swing_number "swing" "\"swing\": \"front_left\"" "\"swing\": 3")
-variant(second_swing_null "stance after the first needs a swing leg" "\"swing\": \"front_left\"" "\"swing\": null")
+variant(second_swing_null "/stances/1/swing: a stance after the first needs its swing leg" "\"swing\": \"front_left\"" "\"swing\": null")
 variant(huge_coordinate "/stances/0/body/xyz/0: magnitude above 10.6" "0.091505" "1e300")
 variant(stances_object "JSON|stances" "\"stances\": [" "\"stances\": {\"a\": [")
 variant(yaw_string "yaw" "\"yaw\": 0.0" "\"yaw\": \"north\"")
@@ -41,8 +41,18 @@ variant(xyz_two "xyz" "\"xyz\": [" "\"xyz\": [1, ")
 variant(feet_missing_leg "front_left" "\"front_left\": [" "\"front_leftx\": [")
 variant(q_short "/q" "\"q\": [" "\"q\": [1e9], \"qx\": [")
 file(WRITE ${_g}/one_stance.json [=[{"status": "ok", "stances": [{"feet": {"front_left": [0.3, 0.17, 0], "front_right": [0.3, -0.17, 0], "rear_left": [-0.3, 0.17, 0], "rear_right": [-0.3, -0.17, 0]}, "swing": null, "body": {"xyz": [0, 0, 0.45], "yaw": 0}, "q": [0, 0.8, -1.6, 0, 0.8, -1.6, 0, 0.8, -1.6, 0, 0.8, -1.6]}]}]=])
-spot_add_cli_test(wbc_gait_one_stance EXPECT 2 STDERR "one_stance.json: .*2 stances|stances"
+spot_add_cli_test(wbc_gait_one_stance EXPECT 2 STDERR "one_stance.json: a gait of 1 stance.s. has no step"
   KEEP @DIR@/traj.json COMMAND ${_w} --gait ${_g}/one_stance.json --out @DIR@/traj.json)
+# --terrain: the gait is checked against its terrain before any step is solved (issue 15: gaits
+# validated against their terrain wherever they are read).
+file(WRITE ${_g}/far_terrain.json [=[{"stones": [{"name": "far", "polygon": [[4, -1], [6, -1], [6, 1], [4, 1]], "z": 0}], "start": {"left": [4.5, 0.17], "right": [4.5, -0.17]}, "goal": {"polygon": [[5.5, -1], [6, -1], [6, 1], [5.5, 1]]}}]=])
+spot_add_cli_test(wbc_gait_off_terrain EXPECT 2
+  STDERR "gait_short.json: /stances/0/feet/front_left .* is on no stone of .*far_terrain.json" ABSENT @DIR@/traj.json
+  COMMAND ${_w} --gait ${_gait} --terrain ${_g}/far_terrain.json --out @DIR@/traj.json)
+spot_add_cli_test(wbc_terrain_missing EXPECT 2 STDERR "none.json" ABSENT @DIR@/traj.json
+  COMMAND ${_w} --gait ${_gait} --terrain @DIR@/none.json --out @DIR@/traj.json)
+spot_add_cli_test(wbc_terrain_not_json EXPECT 2 STDERR "not_json.json" ABSENT @DIR@/traj.json
+  COMMAND ${_w} --gait ${_gait} --terrain ${_h}/generic/not_json.json --out @DIR@/traj.json)
 spot_add_cli_test(wbc_gait_bad_q EXPECT 2 STDERR "gait_bad_q.json" KEEP @DIR@/traj.json
   COMMAND ${_w} --gait ${_d}/gait_bad_q.json --out @DIR@/traj.json)
 spot_add_cli_test(wbc_gait_missing EXPECT 2 STDERR "none.json: cannot open gait file"

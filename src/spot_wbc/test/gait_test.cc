@@ -16,7 +16,7 @@ namespace {
 std::string data(const std::string& name) { return std::string(SPOT_WBC_TEST_DATA) + "/" + name; }
 
 TEST(GaitInput, ParsesSpotGaitOutput) {
-  const auto stances = loadGait(data("gait_terrain.json"));
+  const auto stances = spot_kinematics::loadGait(data("gait_terrain.json"));
   ASSERT_EQ(stances.size(), 31u);
   EXPECT_FALSE(stances[0].swing.has_value());
   EXPECT_EQ(*stances[1].swing, Leg::kFrontLeft);
@@ -28,16 +28,24 @@ TEST(GaitInput, ParsesSpotGaitOutput) {
 }
 
 TEST(GaitInput, RejectsMalformedInput) {
-  EXPECT_THROW(loadGait(data("gait_malformed.json")), GaitInputError);
-  EXPECT_THROW(loadGait(data("does_not_exist.json")), GaitInputError);
+  using spot_kinematics::InputError;
+  EXPECT_THROW((void)spot_kinematics::loadGait(data("gait_malformed.json")), InputError);
+  EXPECT_THROW((void)spot_kinematics::loadGait(data("does_not_exist.json")), InputError);
   try {
-    (void)loadGait(data("gait_bad_q.json"));
+    (void)spot_kinematics::loadGait(data("gait_bad_q.json"));
     FAIL() << "no exception";
-  } catch (const GaitInputError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/stances/2/q"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gait_bad_q.json"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(parseGait(R"({"status": "unreachable", "stances": []})"), GaitInputError);
-  EXPECT_THROW(parseGait(R"({"stances": [{"feet": {}}]})"), GaitInputError);
+  EXPECT_THROW((void)spot_kinematics::parseGait(R"({"status": "unreachable", "stances": []})"), InputError);
+  EXPECT_THROW((void)spot_kinematics::parseGait(R"({"stances": [{"feet": {}}]})"), InputError);
+}
+
+TEST(GaitInput, OneStanceIsNoStep) {
+  auto stances = spot_kinematics::loadGait(data("gait_terrain.json"));
+  stances.resize(1);
+  EXPECT_THROW((void)stepsFromStances(stances), std::invalid_argument);
 }
 
 TEST(Gait, WholeGaitJoinsExactlyWithMonotoneTime) {

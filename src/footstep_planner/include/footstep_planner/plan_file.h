@@ -19,10 +19,8 @@ namespace footstep_planner {
 
 std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terrain,
                        const PlannerOptions& options);
-/// Reads a plan file back (stone names resolved against `terrain`).
-/// @throws std::runtime_error naming the file, JSON path and problem.
-FootstepPlan ParsePlanJson(const std::string& text, const terrain_io::Terrain& terrain,
-                           const std::string& file_name_for_errors);
+// The plan file's one reader is spot_kinematics::parsePlan / loadPlan (the robot side reads
+// plans; it validates them against their terrain).
 
 /// Stones, start and goal, left feet red and right feet blue, numbered in order (paper Fig. 1).
 /// Stone names are XML-escaped (spot_io::EscapeXml): the file is well-formed SVG whatever the

@@ -37,6 +37,10 @@
 #include "spot_kinematics/inverse_kinematics.h"
 #include "spot_kinematics/model.h"
 
+namespace terrain_io {
+struct Terrain;
+}  // namespace terrain_io
+
 namespace spot_kinematics {
 
 /// Malformed plan / terrain input (thrown by the parsers, message names the offending field).
@@ -89,6 +93,8 @@ struct Terrain {
 [[nodiscard]] Terrain parseTerrain(const std::string& json_text);
 /// terrain_io::LoadTerrainFile() (size-limited) as parseTerrain(). @throws InputError.
 [[nodiscard]] Terrain loadTerrain(const std::string& path);
+/// terrain_io's terrain as this package's stones (name, polygon, z): the one conversion.
+[[nodiscard]] Terrain fromTerrainIo(const terrain_io::Terrain& terrain);
 
 struct GaitOptions {
   BodyPoseOptions body;            ///< stance body height (default 0.45 m, paper)
@@ -185,6 +191,31 @@ struct GaitResult {
 
 /// Gait JSON (keys of issue 3 plus "support" per stance and "status").
 [[nodiscard]] std::string gaitToJson(const Model& model, const GaitResult& gait);
+/// Parses a gait file's JSON (gaitToJson()'s format, docs/formats.md): the one reader of gaits
+/// (spot_wbc, spot_sim, spot_pipeline, spot_bridge read gaits through it). Checks:
+///  - "status", if present, is "ok" (anything else is a partial gait);
+///  - "joint_names", if present and `model` is given, equal the model's joint order;
+///  - "stances" is a non-empty array; stance k has "feet" (fl, fr, rl, rr: [x, y, z]), "swing"
+///    (null or absent for k = 0, a leg name for k >= 1), "body" {"xyz", "yaw"}, "q" (12 angles),
+///    optional "com", and for k >= 1 "support" {"body", "q_liftoff", "q_touchdown", optional
+///    "com_liftoff", "com_touchdown", "margin", "leg_margin"};
+///  - a stance k >= 1 moves only its swing foot (1e-9 m);
+///  - every number finite with magnitude <= 1e6 (metres and radians: larger is not a gait).
+/// @throws InputError "SOURCE: /json/path: problem" (e.g. "g.json: /stances/2/q/3: not finite").
+[[nodiscard]] std::vector<Stance> parseGait(const std::string& json_text, const Model* model = nullptr,
+                                            const std::string& source = "gait");
+/// Reads (at most spot_io::kDefaultMaxInputBytes; unreadable is an InputError naming the file)
+/// and parses a gait file; errors name `path`.
+[[nodiscard]] std::vector<Stance> loadGait(const std::string& path, const Model* model = nullptr);
+/// A gait checked against the terrain it will be walked on: every foot of every stance lies on
+/// a stone in x-y (within kGaitFootTolerance) at that stone's height (within
+/// kGaitHeightTolerance). @throws InputError "SOURCE: /stances/K/feet/LEG (x, y, z) is on no
+/// stone of TERRAIN_SOURCE ..." (or "is not at the height of stone 'NAME' ...").
+inline constexpr double kGaitFootTolerance = 0.005;    ///< m, x-y
+inline constexpr double kGaitHeightTolerance = 0.02;   ///< m (foot radius and rounding)
+void checkGaitOnTerrain(const std::vector<Stance>& stances, const Terrain& terrain,
+                        const std::string& source = "gait",
+                        const std::string& terrain_source = "the terrain");
 
 /// Signed distance of p inside the triangle abc (positive inside), in x-y.
 [[nodiscard]] double triangleMargin(const Eigen::Vector2d& p, const Eigen::Vector2d& a,

@@ -56,9 +56,6 @@ struct BenchmarkField {
 [[nodiscard]] terrain_io::Terrain WithStartPlatform(const terrain_io::Terrain& terrain,
                                                     double length);
 
-/// terrain_io's stones as spot_kinematics' terrain (name, vertices, z).
-[[nodiscard]] spot_kinematics::Terrain ToKinematicsTerrain(const terrain_io::Terrain& terrain);
-
 /// Seeds from "1..30", "1,4,7..9", ...; false (seeds unchanged or partly filled) on bad text or
 /// an empty list.
 [[nodiscard]] bool ParseSeedList(const std::string& text, std::vector<std::uint64_t>* seeds);

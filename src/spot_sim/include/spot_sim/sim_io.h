@@ -1,9 +1,8 @@
 #pragma once
 /// @file
-/// Files of spot_sim: reading gait.json (spot_gait's output), writing sim.csv and summary.json
+/// Files of spot_sim: writing sim.csv and summary.json
 /// (formats in docs/formats.md), atomic writes.
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,21 +16,8 @@
 
 namespace spot_sim {
 
-/// Malformed input file; the message names the file and the JSON field.
-class SimInputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Parses spot_gait's JSON: stances[] with feet, swing, body, q, com and support (body,
-/// q_liftoff, q_touchdown, com_liftoff, com_touchdown, margin). "joint_names", if present, must
-/// equal the model's q order. A gait whose "status" is not "ok" is rejected (it is partial).
-/// @throws SimInputError.
-[[nodiscard]] std::vector<spot_kinematics::Stance> parseGaitJson(
-    const std::string& text, const spot_kinematics::Model& model,
-    const std::string& file_name_for_errors = "<gait>");
-[[nodiscard]] std::vector<spot_kinematics::Stance> loadGaitFile(const std::string& path,
-                                                                const spot_kinematics::Model& model);
+// Reading gait files: spot_kinematics::parseGait / loadGait (the one gait reader; it checks
+// the joint names against the model), and spot_kinematics::checkGaitOnTerrain.
 
 /// sim.csv: header + one row per RunResult::log entry.
 [[nodiscard]] std::string logToCsv(const RunResult& result, const spot_kinematics::Model& model);
