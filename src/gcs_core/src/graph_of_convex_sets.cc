@@ -1,5 +1,6 @@
 #include "gcs_core/graph_of_convex_sets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,11 @@ std::string Mismatch(const std::string& what, Eigen::Index expected, Eigen::Inde
 }
 
 }  // namespace
+
+void GraphOfConvexSets::CheckLive(EdgeId e, const char* what) const {
+  if (edge(e).removed)
+    throw std::invalid_argument(std::string(what) + ": edge " + std::to_string(e) + " is removed");
+}
 
 // ---------------------------------------------------------------- EdgeCost
 EdgeCost EdgeCost::Constant(double c) {
@@ -98,7 +104,8 @@ double MinNormConstraint::Margin(const Eigen::Ref<const Eigen::VectorXd>& z) con
 // ---------------------------------------------------------------- Graph
 VertexId GraphOfConvexSets::AddVertex(Polytope set, std::string name) {
   if (name.empty()) name = "v" + std::to_string(vertices_.size());
-  vertices_.push_back(Vertex{std::move(name), std::move(set), {}, {}});
+  vertices_.push_back(Vertex{std::move(name), std::move(set), {}, {}, false});
+  ++revision_;
   return static_cast<VertexId>(vertices_.size()) - 1;
 }
 
@@ -108,12 +115,42 @@ EdgeId GraphOfConvexSets::AddEdge(VertexId u, VertexId v, std::string name) {
                                 std::to_string(v) + ") in a graph of " +
                                 std::to_string(num_vertices()) + " vertices");
   if (u == v) throw std::invalid_argument("AddEdge: self-loop on vertex " + std::to_string(u));
+  if (vertices_[u].removed || vertices_[v].removed)
+    throw std::invalid_argument("AddEdge: vertex " + std::to_string(vertices_[u].removed ? u : v) +
+                                " is removed");
   const EdgeId e = num_edges();
   if (name.empty()) name = vertices_[u].name + "->" + vertices_[v].name;
-  edges_.push_back(Edge{u, v, std::move(name), {}, {}, {}});
+  edges_.push_back(Edge{u, v, std::move(name), {}, {}, {}, false, ++revision_});
   vertices_[u].out.push_back(e);
   vertices_[v].in.push_back(e);
   return e;
+}
+
+void GraphOfConvexSets::RemoveEdge(EdgeId e) {
+  if (e < 0 || e >= num_edges())
+    throw std::invalid_argument("RemoveEdge: unknown edge id " + std::to_string(e));
+  Edge& ed = edges_[e];
+  if (ed.removed) return;
+  auto erase = [e](std::vector<EdgeId>* list) {
+    list->erase(std::remove(list->begin(), list->end(), e), list->end());
+  };
+  erase(&vertices_[ed.u].out);
+  erase(&vertices_[ed.v].in);
+  ed.removed = true;
+  ++removed_edges_;
+  ++revision_;
+}
+
+void GraphOfConvexSets::RemoveVertex(VertexId v) {
+  if (v < 0 || v >= num_vertices())
+    throw std::invalid_argument("RemoveVertex: unknown vertex id " + std::to_string(v));
+  if (vertices_[v].removed) return;
+  // Copies: RemoveEdge edits these lists.
+  const std::vector<EdgeId> out = vertices_[v].out, in = vertices_[v].in;
+  for (EdgeId e : out) RemoveEdge(e);
+  for (EdgeId e : in) RemoveEdge(e);
+  vertices_[v].removed = true;
+  ++revision_;
 }
 
 int GraphOfConvexSets::edge_dim(EdgeId e) const {
@@ -127,7 +164,9 @@ void GraphOfConvexSets::AddEdgeConstraint(EdgeId e, Polytope constraint) {
     throw std::invalid_argument(Mismatch("AddEdgeConstraint on edge " + edge(e).name +
                                          ": dimension of the constraint (dim u + dim v)",
                                          n, constraint.dim()));
+  CheckLive(e, "AddEdgeConstraint");
   edges_[e].constraints.push_back(std::move(constraint));
+  edges_[e].revision = ++revision_;
 }
 
 void GraphOfConvexSets::AddEdgeCost(EdgeId e, EdgeCost cost) {
@@ -136,7 +175,9 @@ void GraphOfConvexSets::AddEdgeCost(EdgeId e, EdgeCost cost) {
     throw std::invalid_argument(Mismatch("AddEdgeCost on edge " + edge(e).name +
                                          ": input size of the cost (dim u + dim v)",
                                          n, cost.input_size()));
+  CheckLive(e, "AddEdgeCost");
   edges_[e].costs.push_back(std::move(cost));
+  edges_[e].revision = ++revision_;
 }
 
 void GraphOfConvexSets::AddEdgeNonconvexConstraint(EdgeId e, MinNormConstraint c) {
@@ -149,7 +190,9 @@ void GraphOfConvexSets::AddEdgeNonconvexConstraint(EdgeId e, MinNormConstraint c
     throw std::invalid_argument(Mismatch("AddEdgeNonconvexConstraint: size of m", c.M.rows(), c.m.size()));
   if (!std::isfinite(c.r) || !c.M.allFinite() || !c.m.allFinite())
     throw std::invalid_argument("AddEdgeNonconvexConstraint: M, m and r must be finite");
+  CheckLive(e, "AddEdgeNonconvexConstraint");
   edges_[e].nonconvex.push_back(std::move(c));
+  edges_[e].revision = ++revision_;
 }
 
 double GraphOfConvexSets::EdgeCostValue(EdgeId e, const Eigen::Ref<const Eigen::VectorXd>& z) const {

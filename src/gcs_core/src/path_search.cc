@@ -61,6 +61,39 @@ std::vector<double> BoundDistances(const GraphOfConvexSets& g, VertexId root,
   return d;
 }
 
+std::vector<double> ChangedDistances(const GraphOfConvexSets& g, const std::vector<bool>& active,
+                                     const std::vector<bool>& changed,
+                                     const std::vector<double>& lower_bounds,
+                                     const std::vector<double>& h) {
+  std::vector<double> d(g.num_vertices(), kInf);
+  using Item = std::pair<double, VertexId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  for (EdgeId e = 0; e < g.num_edges(); ++e) {
+    if (!active[e] || !changed[e]) continue;
+    const VertexId u = g.edge(e).u;
+    const double du = std::max(0.0, lower_bounds[e]) + h[g.edge(e).v];
+    if (du < d[u]) {
+      d[u] = du;
+      q.push({du, u});
+    }
+  }
+  while (!q.empty()) {
+    const auto [dv, v] = q.top();
+    q.pop();
+    if (dv > d[v]) continue;
+    for (EdgeId e : g.vertex(v).in) {
+      if (!active[e]) continue;
+      const VertexId u = g.edge(e).u;
+      const double du = dv + std::max(0.0, lower_bounds[e]);
+      if (du < d[u]) {
+        d[u] = du;
+        q.push({du, u});
+      }
+    }
+  }
+  return d;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -91,6 +124,7 @@ struct Node {
   int rows_end = 0, cols_end = 0;
   Eigen::VectorXd point;  // the head's point in some feasible solution of the prefix (once checked)
   Eigen::VectorXd lo, hi; // a box containing every feasible head point of the prefix
+  bool fresh = false;     // the prefix uses an edge changed since the warm start
 };
 
 Node MakeNode(int parent, EdgeId edge, VertexId head, double g, double f) {
@@ -259,8 +293,14 @@ class PrefixLp {
 SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
                           const std::vector<bool>& active, const std::vector<double>& lower_bounds,
                           const std::vector<double>& h, const SolveOptions& o, int max_checks,
-                          double time_limit_s, const ReachBoxes* reach) {
+                          double time_limit_s, const ReachBoxes* reach, const WarmSearch* warm) {
   const auto start = Clock::now();
+  // The key of a prefix of cost bound gp whose completions cost at least hv (WarmSearch: the
+  // least of its completions avoiding changed edges and those through one).
+  auto key = [&](double gp, double hv, VertexId head, bool fresh) {
+    if (warm == nullptr || fresh) return gp + hv;
+    return std::min(std::max(warm->old_bound, gp + hv), gp + std::max(warm->h_changed[head], hv));
+  };
   auto remaining = [&] {
     return time_limit_s - std::chrono::duration<double>(Clock::now() - start).count();
   };
@@ -281,6 +321,12 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
       return out;
     }
     root.f = std::max(root.f, o.cost_to_go(s, root.lo, root.hi));
+  }
+  nodes[0].f = key(0.0, nodes[0].f, s, false);
+  if (!std::isfinite(nodes[0].f) && !(warm != nullptr && warm->has_incumbent)) {
+    out.lower_bound = kInf;  // no completion at all
+    out.settled = true;
+    return out;
   }
   // Open prefixes: smallest f first; ties: the larger g (nearer the target), then the newest
   // (depth-first among equals, which also keeps the LP stack short).
@@ -329,6 +375,7 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
       const double gc = g0 + std::max(0.0, lower_bounds[e]);
       double hv = h[v];
       Node child = MakeNode(n, e, v, gc, gc + hv);
+      child.fresh = nodes[n].fresh || (warm != nullptr && warm->changed[e]);
       if ((reach != nullptr || o.cost_to_go) && nodes[n].lo.size() > 0) {
         // The child's box now (the check would propagate it anyway), and the reachability
         // bound and the caller's cost-to-go of the points in it.
@@ -342,7 +389,11 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
           ++boxed_out;
           continue;
         }
-        child.f = gc + hv;
+      }
+      child.f = key(gc, hv, v, child.fresh);
+      if (!std::isfinite(child.f)) {  // no completion (warm start: none avoids or uses a change)
+        ++boxed_out;
+        continue;
       }
       nodes.push_back(std::move(child));
       add(static_cast<int>(nodes.size()) - 1);
@@ -350,14 +401,24 @@ SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
     for (int k = n; k >= 0; k = nodes[k].parent) on_chain[nodes[k].head] = false;
   };
 
+  if (warm != nullptr && warm->has_incumbent) {
+    // The earlier solve's path is still feasible, with its points and cost.
+    best = warm->restriction.cost;
+    out.found = true;
+    out.path = warm->path;
+    out.restriction = warm->restriction;
+  }
+
   // 1. A greedy search for a first path (an upper bound that lets A* and the caller prune):
   // weighted A* (key g + 3 h), which goes for the target but, unlike a depth-first dive, resumes
   // from the most promising open prefix anywhere in the tree after a dead end. A quarter of the
   // budget.
   if (h[s] < kInf) {
     const int greedy_budget = max_checks / 4;
-    auto key = [&](int n) { return nodes[n].g + 3.0 * (nodes[n].f - nodes[n].g); };
-    auto later = [&](int a, int b) { return std::make_pair(key(a), -a) > std::make_pair(key(b), -b); };
+    auto greedy_key = [&](int n) { return nodes[n].g + 3.0 * (nodes[n].f - nodes[n].g); };
+    auto later = [&](int a, int b) {
+      return std::make_pair(greedy_key(a), -a) > std::make_pair(greedy_key(b), -b);
+    };
     std::priority_queue<int, std::vector<int>, decltype(later)> frontier(later);
     frontier.push(0);
     while (!frontier.empty() && !out.found && out.checks < greedy_budget && remaining() > 0.0) {

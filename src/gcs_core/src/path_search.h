@@ -58,12 +58,38 @@ struct SearchOutcome {
   int bounded = 0;                 ///< checks settled by interval bound propagation (no LP)
 };
 
+/// What a warm start (SolveOptions::warm_start) proves for the edited graph, in the search's terms.
+struct WarmSearch {
+  /// Every s-t path that uses no `changed` edge costs at least this (the earlier solve's bound).
+  double old_bound = -kInf;
+  std::vector<bool> changed;       ///< per edge: added or changed since the earlier solve
+  int num_changed = 0;
+  /// Per vertex: a lower bound of the cost from it to t along a path that uses at least one
+  /// changed edge (the combinatorial edge bounds; +inf if there is none).
+  std::vector<double> h_changed;
+  bool has_incumbent = false;      ///< the earlier path is still feasible (no edge removed or changed)
+  std::vector<EdgeId> path;
+  RestrictionOutcome restriction;  ///< of `path`: its earlier points and cost
+};
+
+/// h_changed of WarmSearch: backwards Dijkstra from the tails of the changed edges (each seeded
+/// with its edge's bound + h of its head) over the active edges.
+std::vector<double> ChangedDistances(const GraphOfConvexSets& g, const std::vector<bool>& active,
+                                     const std::vector<bool>& changed,
+                                     const std::vector<double>& lower_bounds,
+                                     const std::vector<double>& h);
+
 /// A* over path prefixes (see the file comment) with at most `max_checks` feasibility LPs.
 /// `lower_bounds` from EdgeCostLowerBounds (all finite), `h` the BoundDistances to t. With
-/// `reach`, each prefix is keyed by max(h, the reachability bound of its head's box).
+/// `reach`, each prefix is keyed by max(h, the reachability bound of its head's box). With
+/// `warm`, the search starts from its incumbent (no greedy dive) and a prefix that has not used a
+/// changed edge is keyed by min(max(old_bound, g + h'), g + max(h_changed(head), h')), h' its
+/// usual heuristic: the least of what its completions avoiding changed edges and those through
+/// one can cost.
 SearchOutcome SearchPaths(const GraphOfConvexSets& g, VertexId s, VertexId t,
                           const std::vector<bool>& active, const std::vector<double>& lower_bounds,
                           const std::vector<double>& h, const SolveOptions& o, int max_checks,
-                          double time_limit_s, const ReachBoxes* reach = nullptr);
+                          double time_limit_s, const ReachBoxes* reach = nullptr,
+                          const WarmSearch* warm = nullptr);
 
 }  // namespace gcs::internal

@@ -38,7 +38,7 @@ std::vector<bool> PreprocessShortestPath(const GraphOfConvexSets& g, VertexId s,
   std::vector<bool> remove(E, false);
   for (EdgeId e = 0; e < E; ++e) {
     const Edge& ed = g.edge(e);
-    if (ed.v == s || ed.u == t) remove[e] = true;
+    if (ed.v == s || ed.u == t || ed.removed) remove[e] = true;
   }
   for (EdgeId e = 0; e < E; ++e) {
     if (remove[e]) continue;
@@ -52,7 +52,7 @@ std::vector<bool> PreprocessShortestPath(const GraphOfConvexSets& g, VertexId s,
     internal::LinearProgram lp;
     std::vector<int> f(E, -1), h(E, -1);
     for (EdgeId k = 0; k < E; ++k) {
-      if (k == e || g.edge(k).v == s || g.edge(k).u == t) continue;
+      if (k == e || g.edge(k).removed || g.edge(k).v == s || g.edge(k).u == t) continue;
       f[k] = lp.AddVariable(0.0, 1.0);
       h[k] = lp.AddVariable(0.0, 1.0);
     }

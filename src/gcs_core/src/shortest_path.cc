@@ -525,6 +525,55 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
 
 }  // namespace
 
+namespace {
+
+// A warm start fits if it was made for this source and target at a revision the graph has passed,
+// with a path (if any) of existing edges from s to t and one point per vertex of it.
+bool WarmStartFits(const GraphOfConvexSets& g, VertexId s, VertexId t, const WarmStart& w) {
+  if (w.source != s || w.target != t || w.revision > g.revision()) return false;
+  if (std::isnan(w.lower_bound)) return false;
+  for (EdgeId e : w.path_edges)
+    if (e < 0 || e >= g.num_edges()) return false;
+  return w.path_edges.empty() || w.points.size() == w.path_edges.size() + 1;
+}
+
+// The warm start in the search's terms: which edges changed since (added or given a constraint or
+// cost after its revision), their distances, and its path as an incumbent if every edge of it is
+// still there unchanged (then its sets and constraints are too: vertex sets never change).
+internal::WarmSearch MakeWarmSearch(const GraphOfConvexSets& g, const std::vector<bool>& active,
+                                    const std::vector<double>& cost_lb, const std::vector<double>& h,
+                                    const WarmStart& w) {
+  internal::WarmSearch ws;
+  ws.old_bound = w.lower_bound;
+  ws.changed.assign(g.num_edges(), false);
+  for (EdgeId e = 0; e < g.num_edges(); ++e) {
+    if (!g.edge(e).removed && g.edge(e).revision > w.revision) {
+      ws.changed[e] = true;
+      ++ws.num_changed;
+    }
+  }
+  ws.h_changed = internal::ChangedDistances(g, active, ws.changed, cost_lb, h);
+  bool intact = !w.path_edges.empty() && std::isfinite(w.cost);
+  for (EdgeId e : w.path_edges)
+    intact = intact && active[e] && !ws.changed[e];
+  if (intact) {
+    const std::vector<VertexId> vs = internal::PathVertices(g, w.path_edges);
+    for (size_t i = 0; i < vs.size() && intact; ++i)
+      intact = w.points[i].size() == g.vertex(vs[i]).set.dim();
+  }
+  if (intact) {
+    ws.has_incumbent = true;
+    ws.path = w.path_edges;
+    ws.restriction.status = internal::RestrictionOutcome::Status::kSolved;
+    ws.restriction.points = w.points;
+    ws.restriction.cost = w.cost;
+    ws.restriction.nonconvex_satisfied = true;
+  }
+  return ws;
+}
+
+}  // namespace
+
 // Prefix checks of a round of the search with reachability boxes before the next round doubles
 // the boxes per vertex.
 constexpr int kEscalationChecks = 500;
@@ -536,7 +585,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   const Deadline dl(o.time_limit);
   std::vector<bool> active(g.num_edges(), true);
   for (EdgeId e = 0; e < g.num_edges(); ++e)
-    if (g.edge(e).v == s || g.edge(e).u == t) active[e] = false;
+    if (g.edge(e).v == s || g.edge(e).u == t || g.edge(e).removed) active[e] = false;
   double pre_ms = 0;
   if (o.preprocessing) {
     const auto t0 = Clock::now();
@@ -560,6 +609,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
     for (EdgeId e = 0; bounded && e < g.num_edges(); ++e)
       if (active[e] && !std::isfinite(cost_lb[e])) bounded = false;
     internal::SearchOutcome so;
+    std::optional<internal::WarmSearch> warm;
     std::vector<bool> rest = active;
     std::vector<double> h, from_s;
     // The least cost of any s-t path through edge e.
@@ -568,12 +618,20 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
       const auto t0 = Clock::now();
       h = internal::BoundDistances(g, t, active, cost_lb, /*forward=*/false);
       from_s = internal::BoundDistances(g, s, active, cost_lb, /*forward=*/true);
+      if (o.warm_start && WarmStartFits(g, s, t, *o.warm_start)) {
+        warm.emplace(MakeWarmSearch(g, active, cost_lb, h, *o.warm_start));
+        search_stats.warm_start_used = warm->has_incumbent ? 2 : 1;
+        search_stats.changed_edges = warm->num_changed;
+        Log(o, "warm start: " + std::to_string(warm->num_changed) + " edges added or changed, earlier bound " +
+                   std::to_string(warm->old_bound) + (warm->has_incumbent ? ", earlier path kept" : ", earlier path gone"));
+      }
+      const internal::WarmSearch* ws = warm ? &*warm : nullptr;
       // First the plain search with a small budget: on fields whose sets chain easily it
       // settles at once. Only if it does not are the reachability boxes built (they cost more
       // than such a whole solve) and the search run again with them.
       const int probe = o.reach_heuristic ? std::min(o.max_search_checks, o.reach_after_checks)
                                           : o.max_search_checks;
-      if (probe > 0) so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, probe, dl.remaining());
+      if (probe > 0) so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, probe, dl.remaining(), nullptr, ws);
       double unit = kInf;  // a level: the smallest positive edge cost lower bound
       for (EdgeId e = 0; e < g.num_edges(); ++e)
         if (active[e] && cost_lb[e] > 1e-9) unit = std::min(unit, cost_lb[e]);
@@ -606,7 +664,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
           const int left = o.max_search_checks - checks_before;
           const int budget = last ? std::max(1, left) : std::max(1, std::min(left, kEscalationChecks));
           internal::SearchOutcome next =
-              internal::SearchPaths(g, s, t, active, cost_lb, h, o, budget, dl.remaining(), &reach);
+              internal::SearchPaths(g, s, t, active, cost_lb, h, o, budget, dl.remaining(), &reach, ws);
           // Both bounds are valid; the better path wins (a search settles relative to its own
           // path, which is at least as good unless it found none).
           next.lower_bound = std::max(next.lower_bound, so.lower_bound);
@@ -628,7 +686,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
       } else if (!so.settled && probe < o.max_search_checks && !dl.expired()) {
         // No boxes (no positive cost unit, or turned off): the plain search with its whole budget.
         const int probe_checks = so.checks;
-        so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining());
+        so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining(), nullptr, ws);
         so.checks += probe_checks;
       }
       search_stats.search_checks = so.checks;
@@ -760,6 +818,8 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   r.stats.search_expanded = search_stats.search_expanded;
   r.stats.edges_pruned = search_stats.edges_pruned;
   r.stats.search_settled = search_stats.search_settled;
+  r.stats.warm_start_used = search_stats.warm_start_used;
+  r.stats.changed_edges = search_stats.changed_edges;
   r.stats.search_ms = search_stats.search_ms;
   r.stats.reach_ms = search_stats.reach_ms;
   r.stats.reach_levels = search_stats.reach_levels;
@@ -779,11 +839,29 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   return r;
 }
 
+WarmStart MakeWarmStart(const GraphOfConvexSets& g, VertexId s, VertexId t, const SolveResult& r) {
+  WarmStart w;
+  w.revision = g.revision();
+  w.source = s;
+  w.target = t;
+  if (r.is_success()) {
+    w.path_edges = r.path_edges;
+    w.points = r.points;
+    w.cost = r.cost;
+    w.lower_bound = r.lower_bound;
+  } else if (r.status == SolveStatus::kInfeasible) {
+    w.lower_bound = kInf;
+  }
+  return w;
+}
+
 SolveResult SolveRestriction(const GraphOfConvexSets& g, const std::vector<EdgeId>& path_edges,
                              const SolveOptions& o, bool with_nonconvex) {
   const auto start = Clock::now();
   for (EdgeId e : path_edges)
     if (e < 0 || e >= g.num_edges()) throw std::invalid_argument("SolveRestriction: unknown edge id " + std::to_string(e));
+  for (EdgeId e : path_edges)
+    if (g.edge(e).removed) throw std::invalid_argument("SolveRestriction: edge " + std::to_string(e) + " is removed");
   const auto out = internal::SolvePathRestriction(g, path_edges, o, with_nonconvex, o.time_limit);
   SolveResult r;
   r.stats.vertices = g.num_vertices();

@@ -2,8 +2,10 @@
 // against brute-force enumeration of every simple path (each solved by its convex restriction).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -17,14 +19,28 @@ struct RandomProblem {
   VertexId s = 0, t = 0;
 };
 
+// The edge u -> v of a problem of MakeProblem's `kind` (costs and constraints below).
+EdgeId AddRandomEdge(GraphOfConvexSets* g, VertexId u, VertexId v, int kind) {
+  Eigen::MatrixXd D(2, 4);
+  D << -1, 0, 1, 0, 0, -1, 0, 1;
+  const EdgeId e = g->AddEdge(u, v);
+  if (kind == 0) g->AddEdgeCost(e, EdgeCost::Norm(D));
+  if (kind == 1) g->AddEdgeCost(e, EdgeCost::SquaredNorm(D));
+  if (kind == 2) {
+    Eigen::MatrixXd A(4, 4);
+    A << D, -D;
+    g->AddEdgeConstraint(e, Polytope(A, Eigen::Vector4d::Constant(1.6)));
+    g->AddEdgeCost(e, EdgeCost::Constant(1.0));
+  }
+  return e;
+}
+
 // n boxes of side 0.3 in [0, 4] x [0, 2], source at (0,1), target at (4,1); each vertex gets edges
 // to up to `deg` random others. kind 0: Euclidean; 1: squared; 2: unit steps with |dx|,|dy| <= 1.6.
 RandomProblem MakeProblem(int n, int deg, int kind, unsigned seed) {
   RandomProblem p;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(0.3, 3.4), uy(0.0, 1.7);
-  Eigen::MatrixXd D(2, 4);
-  D << -1, 0, 1, 0, 0, -1, 0, 1;
   p.s = p.g.AddVertex(Polytope::Point(Eigen::Vector2d(0, 1)), "s");
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d lo(ux(rng), uy(rng));
@@ -32,17 +48,7 @@ RandomProblem MakeProblem(int n, int deg, int kind, unsigned seed) {
   }
   p.t = p.g.AddVertex(Polytope::Point(Eigen::Vector2d(4, 1)), "t");
   std::uniform_int_distribution<int> pick(0, n + 1);
-  auto add = [&](VertexId u, VertexId v) {
-    const EdgeId e = p.g.AddEdge(u, v);
-    if (kind == 0) p.g.AddEdgeCost(e, EdgeCost::Norm(D));
-    if (kind == 1) p.g.AddEdgeCost(e, EdgeCost::SquaredNorm(D));
-    if (kind == 2) {
-      Eigen::MatrixXd A(4, 4);
-      A << D, -D;
-      p.g.AddEdgeConstraint(e, Polytope(A, Eigen::Vector4d::Constant(1.6)));
-      p.g.AddEdgeCost(e, EdgeCost::Constant(1.0));
-    }
-  };
+  auto add = [&](VertexId u, VertexId v) { AddRandomEdge(&p.g, u, v, kind); };
   std::vector<std::vector<bool>> has(n + 2, std::vector<bool>(n + 2, false));
   for (VertexId u = 0; u < n + 1; ++u) {
     for (int k = 0; k < deg; ++k) {
@@ -277,6 +283,182 @@ TEST(RandomGraphCostToGoTest, CallerBoundKeepsTheOptimumAndTheBoundValid) {
   }
   EXPECT_GE(checked, 10) << "too few feasible random instances to mean anything";
   EXPECT_GT(calls, 0);
+}
+
+// Re-solves after random edits (a vertex removed, an edge removed, an edge added, a new vertex
+// with edges), each warm-started from the previous solve of the same graph object, against a
+// solve from scratch and brute force on the edited graph: the same optimum (the search certifies
+// unit step costs; norm costs within 1e-5 relative), a bound never above the true optimum, and a
+// path of live edges whose points satisfy the sets and constraints.
+class WarmStartTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(WarmStartTest, ResolveAfterRandomEditsMatchesScratchAndBruteForce) {
+  const int kind = GetParam();
+  int compared = 0, incumbent_kept = 0, with_changes = 0, infeasible = 0;
+  // Norm costs (kind 0) need relaxations and a slow brute force: fewer seeds.
+  const unsigned seeds = kind == 2 ? 12 : 4;
+  for (unsigned seed = 0; seed < seeds; ++seed) {
+    RandomProblem p = MakeProblem(10, kind == 2 ? 5 : 3, kind, 7700 + 10 * kind + seed);
+    std::mt19937 rng(seed);
+    SolveResult last = SolveShortestPath(p.g, p.s, p.t, {});
+    WarmStart ws = MakeWarmStart(p.g, p.s, p.t, last);  // before the edit
+    for (int edit = 0; edit < 6; ++edit) {
+      // A random edit: the kinds in turn, on random live elements (never s or t).
+      std::vector<VertexId> inner;
+      for (VertexId v = 0; v < p.g.num_vertices(); ++v)
+        if (v != p.s && v != p.t && !p.g.vertex(v).removed) inner.push_back(v);
+      std::vector<EdgeId> live;
+      for (EdgeId e = 0; e < p.g.num_edges(); ++e)
+        if (!p.g.edge(e).removed) live.push_back(e);
+      auto any = [&](const auto& v) {
+        return v[std::uniform_int_distribution<size_t>(0, v.size() - 1)(rng)];
+      };
+      std::vector<VertexId> tails = inner, heads = inner;
+      tails.push_back(p.s);
+      heads.push_back(p.t);
+      const int what = edit % 4;
+      if (what == 0 && !inner.empty()) {
+        // Half the time a vertex of the last path: then the warm start's path is gone.
+        VertexId v = any(inner);
+        if (last.path.size() > 2 && rng() % 2 == 0) v = last.path[1 + rng() % (last.path.size() - 2)];
+        p.g.RemoveVertex(v);
+      } else if (what == 1 && !live.empty()) {
+        EdgeId e = any(live);
+        if (!last.path_edges.empty() && rng() % 2 == 0) e = any(last.path_edges);
+        p.g.RemoveEdge(e);
+      } else if (what == 2) {
+        const VertexId u = any(tails), v = any(heads);
+        if (u != v) AddRandomEdge(&p.g, u, v, kind);
+      } else {
+        std::uniform_real_distribution<double> ux(0.3, 3.4), uy(0.0, 1.7);
+        const Eigen::Vector2d lo(ux(rng), uy(rng));
+        const VertexId w = p.g.AddVertex(Polytope::Box(lo, lo + Eigen::Vector2d(0.3, 0.3)));
+        for (int k = 0; k < 2; ++k) {
+          AddRandomEdge(&p.g, any(tails), w, kind);
+          AddRandomEdge(&p.g, w, any(heads), kind);
+        }
+      }
+      SolveOptions warm;
+      warm.warm_start = ws;
+      const SolveResult r = SolveShortestPath(p.g, p.s, p.t, warm);
+      const SolveResult scratch = SolveShortestPath(p.g, p.s, p.t, {});
+      int feasible = 0;
+      const double brute = BruteForce(p, &feasible);
+      const std::string where =
+          "seed " + std::to_string(seed) + " edit " + std::to_string(edit) + ": " + r.message;
+      if (r.stats.warm_start_used == 2) ++incumbent_kept;
+      if (r.stats.changed_edges > 0) ++with_changes;
+      if (!std::isfinite(brute)) {
+        EXPECT_EQ(r.status, SolveStatus::kInfeasible) << where;
+        EXPECT_EQ(scratch.status, SolveStatus::kInfeasible) << where;
+        ++infeasible;
+      } else {
+        ASSERT_TRUE(r.is_success()) << where;
+        ASSERT_TRUE(scratch.is_success()) << where;
+        const double tol = 1e-5 * (1.0 + std::abs(brute));
+        EXPECT_LE(r.lower_bound, brute + tol) << where;
+        EXPECT_GE(r.cost, brute - tol) << where;
+        if (kind == 2) {
+          EXPECT_EQ(r.status, SolveStatus::kOptimal) << where;
+        }
+        if (r.status == SolveStatus::kOptimal) {
+          EXPECT_NEAR(r.cost, brute, tol) << where;
+        }
+        if (r.status == SolveStatus::kOptimal && scratch.status == SolveStatus::kOptimal) {
+          EXPECT_NEAR(r.cost, scratch.cost, tol) << where;
+          ++compared;
+        }
+        ASSERT_EQ(r.points.size(), r.path.size()) << where;
+        for (size_t k = 0; k < r.path_edges.size(); ++k) {
+          const Edge& ed = p.g.edge(r.path_edges[k]);
+          EXPECT_FALSE(ed.removed) << where;
+          EXPECT_EQ(ed.u, r.path[k]) << where;
+          Eigen::VectorXd z(4);
+          z << r.points[k], r.points[k + 1];
+          for (const auto& c : ed.constraints) EXPECT_TRUE(c.Contains(z, 1e-6)) << where;
+        }
+        for (size_t k = 0; k < r.path.size(); ++k)
+          EXPECT_TRUE(p.g.vertex(r.path[k]).set.Contains(r.points[k], 1e-6)) << where;
+      }
+      last = r;
+      ws = MakeWarmStart(p.g, p.s, p.t, last);
+    }
+  }
+  // The cases that matter occurred: proofs compared, the old path reused, new edges priced.
+  EXPECT_GE(compared, kind == 2 ? 20 : 6);
+  EXPECT_GE(incumbent_kept, 3);
+  EXPECT_GE(with_changes, 3);
+  std::printf("kind %d: %d compared with scratch, %d kept the old path, %d with new edges, %d infeasible\n",
+              kind, compared, incumbent_kept, with_changes, infeasible);
+  RecordProperty("infeasible", infeasible);
+}
+
+INSTANTIATE_TEST_SUITE_P(CostKinds, WarmStartTest, ::testing::Values(0, 2));
+
+// Removal keeps ids, takes the edges out of the adjacency lists, and counts as a change; edits
+// on removed elements are refused with a message naming them.
+TEST(GraphEditTest, RemovalKeepsIdsAndBumpsTheRevision) {
+  GraphOfConvexSets g;
+  const VertexId a = g.AddVertex(Polytope::Point(Eigen::Vector2d(0, 0)));
+  const VertexId b = g.AddVertex(Polytope::Point(Eigen::Vector2d(1, 0)));
+  const VertexId c = g.AddVertex(Polytope::Point(Eigen::Vector2d(2, 0)));
+  const EdgeId ab = g.AddEdge(a, b), bc = g.AddEdge(b, c), ac = g.AddEdge(a, c);
+  const std::uint64_t r0 = g.revision();
+  EXPECT_EQ(g.edge(ac).revision, r0);
+  g.AddEdgeCost(ab, EdgeCost::Constant(1.0));
+  EXPECT_GT(g.edge(ab).revision, r0);
+  EXPECT_LT(g.edge(bc).revision, g.edge(ab).revision);
+  g.RemoveVertex(b);
+  EXPECT_GT(g.revision(), g.edge(ab).revision);
+  EXPECT_TRUE(g.vertex(b).removed);
+  EXPECT_TRUE(g.edge(ab).removed);
+  EXPECT_TRUE(g.edge(bc).removed);
+  EXPECT_FALSE(g.edge(ac).removed);
+  EXPECT_EQ(g.num_edges(), 3);
+  EXPECT_EQ(g.num_live_edges(), 1);
+  EXPECT_EQ(g.vertex(a).out, std::vector<EdgeId>{ac});
+  EXPECT_EQ(g.vertex(c).in, std::vector<EdgeId>{ac});
+  EXPECT_TRUE(g.vertex(b).in.empty() && g.vertex(b).out.empty());
+  const std::uint64_t r1 = g.revision();
+  g.RemoveVertex(b);  // again: nothing
+  g.RemoveEdge(ab);
+  EXPECT_EQ(g.revision(), r1);
+  try {
+    g.AddEdge(a, b);
+    ADD_FAILURE() << "AddEdge to a removed vertex did not throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 1 is removed"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(g.AddEdgeCost(bc, EdgeCost::Constant(1.0)), std::invalid_argument);
+  EXPECT_THROW(g.RemoveEdge(7), std::invalid_argument);
+  EXPECT_THROW(g.RemoveVertex(-1), std::invalid_argument);
+  EXPECT_THROW((void)SolveRestriction(g, {ab, bc}), std::invalid_argument);
+  // The removed path is gone, the direct edge remains.
+  const SolveResult r = SolveShortestPath(g, a, c, {});
+  ASSERT_TRUE(r.is_success()) << r.message;
+  EXPECT_EQ(r.path_edges, std::vector<EdgeId>{ac});
+}
+
+// A warm start made for another source or target, or for a later revision, is ignored; one of
+// the same graph unchanged proves the same result.
+TEST(GraphEditTest, ForeignWarmStartIsIgnored) {
+  const RandomProblem p = MakeProblem(7, 3, 2, 4242);
+  const SolveResult r = SolveShortestPath(p.g, p.s, p.t, {});
+  SolveOptions o;
+  o.warm_start = MakeWarmStart(p.g, p.s, p.t, r);
+  o.warm_start->target = p.s + 1;
+  EXPECT_EQ(SolveShortestPath(p.g, p.s, p.t, o).stats.warm_start_used, 0);
+  o.warm_start = MakeWarmStart(p.g, p.s, p.t, r);
+  o.warm_start->revision = p.g.revision() + 1;
+  EXPECT_EQ(SolveShortestPath(p.g, p.s, p.t, o).stats.warm_start_used, 0);
+  o.warm_start = MakeWarmStart(p.g, p.s, p.t, r);
+  const SolveResult again = SolveShortestPath(p.g, p.s, p.t, o);
+  EXPECT_GE(again.stats.warm_start_used, 1);
+  EXPECT_EQ(again.stats.changed_edges, 0);
+  EXPECT_EQ(again.status, r.status);
+  if (r.is_success()) {
+    EXPECT_NEAR(again.cost, r.cost, 1e-9);
+  }
 }
 
 }  // namespace

@@ -25,6 +25,13 @@ namespace gcs {
 SolveResult SolveShortestPath(const GraphOfConvexSets& graph, VertexId source, VertexId target,
                               const SolveOptions& options = {});
 
+/// What `result` (of SolveShortestPath(graph, source, target, ...)) proves, for a re-solve of the
+/// same graph object after edits (SolveOptions::warm_start): the graph's revision, the path and
+/// its points if the result has one, and the lower bound (+inf if it proved the problem
+/// infeasible; -inf if it proved nothing, e.g. a time limit).
+WarmStart MakeWarmStart(const GraphOfConvexSets& graph, VertexId source, VertexId target,
+                        const SolveResult& result);
+
 /// The convex restriction: the best points for a fixed path (a list of edges from source to
 /// target), or status kInfeasible. Non-convex constraints are included (solved by Ipopt from the
 /// convex optimum) only if `with_nonconvex`.

@@ -5,8 +5,11 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Core>
+
+#include "gcs_core/warm_start.h"
 
 namespace gcs {
 
@@ -82,6 +85,13 @@ struct SolveOptions {
   /// true cost-to-go would make lower_bound invalid. Called once per prefix the search makes
   /// (should take microseconds). Default: none.
   std::function<double(int v, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)> cost_to_go;
+  /// A re-solve after edits of the graph (see WarmStart): the earlier solve's path is the path
+  /// search's first incumbent (if none of its edges was removed or changed), and its bound keys
+  /// every prefix that has not yet used an edge added or changed since (so an edit far from the
+  /// optimum needs only a short proof). Used by the path search only (max_search_checks > 0 and
+  /// point-independent cost bounds); ignored if its source, target or revision does not fit the
+  /// graph. Default: none.
+  std::optional<WarmStart> warm_start;
   /// Exact mode: run relaxation + rounding first (its path seeds the branch and bound; when its
   /// bound already certifies the path, Cbc never runs). Off: Cbc alone, the plain MICP (for
   /// comparisons). Default on.

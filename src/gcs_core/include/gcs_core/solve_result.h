@@ -46,6 +46,10 @@ struct SolveStats {
   int edges_pruned = 0;      ///< edges the search's bounds removed before the relaxation
   int tighten_rounds = 0;    ///< relaxations re-solved on graphs pruned by the best cost found
   bool search_settled = false; ///< the path search alone proved the result (no relaxation ran)
+  /// SolveOptions::warm_start was used: 0 no, 1 with its bound only, 2 also with its path as the
+  /// first incumbent
+  int warm_start_used = 0;
+  int changed_edges = 0;     ///< edges added or changed since the warm start's revision
   double build_ms = 0;       ///< building the program
   double preprocessing_ms = 0;
   double search_ms = 0;      ///< the path search (max_search_checks), reach_ms included
