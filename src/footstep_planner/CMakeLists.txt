@@ -14,6 +14,7 @@ spot_add_library(footstep_planner
   src/planner_options.cc
   src/footstep_graph.cc
   src/planner.cc
+  src/replanner.cc
   src/foot_reach.cc
   src/plan_validator.cc
   src/plan_file.cc)
@@ -31,6 +32,9 @@ if(BUILD_TESTING)
   spot_add_gtest(footstep_planner_test
     SOURCES test/planner_test.cc
     LIBS footstep_planner nlohmann_json::nlohmann_json)
+  spot_add_gtest(replanner_test
+    SOURCES test/replanner_test.cc
+    LIBS footstep_planner)
   spot_add_gtest(octomap_terrain_test
     SOURCES test/octomap_terrain_test.cc
     LIBS footstep_planner terrain_io::terrain_io)
@@ -63,5 +67,7 @@ if(benchmark_FOUND)
   target_link_libraries(footstep_compare PRIVATE footstep_planner)
   add_executable(footstep_families bench/footstep_families.cc)
   target_link_libraries(footstep_families PRIVATE footstep_planner)
-  install(TARGETS footstep_bench footstep_compare footstep_families RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  add_executable(footstep_replan bench/footstep_replan.cc)
+  target_link_libraries(footstep_replan PRIVATE footstep_planner)
+  install(TARGETS footstep_bench footstep_compare footstep_families footstep_replan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

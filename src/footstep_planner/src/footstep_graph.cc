@@ -1,5 +1,7 @@
 #include "footstep_planner/footstep_graph.h"
 
+#include "graph_edit.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -89,9 +91,12 @@ class StoneGrid {
  public:
   StoneGrid(const std::vector<terrain_io::BoundingBox2d>& boxes, double cell)
       : boxes_(boxes), cell_(cell > 0 && std::isfinite(cell) ? cell : 1.0) {
-    for (int i = 0; i < static_cast<int>(boxes.size()); ++i) {
-      ForCells(boxes[i], 0.0, [&](std::int64_t key) { cells_[key].push_back(i); });
-    }
+    for (int i = 0; i < static_cast<int>(boxes.size()); ++i) Insert(i);
+  }
+
+  // Adds stone i (boxes[i], appended to the vector after construction).
+  void Insert(int i) {
+    ForCells(boxes_[i], 0.0, [&](std::int64_t key) { cells_[key].push_back(i); });
   }
 
   // The stones whose box lies within d of box (BoxesWithin), ascending (the order of a loop
@@ -172,15 +177,77 @@ class Builder {
  public:
   using Clock = std::chrono::steady_clock;
   Builder(const Terrain& t, const PlannerOptions& o)
-      : t_(t), o_(o), boxes_(Boxes(t)), grid_(boxes_, GridCell(boxes_, o.step)) {
+      : t_(t), o_(o), boxes_(Boxes(t)), alive_(t.stones.size(), 1),
+        grid_(boxes_, GridCell(boxes_, o.step)) {
     for (int k = 0; k < 3; ++k) step_constraints_.push_back(StepConstraint(static_cast<Moved>(k), o.step));
-    if (std::isfinite(o.solve.time_limit)) {
+    StartClock();
+  }
+
+  // The deadline of options.solve.time_limit from now (a build or an edit).
+  void StartClock() {
+    timed_out_ = false;
+    deadline_.reset();
+    if (std::isfinite(o_.solve.time_limit)) {
       deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(o.solve.time_limit));
+                                     std::chrono::duration<double>(o_.solve.time_limit));
     }
   }
 
+  FootstepGraph& graph() { return g_; }
+  const Terrain& terrain() const { return t_; }
+  int start_left_stone() const { return a0_; }
+  int start_right_stone() const { return b0_; }
+  bool timed_out() const { return timed_out_; }
+
+  // Stone i disappears: every vertex (and copy) of a pair with it goes, with its edges.
+  // @returns the vertices removed.
+  int RemoveStone(int i) {
+    alive_[i] = 0;
+    int removed = 0;
+    for (auto it = pairs_.begin(); it != pairs_.end();) {
+      if (it->first.first == i || it->first.second == i) {
+        for (gcs::VertexId v : it->second) {
+          g_.graph.RemoveVertex(v);
+          ++removed;
+        }
+        it = pairs_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    return removed;
+  }
+
+  // A new stone (its index is the next one): the steps onto it from every pair vertex already
+  // explored (and from the start), then the exploration from the new pairs, as Build() would
+  // have done with the stone there from the beginning. Every existing vertex's other successors
+  // exist already (Build explores every vertex it makes), so only pairs with the new stone, and
+  // pairs first reached through them, are new.
+  int AddStone(const Stone& stone) {
+    const int c = static_cast<int>(t_.stones.size());
+    t_.stones.push_back(stone);
+    boxes_.push_back(stone.BoundingBox());
+    alive_.push_back(1);
+    grid_.Insert(c);
+    std::vector<std::tuple<gcs::VertexId, int, int>> explored;
+    explored.emplace_back(g_.source, a0_, b0_);
+    for (const auto& [ab, copies] : pairs_) explored.emplace_back(copies.back(), ab.first, ab.second);
+    for (const auto& [u, a, b] : explored) {
+      if (OutOfTime()) break;
+      const Polytope Xu = g_.graph.vertex(u).set;
+      if (a >= 0 && BoxesWithin(boxes_[a], boxes_[c], o_.step)) TryStep(u, Xu, a, b, Moved::kLeft, c);
+      if (b >= 0 && BoxesWithin(boxes_[b], boxes_[c], o_.step)) TryStep(u, Xu, a, b, Moved::kRight, c);
+    }
+    Explore();
+    return c;
+  }
+
   FootstepGraph Build() {
+    BuildInPlace();
+    return std::move(g_);
+  }
+
+  void BuildInPlace() {
     const auto t0 = std::chrono::steady_clock::now();
     const Eigen::Vector4d start(t_.start.left.x(), t_.start.left.y(), t_.start.right.x(),
                                 t_.start.right.y());
@@ -188,6 +255,8 @@ class Builder {
     const Polytope goal_poly = GoalPolytope();
     g_.target = AddVertex(Polytope::Product(goal_poly, goal_poly), {-1, -1, 0}, "goal");
     const int a0 = t_.FindStone(t_.start.left), b0 = t_.FindStone(t_.start.right);
+    a0_ = a0;
+    b0_ = b0;
     const Polytope start_set = Polytope::Point(start);
     if (o_.reachability_precheck) {
       const auto tp = Clock::now();
@@ -197,7 +266,7 @@ class Builder {
         g_.stats.unreachable = true;
         g_.stats.build_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        return std::move(g_);
+        return;
       }
     }
 
@@ -212,6 +281,15 @@ class Builder {
       const auto v = PairVertexId(a0, b0);
       if (v) AddEdge(g_.source, *v, Moved::kNone, false);
     }
+    Explore();
+    g_.stats.timed_out = timed_out_;
+    g_.stats.build_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+ private:
+  // Explores every pair in todo_: its steps, then the edge into the goal.
+  void Explore() {
     while (!todo_.empty() && !OutOfTime()) {
       const auto [a, b] = todo_.front();
       todo_.pop_front();
@@ -224,13 +302,8 @@ class Builder {
           !X.Intersect(g_.graph.vertex(g_.target).set).IsEmpty())
         AddEdge(exit, g_.target, Moved::kNone, false);
     }
-    g_.stats.timed_out = timed_out_;
-    g_.stats.build_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return std::move(g_);
   }
 
- private:
   // PlannerOptions::reachability_precheck: breadth-first search over stone pairs (left, right)
   // with necessary conditions only (no LP), from the start pair to a pair of stones that both
   // meet the goal's box. Every vertex and edge of the graph maps to a pair and a move of it, so
@@ -248,7 +321,7 @@ class Builder {
         steps_done[a] = 1;
         grid_.Near(boxes_[a], o_.step, &near);
         for (int c : near)
-          if (c != a && BoxesWithin(boxes_[a], boxes_[c], o_.step) &&
+          if (c != a && alive_[c] && BoxesWithin(boxes_[a], boxes_[c], o_.step) &&
               std::abs(t_.stones[a].z() - t_.stones[c].z()) <= o_.max_step_up + 1e-12 &&
               StepPossible(t_.stones[a], t_.stones[c], o_.step))
             steps[a].push_back(c);
@@ -433,29 +506,33 @@ class Builder {
       if (OutOfTime()) return;
       const bool take_left = ir >= R.size() || (il < L.size() && L[il] <= R[ir]);
       const int c = take_left ? L[il++] : R[ir++];
-      const Moved moved = take_left ? Moved::kLeft : Moved::kRight;
-      const int from = moved == Moved::kLeft ? a : b;
-      if (c == from) continue;  // the swing foot lands on another stone (copies handle the rest)
-      if (!BoxesWithin(boxes_[from], boxes_[c], o_.step)) continue;
-      ++g_.stats.candidates;
-      if (std::abs(t_.stones[from].z() - t_.stones[c].z()) > o_.max_step_up + 1e-12) continue;
-      const int na = moved == Moved::kLeft ? c : a, nb = moved == Moved::kLeft ? b : c;
-      const auto v = PairVertexId(na, nb);
-      if (!v) continue;
-      if (Witness(u, *v, moved)) {  // a feasible step found by hand: no LP needed
-        AddEdge(u, *v, moved, true);
-        continue;
-      }
-      ++g_.stats.candidates_lp;
-      const Polytope joint = Polytope::Product(Xu, g_.graph.vertex(*v).set)
-                                 .Intersect(step_constraints_[static_cast<int>(moved)]);
-      // Each foot lies in its stone's bounding box: interval propagation over that box proves
-      // most empty steps without an LP.
-      Eigen::VectorXd lo, hi;
-      StoneBoxes({a, b, na, nb}, &lo, &hi);
-      if (joint.IsEmptyInBox(lo, hi)) continue;
-      AddEdge(u, *v, moved, true);
+      TryStep(u, Xu, a, b, take_left ? Moved::kLeft : Moved::kRight, c);
     }
+  }
+
+  // The step from vertex u (stones a, b; set X_u) moving one foot onto stone c, if it exists.
+  void TryStep(gcs::VertexId u, const Polytope& Xu, int a, int b, Moved moved, int c) {
+    const int from = moved == Moved::kLeft ? a : b;
+    if (c == from || !alive_[c]) return;  // the swing foot lands on another stone (copies handle the rest)
+    if (!BoxesWithin(boxes_[from], boxes_[c], o_.step)) return;
+    ++g_.stats.candidates;
+    if (std::abs(t_.stones[from].z() - t_.stones[c].z()) > o_.max_step_up + 1e-12) return;
+    const int na = moved == Moved::kLeft ? c : a, nb = moved == Moved::kLeft ? b : c;
+    const auto v = PairVertexId(na, nb);
+    if (!v) return;
+    if (Witness(u, *v, moved)) {  // a feasible step found by hand: no LP needed
+      AddEdge(u, *v, moved, true);
+      return;
+    }
+    ++g_.stats.candidates_lp;
+    const Polytope joint = Polytope::Product(Xu, g_.graph.vertex(*v).set)
+                               .Intersect(step_constraints_[static_cast<int>(moved)]);
+    // Each foot lies in its stone's bounding box: interval propagation over that box proves
+    // most empty steps without an LP.
+    Eigen::VectorXd lo, hi;
+    StoneBoxes({a, b, na, nb}, &lo, &hi);
+    if (joint.IsEmptyInBox(lo, hi)) return;
+    AddEdge(u, *v, moved, true);
   }
 
   // The box of stacked 2-D points, each in its stone's bounding box (in the order given).
@@ -512,10 +589,12 @@ class Builder {
     return false;
   }
 
-  const Terrain& t_;
-  const PlannerOptions& o_;
+  Terrain t_;  // a copy: AddStone appends to it
+  const PlannerOptions o_;
   std::vector<terrain_io::BoundingBox2d> boxes_;
+  std::vector<char> alive_;  // per stone: not removed (RemoveStone)
   StoneGrid grid_;
+  int a0_ = -1, b0_ = -1;  // the start feet's stones
   std::vector<int> near_[2];  // Expand's candidates per moved foot (reused)
   std::optional<Clock::time_point> deadline_;
   bool timed_out_ = false;
@@ -534,5 +613,38 @@ FootstepGraph BuildFootstepGraph(const Terrain& terrain, const PlannerOptions& o
   CheckPlannerOptions(options);
   return Builder(terrain, options).Build();
 }
+
+namespace internal {
+
+struct EditableFootstepGraph::Impl {
+  Impl(const Terrain& t, const PlannerOptions& o) : builder(t, o) {}
+  Builder builder;
+};
+
+EditableFootstepGraph::EditableFootstepGraph(const Terrain& terrain, const PlannerOptions& options) {
+  CheckPlannerOptions(options);
+  impl_ = std::make_unique<Impl>(terrain, options);
+  impl_->builder.BuildInPlace();
+}
+
+EditableFootstepGraph::~EditableFootstepGraph() = default;
+
+const FootstepGraph& EditableFootstepGraph::graph() const { return impl_->builder.graph(); }
+const Terrain& EditableFootstepGraph::terrain() const { return impl_->builder.terrain(); }
+int EditableFootstepGraph::start_left_stone() const { return impl_->builder.start_left_stone(); }
+int EditableFootstepGraph::start_right_stone() const { return impl_->builder.start_right_stone(); }
+bool EditableFootstepGraph::timed_out() const { return impl_->builder.timed_out(); }
+
+int EditableFootstepGraph::RemoveStone(int stone) {
+  impl_->builder.StartClock();
+  return impl_->builder.RemoveStone(stone);
+}
+
+int EditableFootstepGraph::AddStone(const Stone& stone) {
+  impl_->builder.StartClock();
+  return impl_->builder.AddStone(stone);
+}
+
+}  // namespace internal
 
 }  // namespace footstep_planner

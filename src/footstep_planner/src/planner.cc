@@ -8,6 +8,7 @@
 
 #include "gcs_core/shortest_path.h"
 #include "foot_reach.h"
+#include "planner_internal.h"
 
 namespace footstep_planner {
 
@@ -66,33 +67,57 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
                    "with both feet on the goal), proven before building the graph";
     return plan;
   }
+  internal::GraphToSolve gs;
+  gs.graph = &fg;
+  gs.reach = reach ? &*reach : nullptr;
+  gs.start_left = a0;
+  gs.start_right = b0;
+  (void)internal::SolveGraph(terrain, gs, options, std::nullopt, fg.stats.build_ms, t0, &plan);
+  return plan;
+}
+
+namespace internal {
+
+gcs::SolveResult SolveGraph(const terrain_io::Terrain& terrain, const GraphToSolve& gs,
+                            const PlannerOptions& options, std::optional<gcs::WarmStart> warm,
+                            double graph_ms, std::chrono::steady_clock::time_point t0,
+                            FootstepPlan* plan_out) {
+  FootstepPlan& plan = *plan_out;
+  const FootstepGraph& fg = *gs.graph;
+  const std::vector<int>* map = gs.terrain_stone;
+  auto stone = [map](int i) { return map == nullptr || i < 0 ? i : (*map)[i]; };
   gcs::SolveOptions solve = options.solve;
   solve.centering = options.foot_margin;
-  if (reach) {
+  solve.warm_start = std::move(warm);
+  if (gs.reach != nullptr) {
     // Every step edge costs at least 1 (both cost kinds), the edges into the target 0: the
     // per-foot step counts bound the cost to go.
-    solve.cost_to_go = [&fg, &reach, a0, b0](int v, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    const FootReach* reach = gs.reach;
+    const int a0 = gs.start_left, b0 = gs.start_right;
+    solve.cost_to_go = [&fg, reach, a0, b0, stone](int v, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
       if (v == fg.target) return 0.0;
       const PairVertex& pv = fg.vertices[v];
-      const int a = v == fg.source ? a0 : pv.left_stone, b = v == fg.source ? b0 : pv.right_stone;
+      const int a = v == fg.source ? a0 : stone(pv.left_stone);
+      const int b = v == fg.source ? b0 : stone(pv.right_stone);
       return static_cast<double>(reach->Steps(a, lo.head<2>(), hi.head<2>())) +
              static_cast<double>(reach->Steps(b, lo.segment<2>(2), hi.segment<2>(2)));
     };
   }
   if (std::isfinite(solve.time_limit)) {
-    solve.time_limit = std::max(1e-3, solve.time_limit - fg.stats.build_ms / 1000.0);
+    solve.time_limit = std::max(1e-3, solve.time_limit - graph_ms / 1000.0);
   }
-  const gcs::SolveResult r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, solve);
+  gcs::SolveResult r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, solve);
   plan.status = r.status;
   plan.gcs_stats = r.stats;
-  plan.gcs_stats.build_ms += fg.stats.build_ms;  // graph construction counts as building
+  plan.gcs_stats.build_ms += graph_ms;  // graph construction counts as building
   plan.gcs_stats.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   plan.message = r.message;
-  if (!r.is_success()) return plan;
+  if (!r.is_success()) return r;
   plan.cost = r.cost;
   plan.lower_bound = r.lower_bound;
   plan.gap = r.gap;
+  plan.steps.clear();
   for (size_t i = 0; i < r.path.size(); ++i) {
     const gcs::VertexId v = r.path[i];
     const Eigen::VectorXd& x = r.points[i];
@@ -106,12 +131,14 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
       s.left_stone = terrain.FindStone(s.left);
       s.right_stone = terrain.FindStone(s.right);
     } else {
-      s.left_stone = fg.vertices[v].left_stone;
-      s.right_stone = fg.vertices[v].right_stone;
+      s.left_stone = stone(fg.vertices[v].left_stone);
+      s.right_stone = stone(fg.vertices[v].right_stone);
     }
     plan.steps.push_back(s);
   }
-  return plan;
+  return r;
 }
+
+}  // namespace internal
 
 }  // namespace footstep_planner
