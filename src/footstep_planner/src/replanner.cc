@@ -182,10 +182,56 @@ FootstepPlan Replanner::Plan() {
   gs.start_left = a0;
   gs.start_right = b0;
   const gcs::SolveResult r = internal::SolveGraph(m.terrain, gs, m.options, m.warm, graph_ms, t0, &plan);
-  // SolveGraph's total is from t0; the edits before this call count too.
-  plan.gcs_stats.total_ms += edits_before_plan;
   m.stats.warm_start_used = r.stats.warm_start_used;
   m.warm = gcs::MakeWarmStart(fg.graph, fg.source, fg.target, r);
+  const bool proven = r.status == gcs::SolveStatus::kOptimal || r.status == gcs::SolveStatus::kInfeasible;
+  if (!proven && !m.stats.from_scratch) {
+    // Not settled on the edited graph: where the search has to wander over many prefixes of
+    // equal bound (terrains that need the reachability boxes), its way depends on the order of
+    // the graph's edges, which the edits change. Solve the graph built from scratch too, as
+    // PlanFootsteps would, and keep the better plan with the better of the two bounds (both
+    // are valid bounds of the same problem).
+    m.stats.cold_fallback = true;
+    const auto tb = Clock::now();
+    m.graph = std::make_unique<internal::EditableFootstepGraph>(m.terrain, m.options);
+    for (int i = 0; i < static_cast<int>(m.graph_of.size()); ++i) m.graph_of[i] = i;
+    m.RebuildMaps();
+    const double rebuild_ms = MsSince(tb);
+    m.rebuild = m.graph->timed_out() || m.graph->graph().stats.unreachable;
+    FootstepPlan cold;
+    const FootstepGraph& cg = m.graph->graph();
+    if (!m.rebuild) {
+      internal::GraphToSolve cs = gs;
+      cs.graph = &cg;
+      const gcs::SolveResult r2 = internal::SolveGraph(m.terrain, cs, m.options, std::nullopt,
+                                                       rebuild_ms, tb, &cold);
+      m.warm = gcs::MakeWarmStart(cg.graph, cg.source, cg.target, r2);
+      if (cold.is_success() || !plan.is_success()) {
+        const bool had = plan.is_success();
+        const FootstepPlan warm_plan = plan;
+        if (!had || cold.cost < plan.cost - 1e-9) {
+          plan.status = cold.status;
+          plan.cost = cold.cost;
+          plan.steps = cold.steps;
+          plan.message = cold.message;
+        }
+        plan.gcs_stats = cold.gcs_stats;
+        plan.graph_stats = cold.graph_stats;
+        plan.gcs_stats.build_ms += graph_ms;
+        if (plan.is_success()) {
+          // Both bounds are valid for the same problem.
+          const double bound = std::max(cold.lower_bound, had ? warm_plan.lower_bound : cold.lower_bound);
+          plan.lower_bound = std::min(bound, plan.cost);
+          plan.gap = std::max(0.0, (plan.cost - plan.lower_bound) / std::max(std::abs(plan.cost), 1e-9));
+          plan.status = plan.gap <= m.options.solve.optimality_gap ? gcs::SolveStatus::kOptimal
+                                                                  : gcs::SolveStatus::kFeasible;
+          m.warm->lower_bound = std::max(m.warm->lower_bound, plan.lower_bound);
+        }
+      }
+    }
+  }
+  // SolveGraph's total is from t0; the edits before this call count too.
+  plan.gcs_stats.total_ms = MsSince(t0) + edits_before_plan;
   return plan;
 }
 

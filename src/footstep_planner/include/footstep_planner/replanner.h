@@ -25,6 +25,11 @@ struct ReplanStats {
   /// The solve's warm start (gcs::SolveStats::warm_start_used): 0 none, 1 the last bound only,
   /// 2 also the last path, still feasible, as the first incumbent.
   int warm_start_used = 0;
+  /// The warm-started solve did not settle (certify or prove infeasible): the graph was built
+  /// from scratch and solved again, and the plan is the better of the two with the better
+  /// bound (the search's way over many prefixes of equal bound depends on the graph's edge
+  /// order, which edits change).
+  bool cold_fallback = false;
 };
 
 /// A footstep planner that keeps its graph and its last result between plans.
