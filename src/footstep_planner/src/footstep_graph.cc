@@ -586,6 +586,28 @@ class Builder {
         if (Xu.Contains(xu, 1e-9) && Xv.Contains(xv, 1e-9)) return true;
       }
     }
+    // Then both swing points on the segment between the centres' swing feet (the foot leaves
+    // its stone's side towards the other stone and lands on the near side of it), the stance at
+    // either centre's or midway: most steps the two tries above miss are found here, each try
+    // two Contains checks instead of an LP (87 % of the LPs were steps on field and wide seed 1000;
+    // with these tries 401 -> 196 and 154 -> 37 LPs, the same graphs).
+    const Eigen::Vector2d d = cv.segment<2>(sw) - swing_u;
+    const Eigen::Vector2d mid = 0.5 * (cu.segment<2>(st) + cv.segment<2>(st));
+    for (const Eigen::Vector2d& stance : {Eigen::Vector2d(cu.segment<2>(st)), Eigen::Vector2d(cv.segment<2>(st)), mid}) {
+      for (const double alpha : {0.0, 0.1, 0.2, 0.3, 0.4, 0.5}) {
+        Eigen::Vector4d xu;
+        xu.segment<2>(sw) = swing_u + alpha * d;
+        xu.segment<2>(st) = stance;
+        if (!Xu.Contains(xu, 1e-9)) continue;
+        for (const double beta : {0.0, 0.1, 0.2, 0.3, 0.4, 0.5}) {
+          Eigen::Vector4d xv;
+          xv.segment<2>(sw) = swing_u + (1.0 - beta) * d;
+          xv.segment<2>(st) = stance;
+          if ((xv.segment<2>(sw) - xu.segment<2>(sw)).cwiseAbs().maxCoeff() > o_.step) continue;
+          if (Xv.Contains(xv, 1e-9)) return true;
+        }
+      }
+    }
     return false;
   }
 
