@@ -18,7 +18,8 @@ spot_add_library(spot_kinematics
   src/gait.cc
   src/gait_io.cc
   src/gait_svg.cc
-  src/straight_plan.cc)
+  src/straight_plan.cc
+  src/leg_clearance.cc)
 target_link_libraries(spot_kinematics PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model nlohmann_json::nlohmann_json spot_io::spot_io
           terrain_io::terrain_io)
@@ -38,7 +39,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_kinematics_test
     SOURCES test/model_test.cc test/kinematics_test.cc test/ik_test.cc test/gait_test.cc
-      test/gait_limits_test.cc test/gait_file_test.cc
+      test/gait_limits_test.cc test/gait_file_test.cc test/leg_clearance_test.cc
     LIBS spot_kinematics)
   target_compile_definitions(spot_kinematics_test PRIVATE
     SPOT_KINEMATICS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
