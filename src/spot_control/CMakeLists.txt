@@ -25,7 +25,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_control_test
     SOURCES test/trajectory_test.cc test/posture_test.cc test/sensor_data_test.cc
-            test/estimator_test.cc test/tracker_test.cc
+            test/estimator_test.cc test/tracker_test.cc test/swing_clearance_test.cc
     LIBS spot_control)
   # spot_control and its test program load no Bullet library (ldd: the whole dependency tree),
   # and no spot_control source or header includes a Bullet header.

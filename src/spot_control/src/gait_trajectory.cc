@@ -27,6 +27,7 @@ struct Phase {
   int unloading = -1, loading = -1;  // legs whose weight ramps down / up in this phase
   int weights_zero = -1;           // leg carrying no weight (still in contact)
   Eigen::Vector2d bulge = Eigen::Vector2d::Zero();  // swing: outward offset at mid-swing (world)
+  double lift = 0.0;               // swing: apex lift above the straight path (m)
   Vector12d q0 = Vector12d::Zero(), q1 = Vector12d::Zero();  // joint-space fallback ends
 };
 
@@ -75,6 +76,73 @@ double minJerk(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
+
+Eigen::Vector3d swingContactPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const Eigen::Vector2d& bulge, double lift, double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  const double s = minJerk(u);
+  Eigen::Vector3d c = a + s * (b - a);
+  c.z() += lift * 64.0 * std::pow(u * (1.0 - u), 3);
+  c.head<2>() += 16.0 * std::pow(u * (1.0 - u), 2) * bulge;
+  return c;
+}
+
+namespace {
+
+/// The smallest clearance of the swing leg L over the interior knots of a swing from a to b
+/// (contact points) with the body at `base`, the other legs at q_other (see
+/// GaitTrajectoryOptions::swing_terrain_clearance); -infinity if the leg's IK fails at a knot.
+double swingClearance(const spot_kinematics::Model& model, spot_kinematics::Data& data,
+                      const Eigen::Isometry3d& base, const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b, const Eigen::Vector2d& bulge, double lift, int L,
+                      const Vector12d& q_other, const SwingTerrain& terrain, int knots) {
+  const auto leg = spot_kinematics::kAllLegs[static_cast<std::size_t>(L)];
+  const Eigen::Vector3d c0 = spot_kinematics::footTargetFromContact(model, a);
+  const Eigen::Vector3d c1 = spot_kinematics::footTargetFromContact(model, b);
+  const Eigen::Isometry3d inv = base.inverse();
+  double m = std::numeric_limits<double>::infinity();
+  Vector12d q = q_other;
+  for (int i = 1; i < knots; ++i) {
+    const double u = static_cast<double>(i) / knots;
+    const Eigen::Vector3d c =
+        spot_kinematics::footTargetFromContact(model, swingContactPoint(a, b, bulge, lift, u));
+    const auto r = spot_kinematics::legInverseKinematics(model, leg, inv * c);
+    // Out of reach or beyond a joint limit: the reference would interpolate the leg in joint
+    // space there, on no checked path.
+    if (!r.is_success()) return -std::numeric_limits<double>::infinity();
+    q.segment<3>(3 * L) = r.q;
+    spot_kinematics::forwardKinematics(model, data, base, q);
+    const auto lc = spot_kinematics::legClearance(model, data, *terrain.shapes, leg, *terrain.terrain, 0.2);
+    m = std::min(m, lc.legs());
+    if ((c - c0).norm() >= kSwingFootContactZone && (c - c1).norm() >= kSwingFootContactZone) {
+      m = std::min(m, lc.foot);
+    }
+  }
+  return m;
+}
+
+/// The smallest upper/lower-leg clearance of the legs other than `skip` (-1: none) at q.
+double stanceLegClearance(const spot_kinematics::Model& model, spot_kinematics::Data& data,
+                          const Eigen::Isometry3d& base, const Vector12d& q, int skip,
+                          const SwingTerrain& terrain) {
+  spot_kinematics::forwardKinematics(model, data, base, q);
+  double m = std::numeric_limits<double>::infinity();
+  for (int l = 0; l < kNumLegs; ++l) {
+    if (l == skip) continue;
+    m = std::min(m, spot_kinematics::legClearance(model, data, *terrain.shapes,
+                                                  spot_kinematics::kAllLegs[static_cast<std::size_t>(l)],
+                                                  *terrain.terrain, 0.2)
+                        .legs());
+  }
+  return m;
+}
+
+JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
+                                       const std::vector<spot_kinematics::Stance>& stances,
+                                       const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
+                                       const SwingTerrain* terrain);
+
+}  // namespace
 
 std::array<Eigen::Vector3d, 4> staticContactForces(const std::array<Eigen::Vector3d, 4>& feet,
                                                    const std::array<double, 4>& weight,
@@ -231,8 +299,13 @@ SupportPoseScore scoreSupportPose(const spot_kinematics::Model& model, spot_kine
 
 namespace {
 
-/// Maximin of the normalised slacks of the three support requirements.
+/// Maximin of the normalised slacks of the three support requirements, with the legs' reach and
+/// joint limits as a hard constraint: a pose where some leg is outside them (leg margin < 0)
+/// ranks below every pose where none is, among themselves by the leg margin. (As a soft term the
+/// search traded a hind leg beyond its joint limits for CoM margin: the reference then
+/// interpolated that leg in joint space, its stance foot moved, 527 leg-knots on heights seed 6.)
 double supportObjective(const SupportPoseScore& s, const GaitTrajectoryOptions& o) {
+  if (!(s.leg_margin >= 0)) return -1e3 + std::max(s.leg_margin, -1e2);
   return std::min({(s.leg_margin - o.support_leg_margin) / 0.1,
                    (s.com_margin - o.support_com_margin) / 0.03,
                    (o.support_torque_ratio - s.torque_ratio) / 0.15});
@@ -298,10 +371,30 @@ spot_kinematics::BodyPose searchSupportPose(const spot_kinematics::Model& model,
 JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
                                    const std::vector<spot_kinematics::Stance>& stances,
                                    const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats) {
+  return trajectoryFromGaitImpl(model, stances, o, stats, nullptr);
+}
+
+JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
+                                   const std::vector<spot_kinematics::Stance>& stances,
+                                   const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
+                                   const SwingTerrain& terrain) {
+  if (terrain.terrain == nullptr || terrain.shapes == nullptr) {
+    throw std::invalid_argument("trajectoryFromGait: SwingTerrain needs a terrain and leg shapes");
+  }
+  return trajectoryFromGaitImpl(model, stances, o, stats, &terrain);
+}
+
+namespace {
+
+JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
+                                       const std::vector<spot_kinematics::Stance>& stances,
+                                       const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
+                                       const SwingTerrain* terrain) {
   if (stances.empty()) throw std::invalid_argument("trajectoryFromGait: expected >= 1 stance, got 0");
   if (!(o.shift_duration > 0) || !(o.swing_duration > 0) || !(o.final_shift_duration > 0) ||
       !(o.knot_dt > 0) || o.initial_hold < 0 || o.final_hold < 0 || o.swing_height < 0 ||
-      !(o.swing_clearance >= 0) || !(o.swing_max_bulge >= 0)) {
+      !(o.swing_clearance >= 0) || !(o.swing_max_bulge >= 0) ||
+      !(o.swing_terrain_clearance >= 0) || !(o.swing_lift_step > 0) || !(o.swing_max_lift >= 0)) {
     throw std::invalid_argument("trajectoryFromGait: durations and knot_dt must be positive");
   }
   for (std::size_t k = 1; k < stances.size(); ++k) {
@@ -400,6 +493,37 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
     }
     swing.q0 = q_lift;
     swing.q1 = q_touch;
+    const Eigen::Vector3d& fa = prev.feet[static_cast<std::size_t>(L)];
+    const Eigen::Vector3d& fb = st.feet[static_cast<std::size_t>(L)];
+    // Apex swing_height above the higher end at mid-swing (see swing_height).
+    swing.lift = o.swing_height + 0.5 * std::abs(fb.z() - fa.z());
+    if (terrain != nullptr) {
+      const Eigen::Isometry3d sb = support.transform();
+      const int knots = std::max(8, static_cast<int>(std::ceil(o.swing_duration / (2 * o.knot_dt))));
+      double best = swingClearance(model, search_data, sb, fa, fb, swing.bulge, swing.lift, L, q_lift,
+                                   *terrain, knots);
+      if (o.swing_terrain_clearance > 0 && best < o.swing_terrain_clearance) {
+        const double base_lift = swing.lift;
+        for (int j = 1; base_lift + j * o.swing_lift_step <= o.swing_max_lift + 1e-12; ++j) {
+          const double lift = base_lift + j * o.swing_lift_step;
+          const double c = swingClearance(model, search_data, sb, fa, fb, swing.bulge, lift, L,
+                                          q_lift, *terrain, knots);
+          if (c > best + 1e-4) {
+            best = c;
+            swing.lift = lift;
+          }
+          if (c >= o.swing_terrain_clearance) break;
+        }
+        if (swing.lift > base_lift) ++search_stats.raised_swings;
+      }
+      search_stats.min_swing_clearance = std::min(search_stats.min_swing_clearance, best);
+      search_stats.min_stance_leg_clearance = std::min(
+          {search_stats.min_stance_leg_clearance,
+           stanceLegClearance(model, search_data, sb, q_lift, L, *terrain),
+           stanceLegClearance(model, search_data, sb, q_touch, L, *terrain),
+           stanceLegClearance(model, search_data, st.body.transform(), st.q, -1, *terrain)});
+    }
+    search_stats.max_swing_lift = std::max(search_stats.max_swing_lift, swing.lift);
     add(swing);
     PlannedFoothold f;
     f.leg = *st.swing;
@@ -458,11 +582,7 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
     Feet contact = p.feet0;
     if (p.swing >= 0) {
       const auto L = static_cast<std::size_t>(p.swing);
-      const Eigen::Vector3d a = p.feet0[L], b = p.feet1[L];
-      contact[L] = a + s * (b - a);
-      const double lift = o.swing_height + std::abs(b.z() - a.z());
-      contact[L].z() = a.z() + s * (b.z() - a.z()) + lift * 64.0 * std::pow(u * (1.0 - u), 3);
-      contact[L].head<2>() += 16.0 * std::pow(u * (1.0 - u), 2) * p.bulge;
+      contact[L] = swingContactPoint(p.feet0[L], p.feet1[L], p.bulge, p.lift, u);
     }
     // Stance feet roll: the sphere is rigid on the lower leg, so a change of the lower leg's
     // world orientation by a rotation vector dtheta moves its centre by r (dtheta_y, -dtheta_x)
@@ -490,6 +610,14 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
         const auto r = spot_kinematics::legInverseKinematics(model, leg, base.inverse() * centre[L]);
         if (r.is_success()) {
           q.segment<3>(3 * l) = r.q;
+        } else if (r.status == spot_kinematics::IkStatus::kJointLimit) {
+          // In reach but beyond a joint limit (a hind hip_x past 45 degrees, its foot across the
+          // body's midline: heights seed 6): the leg at that limit, its foot a little off the
+          // target. Continuous in time, unlike the joint-space interpolation below, which jumped
+          // to another configuration and moved a stance foot.
+          q.segment<3>(3 * l) = r.q.cwiseMax(model.q_lower.segment<3>(3 * l))
+                                    .cwiseMin(model.q_upper.segment<3>(3 * l));
+          if (it + 1 == iterations) ++st.ik_clamped;
         } else {
           q.segment<3>(3 * l) = (1 - s) * p.q0.segment<3>(3 * l) + s * p.q1.segment<3>(3 * l);
           if (it + 1 == iterations) ++st.ik_fallbacks;
@@ -556,9 +684,15 @@ JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
   st.max_support_torque_ratio = search_stats.max_support_torque_ratio;
   st.bulged_swings = search_stats.bulged_swings;
   st.max_swing_bulge = search_stats.max_swing_bulge;
+  st.raised_swings = search_stats.raised_swings;
+  st.max_swing_lift = search_stats.max_swing_lift;
+  st.min_swing_clearance = search_stats.min_swing_clearance;
+  st.min_stance_leg_clearance = search_stats.min_stance_leg_clearance;
   if (stats != nullptr) *stats = st;
   traj.validate();
   return traj;
 }
+
+}  // namespace
 
 }  // namespace spot_control

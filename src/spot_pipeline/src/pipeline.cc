@@ -341,11 +341,11 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
 
   // ---- plan (and gait) on the shrunk stones; the simulation below uses `terrain` itself
   begin(0);
-  terrain_io::Terrain plan_terrain;
+  terrain_io::Terrain plan_terrain, believed;
   try {
-    const terrain_io::Terrain believed =
-        options.terrain_error > 0 ? WithTerrainError(terrain, options.terrain_error, options.terrain_error_seed)
-                                  : terrain;
+    believed = options.terrain_error > 0
+                   ? WithTerrainError(terrain, options.terrain_error, options.terrain_error_seed)
+                   : terrain;
     plan_terrain = options.plan_shrink > 0 ? terrain_io::ShrinkTerrain(believed, options.plan_shrink) : believed;
   } catch (const terrain_io::TerrainError& e) {
     finish(false, "the stones shrunk by plan_shrink " + fmt("%g", options.plan_shrink) + " m: " + e.what());
@@ -455,7 +455,14 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
     add(dir / "traj.json");
     traj = jointTrajectoryFromWbc(wbc, dense, options.wbc_hold_last_forces);
   } else {
-    traj = spot_control::trajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats);
+    // The swings clear the stones as the planner believes them (terrain error included), not
+    // shrunk: the legs collide with the whole stones.
+    const spot_kinematics::Terrain swing_stones = spot_kinematics::fromTerrainIo(believed);
+    const spot_kinematics::LegShapes shapes =
+        options.urdf_path.empty() ? spot_kinematics::loadDefaultLegShapes(model)
+                                  : spot_kinematics::loadLegShapes(model, options.urdf_path);
+    traj = spot_control::trajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats,
+                                            spot_control::SwingTerrain{&swing_stones, &shapes});
   }
   traj.validate();
   r.trajectory_duration = traj.endTime() - traj.startTime();
@@ -465,7 +472,11 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
                    (options.tracker == "gait"
                         ? ", " + std::to_string(gt_stats.bulged_swings) + " swings bulged (max " +
                               fmt("%.3f", gt_stats.max_swing_bulge) + " m), min support CoM margin " +
-                              fmt("%.3f", gt_stats.min_support_com_margin) + " m"
+                              fmt("%.3f", gt_stats.min_support_com_margin) + " m, " +
+                              std::to_string(gt_stats.raised_swings) + " swings raised (max lift " +
+                              fmt("%.3f", gt_stats.max_swing_lift) + " m), min swing clearance " +
+                              fmt("%.3f", gt_stats.min_swing_clearance) + " m, min stance leg clearance " +
+                              fmt("%.3f", gt_stats.min_stance_leg_clearance) + " m"
                         : std::string()) +
                    (options.tracker == "wbc" ? ", " + std::to_string(r.wbc_converged) + "/" +
                                                    std::to_string(r.wbc_steps) + " steps converged"

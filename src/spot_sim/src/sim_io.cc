@@ -28,6 +28,7 @@ std::string num(double v) {
 
 json vecJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 json optJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 }  // namespace
 
@@ -210,7 +211,15 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
                       {"final_hold", in.gait_trajectory.final_hold},
                       {"knot_dt", in.gait_trajectory.knot_dt},
                       {"knots", in.gait_trajectory_stats.knots},
-                      {"ik_fallbacks", in.gait_trajectory_stats.ik_fallbacks}}}};
+                      {"ik_fallbacks", in.gait_trajectory_stats.ik_fallbacks},
+                      {"ik_clamped", in.gait_trajectory_stats.ik_clamped},
+                      {"swing_terrain_clearance", in.gait_trajectory.swing_terrain_clearance},
+                      {"raised_swings", in.gait_trajectory_stats.raised_swings},
+                      {"max_swing_lift", in.gait_trajectory_stats.max_swing_lift},
+                      // +infinity (no terrain given) is written as null
+                      {"min_swing_clearance", finiteOrNull(in.gait_trajectory_stats.min_swing_clearance)},
+                      {"min_stance_leg_clearance",
+                       finiteOrNull(in.gait_trajectory_stats.min_stance_leg_clearance)}}}};
   return j.dump(2) + "\n";
 }
 

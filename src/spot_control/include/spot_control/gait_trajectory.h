@@ -15,8 +15,10 @@
 ///             mid-swing, zero slope at lift-off and touch-down)
 ///   final     final_shift_duration to the last stance's body pose, then final_hold
 /// q at every knot (knot_dt apart) is the analytic IK of the four foot targets (sphere centres)
-/// at the body pose, so stance feet do not slide; if a leg's IK fails at a knot, that leg is
-/// interpolated in joint space between the phase's end configurations (counted in the stats).
+/// at the body pose, so stance feet do not slide; if a leg's target is in reach but beyond a
+/// joint limit, the leg's closed-form solution is clamped to the limits; if it is out of reach,
+/// that leg is interpolated in joint space between the phase's end configurations (both counted
+/// in the stats).
 /// Stance feet roll: their sphere centres move by r (dtheta_y, -dtheta_x) when the lower leg
 /// turns by dtheta in world (rolling without slipping, horizontal stone), and the reference
 /// follows (rolling_compensation); a foot lifts from where it rolled to.
@@ -29,6 +31,7 @@
 
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/gait.h>
+#include <spot_kinematics/leg_clearance.h>
 #include <spot_kinematics/model.h>
 
 #include "spot_control/joint_trajectory.h"
@@ -45,7 +48,13 @@ struct GaitTrajectoryOptions {
   double zmp_excursion = 0.02;
   double pre_swing_hold = 0.2;        ///< s at the support pose before the foot lifts
   double swing_duration = 0.6;        ///< s, each swing
-  double swing_height = 0.08;         ///< m, foot lift at mid-swing (plus any height difference)
+  /// m: the swing's apex above the higher of its two footholds, at mid-swing: the lift above
+  /// the straight path is swing_height + |height difference| / 2. (It was swing_height + the
+  /// whole difference, 0.05-0.1 m higher on the heights family: a hind foot stepping up 0.17 m
+  /// rose past its joint limits at mid-swing and the reference interpolated the leg in joint
+  /// space, 120 leg-knots on heights seed 6.) Raised where the terrain asks for it
+  /// (swing_terrain_clearance).
+  double swing_height = 0.08;
   /// m: the swing foot's straight path (lift-off to touch-down, x-y) should pass every other
   /// foot on the side of the body's sagittal plane at least this far away. Where it does not,
   /// the path bulges outward (away from the body's midline) by the shortfall at mid-swing
@@ -56,6 +65,16 @@ struct GaitTrajectoryOptions {
   /// reaction rolled the body. 0 disables the bulge.
   double swing_clearance = 0.15;
   double swing_max_bulge = 0.08;      ///< m, see swing_clearance
+  /// m: with a terrain (trajectoryFromGait's SwingTerrain), each swing's lift is raised in steps
+  /// of swing_lift_step up to swing_max_lift until the swing leg (upper leg, lower leg: the
+  /// URDF's collision cylinders; the foot sphere away from its lift-off and touch-down points,
+  /// kSwingFootContactZone) clears every stone by this at every knot of the swing; if no lift
+  /// does, the lift with the largest clearance. Why: on the heights family (stones at +-0.1 m)
+  /// the lift of swing_height + height difference left the foot clear of a higher stone while
+  /// the lower leg, trailing ~0.2 m behind and above the foot, was not (issue 12). 0: off.
+  double swing_terrain_clearance = 0.03;
+  double swing_lift_step = 0.02;      ///< m, see swing_terrain_clearance
+  double swing_max_lift = 0.24;       ///< m, see swing_terrain_clearance
   double final_shift_duration = 0.5;  ///< s
   double final_hold = 0.5;            ///< s
   double knot_dt = 0.005;             ///< s between knots
@@ -81,7 +100,8 @@ struct GaitTrajectoryOptions {
 
 struct GaitTrajectoryStats {
   int knots = 0;
-  int ik_fallbacks = 0;  ///< leg-knots interpolated in joint space because IK failed
+  int ik_fallbacks = 0;  ///< leg-knots interpolated in joint space because IK failed (out of reach)
+  int ik_clamped = 0;    ///< leg-knots clamped to a joint limit (in reach, beyond a limit)
   int bulged_swings = 0;         ///< swings whose path bulges outward (swing_clearance)
   double max_swing_bulge = 0.0;  ///< m, the largest bulge
   /// Over the support poses used (with search_support): the smallest CoM margin in the support
@@ -89,6 +109,27 @@ struct GaitTrajectoryStats {
   double min_support_com_margin = std::numeric_limits<double>::infinity();
   double min_support_leg_margin = std::numeric_limits<double>::infinity();
   double max_support_torque_ratio = 0.0;
+  /// With a SwingTerrain: swings whose lift was raised (swing_terrain_clearance), the largest
+  /// lift used (m), the smallest clearance of a swing leg over its swing (m, as checked by
+  /// swing_terrain_clearance), and the smallest clearance of a stance leg's upper or lower leg
+  /// at the support poses (lift-off and touch-down of every swing) and the stances (m): a stance
+  /// shin in or near a stone is the foothold's problem, not the swing's.
+  int raised_swings = 0;
+  double max_swing_lift = 0.0;
+  double min_swing_clearance = std::numeric_limits<double>::infinity();
+  double min_stance_leg_clearance = std::numeric_limits<double>::infinity();
+};
+
+/// Inside the foot's contact zone (m: its sphere centre this close to its lift-off or touch-down
+/// position) the swing foot's clearance is not checked: there it stands on, or sets down on, its
+/// own stone (footholds are >= 5 cm inside their stones, so the sphere reaches no edge).
+inline constexpr double kSwingFootContactZone = 0.04;
+
+/// The terrain the swings must clear (the stones as the planner believes them, not shrunk) and
+/// the legs' collision shapes (spot_kinematics::loadLegShapes of the model's URDF).
+struct SwingTerrain {
+  const spot_kinematics::Terrain* terrain = nullptr;
+  const spot_kinematics::LegShapes* shapes = nullptr;
 };
 
 /// How well a body pose supports a swing (at lift-off and at touch-down of the swing foot).
@@ -105,6 +146,19 @@ struct SupportPoseScore {
                                                  const std::vector<spot_kinematics::Stance>& stances,
                                                  const GaitTrajectoryOptions& options = {},
                                                  GaitTrajectoryStats* stats = nullptr);
+/// The same with each swing's lift chosen against `terrain` (swing_terrain_clearance).
+/// @throws std::invalid_argument as above, or if terrain.terrain or terrain.shapes is null.
+[[nodiscard]] JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
+                                                 const std::vector<spot_kinematics::Stance>& stances,
+                                                 const GaitTrajectoryOptions& options,
+                                                 GaitTrajectoryStats* stats,
+                                                 const SwingTerrain& terrain);
+
+/// The swing foot's contact point at phase u in [0, 1] of a swing from a to b (the file
+/// comment's profile): horizontally a + minJerk(u) (b - a) + 16 u^2 (1-u)^2 bulge, vertically
+/// a.z + minJerk(u) (b.z - a.z) + lift 64 u^3 (1-u)^3.
+[[nodiscard]] Eigen::Vector3d swingContactPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                                const Eigen::Vector2d& bulge, double lift, double u);
 
 /// The outward offset (world x-y, at mid-swing) of the swing of `swing` from feet_before to
 /// feet_after with the body at `body`: along the body's y away from its midline (+y for the
