@@ -110,13 +110,13 @@ double swingClearance(const spot_kinematics::Model& model, spot_kinematics::Data
     // Out of reach or beyond a joint limit: the reference would interpolate the leg in joint
     // space there, on no checked path.
     if (!r.is_success()) return -std::numeric_limits<double>::infinity();
+    // Within the contact zone the leg is in (about) its stance configuration, which no lift
+    // changes (its lower leg stands 2-4 cm clear of flat ground).
+    if ((c - c0).norm() < kSwingFootContactZone || (c - c1).norm() < kSwingFootContactZone) continue;
     q.segment<3>(3 * L) = r.q;
     spot_kinematics::forwardKinematics(model, data, base, q);
     const auto lc = spot_kinematics::legClearance(model, data, *terrain.shapes, leg, *terrain.terrain, 0.2);
-    m = std::min(m, lc.legs());
-    if ((c - c0).norm() >= kSwingFootContactZone && (c - c1).norm() >= kSwingFootContactZone) {
-      m = std::min(m, lc.foot);
-    }
+    m = std::min({m, lc.legs(), lc.foot});
   }
   return m;
 }

@@ -56,8 +56,8 @@ StepDown stepDown(double drop, double edge, double gap, double first, double ste
 }
 
 /// The smallest clearance of a swing leg over every swing of `traj` (sampled every knot): its
-/// upper and lower leg, and its foot sphere outside kSwingFootContactZone of where the swing
-/// starts and ends.
+/// upper and lower leg and its foot sphere, where the foot is outside kSwingFootContactZone of
+/// where the swing starts and ends.
 double minSwingClearance(const JointTrajectory& traj, const GaitTrajectoryOptions& o,
                          const Terrain& terrain, const spot_kinematics::LegShapes& shapes) {
   spot_kinematics::Data d(model());
@@ -73,12 +73,10 @@ double minSwingClearance(const JointTrajectory& traj, const GaitTrajectoryOption
     for (double t = t0 + o.knot_dt; t < t1 - 0.5 * o.knot_dt; t += o.knot_dt) {
       const auto s = traj.sample(t);
       spot_kinematics::forwardKinematics(model(), d, *s.base, s.q);
-      const auto c = spot_kinematics::legClearance(model(), d, shapes, f.leg, terrain);
-      m = std::min(m, c.legs());
       const Eigen::Vector3d p = d.foot_position[static_cast<std::size_t>(L)];
-      if ((p - c0).norm() >= kSwingFootContactZone && (p - c1).norm() >= kSwingFootContactZone) {
-        m = std::min(m, c.foot);
-      }
+      if ((p - c0).norm() < kSwingFootContactZone || (p - c1).norm() < kSwingFootContactZone) continue;
+      const auto c = spot_kinematics::legClearance(model(), d, shapes, f.leg, terrain);
+      m = std::min({m, c.legs(), c.foot});
     }
   }
   return m;

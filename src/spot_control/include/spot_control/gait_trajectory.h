@@ -67,8 +67,10 @@ struct GaitTrajectoryOptions {
   double swing_max_bulge = 0.08;      ///< m, see swing_clearance
   /// m: with a terrain (trajectoryFromGait's SwingTerrain), each swing's lift is raised in steps
   /// of swing_lift_step up to swing_max_lift until the swing leg (upper leg, lower leg: the
-  /// URDF's collision cylinders; the foot sphere away from its lift-off and touch-down points,
-  /// kSwingFootContactZone) clears every stone by this at every knot of the swing; if no lift
+  /// URDF's collision cylinders; the foot sphere) clears every stone by this at every knot of
+  /// the swing outside the contact zones (kSwingFootContactZone; there the leg is in its stance
+  /// configuration, which no lift changes: a flat-ground lower leg stands 2-4 cm clear, and a
+  /// 3 cm target counted there raised 20 of 20 swings on a flat field); if no lift
   /// does, the lift with the largest clearance. Why: on the heights family (stones at +-0.1 m)
   /// the lift of swing_height + height difference left the foot clear of a higher stone while
   /// the lower leg, trailing ~0.2 m behind and above the foot, was not (issue 12). 0: off.
@@ -110,8 +112,8 @@ struct GaitTrajectoryStats {
   double min_support_leg_margin = std::numeric_limits<double>::infinity();
   double max_support_torque_ratio = 0.0;
   /// With a SwingTerrain: swings whose lift was raised (swing_terrain_clearance), the largest
-  /// lift used (m), the smallest clearance of a swing leg over its swing (m, as checked by
-  /// swing_terrain_clearance), and the smallest clearance of a stance leg's upper or lower leg
+  /// lift used (m), the smallest clearance of a swing leg over its swing outside the contact
+  /// zones (m, as checked by swing_terrain_clearance), and the smallest clearance of a stance leg's upper or lower leg
   /// at the support poses (lift-off and touch-down of every swing) and the stances (m): a stance
   /// shin in or near a stone is the foothold's problem, not the swing's.
   int raised_swings = 0;
@@ -121,8 +123,9 @@ struct GaitTrajectoryStats {
 };
 
 /// Inside the foot's contact zone (m: its sphere centre this close to its lift-off or touch-down
-/// position) the swing foot's clearance is not checked: there it stands on, or sets down on, its
-/// own stone (footholds are >= 5 cm inside their stones, so the sphere reaches no edge).
+/// position) the swing leg's clearance is not checked: there the foot stands on, or sets down
+/// on, its own stone (footholds are >= 5 cm inside their stones, so the sphere reaches no edge)
+/// and the leg is in its stance configuration.
 inline constexpr double kSwingFootContactZone = 0.04;
 
 /// The terrain the swings must clear (the stones as the planner believes them, not shrunk) and
