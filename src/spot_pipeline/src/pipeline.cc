@@ -103,6 +103,10 @@ spot_control::GaitTrajectoryOptions DefaultPipelineGaitTrajectoryOptions() {
   spot_control::GaitTrajectoryOptions g;
   g.support_com_margin = 0.08;
   g.support_torque_ratio = 0.7;
+  // Swing lifts are not raised for the terrain by default (the clearance is still measured and
+  // reported): with 0.03 m the held-out field family (flat) arrived on 0 of 10 instead of 2 and
+  // heights on 0 of 10 as before (docs/benchmarks_spot_sim.md, issue 12).
+  g.swing_terrain_clearance = 0.0;
   return g;
 }
 
@@ -121,6 +125,9 @@ std::string CheckCrawlOptionRanges(const PipelineOptions& o) {
       {"gait reference: zmp_excursion (--zmp-excursion)", o.gait_trajectory.zmp_excursion, 0, 0.2, "m"},
       {"gait reference: swing_clearance (--swing-clearance)", o.gait_trajectory.swing_clearance, 0, 0.5, "m"},
       {"gait reference: swing_max_bulge (--swing-max-bulge)", o.gait_trajectory.swing_max_bulge, 0, 0.15, "m"},
+      {"gait reference: swing_terrain_clearance (--swing-terrain-clearance)",
+       o.gait_trajectory.swing_terrain_clearance, 0, 0.1, "m"},
+      {"gait reference: swing_max_lift (--swing-max-lift)", o.gait_trajectory.swing_max_lift, 0.01, 0.4, "m"},
   });
 }
 

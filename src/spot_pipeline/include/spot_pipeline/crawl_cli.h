@@ -47,6 +47,12 @@ inline void AddCrawlCliOptions(CLI::App& app, PipelineOptions& o) {
   app.add_option("--swing-max-bulge", o.gait_trajectory.swing_max_bulge,
                  "gait reference: m, the largest outward bulge of a swing, in [0, 0.15]")
       ->capture_default_str();
+  app.add_option("--swing-terrain-clearance", o.gait_trajectory.swing_terrain_clearance,
+                 "gait reference: m, swing lifts raised until the swing leg clears the stones by this (0: off), in [0, 0.1]")
+      ->capture_default_str();
+  app.add_option("--swing-max-lift", o.gait_trajectory.swing_max_lift,
+                 "gait reference: m, the highest raised swing lift, in [0.01, 0.4]")
+      ->capture_default_str();
 }
 
 }  // namespace spot_pipeline

@@ -53,8 +53,10 @@ class PipelineInputError : public std::invalid_argument {
 /// tipped over the diagonal of the two loaded feet while the third stance foot unloaded.
 [[nodiscard]] spot_kinematics::GaitOptions DefaultPipelineGaitOptions();
 
-/// spot_control's GaitTrajectoryOptions with support_com_margin 0.08 m (not 0.05) and
-/// support_torque_ratio 0.7 (not 0.85): see DefaultPipelineGaitOptions(). The torque ratio:
+/// spot_control's GaitTrajectoryOptions with support_com_margin 0.08 m (not 0.05),
+/// support_torque_ratio 0.7 (not 0.85) and swing_terrain_clearance 0 (swings not raised for the
+/// terrain; --swing-terrain-clearance; measured: held-out field 0 of 10 arrived with 0.03 instead
+/// of 2, heights 0 of 10 either way): see DefaultPipelineGaitOptions(). The torque ratio:
 /// development seeds 0-3, 7 of 18 simulated terrains arrived with 0.7, 6 with 0.85 (field:
 /// some joint at its torque limit 0.9 % of the time instead of 6.5 %, median largest slip 19
 /// instead of 97 mm); a loaded hind leg's hip_y at its 45 N m limit was one way the crawl fell.
@@ -131,7 +133,7 @@ struct PipelineOptions {
 
 /// "" or the first crawl option (gait com_margin, max_crouch; gait reference support_com_margin,
 /// swing_height, swing_duration, shift_duration, pre_swing_hold, zmp_excursion, swing_clearance,
-/// swing_max_bulge) outside its
+/// swing_max_bulge, swing_terrain_clearance, swing_max_lift) outside its
 /// documented range, support_torque_ratio too (crawl_cli.h: the CLI flags and their ranges).
 [[nodiscard]] std::string CheckCrawlOptionRanges(const PipelineOptions& options);
 
