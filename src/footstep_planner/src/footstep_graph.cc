@@ -112,13 +112,20 @@ class StoneGrid {
   }
 
  private:
+  // The cell (x, y) as one map key: x in the high 32 bits, y in the low 32. Shifted as unsigned:
+  // a left shift of a negative signed value is undefined behaviour in C++17 (UBSan found it for
+  // every cell left of or below the origin).
+  static std::int64_t Key(std::int64_t x, std::int64_t y) {
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(x) << 32) ^
+                                     (static_cast<std::uint64_t>(y) & 0xffffffffu));
+  }
   template <typename F>
   void ForCells(const terrain_io::BoundingBox2d& b, double d, F&& f) const {
     const auto lo = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell_)); };
     const std::int64_t x0 = lo(b.min.x() - d), x1 = lo(b.max.x() + d);
     const std::int64_t y0 = lo(b.min.y() - d), y1 = lo(b.max.y() + d);
     for (std::int64_t x = x0; x <= x1; ++x)
-      for (std::int64_t y = y0; y <= y1; ++y) f((x << 32) ^ (y & 0xffffffff));
+      for (std::int64_t y = y0; y <= y1; ++y) f(Key(x, y));
   }
 
   const std::vector<terrain_io::BoundingBox2d>& boxes_;

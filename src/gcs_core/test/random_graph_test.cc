@@ -43,7 +43,12 @@ RandomProblem MakeProblem(int n, int deg, int kind, unsigned seed) {
   std::uniform_real_distribution<double> ux(0.3, 3.4), uy(0.0, 1.7);
   p.s = p.g.AddVertex(Polytope::Point(Eigen::Vector2d(0, 1)), "s");
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d lo(ux(rng), uy(rng));
+    // y drawn first, then x, in two statements: the order of a constructor's arguments is
+    // unspecified (gcc evaluates them right to left, clang left to right), and the instances
+    // (hence the feasible counts the tests require) must not depend on the compiler.
+    const double y = uy(rng);
+    const double x = ux(rng);
+    const Eigen::Vector2d lo(x, y);
     p.g.AddVertex(Polytope::Box(lo, lo + Eigen::Vector2d(0.3, 0.3)));
   }
   p.t = p.g.AddVertex(Polytope::Point(Eigen::Vector2d(4, 1)), "t");
@@ -331,7 +336,12 @@ TEST_P(WarmStartTest, ResolveAfterRandomEditsMatchesScratchAndBruteForce) {
         if (u != v) AddRandomEdge(&p.g, u, v, kind);
       } else {
         std::uniform_real_distribution<double> ux(0.3, 3.4), uy(0.0, 1.7);
-        const Eigen::Vector2d lo(ux(rng), uy(rng));
+        // y drawn first, then x, in two statements: the order of a constructor's arguments is
+        // unspecified (gcc evaluates them right to left, clang left to right), and the instances
+        // (hence the feasible counts the tests require) must not depend on the compiler.
+        const double y = uy(rng);
+        const double x = ux(rng);
+        const Eigen::Vector2d lo(x, y);
         const VertexId w = p.g.AddVertex(Polytope::Box(lo, lo + Eigen::Vector2d(0.3, 0.3)));
         for (int k = 0; k < 2; ++k) {
           AddRandomEdge(&p.g, any(tails), w, kind);
