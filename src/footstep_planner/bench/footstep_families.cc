@@ -32,29 +32,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.h"
 #include "footstep_planner/planner.h"
 #include "terrain_io/terrain_family.h"
 
 namespace fp = footstep_planner;
+using footstep_planner::bench::CpuMs;
+using footstep_planner::bench::Quantile;
+using footstep_planner::bench::Split;
 
 namespace {
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
-std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 struct Row {
   std::string name;
@@ -63,12 +50,6 @@ struct Row {
   double max_gap = 0;
   std::vector<double> ms, cpu_ms, vertices, edges, speedup, cbc_ms, speedup_cpu;
 };
-
-double CpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
-}
 
 // The terrain without the stones whose bounding box meets the band |x - x_mid| <= 0.25 m, x_mid
 // the middle of the stones' x range (start and goal platforms kept): no step of at most 0.4 m

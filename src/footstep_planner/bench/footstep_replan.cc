@@ -28,36 +28,17 @@
 
 #include <Eigen/Geometry>
 
+#include "bench_stats.h"
 #include "footstep_planner/planner.h"
 #include "footstep_planner/replanner.h"
 #include "terrain_io/terrain_family.h"
 
 namespace fp = footstep_planner;
+using footstep_planner::bench::CpuMs;
+using footstep_planner::bench::Quantile;
+using footstep_planner::bench::Split;
 
 namespace {
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
-std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-double CpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
-}
 
 double Load() {
   double l[1] = {NAN};

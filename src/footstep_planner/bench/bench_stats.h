@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// Small helpers the planner's bench CLIs share (footstep_families, footstep_replan).
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace footstep_planner::bench {
+
+/// Linear-interpolated quantile q in [0, 1] of `v` (NaN for none).
+inline double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+/// "a,b,,c" -> {"a", "b", "c"}.
+inline std::vector<std::string> Split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+/// The process's CPU time (CLOCK_PROCESS_CPUTIME_ID), ms.
+inline double CpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
+}
+
+}  // namespace footstep_planner::bench
