@@ -31,5 +31,6 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(gcs_core_test
     SOURCES test/polytope_test.cc test/shortest_path_test.cc test/random_graph_test.cc
+      test/deadline_test.cc
     LIBS gcs_core)
 endif()

@@ -1,6 +1,7 @@
 #include "lp.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #ifdef __GLIBC__
@@ -86,6 +87,20 @@ void AppendRows(const std::vector<SparseRow>& rows, ClpSimplex* model) {
     starts.push_back(static_cast<CoinBigIndex>(cols.size()));
   }
   model->addRows(static_cast<int>(rows.size()), lo.data(), hi.data(), starts.data(), cols.data(), el.data());
+}
+
+// A time limit of `seconds` from now on a Clp model, in CPU and in wall-clock seconds (Clp's
+// setMaximumSeconds alone counts CPU time, which on a loaded machine runs slower than the
+// wall clock); infinity or NaN: none. At least 1 ms, so a limit already past still stops at
+// Clp's first check.
+void SetTimeLimit(ClpSimplex* model, double seconds) {
+  if (std::isfinite(seconds)) {
+    model->setMaximumSeconds(std::max(seconds, 1e-3));
+    model->setMaximumWallSeconds(std::max(seconds, 1e-3));
+  } else {
+    model->setMaximumSeconds(-1.0);
+    model->setMaximumWallSeconds(-1.0);
+  }
 }
 
 // Clp's outcome as an LpStatus.
@@ -192,7 +207,7 @@ void LpSolver::AddRows(const std::vector<SparseRow>& rows) { AppendRows(rows, &i
 // Returns nullopt when the interior route does not apply (presolve proved the LP infeasible
 // or unbounded, or the barrier stopped short): the caller solves with crossover.
 std::optional<LpSolution> SolveInterior(ClpSimplex& model, const std::vector<double>& implied_lo,
-                                        const std::vector<double>& implied_hi) {
+                                        const std::vector<double>& implied_hi, double time_limit_s) {
   // The implied bounds go in as column bounds for the barrier: the LP is the same, and Clp's
   // barrier, which handles free columns poorly, converges where it otherwise stops short
   // (status -1/3 on footstep relaxations, measured). The model's own bounds come back after.
@@ -214,13 +229,15 @@ std::optional<LpSolution> SolveInterior(ClpSimplex& model, const std::vector<dou
     return std::nullopt;
   }
   small->setLogLevel(model.logLevel());
-  small->setMaximumSeconds(model.maximumSeconds());
+  // The remaining time, not model.maximumSeconds(): that is Clp's absolute CPU clock reading,
+  // which setMaximumSeconds would add the process's CPU time to once more.
+  SetTimeLimit(small, time_limit_s);
   small->barrier(false);
   const int status = small->status();
   if (status != 0) {
     delete small;
     restore();
-    if (status == 3 && model.maximumSeconds() > 0) {  // out of time: no time for a second try
+    if (status == 3 && std::isfinite(time_limit_s)) {  // out of time: no time for a second try
       LpSolution sol;
       sol.status = LpStatus::kTimeLimit;
       return sol;
@@ -247,11 +264,14 @@ std::optional<LpSolution> SolveInterior(ClpSimplex& model, const std::vector<dou
 
 LpSolution LpSolver::Solve(double time_limit_s) {
   ClpSimplex& model = impl_->model;
-  if (std::isfinite(time_limit_s)) model.setMaximumSeconds(std::max(time_limit_s, 1e-3));
+  const auto start = std::chrono::steady_clock::now();
+  SetTimeLimit(&model, time_limit_s);
   const bool interior = impl_->barrier && !impl_->crossover;
   if (interior) {
     impl_->solved_once = false;  // an interior point is no basis to warm-start from
-    if (auto sol = SolveInterior(model, impl_->implied_lo, impl_->implied_hi)) return *sol;
+    if (auto sol = SolveInterior(model, impl_->implied_lo, impl_->implied_hi, time_limit_s)) return *sol;
+    // The second try gets what is left.
+    SetTimeLimit(&model, time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   // The barrier re-solves from scratch: on the degenerate perspective LPs that beats a dual
   // simplex warm start by orders of magnitude (docs/benchmarks.md).
@@ -310,7 +330,7 @@ void IncrementalLp::Truncate(int num_rows, int num_cols) {
 LpStatus IncrementalLp::Solve(double time_limit_s) {
   ClpSimplex& m = impl_->model;
   if (m.numberRows() == 0) return LpStatus::kOptimal;
-  if (std::isfinite(time_limit_s)) m.setMaximumSeconds(std::max(time_limit_s, 1e-3));
+  SetTimeLimit(&m, time_limit_s);
   // Zero objective: phase 1 of the primal simplex from the last basis. (The dual simplex, natural
   // here since every basis is dual feasible, wrongly reports infeasibility with the free,
   // nonbasic new columns: measured on footstep graphs.)
@@ -336,7 +356,7 @@ LpSolution SolveLp(const LinearProgram& lp, double time_limit_s, bool verbose) {
     // basis, on the thread's SmallModel.
     ClpSimplex& model = SmallModel(verbose);
     LoadInto(lp, &model);
-    model.setMaximumSeconds(std::isfinite(time_limit_s) ? std::max(time_limit_s, 1e-3) : -1.0);
+    SetTimeLimit(&model, time_limit_s);
     model.allSlackBasis(true);
     model.primal(0);
     return SolutionOf(model, /*with_duals=*/false);
@@ -353,7 +373,7 @@ std::optional<std::vector<double>> MaximizeDirections(const LinearProgram& lp,
   const std::vector<double> zero(lp.num_cols(), 0.0);
   LoadInto(lp, &model, zero.data());
   model.setOptimizationDirection(-1.0);  // maximize
-  model.setMaximumSeconds(-1.0);
+  SetTimeLimit(&model, kInf);
   model.allSlackBasis(true);
   std::vector<double> out;
   out.reserve(directions.size());
@@ -386,6 +406,8 @@ LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relati
   osi.loadProblem(m, cl.data(), cu.data(), lp.obj.data(), rl.data(), ru.data());
   for (int j = 0; j < lp.num_cols(); ++j)
     if (lp.integer[j]) osi.setInteger(j);
+  // The LP solves inside Cbc (its first, continuous solve included) stop at the limit too.
+  SetTimeLimit(osi.getModelPtr(), time_limit_s);
 
   CbcModel model(osi);
   CbcMain0(model);  // Cbc's default settings (cuts, heuristics), as its stand-alone solver uses
@@ -412,7 +434,12 @@ LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relati
   args.push_back("-quit");
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
+  const auto start = std::chrono::steady_clock::now();
   CbcMain1(static_cast<int>(argv.size()), argv.data(), model);
+  // Out of time, whatever Cbc says: an LP stopped by its limit must not read as a proof.
+  const bool out_of_time =
+      std::isfinite(time_limit_s) &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= time_limit_s;
 
   LpSolution sol;
   sol.nodes = model.getNodeCount();
@@ -426,7 +453,7 @@ LpSolution SolveMilp(const LinearProgram& lp, double time_limit_s, double relati
   if (model.isProvenOptimal() && sol.has_solution) {
     sol.status = LpStatus::kOptimal;
     sol.best_bound = std::min(sol.best_bound, sol.objective);
-  } else if (model.isSecondsLimitReached()) {
+  } else if (model.isSecondsLimitReached() || out_of_time) {
     // Before the infeasibility test: stopped by the limit without a solution, Cbc can also
     // say "proven optimal" (a footstep MICP was reported infeasible although it has plans).
     sol.status = LpStatus::kTimeLimit;

@@ -91,6 +91,7 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
   std::vector<std::optional<Polytope>> reduced(g.num_vertices());
   auto set_of = [&](VertexId v) -> const Polytope& {
     if (!options.drop_redundant_rows) return g.vertex(v).set;
+    if (!reduced[v] && options.deadline.expired()) reduced[v] = g.vertex(v).set;
     if (!reduced[v]) {
       reduced[v] = g.vertex(v).set.WithoutRedundantRows();
       if (dropped_rows != nullptr)
@@ -154,7 +155,7 @@ PerspectiveProgram BuildPerspectiveProgram(const GraphOfConvexSets& g, VertexId 
     AddScaledSet(lp, set_of(ed.u), p.y0[e], p.phi[e]);
     AddScaledSet(lp, set_of(ed.v), p.z0[e], p.phi[e]);
     std::vector<std::vector<bool>> skip(ed.constraints.size());
-    if (options.drop_redundant_rows && !ed.constraints.empty()) {
+    if (options.drop_redundant_rows && !ed.constraints.empty() && !options.deadline.expired()) {
       Eigen::VectorXd lo(nu + nv), hi(nu + nv);
       lo << bu.first, bv.first;
       hi << bu.second, bv.second;

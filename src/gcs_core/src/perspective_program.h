@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "gcs_core/graph_of_convex_sets.h"
+#include "deadline.h"
 #include "lp.h"
 
 namespace gcs::internal {
@@ -39,6 +40,9 @@ struct ProgramOptions {
   /// two opposite edges of every two-cycle together, which fills the barrier's Cholesky factor:
   /// 11x its flops on a 162-vertex footstep graph (measured), where few cuts are ever violated.
   bool lazy_two_cycle_cuts = false;
+  /// Past it, no more redundant rows are looked for (one LP each): the rest of the program is
+  /// built whole, as without drop_redundant_rows.
+  Deadline deadline;
 };
 
 /// Builds the program over the edges with active[e] == true. `dropped_rows`, if given, receives

@@ -2,7 +2,9 @@
 #include <deque>
 
 #include "gcs_core/shortest_path.h"
+#include "deadline.h"
 #include "lp.h"
+#include "preprocessing.h"
 
 namespace gcs {
 namespace {
@@ -33,6 +35,11 @@ bool Reachable(const GraphOfConvexSets& g, VertexId from, VertexId to, VertexId 
 }  // namespace
 
 std::vector<bool> PreprocessShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t) {
+  return internal::PreprocessEdges(g, s, t, internal::Deadline());
+}
+
+std::vector<bool> internal::PreprocessEdges(const GraphOfConvexSets& g, VertexId s, VertexId t,
+                                            const Deadline& deadline) {
   using internal::kInf;
   const int E = g.num_edges();
   std::vector<bool> remove(E, false);
@@ -42,6 +49,7 @@ std::vector<bool> PreprocessShortestPath(const GraphOfConvexSets& g, VertexId s,
   }
   for (EdgeId e = 0; e < E; ++e) {
     if (remove[e]) continue;
+    if (deadline.expired()) break;  // the edges not tested yet stay
     const Edge& ed = g.edge(e);
     // Cheap necessary condition first: s ~> u avoiding v, and v ~> t avoiding u.
     if (!Reachable(g, s, ed.u, ed.v, e) || !Reachable(g, ed.v, t, ed.u, e)) {
@@ -74,7 +82,8 @@ std::vector<bool> PreprocessShortestPath(const GraphOfConvexSets& g, VertexId s,
           if (w == ed.v) lp.col_hi[f[k]] = 0.0;
         }
     }
-    if (internal::SolveLp(lp).status == internal::LpStatus::kInfeasible) remove[e] = true;
+    // Stopped by the deadline, an LP proves nothing: the edge stays.
+    if (internal::SolveLp(lp, deadline.remaining()).status == internal::LpStatus::kInfeasible) remove[e] = true;
   }
   return remove;
 }

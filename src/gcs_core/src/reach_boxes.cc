@@ -45,7 +45,7 @@ double Size(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
 
 ReachBoxes::ReachBoxes(const GraphOfConvexSets& g, VertexId t, const std::vector<bool>& active,
                        const std::vector<double>& lower_bounds, double unit, int max_level,
-                       int max_boxes)
+                       int max_boxes, const Deadline& deadline)
     : g_(g), unit_(unit), max_level_(max_level), max_boxes_(std::max(1, max_boxes)) {
   const int nv = g.num_vertices();
   set_box_.resize(nv);
@@ -83,6 +83,7 @@ ReachBoxes::ReachBoxes(const GraphOfConvexSets& g, VertexId t, const std::vector
   const long long closure_budget = 20LL * (g.num_edges() + 1) * max_boxes_;
   std::vector<char> grown(nv, 0);
   Box pulled;
+  long long deadline_checks = 0;
   for (int k = 0; k <= max_level; ++k) {
     grown_at.emplace_back();
     auto mark = [&](VertexId v) {
@@ -94,8 +95,12 @@ ReachBoxes::ReachBoxes(const GraphOfConvexSets& g, VertexId t, const std::vector
     if (k == 0 && !set_empty_[t] && Grow(t, set_box_[t], 0)) mark(t);
     // Edges of weight >= 1 into vertices whose union grew at level k - weight.
     for (const auto& [w, lists] : in_by_weight) {
-      if (w == 0 || k - w < 0) continue;
+      if (w == 0 || k - w < 0 || timed_out_) continue;
       for (VertexId head : grown_at[k - w]) {
+        if ((++deadline_checks & 63) == 0 && deadline.expired()) {
+          timed_out_ = true;
+          break;
+        }
         const Union* to = At(head, k - w);
         for (EdgeId e : lists[head])
           for (const Box& b : *to)
@@ -106,7 +111,7 @@ ReachBoxes::ReachBoxes(const GraphOfConvexSets& g, VertexId t, const std::vector
     }
     // Zero-weight edges: a closure within level k, by a work list.
     auto zero = in_by_weight.find(0);
-    if (zero != in_by_weight.end()) {
+    if (zero != in_by_weight.end() && !timed_out_) {
       std::vector<VertexId> work = grown_at[k];
       long long pulls = 0;
       bool gave_up = false;
@@ -118,7 +123,7 @@ ReachBoxes::ReachBoxes(const GraphOfConvexSets& g, VertexId t, const std::vector
           const VertexId tail = g.edge(e).u;
           for (const Box& b : to) {
             if (b.born != k || saturated_[tail]) continue;
-            if (++pulls > closure_budget) {
+            if (++pulls > closure_budget || ((pulls & 255) == 0 && deadline.expired())) {
               gave_up = true;
               break;
             }
@@ -137,11 +142,22 @@ ReachBoxes::ReachBoxes(const GraphOfConvexSets& g, VertexId t, const std::vector
           if (!set_empty_[v] && Grow(v, set_box_[v], k)) mark(v);
       }
     }
+    if (!timed_out_ && deadline.expired()) timed_out_ = true;
+    if (timed_out_) {
+      // Out of time: the whole set box at this level (contains R_k) and no further level (no
+      // box can grow past its set's box), as at a fixpoint.
+      for (VertexId v = 0; v < nv; ++v)
+        if (!set_empty_[v] && Grow(v, set_box_[v], k)) mark(v);
+    }
     for (VertexId v : grown_at[k]) {
       history_[v].emplace_back(k, current_[v]);
       grown[v] = 0;
     }
     levels_ = k + 1;
+    if (timed_out_) {
+      fixpoint_ = true;
+      break;
+    }
     bool quiet = true;
     for (int j = std::max(0, k - max_weight + 1); j <= k; ++j) quiet = quiet && grown_at[j].empty();
     if (k > 0 && quiet) {

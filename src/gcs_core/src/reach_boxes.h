@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "gcs_core/graph_of_convex_sets.h"
+#include "deadline.h"
 
 namespace gcs::internal {
 
@@ -34,10 +35,12 @@ class ReachBoxes {
   /// an edge of cost lower bound c has weight floor(c / unit + 1e-9). Each R_k(v) is covered by
   /// a union of at most max_boxes boxes (the closest two are hulled when there would be more):
   /// one box loses the "or" between edges that constrain different coordinates (move the left
-  /// foot next, or the right one), a few keep it.
+  /// foot next, or the right one), a few keep it. Past the deadline every vertex gets its whole
+  /// set box at the level being built (a superset of R_k, so the bounds stay valid, only weaker)
+  /// and the construction ends there.
   ReachBoxes(const GraphOfConvexSets& g, VertexId t, const std::vector<bool>& active,
              const std::vector<double>& lower_bounds, double unit, int max_level,
-             int max_boxes = 6);
+             int max_boxes = 6, const Deadline& deadline = Deadline());
 
   /// Cost lower bound (unit * level) of every path to t from a point of X_v in [lo, hi]: +inf if
   /// no box meets it at the fixpoint, unit * (max_level + 1) if none meets it up to max_level.
@@ -49,6 +52,7 @@ class ReachBoxes {
   [[nodiscard]] int levels() const { return levels_; }          ///< levels computed (0..levels-1)
   [[nodiscard]] bool fixpoint() const { return fixpoint_; }     ///< every later level is the same
   [[nodiscard]] long long propagations() const { return propagations_; }
+  [[nodiscard]] bool timed_out() const { return timed_out_; }  ///< stopped by the deadline
   [[nodiscard]] double unit() const { return unit_; }
 
  private:
@@ -80,6 +84,7 @@ class ReachBoxes {
   int max_boxes_;
   int levels_ = 0;
   bool fixpoint_ = false;
+  bool timed_out_ = false;
   long long propagations_ = 0;
   std::vector<Box> set_box_;                              // bounding box of X_v (propagation)
   std::vector<char> set_empty_;                           // propagation proved X_v empty

@@ -1,5 +1,7 @@
 #include "restriction.h"
 
+#include "deadline.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -91,8 +93,8 @@ double PathCost(const GraphOfConvexSets& g, const PathProgram& pp,
 class PathNlp final : public Ipopt::TNLP {
  public:
   PathNlp(const GraphOfConvexSets& g, const PathProgram& pp, const std::vector<EdgeId>& edges,
-          std::vector<double> x0)
-      : g_(g), pp_(pp), edges_(edges), x0_(std::move(x0)) {
+          std::vector<double> x0, const Deadline& deadline)
+      : g_(g), pp_(pp), edges_(edges), x0_(std::move(x0)), deadline_(deadline) {
     // Hessian: dense lower triangle of each edge block (duplicates are summed by Ipopt).
     for (size_t i = 0; i < edges.size(); ++i) {
       const int n = g.edge_dim(edges[i]);
@@ -204,6 +206,14 @@ class PathNlp final : public Ipopt::TNLP {
     }
     return true;
   }
+  // Ipopt 3.11 has only a CPU-time limit (max_cpu_time): the wall-clock deadline is checked
+  // here, after every iteration (a stop keeps the LP's point).
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !deadline_.expired();
+  }
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
@@ -220,6 +230,7 @@ class PathNlp final : public Ipopt::TNLP {
   const PathProgram& pp_;
   const std::vector<EdgeId>& edges_;
   std::vector<double> x0_;
+  Deadline deadline_;
   std::vector<int> hrow_, hcol_;
 };
 
@@ -262,17 +273,18 @@ RestrictionOutcome SolvePathRestriction(const GraphOfConvexSets& g,
                                         double time_limit_s) {
   const std::vector<VertexId> verts = PathVertices(g, edges);
   const PathProgram pp = BuildPathProgram(g, edges, verts);
+  const Deadline deadline(time_limit_s);
   RestrictionOutcome out;
   // The convex program of a path: an LP, then Ipopt from its point when there are norm costs.
   auto convex_solve = [&](const PathProgram& prog, std::vector<double>* x) {
-    const LpSolution lp = SolveLp(prog.lp, time_limit_s, false);
+    const LpSolution lp = SolveLp(prog.lp, deadline.remaining(), false);
     if (lp.status == LpStatus::kInfeasible) return RestrictionOutcome::Status::kInfeasible;
     if (lp.status != LpStatus::kOptimal) return RestrictionOutcome::Status::kFailed;
     *x = lp.x;
     if (prog.has_norm_costs) {
-      Ipopt::SmartPtr<PathNlp> nlp = new PathNlp(g, prog, edges, *x);
+      Ipopt::SmartPtr<PathNlp> nlp = new PathNlp(g, prog, edges, *x, deadline);
       // Ipopt's point replaces the LP's if it is better; feasibility is verified below.
-      if (RunIpopt(Ipopt::GetRawPtr(nlp), options, time_limit_s) &&
+      if (!deadline.expired() && RunIpopt(Ipopt::GetRawPtr(nlp), options, deadline.remaining()) &&
           PathCost(g, prog, edges, nlp->solution.data()) <= PathCost(g, prog, edges, x->data()) + 1e-12)
         *x = nlp->solution;
     }
@@ -318,7 +330,9 @@ RestrictionOutcome SolvePathRestriction(const GraphOfConvexSets& g,
     bool ok = false;
     double previous = kInf, tau = 1.0;
     std::vector<double> xk = x;
-    for (int iter = 0; iter < 60; ++iter, tau = std::min(2.0 * tau, 1e6)) {
+    // Each round is a convex solve: none is started past the deadline (then the constraints
+    // count as not met unless an earlier round met them).
+    for (int iter = 0; iter < 60 && !deadline.expired(); ++iter, tau = std::min(2.0 * tau, 1e6)) {
       PathProgram cur = pp;
       xk.resize(pp.lp.num_cols());
       // Values v = M z + m of every non-convex constraint along the path, in order.

@@ -10,8 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "deadline.h"
 #include "lp.h"
 #include "path_search.h"
+#include "preprocessing.h"
 #include "reach_boxes.h"
 #include "perspective_program.h"
 #include "restriction.h"
@@ -39,19 +41,7 @@ double Ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-class Deadline {
- public:
-  explicit Deadline(double seconds) : start_(Clock::now()), limit_(seconds) {}
-  [[nodiscard]] double remaining() const {
-    if (!std::isfinite(limit_)) return kInf;
-    return limit_ - std::chrono::duration<double>(Clock::now() - start_).count();
-  }
-  [[nodiscard]] bool expired() const { return remaining() <= 0.0; }
-
- private:
-  Clock::time_point start_;
-  double limit_;
-};
+using internal::Deadline;
 
 void Log(const SolveOptions& o, const std::string& msg) {
   if (o.verbose) std::fprintf(stderr, "[gcs] %s\n", msg.c_str());
@@ -105,8 +95,9 @@ bool HasNonconvex(const GraphOfConvexSets& g, const std::vector<EdgeId>& path) {
   return false;
 }
 
-internal::ProgramOptions ProgramOptionsOf(const SolveOptions& o, bool binary) {
+internal::ProgramOptions ProgramOptionsOf(const SolveOptions& o, bool binary, const Deadline& dl) {
   internal::ProgramOptions po;
+  po.deadline = dl;
   po.binary = binary;
   po.two_cycle_cuts = o.two_cycle_cuts;
   po.spatial_two_cycle_cuts = o.spatial_two_cycle_cuts && !binary;
@@ -254,7 +245,7 @@ bool BestRestriction(const GraphOfConvexSets& g, const std::vector<std::vector<E
   std::vector<Candidate> feasible;
   double best = kInf;
   for (size_t k : order) {
-    if (dl.expired() && !feasible.empty()) break;
+    if (dl.expired()) break;  // no restriction is started past the deadline
     if (!any_nonconvex && (lb[k] >= best - 1e-12 || best <= bound + 1e-9)) break;
     auto out = internal::SolvePathRestriction(g, paths[k], o, false, dl.remaining());
     ++r->stats.restrictions_solved;
@@ -274,7 +265,7 @@ bool BestRestriction(const GraphOfConvexSets& g, const std::vector<std::vector<E
       found = true;
       continue;
     }
-    if (found && dl.expired()) break;
+    if (dl.expired()) break;
     const auto out = internal::SolvePathRestriction(g, *c.path, o, true, dl.remaining());
     if (out.status == internal::RestrictionOutcome::Status::kSolved && out.nonconvex_satisfied &&
         (!found || out.cost < r->cost - 1e-12)) {
@@ -297,8 +288,13 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
                        std::vector<double>* phi_reduced_costs = nullptr,
                        double* reduced_cost_base = nullptr) {
   SolveResult r;
+  if (dl.expired()) {
+    r.status = SolveStatus::kTimeLimit;
+    r.message = "time limit reached before the convex relaxation";
+    return r;
+  }
   auto t0 = Clock::now();
-  auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, false),
+  auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, false, dl),
                                                    &r.stats.redundant_rows);
   auto t1 = Clock::now();
   r.stats.build_ms = Ms(t0, t1);
@@ -365,6 +361,14 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
     Finish(o, integral, &r);
     return r;
   }
+  // Out of time without a path: no fallback starts (each is a search of many restrictions, or
+  // the exact program). The relaxation's bound stays.
+  auto out_of_time = [&](const char* where) {
+    r.status = SolveStatus::kTimeLimit;
+    r.message += std::string("time limit reached ") + where + " without a feasible path; ";
+    return r;
+  };
+  if (dl.expired()) return out_of_time("in the rounding");
   if (r.stats.paths_feasible > 0) {
     // Convex candidates exist, the non-convex constraints failed on all of them: the exact
     // (convex) program would only find such a path again.
@@ -376,13 +380,15 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
   {
     const auto t4 = Clock::now();
     int checks = 0;
+    // Past the deadline every prefix is rejected without an LP: the search unwinds at once.
     auto prefix_ok = [&](const std::vector<EdgeId>& prefix) {
-      return internal::SolvePathRestriction(g, prefix, o, false, dl.remaining()).status ==
-             internal::RestrictionOutcome::Status::kSolved;
+      return !dl.expired() &&
+             internal::SolvePathRestriction(g, prefix, o, false, dl.remaining()).status ==
+                 internal::RestrictionOutcome::Status::kSolved;
     };
     auto guided = internal::FeasibilityGuidedPath(g, s, t, r.flows, o.flow_tolerance,
                                                   o.max_guided_checks, prefix_ok, &checks);
-    if (guided.empty()) {
+    if (guided.empty() && !dl.expired()) {
       // The flow's support holds no feasible path: search every edge, flow-carrying ones first.
       // Ties broken towards the target: fewer edges from the head to t first.
       std::vector<int> hops(g.num_vertices(), g.num_vertices());
@@ -413,6 +419,7 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
       Finish(o, integral, &r);
       return r;
     }
+    if (dl.expired()) return out_of_time("in the feasibility-guided search");
   }
   r.message += "rounding found no feasible path; ";
   if (!fallback_to_exact) {
@@ -427,8 +434,18 @@ SolveResult Relaxation(const GraphOfConvexSets& g, VertexId s, VertexId t,
 SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std::vector<bool>& active,
                   const SolveOptions& o, const Deadline& dl, SolveResult seed, bool integral) {
   SolveResult r = std::move(seed);
+  if (dl.expired()) {  // not even the program is built
+    if (r.is_success()) {
+      Finish(o, integral, &r);
+      r.message += "time limit reached before the exact program; ";
+    } else {
+      r.status = SolveStatus::kTimeLimit;
+      r.message += "time limit reached before the exact program without a path; ";
+    }
+    return r;
+  }
   auto t0 = Clock::now();
-  auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, true),
+  auto p = internal::BuildPerspectiveProgram(g, s, t, active, ProgramOptionsOf(o, true, dl),
                                              &r.stats.redundant_rows);
   r.stats.build_ms += Ms(t0, Clock::now());
   r.stats.lp_rows = p.lp.num_rows();
@@ -443,6 +460,7 @@ SolveResult Exact(const GraphOfConvexSets& g, VertexId s, VertexId t, const std:
         cuts.push_back(internal::TangentCut(g, p, k, internal::EdgeVariable(g, p, p.norm_terms[k].edge, x)));
   }
   for (int round = 0; round < std::max(1, o.max_cut_rounds); ++round) {
+    if (dl.expired()) break;  // the program's build may have taken the rest
     internal::LinearProgram lp = p.lp;
     AddRowsToProgram(cuts, &lp);
     std::vector<double> incumbent;
@@ -589,7 +607,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
   double pre_ms = 0;
   if (o.preprocessing) {
     const auto t0 = Clock::now();
-    const auto removable = PreprocessShortestPath(g, s, t);
+    const auto removable = internal::PreprocessEdges(g, s, t, dl);
     for (EdgeId e = 0; e < g.num_edges(); ++e)
       if (removable[e]) active[e] = false;
     pre_ms = Ms(t0, Clock::now());
@@ -650,7 +668,7 @@ SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t
           const double hs = std::ceil(h[s] / unit - 1e-9);
           const int max_level = static_cast<int>(
               std::min(1000.0, boxes == o.reach_max_boxes ? hs + 3 : 2.0 * hs + 8));
-          const internal::ReachBoxes reach(g, t, active, cost_lb, unit, max_level, boxes);
+          const internal::ReachBoxes reach(g, t, active, cost_lb, unit, max_level, boxes, dl);
           // Every vertex's distance is at least its set's reachability bound.
           for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach.VertexBound(v));
           search_stats.reach_ms += Ms(tr, Clock::now());
