@@ -183,18 +183,21 @@ double Support(const Stone& s, const Eigen::Vector2d& n) {
 class Builder {
  public:
   using Clock = std::chrono::steady_clock;
-  Builder(const Terrain& t, const PlannerOptions& o)
+  Builder(const Terrain& t, const PlannerOptions& o, std::optional<Clock::time_point> until)
       : t_(t), o_(o), boxes_(Boxes(t)), alive_(t.stones.size(), 1),
         grid_(boxes_, GridCell(boxes_, o.step)) {
     for (int k = 0; k < 3; ++k) step_constraints_.push_back(StepConstraint(static_cast<Moved>(k), o.step));
-    StartClock();
+    StartClock(until);
   }
 
-  // The deadline of options.solve.time_limit from now (a build or an edit).
-  void StartClock() {
+  // The deadline of a build or an edit: `until` if given (a plan's deadline, which its earlier
+  // phases have used part of), else options.solve.time_limit from now.
+  void StartClock(std::optional<Clock::time_point> until = std::nullopt) {
     timed_out_ = false;
     deadline_.reset();
-    if (std::isfinite(o_.solve.time_limit)) {
+    if (until) {
+      deadline_ = until;
+    } else if (std::isfinite(o_.solve.time_limit)) {
       deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(o_.solve.time_limit));
     }
@@ -640,19 +643,27 @@ class Builder {
 
 FootstepGraph BuildFootstepGraph(const Terrain& terrain, const PlannerOptions& options) {
   CheckPlannerOptions(options);
-  return Builder(terrain, options).Build();
+  return Builder(terrain, options, std::nullopt).Build();
 }
 
 namespace internal {
 
+FootstepGraph BuildFootstepGraphUntil(const Terrain& terrain, const PlannerOptions& options,
+                                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+  CheckPlannerOptions(options);
+  return Builder(terrain, options, deadline).Build();
+}
+
 struct EditableFootstepGraph::Impl {
-  Impl(const Terrain& t, const PlannerOptions& o) : builder(t, o) {}
+  Impl(const Terrain& t, const PlannerOptions& o, std::optional<std::chrono::steady_clock::time_point> until)
+      : builder(t, o, until) {}
   Builder builder;
 };
 
-EditableFootstepGraph::EditableFootstepGraph(const Terrain& terrain, const PlannerOptions& options) {
+EditableFootstepGraph::EditableFootstepGraph(const Terrain& terrain, const PlannerOptions& options,
+                                             std::optional<std::chrono::steady_clock::time_point> deadline) {
   CheckPlannerOptions(options);
-  impl_ = std::make_unique<Impl>(terrain, options);
+  impl_ = std::make_unique<Impl>(terrain, options, deadline);
   impl_->builder.BuildInPlace();
 }
 

@@ -8,7 +8,9 @@
 // steps; other vertex and edge ids), plus vertices that are no longer reachable from the start
 // (left in place: no path uses them).
 
+#include <chrono>
 #include <memory>
+#include <optional>
 
 #include "footstep_planner/footstep_graph.h"
 #include "footstep_planner/planner_options.h"
@@ -18,8 +20,11 @@ namespace footstep_planner::internal {
 
 class EditableFootstepGraph {
  public:
-  /// Builds the graph (BuildFootstepGraph). @pre as BuildFootstepGraph's.
-  EditableFootstepGraph(const terrain_io::Terrain& terrain, const PlannerOptions& options);
+  /// Builds the graph (BuildFootstepGraph), within `deadline` if given (else within
+  /// options.solve.time_limit from now; edits always get that limit from their start).
+  /// @pre as BuildFootstepGraph's.
+  EditableFootstepGraph(const terrain_io::Terrain& terrain, const PlannerOptions& options,
+                        std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
   ~EditableFootstepGraph();
   EditableFootstepGraph(const EditableFootstepGraph&) = delete;
   EditableFootstepGraph& operator=(const EditableFootstepGraph&) = delete;

@@ -23,11 +23,8 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
   // exists, and the graph is never built.
   std::optional<internal::FootReach> reach;
   const int a0 = terrain.FindStone(terrain.start.left), b0 = terrain.FindStone(terrain.start.right);
+  const auto deadline = internal::PlanDeadline(options, t0);
   if (options.foot_reach_bound && !options.solve.cost_to_go) {
-    std::optional<std::chrono::steady_clock::time_point> deadline;
-    if (std::isfinite(options.solve.time_limit))
-      deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                          std::chrono::duration<double>(options.solve.time_limit));
     reach.emplace(terrain, options.step, options.max_step_up, deadline);
     plan.foot_reach_ms = ms_since_start();
     plan.foot_reach_levels = reach->levels();
@@ -44,7 +41,7 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
       return plan;
     }
   }
-  const FootstepGraph fg = BuildFootstepGraph(terrain, options);
+  const FootstepGraph fg = internal::BuildFootstepGraphUntil(terrain, options, deadline);
   plan.graph_stats = fg.stats;
   if (fg.stats.timed_out) {
     // options.solve.time_limit is wall clock over the whole plan, graph building included.
@@ -72,15 +69,23 @@ FootstepPlan PlanFootsteps(const terrain_io::Terrain& terrain, const PlannerOpti
   gs.reach = reach ? &*reach : nullptr;
   gs.start_left = a0;
   gs.start_right = b0;
-  (void)internal::SolveGraph(terrain, gs, options, std::nullopt, fg.stats.build_ms, t0, &plan);
+  (void)internal::SolveGraph(terrain, gs, options, std::nullopt, fg.stats.build_ms, t0, deadline, &plan);
   return plan;
 }
 
 namespace internal {
 
+std::optional<std::chrono::steady_clock::time_point> PlanDeadline(const PlannerOptions& options,
+                                                                  std::chrono::steady_clock::time_point t0) {
+  if (!std::isfinite(options.solve.time_limit)) return std::nullopt;
+  return t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(options.solve.time_limit));
+}
+
 gcs::SolveResult SolveGraph(const terrain_io::Terrain& terrain, const GraphToSolve& gs,
                             const PlannerOptions& options, std::optional<gcs::WarmStart> warm,
                             double graph_ms, std::chrono::steady_clock::time_point t0,
+                            std::optional<std::chrono::steady_clock::time_point> deadline,
                             FootstepPlan* plan_out) {
   FootstepPlan& plan = *plan_out;
   const FootstepGraph& fg = *gs.graph;
@@ -103,10 +108,22 @@ gcs::SolveResult SolveGraph(const terrain_io::Terrain& terrain, const GraphToSol
              static_cast<double>(reach->Steps(b, lo.segment<2>(2), hi.segment<2>(2)));
     };
   }
-  if (std::isfinite(solve.time_limit)) {
-    solve.time_limit = std::max(1e-3, solve.time_limit - graph_ms / 1000.0);
+  gcs::SolveResult r;
+  bool out_of_time = false;
+  if (deadline) {
+    // The time left of the plan's deadline (the per-foot bounds and the graph took the rest).
+    solve.time_limit = std::chrono::duration<double>(*deadline - std::chrono::steady_clock::now()).count();
+    out_of_time = !(solve.time_limit > 0);
   }
-  gcs::SolveResult r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, solve);
+  if (out_of_time) {
+    r.status = gcs::SolveStatus::kTimeLimit;
+    r.message = "time_limit: the time limit ran out before the solve (graph built in " +
+                std::to_string(graph_ms) + " ms)";
+    r.stats.vertices = fg.graph.num_vertices();
+    r.stats.edges = fg.graph.num_edges();
+  } else {
+    r = gcs::SolveShortestPath(fg.graph, fg.source, fg.target, solve);
+  }
   plan.status = r.status;
   plan.gcs_stats = r.stats;
   plan.gcs_stats.build_ms += graph_ms;  // graph construction counts as building

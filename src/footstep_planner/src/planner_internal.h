@@ -26,13 +26,25 @@ struct GraphToSolve {
   int start_right = -1;
 };
 
+/// The wall-clock deadline of a plan started at t0: t0 + options.solve.time_limit (none if that
+/// is infinite). Every phase of the plan (per-foot bounds, graph, solve) stops at the one deadline.
+std::optional<std::chrono::steady_clock::time_point> PlanDeadline(const PlannerOptions& options,
+                                                                  std::chrono::steady_clock::time_point t0);
+
+/// BuildFootstepGraph, stopping at `deadline` (if given) instead of options.solve.time_limit
+/// from now.
+FootstepGraph BuildFootstepGraphUntil(const terrain_io::Terrain& terrain, const PlannerOptions& options,
+                                      std::optional<std::chrono::steady_clock::time_point> deadline);
+
 /// Solves the graph (options.solve with the footstep planner's settings: centering, the
-/// per-foot cost-to-go, the time limit minus graph_ms) and fills `plan` from the result (status,
-/// cost, bound, stances with the terrain's stone indices, stats; graph_ms counted as building).
+/// per-foot cost-to-go, the time left until `deadline`; none left: kTimeLimit without a solve)
+/// and fills `plan` from the result (status, cost, bound, stances with the terrain's stone
+/// indices, stats; graph_ms counted as building, total time from t0).
 /// @returns the solver's result (for a warm start).
 gcs::SolveResult SolveGraph(const terrain_io::Terrain& terrain, const GraphToSolve& graph,
                             const PlannerOptions& options, std::optional<gcs::WarmStart> warm,
                             double graph_ms, std::chrono::steady_clock::time_point t0,
+                            std::optional<std::chrono::steady_clock::time_point> deadline,
                             FootstepPlan* plan);
 
 }  // namespace footstep_planner::internal

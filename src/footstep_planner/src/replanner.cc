@@ -116,9 +116,11 @@ FootstepPlan Replanner::Plan() {
   const double edits_before_plan = m.pending_ms;  // the edits' time, spent before t0
   double graph_ms = m.pending_ms;
   m.pending_ms = 0;
+  // One deadline for everything this plan does (graph, per-foot bounds, solves).
+  const auto deadline = internal::PlanDeadline(m.options, t0);
   if (m.rebuild) {
     const auto tb = Clock::now();
-    m.graph = std::make_unique<internal::EditableFootstepGraph>(m.terrain, m.options);
+    m.graph = std::make_unique<internal::EditableFootstepGraph>(m.terrain, m.options, deadline);
     m.graph_of.resize(m.terrain.stones.size());
     for (int i = 0; i < static_cast<int>(m.graph_of.size()); ++i) m.graph_of[i] = i;
     m.RebuildMaps();
@@ -153,10 +155,6 @@ FootstepPlan Replanner::Plan() {
   std::optional<internal::FootReach> reach;
   if (m.options.foot_reach_bound && !m.options.solve.cost_to_go) {
     const auto tr = Clock::now();
-    std::optional<Clock::time_point> deadline;
-    if (std::isfinite(m.options.solve.time_limit))
-      deadline = tr + std::chrono::duration_cast<Clock::duration>(
-                          std::chrono::duration<double>(m.options.solve.time_limit));
     reach.emplace(m.terrain, m.options.step, m.options.max_step_up, deadline);
     plan.foot_reach_ms = MsSince(tr);
     plan.foot_reach_levels = reach->levels();
@@ -181,11 +179,12 @@ FootstepPlan Replanner::Plan() {
   gs.reach = reach ? &*reach : nullptr;
   gs.start_left = a0;
   gs.start_right = b0;
-  const gcs::SolveResult r = internal::SolveGraph(m.terrain, gs, m.options, m.warm, graph_ms, t0, &plan);
+  const gcs::SolveResult r = internal::SolveGraph(m.terrain, gs, m.options, m.warm, graph_ms, t0, deadline, &plan);
   m.stats.warm_start_used = r.stats.warm_start_used;
   m.warm = gcs::MakeWarmStart(fg.graph, fg.source, fg.target, r);
   const bool proven = r.status == gcs::SolveStatus::kOptimal || r.status == gcs::SolveStatus::kInfeasible;
-  if (!proven && !m.stats.from_scratch) {
+  const bool time_left = !deadline || Clock::now() < *deadline;
+  if (!proven && !m.stats.from_scratch && time_left) {
     // Not settled on the edited graph: where the search has to wander over many prefixes of
     // equal bound (terrains that need the reachability boxes), its way depends on the order of
     // the graph's edges, which the edits change. Solve the graph built from scratch too, as
@@ -193,7 +192,7 @@ FootstepPlan Replanner::Plan() {
     // are valid bounds of the same problem).
     m.stats.cold_fallback = true;
     const auto tb = Clock::now();
-    m.graph = std::make_unique<internal::EditableFootstepGraph>(m.terrain, m.options);
+    m.graph = std::make_unique<internal::EditableFootstepGraph>(m.terrain, m.options, deadline);
     for (int i = 0; i < static_cast<int>(m.graph_of.size()); ++i) m.graph_of[i] = i;
     m.RebuildMaps();
     const double rebuild_ms = MsSince(tb);
@@ -204,7 +203,7 @@ FootstepPlan Replanner::Plan() {
       internal::GraphToSolve cs = gs;
       cs.graph = &cg;
       const gcs::SolveResult r2 = internal::SolveGraph(m.terrain, cs, m.options, std::nullopt,
-                                                       rebuild_ms, tb, &cold);
+                                                       rebuild_ms, tb, deadline, &cold);
       m.warm = gcs::MakeWarmStart(cg.graph, cg.source, cg.target, r2);
       if (cold.is_success() || !plan.is_success()) {
         const bool had = plan.is_success();

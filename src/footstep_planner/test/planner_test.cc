@@ -466,6 +466,38 @@ TEST(PlannerTest, TimeLimitStopsGraphBuilding) {
   EXPECT_TRUE(p.steps.empty());
 }
 
+// One wall-clock deadline over the whole plan, in every solver phase: held-out-size fields
+// (3 x 5, pitch above the step) solved by the relaxation alone (no path search), with squared
+// step costs, so every restriction of the rounding and of its fallbacks is an LP plus an Ipopt
+// solve, and limits below what the solve needs (0.3-0.7 s). The plan must stop at the limit
+// (plus a generous 1.5 s for a loaded machine) with a time-limit status, or with a valid plan
+// if it got one in time. (A single Clp call can only stop at its own checks: its presolve and
+// the barrier's Cholesky ordering cannot be interrupted, which on much larger relaxations,
+// e.g. 170 000 rows for a 60-stone field without the search, is seconds; not tested here.)
+TEST(PlannerTest, TimeLimitHoldsInEverySolverPhase) {
+  for (const auto& [seed, limit] : {std::pair{1, 0.05}, std::pair{2, 0.2}, std::pair{3, 0.1}}) {
+    const Terrain t = terrain_io::GenerateFamilyTerrain({terrain_io::TerrainFamily::kField, static_cast<std::uint64_t>(seed)});
+    PlannerOptions o;
+    o.cost = CostKind::kStepsPlusSquared;
+    o.solve.max_search_checks = 0;
+    o.solve.time_limit = limit;
+    const auto t0 = std::chrono::steady_clock::now();
+    const FootstepPlan p = PlanFootsteps(t, o);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LE(elapsed, limit + 1.5) << gcs::ToString(p.status) << ": " << p.message << " (graph "
+                                    << p.gcs_stats.build_ms << " ms, relaxation " << p.gcs_stats.relaxation_ms
+                                    << " ms, restrictions " << p.gcs_stats.restriction_ms << " ms)";
+    std::printf("field seed %d, limit %.2f s: %s in %.3f s (relaxation %.0f ms, restrictions %.0f ms)\n", seed,
+                limit, gcs::ToString(p.status), elapsed, p.gcs_stats.relaxation_ms, p.gcs_stats.restriction_ms);
+    if (p.is_success()) {
+      ExpectValid(t, p, o);
+      EXPECT_LE(p.lower_bound, p.cost + 1e-9);
+    } else {
+      EXPECT_EQ(p.status, gcs::SolveStatus::kTimeLimit) << p.message;
+    }
+  }
+}
+
 // The stone grid index finds the same candidates as a loop over every stone: the graph of a
 // random field has exactly the edges that the box test admits, checked pair by pair here
 // against brute force over the terrain's stones.
