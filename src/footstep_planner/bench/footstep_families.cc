@@ -12,7 +12,9 @@
 // S .. S + scaled-seeds - 1. --cbc-every K solves every K-th terrain also with Cbc on the
 // mixed-integer program alone (search and warm start off, --cbc-limit seconds): the speed-up
 // column is Cbc's time over the planner's, on the terrains where Cbc proved its optimum, and
-// Cbc's optimum checks the planner's certified cost. Per family: terrains, plans, certified
+// Cbc's optimum checks the planner's certified cost. A second line per family gives every Cbc
+// run, those stopped by --cbc-limit at the time they stopped: Cbc's wall and CPU median / p95,
+// and the CPU speed-up over all of them (">=": a lower bound where Cbc was stopped). Per family: terrains, plans, certified
 // (gap 0), infeasible proofs (of them by the stone reachability pre-check), max gap, median / p95
 // total wall time and process CPU time of PlanFootsteps (graph building included), median
 // vertices / edges, and the process's peak memory at the end. --moat adds, for every family and
@@ -49,6 +51,9 @@ struct Row {
       cbc_runs = 0, cbc_optimal = 0, cbc_disagree = 0;
   double max_gap = 0;
   std::vector<double> ms, cpu_ms, vertices, edges, speedup, cbc_ms, speedup_cpu;
+  // Every Cbc run, proved or stopped by --cbc-limit (then its time is where it stopped, and its
+  // ratio to the planner's a lower bound of the true one).
+  std::vector<double> cbc_all_ms, cbc_all_cpu, speedup_all_cpu;
 };
 
 // The terrain without the stones whose bounding box meets the band |x - x_mid| <= 0.25 m, x_mid
@@ -87,6 +92,12 @@ void Print(const Row& r) {
                 Quantile(r.speedup_cpu, 0.5),
                 r.speedup_cpu.empty() ? NAN : *std::min_element(r.speedup_cpu.begin(), r.speedup_cpu.end()),
                 r.cbc_disagree ? "  COST MISMATCH" : "");
+    std::printf("\n%-14s cbc all %d runs (stopped ones at their limit): wall median %.0f / p95 %.0f ms, "
+                "CPU median %.0f / p95 %.0f ms; CPU speed-up median %s%.0fx (min %.0fx)",
+                "", r.cbc_runs, Quantile(r.cbc_all_ms, 0.5), Quantile(r.cbc_all_ms, 0.95),
+                Quantile(r.cbc_all_cpu, 0.5), Quantile(r.cbc_all_cpu, 0.95),
+                r.cbc_optimal < r.cbc_runs ? ">= " : "", Quantile(r.speedup_all_cpu, 0.5),
+                r.speedup_all_cpu.empty() ? NAN : *std::min_element(r.speedup_all_cpu.begin(), r.speedup_all_cpu.end()));
   }
   std::printf("\n");
   std::fflush(stdout);
@@ -183,6 +194,9 @@ int main(int argc, char** argv) {
         const double q_cpu = CpuMs() - qcpu0;
         ++row.cbc_runs;
         const double q_ms = q.gcs_stats.total_ms;
+        row.cbc_all_ms.push_back(q_ms);
+        row.cbc_all_cpu.push_back(q_cpu);
+        row.speedup_all_cpu.push_back(q_cpu / std::max(1e-3, row.cpu_ms.back()));
         const bool proved = q.status == gcs::SolveStatus::kOptimal ||
                             q.status == gcs::SolveStatus::kInfeasible;
         if (proved) {
@@ -199,8 +213,9 @@ int main(int argc, char** argv) {
           if (!agree) ++row.cbc_disagree;
         }
         char buf[160];
-        std::snprintf(buf, sizeof(buf), "  cbc %s cost %.6g in %.0f ms", gcs::ToString(q.status),
-                      q.cost, q_ms);
+        std::snprintf(buf, sizeof(buf), "  cbc %s cost %s in %.0f ms (CPU %.0f ms; planner CPU %.1f ms)",
+                      gcs::ToString(q.status), q.is_success() ? std::to_string(q.cost).c_str() : "-", q_ms,
+                      q_cpu, row.cpu_ms.back());
         cbc = buf;
       }
       if (per_field) {
