@@ -8,10 +8,14 @@
 
 import * as THREE from 'three';
 
-/** Lower-resolution stand-ins for urdf-loader's primitives (30 x 30 spheres, 30-gon cylinders). */
+/**
+ * Lower-resolution stand-ins for urdf-loader's primitives (30 x 30 spheres, 30-gon cylinders):
+ * SwiftShader pays per triangle (measured: a robot of 1 532 triangles 3.8 ms of GPU-process CPU
+ * per frame over an empty scene, of 412 triangles 1.7 ms), and the feet are a few pixels wide.
+ */
 function coarseGeometry(g) {
-  if (g.type === 'SphereGeometry') return new THREE.SphereGeometry(1, 14, 10);
-  if (g.type === 'CylinderGeometry') return new THREE.CylinderGeometry(1, 1, 1, 16);
+  if (g.type === 'SphereGeometry') return new THREE.SphereGeometry(1, 6, 4);
+  if (g.type === 'CylinderGeometry') return new THREE.CylinderGeometry(1, 1, 1, 8);
   return g;
 }
 

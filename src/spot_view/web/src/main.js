@@ -43,7 +43,7 @@ class Triangles {
     }
   }
   /** A flat ring around (x, y) at height z. */
-  ring(x, y, z, r0, r1, col, segments = 20) {
+  ring(x, y, z, r0, r1, col, segments = 8) {
     for (let i = 0; i < segments; ++i) {
       const a0 = 2 * Math.PI * i / segments, a1 = 2 * Math.PI * (i + 1) / segments;
       const p = [[r0, a0], [r1, a0], [r1, a1], [r0, a1]].map(([r, a]) => [x + r * Math.cos(a), y + r * Math.sin(a)]);
@@ -135,7 +135,7 @@ function buildTerrain(scene, data, opaque, mark = () => {}) {
       g2.fillRect(cx, cy, cell, cell);
       g2.fillStyle = 'white';
       g2.fillText(l.text, cx + 32, cy + 34);
-      const q = new THREE.CircleGeometry(0.05, 16);
+      const q = new THREE.CircleGeometry(0.05, 8);
       const uv = q.attributes.uv;
       for (let i = 0; i < uv.count; ++i) {
         uv.setXY(i, (cx + uv.getX(i) * cell) / atlas.width, 1 - (cy + (1 - uv.getY(i)) * cell) / atlas.height);
