@@ -402,14 +402,17 @@ std::string BuildReplayHtml(const std::string& run_dir, const ReplayOptions& opt
   html += "<noscript>This replay needs JavaScript (and WebGL).</noscript>\n";
   html += "<script type=\"application/json\" id=\"spot-replay-data\">";
   html += ScriptSafeJson(data);
-  html += "</script>\n";
+  html += "</script>\n<script>\n";
+  // The bundle before the log: it builds the scene and starts the GPU's pipeline compiles from
+  // the small JSON above while the browser still reads and parses the log below (it reads
+  // the log once the document is parsed).
+  html += bundle;
+  html += "\n</script>\n";
   // The log's float32 values (little endian, column after column) as base64: its own element,
   // so that the page parses the small JSON above without scanning megabytes of it.
   html += "<script type=\"text/plain\" id=\"spot-replay-log\">";
   html += ColumnsBase64(log);
-  html += "</script>\n<script>\n";
-  html += bundle;
-  html += "\n</script>\n</body>\n</html>\n";
+  html += "</script>\n</body>\n</html>\n";
   if (result) {
     result->path = (dir / "replay.html").string();
     result->bytes = html.size();

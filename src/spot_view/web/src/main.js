@@ -191,13 +191,17 @@ function main() {
   const timings = [];
   let tMark = performance.now();
   const mark = (name) => { const n = performance.now(); timings.push([name, Math.round(n - tMark)]); tMark = n; };
+  // The page is in two parts. This script comes before the log in the file: while the HTML
+  // parser still reads the log's megabytes, the scene (terrain, robots) is built and drawn
+  // once into the canvas, not yet in the page (nothing is shown), so that the GPU process
+  // compiles the pipelines (SwiftShader: hundreds of ms) beside the parsing; start() then
+  // reads the log and shows the first frame once the document is parsed.
   const data = JSON.parse(document.getElementById('spot-replay-data').textContent);
-  const log = new Log(data.log, document.getElementById('spot-replay-log').textContent);
-  mark('parse');
-  const ui = makeLayout();
-  mark('layout');
+  const columns = new Set(data.log.columns);
+  let log = null, ui = null, controls = null;  // set by start()
+  mark('parse data');
   const names = data.joint_names;
-  const hasRef = log.has('ref_x') && names.every((n) => log.has(`ref_${n}`));
+  const hasRef = columns.has('ref_x') && names.every((n) => columns.has(`ref_${n}`));
 
   // ---- scene: 3 shader programs, 4 pipelines, 5 draw calls (each costs on SwiftShader)
   const renderer = new THREE.WebGLRenderer({ antialias: false, alpha: false, stencil: false, powerPreference: 'high-performance' });
@@ -205,7 +209,7 @@ function main() {
   renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
   // No synchronous compile-status query per shader (it stalls the first frame on SwiftShader).
   renderer.debug.checkShaderErrors = false;
-  ui.view.append(renderer.domElement);
+  mark('renderer');
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x30343a);  // the pit
   scene.matrixAutoUpdate = false;
@@ -214,12 +218,12 @@ function main() {
   mark('terrain');
   const camera = new THREE.PerspectiveCamera(45, 1, 0.02, 100);
   camera.up.set(0, 0, 1);
-  const controls = new OrbitControls(camera, renderer.domElement);
 
   // The robots: urdf-loader's link trees (posed from the log, read back by pose()), drawn by
   // one batched mesh each.
   const robot = loadRobot(data.urdf);
   robot.name = 'spot';
+  mark('robot: urdf');
   const bodyColor = new THREE.Color(0xf2c14e), legColor = new THREE.Color(0x3b3b3b);
   const robotBatch = new RigidBatch(robot, {
     lit: true, material: opaque,
@@ -227,7 +231,9 @@ function main() {
   });
   robotBatch.mesh.name = 'spot';
   scene.add(robotBatch.mesh);
+  mark('robot: batch');
   const ghost = hasRef ? loadRobot(data.urdf) : null;
+  mark('ghost: urdf');
   let ghostBatch = null;
   if (ghost) {
     const ghostColor = new THREE.Color(0x44aaff);
@@ -250,8 +256,41 @@ function main() {
   // Shaders compiled and linked in the GPU process from now on, while this script builds the
   // rest (no status query until they are first used).
   renderer.compile(scene, camera);
-  renderer.getContext().flush();
-  mark('compile issued');
+  // One draw of every object (culling off, a placeholder triangle in the overlay) into the
+  // canvas outside the page: the pipelines (program x blend/depth state) are compiled at a
+  // program's first draw; this starts them now.
+  {
+    const culled = [];
+    scene.traverse((o) => { if (o.frustumCulled) { culled.push(o); o.frustumCulled = false; } });
+    overlay.clear();
+    overlay.vertex(0, 0, 0); overlay.vertex(0.01, 0, 0); overlay.vertex(0, 0.01, 0);
+    overlay.finish();
+    renderer.render(scene, camera);
+    overlay.clear();
+    overlay.finish();
+    for (const o of culled) o.frustumCulled = true;
+  }
+  {
+    // A fence (never waited for) makes the GPU process submit those draws now, not at the
+    // first frame shown: the compiles then run beside this page's parsing.
+    const gl = renderer.getContext();
+    const fence = gl.fenceSync ? gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0) : null;
+    gl.flush();
+    if (fence) gl.deleteSync(fence);
+  }
+  mark('pipelines issued');
+  // The log's element follows this script (spot_view writes it so): start once it is parsed.
+  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', () => guarded(start), { once: true });
+  else guarded(start);
+
+  function start() {
+  mark('wait: document parsed');
+  log = new Log(data.log, document.getElementById('spot-replay-log').textContent);
+  mark('log');
+  ui = makeLayout();
+  ui.view.append(renderer.domElement);
+  controls = new OrbitControls(camera, renderer.domElement);
+  mark('layout');
   const COM_COLOR = new THREE.Color(0xd400d4), SUPPORT_COLOR = new THREE.Color(0x00a000);
   const legColors = LEGS.map((l) => new THREE.Color(LEG_COLORS[l]));
   const hasCom = log.has('com_x');
@@ -622,6 +661,7 @@ function main() {
       window.spotReplay = api;
     }), 0);
   }));
+  }
 }
 
 function guarded(f) {
