@@ -8,6 +8,7 @@ find_package(terrain_io 0.1 REQUIRED)
 find_package(spot_kinematics 0.1 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # ---- the viewer bundle: npm ci from the committed package-lock.json into the build folder
 # (never the source tree), then esbuild bundles web/src/main.js into one script.
@@ -44,7 +45,7 @@ add_custom_target(spot_view_bundle ALL DEPENDS ${_bundle})
 spot_add_library(spot_view src/replay.cc src/base64.cc)
 target_link_libraries(spot_view
   PUBLIC spot_io::spot_io
-  PRIVATE terrain_io::terrain_io spot_kinematics::spot_kinematics nlohmann_json::nlohmann_json)
+  PRIVATE terrain_io::terrain_io spot_kinematics::spot_kinematics nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(spot_view PRIVATE
   SPOT_VIEW_INSTALL_BUNDLE="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/spot_view/spot_view.js"
   SPOT_VIEW_BUILD_BUNDLE="${_bundle}")
@@ -70,7 +71,7 @@ if(BUILD_TESTING)
     set(SPOT_VIEW_CHROMIUM /usr/bin/chromium)  # the browser tests then fail and say so
   endif()
   spot_add_gtest(spot_view_test SOURCES test/replay_test.cc test/base64_test.cc
-    LIBS spot_view nlohmann_json::nlohmann_json)
+    LIBS spot_view nlohmann_json::nlohmann_json ZLIB::ZLIB)
   target_include_directories(spot_view_test PRIVATE src)
   target_sources(spot_view_test PRIVATE src/base64.cc)
   target_compile_definitions(spot_view_test PRIVATE

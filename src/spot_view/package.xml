@@ -13,6 +13,7 @@
   <depend>spot_kinematics</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
   <build_depend>libcli11-dev</build_depend>
+  <depend>zlib</depend>
   <build_depend>nodejs</build_depend>
   <build_depend>npm</build_depend>
   <test_depend>gtest</test_depend>

@@ -3,6 +3,7 @@
 // its data, and a malformed run folder is refused naming the file and field.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include "spot_view/replay.h"
 
@@ -60,6 +62,28 @@ std::vector<unsigned char> DecodeBase64(const std::string& s) {
     if (bits >= 8) {
       bits -= 8;
       out.push_back(static_cast<unsigned char>((acc >> bits) & 0xff));
+    }
+  }
+  return out;
+}
+
+// The page's log bytes back to plain float32 (little endian, column after column): zlib
+// inflate, then per column the 4 byte planes joined and the row differences summed
+// (spot_view's encoding "u32-delta-planes-deflate", written independently here).
+std::vector<unsigned char> InflateLog(const std::vector<unsigned char>& z, std::size_t rows, std::size_t cols) {
+  std::vector<unsigned char> planes(rows * cols * 4);
+  uLongf size = static_cast<uLongf>(planes.size());
+  EXPECT_EQ(uncompress(planes.data(), &size, z.data(), static_cast<uLong>(z.size())), Z_OK);
+  EXPECT_EQ(size, planes.size());
+  std::vector<unsigned char> out(planes.size());
+  for (std::size_t k = 0; k < cols; ++k) {
+    std::uint32_t value = 0;
+    const unsigned char* col = planes.data() + k * rows * 4;
+    for (std::size_t i = 0; i < rows; ++i) {
+      std::uint32_t d = 0;
+      for (std::size_t b = 0; b < 4; ++b) d |= static_cast<std::uint32_t>(col[b * rows + i]) << (8 * b);
+      value += d;
+      for (std::size_t b = 0; b < 4; ++b) out[4 * (k * rows + i) + b] = static_cast<unsigned char>((value >> (8 * b)) & 0xffu);
     }
   }
   return out;
@@ -120,14 +144,16 @@ TEST(Replay, InlinesEveryLoggedValueAsFloat32) {
   EXPECT_DOUBLE_EQ(r.t0, csv.rows.front()[0]);
   EXPECT_DOUBLE_EQ(r.t1, csv.rows.back()[0]);
   const json data = PageData(html);
-  EXPECT_EQ(data["format"], "spot_view replay 2");
+  EXPECT_EQ(data["format"], "spot_view replay 3");
   EXPECT_EQ(data["log"]["layout"], "column-major");
+  EXPECT_EQ(data["log"]["encoding"], "u32-delta-planes-deflate");
   EXPECT_EQ(data["log"]["rows"], csv.rows.size());
   const auto columns = data["log"]["columns"].get<std::vector<std::string>>();
   EXPECT_EQ(columns.size(), r.log_columns);
   const std::string open = "<script type=\"text/plain\" id=\"spot-replay-log\">";
   const std::size_t a = html.find(open) + open.size();
-  const std::vector<unsigned char> bytes = DecodeBase64(html.substr(a, html.find("</script>", a) - a));
+  const std::vector<unsigned char> bytes =
+      InflateLog(DecodeBase64(html.substr(a, html.find("</script>", a) - a)), csv.rows.size(), columns.size());
   ASSERT_EQ(bytes.size(), csv.rows.size() * columns.size() * 4);
   std::size_t compared = 0;
   for (std::size_t k = 0; k < columns.size(); ++k) {

@@ -1,35 +1,81 @@
 // The run's data as the C++ writer (spot_view/replay.h) inlines it: the 100 Hz log as float32
-// values (base64, little endian, column after column) with named columns, and the derived
-// series the plots and the scene share (support polygon, CoM margin).
+// values (column after column; encoding "u32-delta-planes-deflate": per column the row
+// differences of the float32 bit patterns as 4 byte planes, zlib-deflated, base64; or the plain
+// little-endian float32 in base64) with named columns, and the derived series the plots and
+// the scene share (support polygon, CoM margin).
 
 import { convexHull, signedDistanceToPolygon } from './geometry.js';
 
 export const LEGS = ['front_left', 'front_right', 'rear_left', 'rear_right'];
 
+function decodeBase64(base64) {
+  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(base64);
+  const bin = atob(base64);
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+  return bytes;
+}
+
 function decodeFloat32(base64, count) {
-  let bytes;
-  if (typeof Uint8Array.fromBase64 === 'function') {
-    bytes = Uint8Array.fromBase64(base64);
-  } else {
-    const bin = atob(base64);
-    bytes = new Uint8Array(bin.length);
-    for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
-  }
+  const bytes = decodeBase64(base64);
   if (bytes.length !== count * 4) {
     throw new Error(`log: expected ${count * 4} bytes, got ${bytes.length}`);
   }
   return new Float32Array(bytes.buffer, bytes.byteOffset, count);
 }
 
+/**
+ * The float32 values of "u32-delta-planes-deflate" (a promise: the browser's
+ * DecompressionStream inflates).
+ */
+async function inflateFloat32(base64, rows, width) {
+  const z = decodeBase64(base64);
+  // the bytes handed to the stream as one chunk (a Blob's stream would be read back through the
+  // browser process, in many tasks), the output read chunk by chunk into one buffer
+  const out = new Uint8Array(rows * width * 4);
+  const reader = new ReadableStream({ start(c) { c.enqueue(z); c.close(); } })
+    .pipeThrough(new DecompressionStream('deflate')).getReader();
+  let n = 0;
+  for (;;) {
+    const { value, done } = await reader.read();
+    if (done) break;
+    if (n + value.length > out.length) throw new Error(`log: more than ${out.length} bytes`);
+    out.set(value, n);
+    n += value.length;
+  }
+  const p = out.subarray(0, n);
+  if (p.length !== rows * width * 4) throw new Error(`log: expected ${rows * width * 4} bytes, got ${p.length}`);
+  const u = new Uint32Array(rows * width);
+  for (let k = 0; k < width; ++k) {
+    const b0 = 4 * k * rows, b1 = b0 + rows, b2 = b1 + rows, b3 = b2 + rows, o = k * rows;
+    let v = 0;
+    for (let i = 0; i < rows; ++i) {
+      v = (v + (p[b0 + i] | (p[b1 + i] << 8) | (p[b2 + i] << 16) | (p[b3 + i] << 24))) >>> 0;
+      u[o + i] = v;
+    }
+  }
+  return new Float32Array(u.buffer);
+}
+
 /** The log: columns of rows values; column(name) is a view (no copy). */
 export class Log {
-  /** spec: {rows, columns, layout: "column-major"}; base64: the float32 values. */
-  constructor(spec, base64) {
+  /** The log of spec ({rows, columns, layout, encoding}) from the inlined text (a promise). */
+  static async decode(spec, text) {
+    if (spec.encoding === 'u32-delta-planes-deflate') {
+      return new Log(spec, await inflateFloat32(text, spec.rows, spec.columns.length));
+    }
+    if (spec.encoding !== undefined) throw new Error(`log: unknown encoding ${spec.encoding}`);
+    return new Log(spec, text);
+  }
+
+  /** spec: {rows, columns, layout: "column-major"}; values: float32 (a Float32Array, or base64). */
+  constructor(spec, values) {
     if (spec.layout !== 'column-major') throw new Error(`log: unknown layout ${spec.layout}`);
     this.columns = spec.columns;
     this.rows = spec.rows;
     this.width = spec.columns.length;
-    this.data = decodeFloat32(base64, this.rows * this.width);
+    this.data = typeof values === 'string' ? decodeFloat32(values, this.rows * this.width) : values;
+    if (this.data.length !== this.rows * this.width) throw new Error(`log: expected ${this.rows * this.width} values, got ${this.data.length}`);
     this.index = new Map(this.columns.map((c, i) => [c, i]));
     this.t = this.column('t');
     this.t0 = this.rows > 0 ? this.t[0] : 0;

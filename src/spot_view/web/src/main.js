@@ -284,8 +284,13 @@ function main() {
   else guarded(start);
 
   function start() {
-  mark('wait: document parsed');
-  log = new Log(data.log, document.getElementById('spot-replay-log').textContent);
+    mark('wait: document parsed');
+    Log.decode(data.log, document.getElementById('spot-replay-log').textContent)
+      .then((l) => guarded(() => show(l)), (e) => guarded(() => { throw e; }));
+  }
+
+  function show(decoded) {
+  log = decoded;
   mark('log');
   ui = makeLayout();
   ui.view.append(renderer.domElement);
