@@ -13,9 +13,16 @@ import * as THREE from 'three';
  * SwiftShader pays per triangle (measured: a robot of 1 532 triangles 3.8 ms of GPU-process CPU
  * per frame over an empty scene, of 412 triangles 1.7 ms), and the feet are a few pixels wide.
  */
+export const COARSE = {
+  box: new THREE.BoxGeometry(1, 1, 1),
+  sphere: new THREE.SphereGeometry(1, 6, 4),
+  cylinder: new THREE.CylinderGeometry(1, 1, 1, 8),
+};
+const COARSE_SET = new Set(Object.values(COARSE));
 function coarseGeometry(g) {
-  if (g.type === 'SphereGeometry') return new THREE.SphereGeometry(1, 6, 4);
-  if (g.type === 'CylinderGeometry') return new THREE.CylinderGeometry(1, 1, 1, 8);
+  if (COARSE_SET.has(g)) return g;
+  if (g.type === 'SphereGeometry') return COARSE.sphere;
+  if (g.type === 'CylinderGeometry') return COARSE.cylinder;
   return g;
 }
 

@@ -14,7 +14,7 @@ import { Log, LEGS, supportSeries } from './log.js';
 import { convexHull } from './geometry.js';
 import { Plot } from './plots.js';
 import { CSS } from './style.js';
-import { RigidBatch, TriangleBuffer, shade } from './batch.js';
+import { RigidBatch, TriangleBuffer, shade, COARSE } from './batch.js';
 
 const LEG_COLORS = { front_left: '#d03030', front_right: '#3050d0', rear_left: '#e08a2a', rear_right: '#2a9d8f' };
 const FORCE_SCALE = 1 / 400; // m of arrow per N
@@ -156,11 +156,58 @@ function buildTerrain(scene, data, opaque, mark = () => {}) {
   return { bb, zAt };
 }
 
+const tupleOf = (s, n) => { const v = (s || '').trim().split(/\s+/).map(Number); return v.length === n && v.every(Number.isFinite) ? v : new Array(n).fill(0); };
+
+/**
+ * The robot's link tree from urdf-loader (joints and links only) and its collision shapes (box,
+ * cylinder, sphere) added here as urdf-loader would place them (origin xyz, rpy in URDF order;
+ * a cylinder along z), with RigidBatch's coarse geometries shared: urdf-loader's own builds a
+ * 30 x 30 sphere and a 30-gon cylinder per shape that the batch would throw away (100-370 ms
+ * of the page's start for two robots, measured at load 6).
+ */
 function loadRobot(urdf) {
   const loader = new URDFLoader();
   loader.parseVisual = false;
-  loader.parseCollision = true;
-  return loader.parse(urdf);
+  loader.parseCollision = false;
+  const robot = loader.parse(urdf);
+  const xml = new DOMParser().parseFromString(urdf, 'text/xml');
+  const material = new THREE.MeshBasicMaterial();
+  const euler = new THREE.Euler();
+  for (const linkNode of xml.querySelectorAll('robot > link')) {
+    const link = robot.links[linkNode.getAttribute('name')];
+    if (!link) continue;
+    for (const cn of linkNode.children) {
+      if (cn.nodeName.toLowerCase() !== 'collision') continue;
+      const group = new THREE.Object3D();
+      for (const n of cn.children) {
+        const type = n.nodeName.toLowerCase();
+        if (type === 'origin') {
+          const xyz = tupleOf(n.getAttribute('xyz'), 3), rpy = tupleOf(n.getAttribute('rpy'), 3);
+          group.position.set(xyz[0], xyz[1], xyz[2]);
+          group.quaternion.setFromEuler(euler.set(rpy[0], rpy[1], rpy[2], 'ZYX'));
+        } else if (type === 'geometry' && n.children[0]) {
+          const g = n.children[0], kind = g.nodeName.toLowerCase();
+          const mesh = new THREE.Mesh(COARSE[kind], material);
+          if (kind === 'box') {
+            const size = tupleOf(g.getAttribute('size'), 3);
+            mesh.scale.set(size[0], size[1], size[2]);
+          } else if (kind === 'sphere') {
+            const r = parseFloat(g.getAttribute('radius')) || 0;
+            mesh.scale.set(r, r, r);
+          } else if (kind === 'cylinder') {
+            const r = parseFloat(g.getAttribute('radius')) || 0, len = parseFloat(g.getAttribute('length')) || 0;
+            mesh.scale.set(r, len, r);
+            mesh.rotation.set(Math.PI / 2, 0, 0);
+          } else {
+            continue;  // meshes: this URDF has none (and nothing may be fetched)
+          }
+          group.add(mesh);
+        }
+      }
+      link.add(group);
+    }
+  }
+  return robot;
 }
 
 function makeLayout() {
