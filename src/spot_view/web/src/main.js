@@ -368,7 +368,7 @@ function main() {
   // ---- state
   const state = { t: log.t0, playing: false, speed: 1, follow: true, row: 0, lastWall: null,
     frames: 0, frameTimes: [], workMs: 0, lastUi: -Infinity, lastBase: new THREE.Vector3(bx, by, bz),
-    scale: 1, scaleMin: 1, adaptive: false, intervals: [], good: 0 };
+    scale: 1, scaleMin: 1, adaptive: true, intervals: [], good: 0 };
   const dbg = { mode: 'base', empty: new THREE.Scene() };
   const followStep = new THREE.Vector3();
 
@@ -500,8 +500,9 @@ function main() {
     for (const p of plots) p.resize();
     render();
   }
-  // Dynamic resolution while playing (off by default: setAdaptiveResolution(true); measured on
-  // this machine's software compositing, a few fps either way, docs/benchmarks_spot_view.md):
+  // Dynamic resolution while playing (on by default; setAdaptiveResolution(false) turns it off;
+  // measured on this machine's SwiftShader at load 3-7: 3-12 fps more than at full resolution
+  // in 6 of 7 runs, 0.8 fewer in one; at load 2 it never starts, docs/benchmarks_spot_view.md):
   // when the last 30 frames came slower than 50 per second, the 3-D view renders fewer pixels
   // (down to half its size in each direction, the browser scales it up); it goes back up
   // after two windows at 60 Hz, and a paused or scrubbed view is always drawn at full
@@ -662,7 +663,7 @@ function main() {
     /** The 3-D view's resolution relative to its CSS size (default 1). */
     setRenderScale: (r) => { state.adaptive = false; setScale(r); resize(); },
     resetFrameStats: () => { state.frames = 0; state.frameTimes = []; state.workMs = 0; state.scaleMin = state.scale; },
-    /** Dynamic resolution while playing (default off: always full resolution). */
+    /** Dynamic resolution while playing (default on; off: always full resolution). */
     setAdaptiveResolution: (on) => { state.adaptive = !!on; if (!on) setScale(1); },
     /** The 3-D view as 160 x 90 grey levels (for comparing two times). */
     snapshot: () => {
