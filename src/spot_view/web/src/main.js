@@ -501,8 +501,9 @@ function main() {
     render();
   }
   // Dynamic resolution while playing (on by default; setAdaptiveResolution(false) turns it off;
-  // measured on this machine's SwiftShader at load 3-7: 3-12 fps more than at full resolution
-  // in 6 of 7 runs, 0.8 fewer in one; at load 2 it never starts, docs/benchmarks_spot_view.md):
+  // measured on this machine's SwiftShader at load 3-7: faster than full resolution in 7 of 9
+  // bench runs (+0.9 to +11.8 fps), slower in 2 (-0.8, -1.7); at load 2 it never starts;
+  // docs/benchmarks_spot_view.md):
   // when the last 30 frames came slower than 50 per second, the 3-D view renders fewer pixels
   // (down to half its size in each direction, the browser scales it up); it goes back up
   // after two windows at 60 Hz, and a paused or scrubbed view is always drawn at full
