@@ -232,12 +232,17 @@ std::optional<LpSolution> SolveInterior(ClpSimplex& model, const std::vector<dou
   // The remaining time, not model.maximumSeconds(): that is Clp's absolute CPU clock reading,
   // which setMaximumSeconds would add the process's CPU time to once more.
   SetTimeLimit(small, time_limit_s);
+  const auto start = std::chrono::steady_clock::now();
   small->barrier(false);
   const int status = small->status();
+  // Status 3 is also the barrier's own iteration limit: only a stop at the time counts as one.
+  const bool out_of_time =
+      status == 3 && std::isfinite(time_limit_s) &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= 0.95 * time_limit_s;
   if (status != 0) {
     delete small;
     restore();
-    if (status == 3 && std::isfinite(time_limit_s)) {  // out of time: no time for a second try
+    if (out_of_time) {  // out of time: no time for a second try
       LpSolution sol;
       sol.status = LpStatus::kTimeLimit;
       return sol;
