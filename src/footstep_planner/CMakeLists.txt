@@ -30,7 +30,7 @@ spot_install_package(TARGETS footstep_planner footstep_plan
 if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(footstep_planner_test
-    SOURCES test/planner_test.cc
+    SOURCES test/planner_test.cc test/course_test.cc
     LIBS footstep_planner nlohmann_json::nlohmann_json)
   spot_add_gtest(replanner_test
     SOURCES test/replanner_test.cc

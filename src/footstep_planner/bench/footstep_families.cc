@@ -4,7 +4,8 @@
 //   footstep_families [--seeds N=50] [--first-seed S=1000] [--families field,narrow,...]
 //                     [--scaled 30,60,120,240,480] [--scaled-seeds N=5] [--cbc-every K=0]
 //                     [--cbc-limit 60] [--time-limit 60] [--per-field] [--no-reach]
-//                     [--reach-boxes B] [--moat] [--baseline]
+//                     [--reach-boxes B] [--moat] [--baseline] [--courses L,S,U]
+//                     [--course-lr-margin 0.1]
 //
 // Families: terrain_io/terrain_family.h (field, narrow, wide, symmetric, heights), seeds
 // S .. S+N-1; the developers tuned on seeds 0..19 only, so S >= 1000 are held out. "scaled" are
@@ -22,7 +23,11 @@
 // than the 0.4 m step) across the middle of the grid removed: terrains without a plan ("moat ..."
 // rows), for the time to prove it. --baseline: the planner without its stone pre-check and
 // per-foot step bounds (PlannerOptions::reachability_precheck, foot_reach_bound off), as it was
-// before them, for before/after on the same terrains.
+// before them, for before/after on the same terrains. --courses adds the turning courses of
+// terrain_io (GenerateCourseTerrain, narrow stones; seeds as the families'), planned with the
+// left-right margin --course-lr-margin following the course (PlannerOptions::course), each plan
+// checked by ValidatePlan; "fixed +x" rows are the same terrains with the fixed heading +x,
+// counting the plans that break the margin in the course's local frame ("crossed").
 #include <sys/resource.h>
 #include <time.h>
 
@@ -35,6 +40,7 @@
 #include <vector>
 
 #include "bench_stats.h"
+#include "footstep_planner/plan_validator.h"
 #include "footstep_planner/planner.h"
 #include "terrain_io/terrain_family.h"
 
@@ -114,6 +120,8 @@ int main(int argc, char** argv) {
   int reach_boxes = gcs::SolveOptions{}.reach_max_boxes;
   std::vector<std::string> families{"field", "narrow", "wide", "symmetric", "heights"};
   std::vector<int> scaled{30, 60, 120, 240, 480};
+  std::vector<std::string> courses;
+  double course_lr_margin = 0.1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -138,6 +146,8 @@ int main(int argc, char** argv) {
     else if (a == "--moat") moat = true;
     else if (a == "--baseline") baseline = true;
     else if (a == "--reach-boxes") reach_boxes = std::atoi(next().c_str());
+    else if (a == "--courses") courses = Split(next());
+    else if (a == "--course-lr-margin") course_lr_margin = std::atof(next().c_str());
     else {
       std::fprintf(stderr, "footstep_families: unknown argument %s\n", a.c_str());
       return 2;
@@ -247,6 +257,55 @@ int main(int argc, char** argv) {
     for (int s = 0; s < scaled_seeds; ++s) cases.push_back(terrain_io::ScaledFieldOptions(n, first + s));
     run("scaled " + std::to_string(n), cases, false);
     if (moat) run("moat " + std::to_string(n), cases, true);
+  }
+  for (const std::string& name : courses) {
+    const auto shape = terrain_io::ParseCourseName(name);
+    if (!shape) {
+      std::fprintf(stderr, "footstep_families: unknown course %s (L, S or U)\n", name.c_str());
+      return 2;
+    }
+    for (const bool follow : {true, false}) {
+      Row row;
+      row.name = "course " + name + (follow ? "" : " +x");
+      int invalid = 0, crossed = 0;
+      for (int k = 0; k < seeds; ++k) {
+        const auto c = terrain_io::GenerateCourseTerrain({*shape, first + k});
+        fp::PlannerOptions o;
+        o.solve.time_limit = time_limit;
+        o.lr_margin = course_lr_margin;
+        if (follow) o.course = c.centerline;
+        const double cpu0 = CpuMs();
+        const fp::FootstepPlan p = fp::PlanFootsteps(c.terrain, o);
+        row.cpu_ms.push_back(CpuMs() - cpu0);
+        ++row.terrains;
+        row.ms.push_back(p.gcs_stats.total_ms);
+        row.vertices.push_back(p.gcs_stats.vertices);
+        row.edges.push_back(p.gcs_stats.edges);
+        if (p.is_success()) {
+          ++row.plans;
+          if (p.status == gcs::SolveStatus::kOptimal) ++row.certified;
+          row.max_gap = std::max(row.max_gap, p.gap);
+          if (!fp::ValidatePlan(c.terrain, p, o).empty()) ++invalid;
+          // The margin in the course's local frame, whichever heading planned it.
+          fp::PlannerOptions local = o;
+          local.course = c.centerline;
+          if (!fp::ValidatePlan(c.terrain, p, local).empty()) ++crossed;
+        } else if (p.status == gcs::SolveStatus::kInfeasible) {
+          ++row.infeasible;
+          if (p.graph_stats.unreachable) ++row.prechecked;
+        } else if (p.status == gcs::SolveStatus::kTimeLimit) {
+          ++row.timeouts;
+        }
+        if (per_field) {
+          std::printf("  %s seed %llu: %zu stones, %s cost %.6g bound %.6g, %.1f ms\n", row.name.c_str(),
+                      static_cast<unsigned long long>(first + k), c.terrain.stones.size(),
+                      gcs::ToString(p.status), p.cost, p.lower_bound, row.ms.back());
+        }
+      }
+      Print(row);
+      std::printf("%-14s %d plans invalid (ValidatePlan with their own options), %d break the margin in the "
+                  "course's local frame\n", "", invalid, crossed);
+    }
   }
   struct rusage ru {};
   getrusage(RUSAGE_SELF, &ru);

@@ -22,17 +22,6 @@ using gcs::Polytope;
 using terrain_io::Stone;
 using terrain_io::Terrain;
 
-// The left normal of the heading: the direction in which the left foot must lie.
-Eigen::Vector2d LeftNormal(Heading h) {
-  switch (h) {
-    case Heading::kPlusX: return {0, 1};
-    case Heading::kMinusX: return {0, -1};
-    case Heading::kPlusY: return {-1, 0};
-    case Heading::kMinusY: return {1, 0};
-  }
-  return {0, 1};
-}
-
 Polytope StonePolytope(const Stone& s) { return Polytope(s.A(), s.b()); }
 
 // {(l, r) : l in a, r in b, sprawl, lr margin}: the set of a stance on stones (a, b).
@@ -47,7 +36,8 @@ Polytope PairSet(const Stone& a, const Stone& b, const PlannerOptions& o) {
   A.row(3) << 0, -1, 0, 1;
   bb.head<4>() << o.sprawl_x, o.sprawl_x, o.sprawl_y, o.sprawl_y;  // bb(4): the lr margin
   if (o.lr_margin) {
-    const Eigen::Vector2d n = LeftNormal(o.heading);
+    // The heading's left normal, fixed or the course's at this pair of stones.
+    const Eigen::Vector2d n = StanceLeftNormal(o, a.Centroid(), b.Centroid());
     A.row(4) << -n.x(), -n.y(), n.x(), n.y();  // -n.(l - r) <= -delta
     bb(4) = -*o.lr_margin;
   }
@@ -338,8 +328,7 @@ class Builder {
       }
       return steps[a];
     };
-    std::optional<Eigen::Vector2d> normal;
-    if (o_.lr_margin) normal = LeftNormal(o_.heading);
+
     // A stance on (a, b) is possible only if (PairVertexId's tests without the LP, and the lr
     // margin by the stones' extreme points).
     auto stance_possible = [&](int a, int b) {
@@ -350,9 +339,10 @@ class Builder {
           ba.min.y() - o_.sprawl_y > bb.max.y() || bb.min.y() - o_.sprawl_y > ba.max.y())
         return false;
       if (!SeparationPossible(t_.stones[a], t_.stones[b])) return false;
-      if (normal && Support(t_.stones[a], *normal) + Support(t_.stones[b], -*normal) <
-                        *o_.lr_margin - 1e-9)
-        return false;
+      if (o_.lr_margin) {
+        const Eigen::Vector2d normal = StanceLeftNormal(o_, t_.stones[a].Centroid(), t_.stones[b].Centroid());
+        if (Support(t_.stones[a], normal) + Support(t_.stones[b], -normal) < *o_.lr_margin - 1e-9) return false;
+      }
       return true;
     };
     auto in_goal = [&](int a) { return BoxesWithin(boxes_[a], goal_box_, 0); };

@@ -65,10 +65,15 @@ std::vector<std::string> ValidatePlan(const terrain_io::Terrain& terrain, const 
     if (std::abs(lr.x()) > o.sprawl_x + tol) fail(i, "|x_left - x_right| exceeds sprawl_x");
     if (std::abs(lr.y()) > o.sprawl_y + tol) fail(i, "|y_left - y_right| exceeds sprawl_y");
     if (o.lr_margin) {
-      Eigen::Vector2d n(0, 1);
-      if (o.heading == Heading::kMinusX) n = {0, -1};
-      if (o.heading == Heading::kPlusY) n = {-1, 0};
-      if (o.heading == Heading::kMinusY) n = {1, 0};
+      // The heading's left normal at this stance (fixed, or the course's at its stones).
+      Eigen::Vector2d n = StanceLeftNormal(o, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+      if (!o.course.empty()) {
+        if (s.left_stone < 0 || s.right_stone < 0) {
+          fail(i, "a stance off the stones has no course heading");
+        } else {
+          n = StanceLeftNormal(o, terrain.stones[s.left_stone].Centroid(), terrain.stones[s.right_stone].Centroid());
+        }
+      }
       if (n.dot(lr) < *o.lr_margin - tol) fail(i, "the left-right margin is violated");
     }
     if (s.left_stone >= 0 && s.right_stone >= 0 &&

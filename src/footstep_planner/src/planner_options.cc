@@ -1,5 +1,6 @@
 #include "footstep_planner/planner_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -71,6 +72,36 @@ void InRange(double v, double lo, double hi, bool open_low, const char* field, c
 
 }  // namespace
 
+Eigen::Vector2d CourseLeftNormal(const std::vector<Eigen::Vector2d>& course, const Eigen::Vector2d& p) {
+  if (course.size() < 2) throw std::invalid_argument("CourseLeftNormal: the course needs at least 2 points");
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d dir(1, 0);
+  for (size_t i = 0; i + 1 < course.size(); ++i) {
+    const Eigen::Vector2d d = course[i + 1] - course[i];
+    const double len2 = d.squaredNorm();
+    if (len2 <= 0) continue;
+    const double f = std::clamp((p - course[i]).dot(d) / len2, 0.0, 1.0);
+    const double dist = (course[i] + f * d - p).squaredNorm();
+    if (dist < best) {
+      best = dist;
+      dir = d / std::sqrt(len2);
+    }
+  }
+  return {-dir.y(), dir.x()};
+}
+
+Eigen::Vector2d StanceLeftNormal(const PlannerOptions& o, const Eigen::Vector2d& left_centroid,
+                                 const Eigen::Vector2d& right_centroid) {
+  if (!o.course.empty()) return CourseLeftNormal(o.course, 0.5 * (left_centroid + right_centroid));
+  switch (o.heading) {
+    case Heading::kPlusX: return {0, 1};
+    case Heading::kMinusX: return {0, -1};
+    case Heading::kPlusY: return {-1, 0};
+    case Heading::kMinusY: return {1, 0};
+  }
+  return {0, 1};
+}
+
 void CheckPlannerOptions(const PlannerOptions& o) {
   InRange(o.step, 0, kMaxPlannerLength, true, "step", " m");
   InRange(o.sprawl_x, 0, kMaxPlannerLength, true, "sprawl_x", " m");
@@ -84,6 +115,16 @@ void CheckPlannerOptions(const PlannerOptions& o) {
   InRange(o.solve.max_search_checks, 0, 1e7, false, "max_search_checks", "");
   InRange(o.solve.max_rounded_paths, 1, 1e5, false, "max_rounded_paths", "");
   InRange(o.solve.max_rounding_trials, 1, 1e6, false, "max_rounding_trials", "");
+  if (!o.course.empty()) {
+    if (o.course.size() < 2) throw std::invalid_argument("option course must have at least 2 points");
+    for (size_t i = 0; i < o.course.size(); ++i) {
+      if (!o.course[i].allFinite() || o.course[i].cwiseAbs().maxCoeff() > 1e4)
+        throw std::invalid_argument("option course: point " + std::to_string(i) + " is not finite or beyond 10^4 m");
+      if (i > 0 && (o.course[i] - o.course[i - 1]).norm() < 1e-9)
+        throw std::invalid_argument("option course: points " + std::to_string(i - 1) + " and " +
+                                    std::to_string(i) + " coincide");
+    }
+  }
   // The default, infinity, is "no limit"; a given limit is finite.
   if (o.solve.time_limit != std::numeric_limits<double>::infinity()) {
     InRange(o.solve.time_limit, 0, kMaxPlannerTimeLimit, true, "time_limit", " s");

@@ -241,4 +241,128 @@ Terrain GenerateFamilyTerrain(const TerrainFamilyOptions& options) {
   return terrain;
 }
 
+std::string CourseName(CourseShape shape) {
+  switch (shape) {
+    case CourseShape::kL: return "L";
+    case CourseShape::kS: return "S";
+    case CourseShape::kU: return "U";
+  }
+  return "?";
+}
+
+std::optional<CourseShape> ParseCourseName(const std::string& name) {
+  for (CourseShape c : {CourseShape::kL, CourseShape::kS, CourseShape::kU}) {
+    if (CourseName(c) == name) return c;
+  }
+  return std::nullopt;
+}
+
+CourseTerrain GenerateCourseTerrain(const CourseOptions& options) {
+  if (!(options.radius >= 0.5 && options.radius <= 10.0)) {
+    throw std::invalid_argument("CourseOptions: radius = " + std::to_string(options.radius) +
+                                " must be in [0.5, 10] m");
+  }
+  const TerrainFamilyParameters p = FamilyParameters(options.family);
+  const double R = options.radius;
+  // The centreline as pieces: (length, curvature), curvature +-1/R for arcs, 0 for straights.
+  std::vector<std::pair<double, double>> pieces;
+  const double quarter = 0.5 * M_PI * R;
+  switch (options.shape) {
+    case CourseShape::kL: pieces = {{0.8, 0.0}, {quarter, 1.0 / R}, {0.8, 0.0}}; break;
+    case CourseShape::kS: pieces = {{0.5, 0.0}, {quarter, 1.0 / R}, {quarter, -1.0 / R}, {0.5, 0.0}}; break;
+    case CourseShape::kU: pieces = {{0.8, 0.0}, {2.0 * quarter, 1.0 / R}, {0.8, 0.0}}; break;
+  }
+  // Sampled by exact integration of each piece (straight: a segment; arc: a circle).
+  struct Pose {
+    Eigen::Vector2d x;
+    double heading;
+    double s;
+  };
+  std::vector<Pose> samples{{Eigen::Vector2d(kPlatformX1, 0.0), 0.0, 0.0}};
+  for (const auto& [length, kappa] : pieces) {
+    const Pose start = samples.back();
+    const int n = std::max(1, static_cast<int>(std::ceil(length / 0.01)));
+    for (int i = 1; i <= n; ++i) {
+      const double l = length * i / n;
+      Pose q;
+      q.s = start.s + l;
+      q.heading = start.heading + kappa * l;
+      if (kappa == 0.0) {
+        q.x = start.x + l * Eigen::Vector2d(std::cos(start.heading), std::sin(start.heading));
+      } else {
+        const double r = 1.0 / kappa;  // signed radius
+        q.x = start.x + r * Eigen::Vector2d(std::sin(q.heading) - std::sin(start.heading),
+                                            -std::cos(q.heading) + std::cos(start.heading));
+      }
+      samples.push_back(q);
+    }
+  }
+  const double total = samples.back().s;
+  // The pose at arc length s (linear between samples; the heading likewise).
+  auto pose_at = [&](double s) {
+    auto it = std::lower_bound(samples.begin(), samples.end(), s,
+                               [](const Pose& a, double v) { return a.s < v; });
+    if (it == samples.begin()) return *it;
+    if (it == samples.end()) return samples.back();
+    const Pose& b = *it;
+    const Pose& a = *(it - 1);
+    const double f = (s - a.s) / std::max(1e-12, b.s - a.s);
+    return Pose{a.x + f * (b.x - a.x), a.heading + f * (b.heading - a.heading), s};
+  };
+  // A rectangle `along` x `across` whose near edge's middle is at `x`, along `heading`.
+  auto platform = [](const Eigen::Vector2d& x, double heading, double along, double across) {
+    const Eigen::Vector2d t(std::cos(heading), std::sin(heading)), n(-t.y(), t.x());
+    return Polygon{x - 0.5 * across * n, x + along * t - 0.5 * across * n,
+                   x + along * t + 0.5 * across * n, x + 0.5 * across * n};
+  };
+  const Polygon start_platform = Rectangle(kPlatformX0, -kPlatformHalfY, kPlatformX1, kPlatformHalfY);
+  const Pose end = samples.back();
+  const Polygon goal_platform = platform(end.x, end.heading, kPlatformLength, 2.0 * kPlatformHalfY);
+  std::vector<Polygon> placed{start_platform, goal_platform};
+  std::vector<Polygon> stones;
+  std::mt19937_64 rng(options.seed * 0x9e3779b97f4a7c15ULL + 101 + static_cast<int>(options.shape));
+  const double lane_offset = 0.5 * (p.rows - 1);
+  for (int c = 0;; ++c) {
+    const double sc = p.platform_gap + (c + 0.5) * p.pitch;
+    if (sc + 0.5 * p.pitch + p.platform_gap > total + 1e-9) break;
+    const Pose q = pose_at(sc);
+    const Eigen::Vector2d t(std::cos(q.heading), std::sin(q.heading)), n(-t.y(), t.x());
+    for (int r = 0; r < p.rows; ++r) {
+      // Every cell draws the same five numbers, so one range does not shift another's stream.
+      const double u_missing = Uniform01(&rng);
+      const double w = Uniform(&rng, p.min_side, p.max_side);
+      const double h = Uniform(&rng, p.min_side, p.max_side);
+      const double angle = Uniform(&rng, -p.max_rotation, p.max_rotation);
+      const double jt = Uniform(&rng, -p.jitter, p.jitter);
+      const double jn = Uniform(&rng, -p.jitter, p.jitter);
+      if (u_missing < p.missing) continue;
+      const Eigen::Vector2d centre = q.x + ((r - lane_offset) * p.pitch + jn) * n + jt * t;
+      const Polygon poly = RotatedRectangle(centre, w, h, q.heading + angle);
+      bool ok = false;
+      for (double f = 1.0; f * std::min(w, h) >= 0.5 * p.min_side - 1e-12; f *= 0.9) {
+        Polygon candidate = Scaled(poly, centre, f);
+        if (!Clear(candidate, placed, p.min_clearance)) continue;
+        placed.push_back(candidate);
+        stones.push_back(std::move(candidate));
+        ok = true;
+        break;
+      }
+      (void)ok;
+    }
+  }
+  CourseTerrain out;
+  Terrain& terrain = out.terrain;
+  terrain.stones.emplace_back("start", start_platform, 0.0);
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    terrain.stones.emplace_back("s" + std::to_string(i), std::move(stones[i]), 0.0);
+  }
+  terrain.stones.emplace_back("goal", goal_platform, 0.0);
+  terrain.start.left = Eigen::Vector2d(0.2, 0.2);
+  terrain.start.right = Eigen::Vector2d(0.2, -0.2);
+  terrain.goal = goal_platform;
+  ValidateTerrain(terrain, "<GenerateCourseTerrain " + CourseName(options.shape) + ">");
+  for (const Pose& q : samples) out.centerline.push_back(q.x);
+  return out;
+}
+
 }  // namespace terrain_io

@@ -4,6 +4,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "gcs_core/solve_options.h"
 
@@ -29,6 +32,14 @@ struct PlannerOptions {
   /// `heading`, in every stance reached by a step. Default: off.
   std::optional<double> lr_margin;
   Heading heading = Heading::kPlusX;  ///< direction of travel for lr_margin. Default +x.
+  /// Courses that turn: if not empty, a polyline (at least 2 points, consecutive ones distinct)
+  /// whose direction is the heading of lr_margin instead of `heading`, per stance: for a stance
+  /// on stones (a, b), the direction of the course's segment closest to the midpoint of the two
+  /// stones' centroids (StanceLeftNormal). The stance's set then holds n . (l - r) >= delta with
+  /// n that heading's left normal: a linear constraint per stone pair, so the graph stays a GCS.
+  /// Only the left-right margin follows it; step and sprawl limits stay in x and y. E.g.
+  /// terrain_io::GenerateCourseTerrain's centreline. Default: empty (the fixed `heading`).
+  std::vector<Eigen::Vector2d> course;
   CostKind cost = CostKind::kSteps;   ///< default: number of steps
   double sq_weight = 1.0;             ///< w of the steps+sq cost [1/m^2]. Default 1.
   /// Each stone pair may be used up to this many times (vertex copies, Fig. 4), so a foot can step
@@ -67,6 +78,16 @@ struct PlannerOptions {
   gcs::SolveOptions solve;
 };
 
+/// The left normal (unit) of the course's direction at its segment closest to p. @pre course has
+/// at least 2 points.
+Eigen::Vector2d CourseLeftNormal(const std::vector<Eigen::Vector2d>& course, const Eigen::Vector2d& p);
+
+/// The left normal of lr_margin's heading for a stance whose left foot is on a stone with
+/// centroid `left_centroid` and right foot on one with `right_centroid`: of `heading`, or of the
+/// course at their midpoint (PlannerOptions::course).
+Eigen::Vector2d StanceLeftNormal(const PlannerOptions& options, const Eigen::Vector2d& left_centroid,
+                                 const Eigen::Vector2d& right_centroid);
+
 /// The largest length option accepted (step, sprawl, margins, separation, step-up): 10 m.
 inline constexpr double kMaxPlannerLength = 10.0;
 /// The largest time limit accepted: 10^6 s (the default, infinity, means none).
@@ -76,7 +97,8 @@ inline constexpr double kMaxPlannerTimeLimit = 1e6;
 /// (0, 10] m; lr_margin in [-10, 10] m; sq_weight in [0, 10^6]; max_visits in [1, 16];
 /// min_separation, foot_margin, max_step_up in [0, 10] m; solve.max_search_checks in
 /// [0, 10^7]; solve.max_rounded_paths in [1, 10^5]; solve.max_rounding_trials in [1, 10^6];
-/// solve.time_limit infinity (none) or in (0, 10^6] s.
+/// solve.time_limit infinity (none) or in (0, 10^6] s; course empty or at least 2 finite points
+/// within 10^4 m, consecutive ones distinct.
 /// @throws std::invalid_argument naming the option and its flag ("option step (--step) must be
 ///   in (0, 10] m, got -1").
 void CheckPlannerOptions(const PlannerOptions& options);

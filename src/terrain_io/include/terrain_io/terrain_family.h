@@ -81,4 +81,44 @@ struct TerrainFamilyOptions {
 /// (at least 3), cols = ceil(n / rows), n = (stones - 2) / 0.85.
 [[nodiscard]] TerrainFamilyOptions ScaledFieldOptions(int stones, std::uint64_t seed);
 
+/// Courses that turn (issue 16, deliverable 3): the stones of a family laid along a centreline
+/// that turns, instead of along +x. The centreline starts at the front edge of the family's start
+/// platform, (0.25, 0), heading +x, and is made of straight pieces and circular arcs of radius
+/// `radius` (left turns positive):
+///   kL: 0.8 m, +90 deg, 0.8 m (ends heading +y);
+///   kS: 0.5 m, +90 deg, -90 deg, 0.5 m (ends heading +x, displaced by 2 radius in y);
+///   kU: 0.8 m, +180 deg, 0.8 m (ends heading -x, back beside the start, 2 radius away).
+/// Cell c of lane r is centred at arc length s_c = platform_gap + (c + 0.5) pitch along the
+/// centreline, (r - (lanes - 1) / 2) pitch to its left, for every c with s_c + pitch / 2 +
+/// platform_gap <= the centreline's length; each cell's stone is drawn as in the family (sides,
+/// rotation about the local heading, jitter, missing, clearance; no heights). The goal platform
+/// (0.7 m along x 0.9 m across, also the goal region) lies past the end, along the end heading.
+enum class CourseShape { kL, kS, kU };
+
+/// "L", "S", "U".
+[[nodiscard]] std::string CourseName(CourseShape shape);
+/// The inverse of CourseName(), or std::nullopt.
+[[nodiscard]] std::optional<CourseShape> ParseCourseName(const std::string& name);
+
+struct CourseOptions {
+  CourseShape shape = CourseShape::kL;
+  std::uint64_t seed = 0;
+  /// The family whose stone ranges (pitch, sides, rotation, jitter, missing, gaps) are used;
+  /// its heights and mirror symmetry are not. Default kNarrow (3 lanes at pitch 0.34).
+  TerrainFamily family = TerrainFamily::kNarrow;
+  double radius = 1.0;  ///< of the turns [m], in [0.5, 10]
+};
+
+struct CourseTerrain {
+  Terrain terrain;
+  /// The centreline, from the start platform's front edge to the goal platform's near edge,
+  /// sampled every 1 cm or less: its direction at a point is the course's heading there.
+  std::vector<Eigen::Vector2d> centerline;
+};
+
+/// A turning course (see CourseShape). Stones named as in GenerateFamilyTerrain ("start", "s0",
+/// ... in the order of the cells along the course, "goal").
+/// @throws std::invalid_argument if radius is out of range.
+[[nodiscard]] CourseTerrain GenerateCourseTerrain(const CourseOptions& options);
+
 }  // namespace terrain_io
