@@ -338,16 +338,14 @@ CourseTerrain GenerateCourseTerrain(const CourseOptions& options) {
       if (u_missing < p.missing) continue;
       const Eigen::Vector2d centre = q.x + ((r - lane_offset) * p.pitch + jn) * n + jt * t;
       const Polygon poly = RotatedRectangle(centre, w, h, q.heading + angle);
-      bool ok = false;
+      // Shrunk in steps of 10 % while it crowds an earlier stone; left out below half min_side.
       for (double f = 1.0; f * std::min(w, h) >= 0.5 * p.min_side - 1e-12; f *= 0.9) {
         Polygon candidate = Scaled(poly, centre, f);
         if (!Clear(candidate, placed, p.min_clearance)) continue;
         placed.push_back(candidate);
         stones.push_back(std::move(candidate));
-        ok = true;
         break;
       }
-      (void)ok;
     }
   }
   CourseTerrain out;
