@@ -349,8 +349,11 @@ class Builder {
     std::unordered_set<std::int64_t> seen;
     std::deque<std::pair<int, int>> queue{{a0, b0}};
     seen.insert(static_cast<std::int64_t>(a0) * n + b0);
+    long long pops = 0;
     while (!queue.empty()) {
-      if ((seen.size() & 255) == 0 && OutOfTime()) return true;
+      // Every 64 pairs taken (seen.size() passes multiples of 256 between two tests without
+      // stopping on one, so testing it at those missed the deadline: 4 s past it at 10^5 stones).
+      if ((++pops & 63) == 0 && OutOfTime()) return true;
       const auto [a, b] = queue.front();
       queue.pop_front();
       for (int side = 0; side < 2; ++side) {
