@@ -327,7 +327,7 @@ TEST(PlannerTest, PlanFileRoundTrip) {
   o.step = 0.5;
   const FootstepPlan p = PlanFootsteps(t, o);
   ASSERT_TRUE(p.is_success());
-  // The file has the documented keys and the plan's values (spot_kinematics::parsePlan, the
+  // The file has the documented keys and the plan's values (spot_kinematics::ParsePlan, the
   // one reader, is tested against this writer in spot_pipeline's wbc_to_sim_test).
   const nlohmann::json j = nlohmann::json::parse(PlanToJson(p, t, o));
   EXPECT_TRUE(j.at("status") == "optimal" || j.at("status") == "feasible") << j.at("status");

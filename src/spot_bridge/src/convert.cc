@@ -36,7 +36,7 @@ Eigen::Isometry3d isometry(const geometry_msgs::msg::Pose& p) {
   T.linear() = Eigen::Quaterniond(o.w(), o.x(), o.y(), o.z()).normalized().toRotationMatrix();
   return T;
 }
-std::vector<std::string> jointNames(const spot_kinematics::Model& model) {
+std::vector<std::string> JointNames(const spot_kinematics::Model& model) {
   return {model.joint_names.begin(), model.joint_names.end()};
 }
 void bad(const std::string& what) { throw std::invalid_argument(what); }
@@ -56,7 +56,7 @@ long long Nanoseconds(const builtin_interfaces::msg::Time& t) {
 
 std::vector<std::string> FootNames() {
   std::vector<std::string> n;
-  for (auto leg : spot_kinematics::kAllLegs) n.emplace_back(spot_kinematics::legName(leg));
+  for (auto leg : spot_kinematics::kAllLegs) n.emplace_back(spot_kinematics::LegName(leg));
   return n;
 }
 
@@ -157,7 +157,7 @@ spot_gcs_msgs::msg::ReferenceTrajectory ToMsg(const spot_control::JointTrajector
                                               const spot_kinematics::Model& model) {
   spot_gcs_msgs::msg::ReferenceTrajectory m;
   m.header().frame_id("world");
-  m.joint_names(jointNames(model));
+  m.joint_names(JointNames(model));
   m.t(traj.t);
   for (std::size_t k = 0; k < traj.size(); ++k) {
     for (int j = 0; j < 12; ++j) {
@@ -176,7 +176,7 @@ spot_gcs_msgs::msg::ReferenceTrajectory ToMsg(const spot_control::JointTrajector
   }
   for (const auto& f : traj.footholds) {
     spot_gcs_msgs::msg::PlannedFoothold pf;
-    pf.leg(std::string(spot_kinematics::legName(f.leg)));
+    pf.leg(std::string(spot_kinematics::LegName(f.leg)));
     pf.touchdown_time(f.touchdown_time);
     pf.contact(point(f.contact));
     pf.stance_index(f.stance_index);
@@ -222,7 +222,7 @@ spot_control::JointTrajectory FromMsg(const spot_gcs_msgs::msg::ReferenceTraject
   }
   for (const auto& f : m.footholds()) {
     spot_control::PlannedFoothold pf;
-    pf.leg = spot_kinematics::legFromName(f.leg());
+    pf.leg = spot_kinematics::LegFromName(f.leg());
     pf.touchdown_time = f.touchdown_time();
     pf.contact = vec(f.contact());
     pf.stance_index = f.stance_index();
@@ -242,12 +242,12 @@ trajectory_msgs::msg::JointTrajectory ToJointTrajectory(const spot_control::Join
                                                        const spot_kinematics::Model& model) {
   trajectory_msgs::msg::JointTrajectory m;
   m.header().frame_id("world");
-  m.joint_names(jointNames(model));
+  m.joint_names(JointNames(model));
   for (std::size_t k = 0; k < traj.size(); ++k) {
     trajectory_msgs::msg::JointTrajectoryPoint p;
     p.positions(std::vector<double>(traj.q[k].data(), traj.q[k].data() + 12));
     p.velocities(std::vector<double>(traj.v[k].data(), traj.v[k].data() + 12));
-    const long long ns = std::llround((traj.t[k] - traj.startTime()) * 1e9);
+    const long long ns = std::llround((traj.t[k] - traj.start_time()) * 1e9);
     p.time_from_start().sec(static_cast<int32_t>(ns / 1000000000LL));
     p.time_from_start().nanosec(static_cast<uint32_t>(ns % 1000000000LL));
     m.points().push_back(p);
@@ -259,7 +259,7 @@ void ToMsgs(const spot_control::SensorData& s, const spot_kinematics::Model& mod
   const auto stamp = ToTime(s.time);
   out.joints.header().stamp(stamp);
   out.joints.header().frame_id("body");
-  if (out.joints.name().empty()) out.joints.name(jointNames(model));
+  if (out.joints.name().empty()) out.joints.name(JointNames(model));
   out.joints.position(std::vector<double>(s.q.data(), s.q.data() + 12));
   out.joints.velocity(std::vector<double>(s.v.data(), s.v.data() + 12));
   out.joints.effort(std::vector<double>(s.tau.data(), s.tau.data() + 12));
@@ -284,7 +284,7 @@ spot_control::SensorData FromMsgs(const sensor_msgs::msg::JointState& js,
                                   const sensor_msgs::msg::Imu& imu,
                                   const spot_gcs_msgs::msg::FootContacts& fc,
                                   const spot_kinematics::Model& model) {
-  if (js.name() != jointNames(model)) bad("/joint_states: joint names are not this robot's");
+  if (js.name() != JointNames(model)) bad("/joint_states: joint names are not this robot's");
   if (js.position().size() != 12 || js.velocity().size() != 12 || js.effort().size() != 12) {
     bad("/joint_states: position, velocity and effort need 12 entries");
   }
@@ -312,7 +312,7 @@ void ToMsg(const spot_control::JointCommand& c, double stamp, const spot_kinemat
            spot_gcs_msgs::msg::JointCommand& out) {
   out.header().stamp(ToTime(stamp));
   out.header().frame_id("body");
-  if (out.name().empty()) out.name(jointNames(model));
+  if (out.name().empty()) out.name(JointNames(model));
   auto v = [](const spot_kinematics::Vector12d& x) { return std::vector<double>(x.data(), x.data() + 12); };
   out.position(v(c.q));
   out.velocity(v(c.v));
@@ -328,7 +328,7 @@ std::optional<spot_control::JointCommand> FromMsg(const spot_gcs_msgs::msg::Join
     if (why) *why = w;
     return std::nullopt;
   };
-  if (m.name() != jointNames(model)) return reject("joint names are not this robot's 12 joints in order");
+  if (m.name() != JointNames(model)) return reject("joint names are not this robot's 12 joints in order");
   const std::array<std::pair<const char*, const std::vector<double>*>, 5> fields = {{
       {"position", &m.position()}, {"velocity", &m.velocity()}, {"effort", &m.effort()},
       {"k_q_p", &m.k_q_p()}, {"k_qd_p", &m.k_qd_p()}}};

@@ -35,7 +35,7 @@ double FromTime(const builtin_interfaces::msg::Time& t);
 /// The stamp's nanoseconds since 0 (exact comparisons of sample stamps).
 long long Nanoseconds(const builtin_interfaces::msg::Time& t);
 
-/// The foot names in FL, FR, RL, RR order (spot_kinematics::legName).
+/// The foot names in FL, FR, RL, RR order (spot_kinematics::LegName).
 std::vector<std::string> FootNames();
 
 spot_gcs_msgs::msg::SteppingStones ToMsg(const terrain_io::Terrain& terrain);
@@ -47,7 +47,7 @@ spot_gcs_msgs::msg::FootstepPlan ToMsg(const footstep_planner::FootstepPlan& pla
                                        const terrain_io::Terrain& terrain);
 /// The front feet's path in the plan (left: true), z the stone tops, for generic viewers.
 nav_msgs::msg::Path FrontFootPath(const spot_gcs_msgs::msg::FootstepPlan& plan, bool left);
-/// As spot_kinematics::parsePlan does with the plan file. @throws std::invalid_argument if the
+/// As spot_kinematics::ParsePlan does with the plan file. @throws std::invalid_argument if the
 /// plan has no steps or a bad "moved".
 spot_kinematics::PairPlan ToPairPlan(const spot_gcs_msgs::msg::FootstepPlan& m);
 

@@ -130,9 +130,9 @@ class Writer {
     return s.current_count;
   }
   /// Waits until `n` readers matched or the timeout passed.
-  bool waitMatched(int n, std::chrono::milliseconds timeout) const;
+  bool WaitMatched(int n, std::chrono::milliseconds timeout) const;
   /// Waits until every matched reliable reader acknowledged every sample.
-  bool waitAcknowledged(std::chrono::milliseconds timeout) const {
+  bool WaitAcknowledged(std::chrono::milliseconds timeout) const {
     eprosima::fastrtps::Duration_t d(static_cast<double>(timeout.count()) / 1000.0);
     return writer_->wait_for_acknowledgments(d) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
@@ -196,7 +196,7 @@ class Reader {
 };
 
 template <class PubSubType>
-bool Writer<PubSubType>::waitMatched(int n, std::chrono::milliseconds timeout) const {
+bool Writer<PubSubType>::WaitMatched(int n, std::chrono::milliseconds timeout) const {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (matched() < n) {
     if (std::chrono::steady_clock::now() >= deadline) return false;

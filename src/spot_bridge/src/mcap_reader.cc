@@ -38,7 +38,7 @@ struct Cursor {
 };
 
 // The records of a byte range (the file's records, or a chunk's).
-void parseRecords(const std::string& name, const char* data, std::size_t size, std::size_t base, McapFile& f,
+void ParseRecords(const std::string& name, const char* data, std::size_t size, std::size_t base, McapFile& f,
                   bool& footer) {
   Cursor c{name, data, size, 0, base};
   while (c.pos < size && !footer) {
@@ -101,7 +101,7 @@ void parseRecords(const std::string& name, const char* data, std::size_t size, s
         if (!compression.empty()) r.fail("a chunk compressed with " + compression + " (only uncompressed chunks are read)");
         if (n > r.size - r.pos) r.fail("chunk records run past the chunk");
         bool inner_footer = false;
-        parseRecords(name, r.p + r.pos, static_cast<std::size_t>(n), r.base + r.pos, f, inner_footer);
+        ParseRecords(name, r.p + r.pos, static_cast<std::size_t>(n), r.base + r.pos, f, inner_footer);
         break;
       }
       default:  // indexes, attachments, metadata, statistics, summary offsets, data end
@@ -112,7 +112,7 @@ void parseRecords(const std::string& name, const char* data, std::size_t size, s
 }
 }  // namespace
 
-std::vector<const McapFile::Message*> McapFile::onTopic(const std::string& topic) const {
+std::vector<const McapFile::Message*> McapFile::OnTopic(const std::string& topic) const {
   std::vector<const Message*> out;
   for (const Message& m : messages) {
     const auto it = channels.find(m.channel_id);
@@ -130,7 +130,7 @@ McapFile ParseMcap(const std::string& bytes, const std::string& name) {
   }
   McapFile f;
   bool footer = false;
-  parseRecords(name, bytes.data() + kMagicSize, bytes.size() - 2 * kMagicSize, kMagicSize, f, footer);
+  ParseRecords(name, bytes.data() + kMagicSize, bytes.size() - 2 * kMagicSize, kMagicSize, f, footer);
   if (!footer) throw McapError(name + ": no footer record");
   return f;
 }

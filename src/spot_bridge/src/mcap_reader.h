@@ -40,7 +40,7 @@ struct McapFile {
   std::map<std::uint16_t, Channel> channels;
   std::vector<Message> messages;  ///< in file order
   /// The messages on a topic, in file order (empty if there is no such channel).
-  [[nodiscard]] std::vector<const Message*> onTopic(const std::string& topic) const;
+  [[nodiscard]] std::vector<const Message*> OnTopic(const std::string& topic) const;
 };
 
 /// Parses a whole MCAP file's bytes. @throws McapError (bad magic, a record cut short, a

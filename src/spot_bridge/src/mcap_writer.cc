@@ -38,7 +38,7 @@ void record(std::string& out, std::uint8_t op, const std::string& body) {
   u64(out, body.size());
   out += body;
 }
-std::string stringMap(const std::map<std::string, std::string>& m) {
+std::string StringMap(const std::map<std::string, std::string>& m) {
   std::string entries;
   for (const auto& [k, v] : m) {
     str(entries, k);
@@ -52,7 +52,7 @@ std::string stringMap(const std::map<std::string, std::string>& m) {
 
 McapWriter::McapWriter(std::string library) : library_(std::move(library)) {}
 
-std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& encoding, const std::string& data) {
+std::uint16_t McapWriter::AddSchema(const std::string& name, const std::string& encoding, const std::string& data) {
   for (const Schema& s : schemas_) {
     if (s.name == name) return s.id;
   }
@@ -67,7 +67,7 @@ std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& 
   return s.id;
 }
 
-std::uint16_t McapWriter::addChannel(std::uint16_t schema_id, const std::string& topic, const std::string& enc,
+std::uint16_t McapWriter::AddChannel(std::uint16_t schema_id, const std::string& topic, const std::string& enc,
                                      const std::map<std::string, std::string>& metadata) {
   Channel c{static_cast<std::uint16_t>(channels_.size()), schema_id, topic, enc, metadata};
   std::string body;
@@ -75,14 +75,14 @@ std::uint16_t McapWriter::addChannel(std::uint16_t schema_id, const std::string&
   u16(body, c.schema_id);
   str(body, c.topic);
   str(body, c.encoding);
-  body += stringMap(c.metadata);
+  body += StringMap(c.metadata);
   record(data_, kChannel, body);
   channels_.push_back(c);
   counts_[c.id] = 0;
   return c.id;
 }
 
-void McapWriter::addMessage(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
+void McapWriter::AddMessage(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
                             const std::uint8_t* data, std::size_t size) {
   if (channel_id >= channels_.size()) throw std::invalid_argument("McapWriter: unknown channel " + std::to_string(channel_id));
   std::string body;
@@ -130,7 +130,7 @@ std::string McapWriter::finish() {
     u16(body, c.schema_id);
     str(body, c.topic);
     str(body, c.encoding);
-    body += stringMap(c.metadata);
+    body += StringMap(c.metadata);
     record(out, kChannel, body);
   }
   const std::uint64_t stats_start = out.size();

@@ -21,18 +21,18 @@ class McapWriter {
  public:
   explicit McapWriter(std::string library = "spot_bridge");
   /// A schema (once per name). @returns its id (>= 1).
-  std::uint16_t addSchema(const std::string& name, const std::string& encoding, const std::string& data);
+  std::uint16_t AddSchema(const std::string& name, const std::string& encoding, const std::string& data);
   /// A channel on a schema. @returns its id.
-  std::uint16_t addChannel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
+  std::uint16_t AddChannel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
                            const std::map<std::string, std::string>& metadata = {});
   /// One message; times in ns since the epoch.
-  void addMessage(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
+  void AddMessage(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
                   const std::uint8_t* data, std::size_t size);
   /// The whole file's bytes (data section, summary, footer) as close() writes them.
   [[nodiscard]] std::string finish();
   /// finish() into path, atomically (spot_io). @throws spot_io::IoError.
   void close(const std::string& path);
-  [[nodiscard]] std::uint64_t messageCount() const { return message_count_; }
+  [[nodiscard]] std::uint64_t message_count() const { return message_count_; }
 
  private:
   struct Schema {

@@ -10,12 +10,12 @@ namespace spot_bridge {
 std::atomic<bool> g_stop{false};
 
 namespace {
-extern "C" void onStop(int) { g_stop.store(true); }
+extern "C" void OnStop(int) { g_stop.store(true); }
 }  // namespace
 
 void InstallStopHandlers() {
-  std::signal(SIGINT, onStop);
-  std::signal(SIGTERM, onStop);
+  std::signal(SIGINT, OnStop);
+  std::signal(SIGTERM, OnStop);
 }
 
 void AddCommonOptions(CLI::App& app, NodeCommon& c) {

@@ -68,7 +68,7 @@ using json = nlohmann::json;
 namespace {
 
 volatile sig_atomic_t g_signal = 0;
-extern "C" void onSignal(int s) { g_signal = s; }
+extern "C" void OnSignal(int s) { g_signal = s; }
 
 struct NodeSpec {
   std::string name, executable;
@@ -90,13 +90,13 @@ struct Proc {
   std::vector<int> participant_ids;   ///< one per process started, as pids
 };
 
-std::string exeDir() {
+std::string ExeDir() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
   return ec ? std::string(".") : p.parent_path().string();
 }
 
-std::vector<NodeSpec> loadDescription(const std::string& path, const std::map<std::string, std::vector<std::string>>& subst) {
+std::vector<NodeSpec> LoadDescription(const std::string& path, const std::map<std::string, std::vector<std::string>>& subst) {
   const json j = spot_io::ReadJsonFile(path, "launch description");
   if (!j.is_object() || !j.contains("nodes") || !j["nodes"].is_array() || j["nodes"].empty()) {
     throw std::invalid_argument(path + ": /nodes must be a non-empty array");
@@ -178,7 +178,7 @@ void spawn(Proc& p, int participant_id, const std::string& bin_dir, std::vector<
   p.signal.reset();
 }
 
-void flushLines(Proc& p, bool all) {
+void FlushLines(Proc& p, bool all) {
   std::size_t pos;
   while ((pos = p.buffer.find('\n')) != std::string::npos) {
     std::cout << "[" << p.spec.name << "] " << p.buffer.substr(0, pos) << "\n";
@@ -191,7 +191,7 @@ void flushLines(Proc& p, bool all) {
   std::cout.flush();
 }
 
-void readOutput(std::vector<Proc>& procs, int timeout_ms) {
+void ReadOutput(std::vector<Proc>& procs, int timeout_ms) {
   std::vector<pollfd> pfds;
   std::vector<Proc*> owners;
   for (Proc& p : procs) {
@@ -211,16 +211,16 @@ void readOutput(std::vector<Proc>& procs, int timeout_ms) {
     const ssize_t n = read(pfds[i].fd, buf, sizeof buf);
     if (n > 0) {
       owners[i]->buffer.append(buf, static_cast<std::size_t>(n));
-      flushLines(*owners[i], false);
+      FlushLines(*owners[i], false);
     } else {
       close(owners[i]->out_fd);
       owners[i]->out_fd = -1;
-      flushLines(*owners[i], true);
+      FlushLines(*owners[i], true);
     }
   }
 }
 
-json readReport(const fs::path& p) {
+json ReadReport(const fs::path& p) {
   try {
     return spot_io::ReadJsonFile(p.string(), "node report");
   } catch (const std::exception&) {
@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  const std::string self = exeDir();
+  const std::string self = ExeDir();
   if (bin_dir.empty()) bin_dir = self;
   if (launch_dir.empty()) launch_dir = (fs::path(self) / ".." / "share" / "spot_bridge" / "launch").string();
   const std::string desc_path = description.size() > 5 && description.substr(description.size() - 5) == ".json"
@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
         {"{out}", {out.string()}},
         {"{terrain_args}", terrain.empty() ? std::vector<std::string>{} : std::vector<std::string>{"--terrain", terrain}},
         {"{time_mode}", {realtime ? "--realtime" : "--lockstep"}}};
-    for (const NodeSpec& s : loadDescription(desc_path, subst)) {
+    for (const NodeSpec& s : LoadDescription(desc_path, subst)) {
       Proc p;
       p.spec = s;
       if (!fs::is_regular_file(fs::path(bin_dir) / s.executable)) {
@@ -316,8 +316,8 @@ int main(int argc, char** argv) {
     std::cerr << "spot_launch: " << e.what() << "\n";
     return 2;
   }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
   std::signal(SIGPIPE, SIG_IGN);
   auto common = [&](const Proc& p) {
     return std::vector<std::string>{"--domain", std::to_string(domain), "--transport", transport, "--report",
@@ -347,7 +347,7 @@ int main(int argc, char** argv) {
   // replaced shared-memory port.
   json replaced_shm_ports = json::array();
   bool shm_checked = false;
-  auto shutdownAll = [&](int sig) {
+  auto shutdown_all = [&](int sig) {
     if (!shm_checked) {
       shm_checked = true;
       for (const Proc& p : procs) {
@@ -364,10 +364,10 @@ int main(int argc, char** argv) {
     }
   };
   for (;;) {
-    readOutput(procs, 20);
+    ReadOutput(procs, 20);
     if (g_signal && !shutdown_at) {
       std::cout << "spot_launch: " << strsignal(g_signal) << ": forwarding to every node\n";
-      shutdownAll(g_signal);
+      shutdown_all(g_signal);
       shutdown_at = elapsed();
       if (!result) {
         result = 1;
@@ -399,7 +399,7 @@ int main(int argc, char** argv) {
         result = p.exit_code ? (*p.exit_code <= 4 ? *p.exit_code : 1) : 1;
         if (failed) reason = "required node " + p.spec.name + " ended with " + how;
         std::cout << "spot_launch: required node " << p.spec.name << " ended: shutting down\n";
-        shutdownAll(SIGINT);
+        shutdown_all(SIGINT);
         shutdown_at = elapsed();
       } else if (failed && p.spec.restart && p.restarts < p.spec.max_restarts) {
         ++p.restarts;
@@ -418,7 +418,7 @@ int main(int argc, char** argv) {
         result = p.exit_code && *p.exit_code >= 2 && *p.exit_code <= 4 ? *p.exit_code : 1;
         reason = "node " + p.spec.name + " ended with " + how;
         std::cout << "spot_launch: " << reason << ": shutting down\n";
-        shutdownAll(SIGINT);
+        shutdown_all(SIGINT);
         shutdown_at = elapsed();
       }
     }
@@ -426,15 +426,15 @@ int main(int argc, char** argv) {
     if (!any) break;
     if (shutdown_at && elapsed() - *shutdown_at > shutdown_timeout) {
       std::cout << "spot_launch: nodes still running " << shutdown_timeout << " s after the shutdown: SIGKILL\n";
-      shutdownAll(SIGKILL);
+      shutdown_all(SIGKILL);
       shutdown_at = elapsed() + 1e9;  // once
     }
   }
-  for (int i = 0; i < 20; ++i) readOutput(procs, 5);
+  for (int i = 0; i < 20; ++i) ReadOutput(procs, 5);
 
   // ---- summary.json
   json reports = json::object();
-  for (const Proc& p : procs) reports[p.spec.name] = readReport(out / "nodes" / (p.spec.name + ".json"));
+  for (const Proc& p : procs) reports[p.spec.name] = ReadReport(out / "nodes" / (p.spec.name + ".json"));
   json summary;
   try {
     summary = spot_io::ReadJsonFile((out / "sim_summary.json").string(), "robot summary");

@@ -39,7 +39,7 @@ struct BadInput : std::runtime_error {
 template <class PubSubType>
 bool DecodeLast(const McapFile& f, const std::string& file, const std::string& topic, const std::string& type,
                 typename PubSubType::type& out) {
-  const auto msgs = f.onTopic(topic);
+  const auto msgs = f.OnTopic(topic);
   if (msgs.empty()) return false;
   const McapFile::Message& m = *msgs.back();
   const McapFile::Channel& ch = f.channels.at(m.channel_id);

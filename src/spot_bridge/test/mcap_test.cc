@@ -21,12 +21,12 @@ std::uint64_t le(const std::string& s, std::size_t at, int bytes) {
 
 TEST(Mcap, RecordsFollowTheSpec) {
   McapWriter w("test");
-  const auto s = w.addSchema("rosgraph_msgs/msg/Clock", "ros2msg", Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
-  EXPECT_EQ(w.addSchema("rosgraph_msgs/msg/Clock", "ros2msg", "x"), s);  // once per name
-  const auto c = w.addChannel(s, "/clock", "cdr", {{"offered_qos_profiles", OfferedQosYaml(false, 10)}});
+  const auto s = w.AddSchema("rosgraph_msgs/msg/Clock", "ros2msg", Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
+  EXPECT_EQ(w.AddSchema("rosgraph_msgs/msg/Clock", "ros2msg", "x"), s);  // once per name
+  const auto c = w.AddChannel(s, "/clock", "cdr", {{"offered_qos_profiles", OfferedQosYaml(false, 10)}});
   const std::uint8_t cdr[12] = {0, 1, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0};
-  w.addMessage(c, 2000, 1500, cdr, sizeof cdr);
-  w.addMessage(c, 1000, 900, cdr, sizeof cdr);
+  w.AddMessage(c, 2000, 1500, cdr, sizeof cdr);
+  w.AddMessage(c, 1000, 900, cdr, sizeof cdr);
   const std::string f = w.finish();
   ASSERT_GT(f.size(), 16u);
   EXPECT_EQ(f.substr(0, 8), std::string("\x89MCAP0\r\n", 8));
@@ -80,13 +80,13 @@ TEST(Mcap, Ros2SchemaCarriesEachDependencyOnce) {
 
 TEST(Mcap, ReaderReadsWhatTheWriterWrites) {
   McapWriter w("test");
-  const auto s = w.addSchema("rosgraph_msgs/msg/Clock", "ros2msg", Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
-  const auto a = w.addChannel(s, "/clock", "cdr", {{"offered_qos_profiles", OfferedQosYaml(false, 10)}});
-  const auto b = w.addChannel(s, "/other", "cdr");
+  const auto s = w.AddSchema("rosgraph_msgs/msg/Clock", "ros2msg", Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
+  const auto a = w.AddChannel(s, "/clock", "cdr", {{"offered_qos_profiles", OfferedQosYaml(false, 10)}});
+  const auto b = w.AddChannel(s, "/other", "cdr");
   const std::uint8_t one[5] = {0, 1, 0, 0, 7}, two[3] = {9, 8, 7};
-  w.addMessage(a, 2000, 1500, one, sizeof one);
-  w.addMessage(b, 2100, 1600, two, sizeof two);
-  w.addMessage(a, 3000, 2500, two, sizeof two);
+  w.AddMessage(a, 2000, 1500, one, sizeof one);
+  w.AddMessage(b, 2100, 1600, two, sizeof two);
+  w.AddMessage(a, 3000, 2500, two, sizeof two);
   const std::string bytes = w.finish();
   const McapFile f = ParseMcap(bytes, "t.mcap");
   EXPECT_EQ(f.profile, "ros2");
@@ -96,13 +96,13 @@ TEST(Mcap, ReaderReadsWhatTheWriterWrites) {
   ASSERT_EQ(f.channels.size(), 2u);
   EXPECT_EQ(f.channels.at(a).metadata.at("offered_qos_profiles"), OfferedQosYaml(false, 10));
   ASSERT_EQ(f.messages.size(), 3u);  // the summary's records repeat no message
-  const auto clock = f.onTopic("/clock");
+  const auto clock = f.OnTopic("/clock");
   ASSERT_EQ(clock.size(), 2u);
   EXPECT_EQ(clock[0]->log_time, 2000u);
   EXPECT_EQ(clock[0]->publish_time, 1500u);
   EXPECT_EQ(clock[0]->data, std::vector<std::uint8_t>(one, one + 5));
   EXPECT_EQ(clock[1]->data, std::vector<std::uint8_t>(two, two + 3));
-  EXPECT_TRUE(f.onTopic("/none").empty());
+  EXPECT_TRUE(f.OnTopic("/none").empty());
   // Cut short, no magic, a record running past the end: McapError naming the file.
   for (const std::string& bad : {bytes.substr(0, bytes.size() / 2), std::string("not an mcap file at all"),
                                  bytes.substr(0, 8) + std::string("\x05\xff\xff\xff\x00\x00\x00\x00\x00", 9) + bytes.substr(bytes.size() - 8)}) {

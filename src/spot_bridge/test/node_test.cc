@@ -22,7 +22,7 @@ using namespace spot_bridge;
 using namespace spot_bridge_test;
 
 namespace {
-std::vector<std::string> nodeArgs(int domain, const std::string& report) {
+std::vector<std::string> NodeArgs(int domain, const std::string& report) {
   return {"--domain", std::to_string(domain), "--transport", "shm", "--report", report};
 }
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -38,9 +38,9 @@ TEST(Nodes, LateJoinerGetsTerrainAndPlan) {
   const int domain = RandomDomain();
   Child terrain, planner;
   // The terrain is published again after 3 s (a new version): the planner plans again.
-  Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--republish-after", "3"} + nodeArgs(domain, dir + "/terrain.json"),
+  Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--republish-after", "3"} + NodeArgs(domain, dir + "/terrain.json"),
         dir + "/terrain.log");
-  Start(planner, Node("spot_planner_node"), std::vector<std::string>{"--out", dir} + nodeArgs(domain, dir + "/planner.json"),
+  Start(planner, Node("spot_planner_node"), std::vector<std::string>{"--out", dir} + NodeArgs(domain, dir + "/planner.json"),
         dir + "/planner.log");
   // Wait for the plan file (written after the plan was published), then 1 s more.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -89,16 +89,16 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
   const std::string dir = TestDir("robot_commands");
   const int domain = RandomDomain();
   Child terrain, planner, trajectory, robot;
-  Start(terrain, Node("spot_terrain_node"), nodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
-  Start(planner, Node("spot_planner_node"), nodeArgs(domain, dir + "/planner.json"), dir + "/planner.log");
-  Start(trajectory, Node("spot_trajectory_node"), nodeArgs(domain, dir + "/trajectory.json"), dir + "/trajectory.log");
+  Start(terrain, Node("spot_terrain_node"), NodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
+  Start(planner, Node("spot_planner_node"), NodeArgs(domain, dir + "/planner.json"), dir + "/planner.log");
+  Start(trajectory, Node("spot_trajectory_node"), NodeArgs(domain, dir + "/trajectory.json"), dir + "/trajectory.log");
   Start(robot, Node("spot_robot_node"), std::vector<std::string>{"--lockstep", "--lockstep-timeout", "30"} +
-                                            nodeArgs(domain, dir + "/robot.json"), dir + "/robot.log");
+                                            NodeArgs(domain, dir + "/robot.json"), dir + "/robot.log");
   ParticipantOptions o;
   o.domain = domain;
   o.name = "test_controller";
   Participant p(o);
-  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+  const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
   Reader<sensor_msgs::msg::JointStatePubSubType> js_in(p, "/joint_states", Qos::kStream);
   Writer<spot_gcs_msgs::msg::JointCommandPubSubType> cmd_out(p, "/joint_command", Qos::kStream);
   sensor_msgs::msg::JointState js;
@@ -134,7 +134,7 @@ TEST(Nodes, RobotRejectsAndCountsBadCommandsAndHoldsADampedStand) {
   EXPECT_NE(robot.output().find("not finite"), std::string::npos);
 
   Child rt;
-  Start(rt, Node("spot_robot_node"), std::vector<std::string>{"--realtime"} + nodeArgs(domain, dir + "/robot_rt.json"),
+  Start(rt, Node("spot_robot_node"), std::vector<std::string>{"--realtime"} + NodeArgs(domain, dir + "/robot_rt.json"),
         dir + "/robot_rt.log");
   // Wait until the realtime robot's clock passed 1 s (its own samples: the lockstep robot's
   // last one may still be unread), then stop it.
@@ -176,7 +176,7 @@ TEST(Nodes, TerrainFromAnOctomapScene) {
   const int domain = RandomDomain();
   Child terrain;
   Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--octomap", dir + "/scene.bt"} + sg +
-                                                nodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
+                                                NodeArgs(domain, dir + "/terrain.json"), dir + "/terrain.log");
   ParticipantOptions o;
   o.domain = domain;
   Participant p(o);
@@ -192,7 +192,7 @@ TEST(Nodes, TerrainFromAnOctomapScene) {
   Child bad;
   std::ofstream(dir + "/bad.bt") << "not an octomap\n";
   Start(bad, Node("spot_terrain_node"), std::vector<std::string>{"--octomap", dir + "/bad.bt"} + sg +
-                                            nodeArgs(domain, dir + "/bad.json"), dir + "/bad.log");
+                                            NodeArgs(domain, dir + "/bad.json"), dir + "/bad.log");
   EXPECT_EQ(bad.wait(), 2);
   EXPECT_NE(bad.output().find("bad.bt"), std::string::npos) << bad.output();
 }
@@ -232,7 +232,7 @@ void KillWhileBusyThenStartPlanners(const std::string& kind) {
   const std::string dir = TestDir("restart_" + kind);
   const int domain = RandomDomain();
   Child terrain, stall;
-  Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--participant-id", "0"} + nodeArgs(domain, dir + "/terrain.json"),
+  Start(terrain, Node("spot_terrain_node"), std::vector<std::string>{"--participant-id", "0"} + NodeArgs(domain, dir + "/terrain.json"),
         dir + "/terrain.log");
   Start(stall, Node("spot_bridge_stall_node"),
         {"--stall", kind, "--domain", std::to_string(domain), "--transport", "shm", "--participant-id", "1"}, dir + "/stall.log");
@@ -244,7 +244,7 @@ void KillWhileBusyThenStartPlanners(const std::string& kind) {
   // fault was not set up (or Fast DDS learnt to recover): the check below would prove nothing.
   Child same;
   Start(same, Node("spot_planner_node"),
-        std::vector<std::string>{"--once", "--wait-timeout", "10", "--participant-id", "1"} + nodeArgs(domain, dir + "/same.json"),
+        std::vector<std::string>{"--once", "--wait-timeout", "10", "--participant-id", "1"} + NodeArgs(domain, dir + "/same.json"),
         dir + "/same.log");
   // spot_launch's check sees it: the terrain node maps the replaced segment of the port that
   // was being processed (id 1's discovery port 7412 + 250 domain, data port 7413 + 250 domain)
@@ -265,7 +265,7 @@ void KillWhileBusyThenStartPlanners(const std::string& kind) {
   Child fresh;
   Start(fresh, Node("spot_planner_node"),
         std::vector<std::string>{"--once", "--wait-timeout", "30", "--participant-id", "2", "--out", dir} +
-            nodeArgs(domain, dir + "/fresh.json"),
+            NodeArgs(domain, dir + "/fresh.json"),
         dir + "/fresh.log");
   EXPECT_EQ(fresh.wait(180), 0) << fresh.output();
   EXPECT_TRUE(std::filesystem::exists(dir + "/plan.json"));

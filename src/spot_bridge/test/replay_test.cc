@@ -94,24 +94,24 @@ TEST(Replay, BadRecordingsAreRefusedByName) {
   std::ofstream(dir + "/cut.mcap", std::ios::binary) << whole.substr(0, whole.size() / 2);
   std::ofstream(dir + "/text.mcap") << "not an mcap\n";
   spot_bridge::McapWriter w("test");
-  const auto s = w.addSchema("rosgraph_msgs/msg/Clock", "ros2msg", spot_bridge::Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
-  const auto ch = w.addChannel(s, "/clock", "cdr");
+  const auto s = w.AddSchema("rosgraph_msgs/msg/Clock", "ros2msg", spot_bridge::Ros2MsgSchema("rosgraph_msgs/msg/Clock"));
+  const auto ch = w.AddChannel(s, "/clock", "cdr");
   const std::uint8_t cdr[12] = {0, 1, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0};
-  w.addMessage(ch, 1, 1, cdr, sizeof cdr);
+  w.AddMessage(ch, 1, 1, cdr, sizeof cdr);
   w.close(dir + "/no_record.mcap");
   // /terrain whose bytes are not a SteppingStones.
   spot_bridge::McapWriter w2("test");
-  const auto s2 = w2.addSchema("spot_gcs_msgs/msg/SteppingStones", "ros2msg", spot_bridge::Ros2MsgSchema("spot_gcs_msgs/msg/SteppingStones"));
-  const auto ch2 = w2.addChannel(s2, "/terrain", "cdr");
-  w2.addMessage(ch2, 1, 1, cdr, 6);
+  const auto s2 = w2.AddSchema("spot_gcs_msgs/msg/SteppingStones", "ros2msg", spot_bridge::Ros2MsgSchema("spot_gcs_msgs/msg/SteppingStones"));
+  const auto ch2 = w2.AddChannel(s2, "/terrain", "cdr");
+  w2.AddMessage(ch2, 1, 1, cdr, 6);
   w2.close(dir + "/bad_terrain.mcap");
   // The run's own /terrain only: no robot record.
   const spot_bridge::McapFile run = spot_bridge::ReadMcapFile(kRun + "/run.mcap");
-  const auto terrain = run.onTopic("/terrain");
+  const auto terrain = run.OnTopic("/terrain");
   ASSERT_FALSE(terrain.empty());
   spot_bridge::McapWriter w3("test");
-  const auto s3 = w3.addSchema("spot_gcs_msgs/msg/SteppingStones", "ros2msg", spot_bridge::Ros2MsgSchema("spot_gcs_msgs/msg/SteppingStones"));
-  w3.addMessage(w3.addChannel(s3, "/terrain", "cdr"), 1, 1, terrain.back()->data.data(), terrain.back()->data.size());
+  const auto s3 = w3.AddSchema("spot_gcs_msgs/msg/SteppingStones", "ros2msg", spot_bridge::Ros2MsgSchema("spot_gcs_msgs/msg/SteppingStones"));
+  w3.AddMessage(w3.AddChannel(s3, "/terrain", "cdr"), 1, 1, terrain.back()->data.data(), terrain.back()->data.size());
   w3.close(dir + "/terrain_only.mcap");
   struct Case {
     std::string file, says;

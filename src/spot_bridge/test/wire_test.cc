@@ -55,7 +55,7 @@ TEST(Wire, LittleEndianCdrWithTheRos2Header) {
 TEST(Convert, ReferenceTrajectoryRoundTrip) {
   // A gait reference on the default terrain through ReferenceTrajectory and back samples the
   // same (quaternions: 1e-12).
-  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+  const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
   spot_control::JointTrajectory t;
   t.t = {0.0, 0.5, 1.25};
   for (int k = 0; k < 3; ++k) {
@@ -104,7 +104,7 @@ TEST(Convert, TerrainRoundTrip) {
 }
 
 TEST(Convert, RobotRejectsBadCommands) {
-  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+  const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
   spot_control::JointCommand c;
   c.q.setConstant(0.3);
   c.kp.setConstant(100);
@@ -114,26 +114,26 @@ TEST(Convert, RobotRejectsBadCommands) {
   std::string why;
   ASSERT_TRUE(FromMsg(m, model, &why)) << why;
   EXPECT_EQ(FromMsg(m, model, &why)->q, c.q);
-  auto expectRejected = [&](spot_gcs_msgs::msg::JointCommand bad, const std::string& reason) {
+  auto expect_rejected = [&](spot_gcs_msgs::msg::JointCommand bad, const std::string& reason) {
     why.clear();
     EXPECT_FALSE(FromMsg(bad, model, &why));
     EXPECT_NE(why.find(reason), std::string::npos) << why;
   };
   auto nan = m;
   nan.position()[4] = std::numeric_limits<double>::quiet_NaN();
-  expectRejected(nan, "position[4] is not finite");
+  expect_rejected(nan, "position[4] is not finite");
   auto inf = m;
   inf.effort()[0] = std::numeric_limits<double>::infinity();
-  expectRejected(inf, "effort[0] is not finite");
+  expect_rejected(inf, "effort[0] is not finite");
   auto short_kp = m;
   short_kp.k_q_p().pop_back();
-  expectRejected(short_kp, "k_q_p has 11 entries, expected 12");
+  expect_rejected(short_kp, "k_q_p has 11 entries, expected 12");
   auto negative = m;
   negative.k_qd_p()[2] = -1;
-  expectRejected(negative, "negative");
+  expect_rejected(negative, "negative");
   auto names = m;
   std::swap(names.name()[0], names.name()[1]);
-  expectRejected(names, "joint names");
+  expect_rejected(names, "joint names");
 }
 
 TEST(Dds, TenThousandReliableCommandsUnderTenPercentLoss) {
@@ -156,10 +156,10 @@ TEST(Dds, TenThousandReliableCommandsUnderTenPercentLoss) {
   ro.drop_percent = 0;
   ro.name = "reader";
   Participant pw(wo), pr(ro);
-  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+  const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
   Reader<spot_gcs_msgs::msg::JointCommandPubSubType> reader(pr, "/joint_command", Qos::kKeepAll);
   Writer<spot_gcs_msgs::msg::JointCommandPubSubType> writer(pw, "/joint_command", Qos::kKeepAll);
-  ASSERT_TRUE(writer.waitMatched(1, std::chrono::seconds(20)));
+  ASSERT_TRUE(writer.WaitMatched(1, std::chrono::seconds(20)));
   constexpr int kN = 10000;
   std::vector<int> got;
   got.reserve(kN);

@@ -7,7 +7,7 @@
 
 namespace spot_control {
 
-spot_kinematics::Vector12d feedforwardTorque(const spot_kinematics::Model& model,
+spot_kinematics::Vector12d FeedforwardTorque(const spot_kinematics::Model& model,
                                              const Eigen::Isometry3d& base,
                                              const spot_kinematics::Vector12d& q,
                                              const std::array<Eigen::Vector3d, 4>* forces,
@@ -18,7 +18,7 @@ spot_kinematics::Vector12d feedforwardTorque(const spot_kinematics::Model& model
     data = std::make_unique<spot_kinematics::Data>(model);
     data_model = &model;
   }
-  spot_kinematics::computeKinematics(model, *data, base, q);
+  spot_kinematics::ComputeKinematics(model, *data, base, q);
   // Joint rows of the static equation S tau = -J_com^T (m g_vec) - sum J_i^T f_i, g_vec = -g e_z.
   spot_kinematics::Vector12d tau =
       model.total_mass * gravity * data->com_jacobian.row(2).tail<12>().transpose();

@@ -15,7 +15,7 @@ namespace {
 
 using spot_kinematics::BodyPose;
 using spot_kinematics::kNumLegs;
-using spot_kinematics::legIndex;
+using spot_kinematics::LegIndex;
 using spot_kinematics::Vector12d;
 using Feet = std::array<Eigen::Vector3d, kNumLegs>;
 
@@ -31,17 +31,17 @@ struct Phase {
   Vector12d q0 = Vector12d::Zero(), q1 = Vector12d::Zero();  // joint-space fallback ends
 };
 
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-BodyPose lerpBody(const BodyPose& a, const BodyPose& b, double s) {
+BodyPose LerpBody(const BodyPose& a, const BodyPose& b, double s) {
   BodyPose p;
   p.xyz = (1 - s) * a.xyz + s * b.xyz;
-  p.yaw = a.yaw + s * wrapAngle(b.yaw - a.yaw);
+  p.yaw = a.yaw + s * WrapAngle(b.yaw - a.yaw);
   return p;
 }
 
 /// Distance from p to the segment ab (x-y).
-double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d e = b - a;
   const double t = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
   return (a + t * e - p).norm();
@@ -49,12 +49,12 @@ double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
 
 }  // namespace
 
-Eigen::Vector2d swingBulge(const std::array<Eigen::Vector3d, 4>& feet_before,
+Eigen::Vector2d SwingBulge(const std::array<Eigen::Vector3d, 4>& feet_before,
                            const std::array<Eigen::Vector3d, 4>& feet_after, Leg swing,
                            const spot_kinematics::BodyPose& body, double clearance,
                            double max_bulge) {
   if (!(clearance > 0) || !(max_bulge > 0)) return Eigen::Vector2d::Zero();
-  const int L = legIndex(swing);
+  const int L = LegIndex(swing);
   const bool left = swing == Leg::kFrontLeft || swing == Leg::kRearLeft;
   const Eigen::Vector2d lateral(-std::sin(body.yaw), std::cos(body.yaw));  // body +y, world
   const Eigen::Vector2d out = left ? lateral : Eigen::Vector2d(-lateral);
@@ -67,20 +67,20 @@ Eigen::Vector2d swingBulge(const std::array<Eigen::Vector3d, 4>& feet_before,
     // Only feet on the path's inner side: bulging outward moves away from them.
     const double side = (p - 0.5 * (a + b)).dot(out);
     if (side > 0.0) continue;
-    need = std::max(need, clearance - segmentDistance(p, a, b));
+    need = std::max(need, clearance - SegmentDistance(p, a, b));
   }
   return std::min(need, max_bulge) * out;
 }
 
-double minJerk(double u) {
+double MinJerk(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
 
-Eigen::Vector3d swingContactPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+Eigen::Vector3d SwingContactPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                   const Eigen::Vector2d& bulge, double lift, double u) {
   u = std::clamp(u, 0.0, 1.0);
-  const double s = minJerk(u);
+  const double s = MinJerk(u);
   Eigen::Vector3d c = a + s * (b - a);
   c.z() += lift * 64.0 * std::pow(u * (1.0 - u), 3);
   c.head<2>() += 16.0 * std::pow(u * (1.0 - u), 2) * bulge;
@@ -92,21 +92,21 @@ namespace {
 /// The smallest clearance of the swing leg L over the interior knots of a swing from a to b
 /// (contact points) with the body at `base`, the other legs at q_other (see
 /// GaitTrajectoryOptions::swing_terrain_clearance); -infinity if the leg's IK fails at a knot.
-double swingClearance(const spot_kinematics::Model& model, spot_kinematics::Data& data,
+double SwingClearance(const spot_kinematics::Model& model, spot_kinematics::Data& data,
                       const Eigen::Isometry3d& base, const Eigen::Vector3d& a,
                       const Eigen::Vector3d& b, const Eigen::Vector2d& bulge, double lift, int L,
                       const Vector12d& q_other, const SwingTerrain& terrain, int knots) {
   const auto leg = spot_kinematics::kAllLegs[static_cast<std::size_t>(L)];
-  const Eigen::Vector3d c0 = spot_kinematics::footTargetFromContact(model, a);
-  const Eigen::Vector3d c1 = spot_kinematics::footTargetFromContact(model, b);
+  const Eigen::Vector3d c0 = spot_kinematics::FootTargetFromContact(model, a);
+  const Eigen::Vector3d c1 = spot_kinematics::FootTargetFromContact(model, b);
   const Eigen::Isometry3d inv = base.inverse();
   double m = std::numeric_limits<double>::infinity();
   Vector12d q = q_other;
   for (int i = 1; i < knots; ++i) {
     const double u = static_cast<double>(i) / knots;
     const Eigen::Vector3d c =
-        spot_kinematics::footTargetFromContact(model, swingContactPoint(a, b, bulge, lift, u));
-    const auto r = spot_kinematics::legInverseKinematics(model, leg, inv * c);
+        spot_kinematics::FootTargetFromContact(model, SwingContactPoint(a, b, bulge, lift, u));
+    const auto r = spot_kinematics::LegInverseKinematics(model, leg, inv * c);
     // Out of reach or beyond a joint limit: the reference would interpolate the leg in joint
     // space there, on no checked path.
     if (!r.is_success()) return -std::numeric_limits<double>::infinity();
@@ -114,22 +114,22 @@ double swingClearance(const spot_kinematics::Model& model, spot_kinematics::Data
     // changes (its lower leg stands 2-4 cm clear of flat ground).
     if ((c - c0).norm() < kSwingFootContactZone || (c - c1).norm() < kSwingFootContactZone) continue;
     q.segment<3>(3 * L) = r.q;
-    spot_kinematics::forwardKinematics(model, data, base, q);
-    const auto lc = spot_kinematics::legClearance(model, data, *terrain.shapes, leg, *terrain.terrain, 0.2);
+    spot_kinematics::ForwardKinematics(model, data, base, q);
+    const auto lc = spot_kinematics::ComputeLegClearance(model, data, *terrain.shapes, leg, *terrain.terrain, 0.2);
     m = std::min({m, lc.legs(), lc.foot});
   }
   return m;
 }
 
 /// The smallest upper/lower-leg clearance of the legs other than `skip` (-1: none) at q.
-double stanceLegClearance(const spot_kinematics::Model& model, spot_kinematics::Data& data,
+double StanceLegClearance(const spot_kinematics::Model& model, spot_kinematics::Data& data,
                           const Eigen::Isometry3d& base, const Vector12d& q, int skip,
                           const SwingTerrain& terrain) {
-  spot_kinematics::forwardKinematics(model, data, base, q);
+  spot_kinematics::ForwardKinematics(model, data, base, q);
   double m = std::numeric_limits<double>::infinity();
   for (int l = 0; l < kNumLegs; ++l) {
     if (l == skip) continue;
-    m = std::min(m, spot_kinematics::legClearance(model, data, *terrain.shapes,
+    m = std::min(m, spot_kinematics::ComputeLegClearance(model, data, *terrain.shapes,
                                                   spot_kinematics::kAllLegs[static_cast<std::size_t>(l)],
                                                   *terrain.terrain, 0.2)
                         .legs());
@@ -137,14 +137,14 @@ double stanceLegClearance(const spot_kinematics::Model& model, spot_kinematics::
   return m;
 }
 
-JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
+JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
                                        const std::vector<spot_kinematics::Stance>& stances,
                                        const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
                                        const SwingTerrain* terrain);
 
 }  // namespace
 
-std::array<Eigen::Vector3d, 4> staticContactForces(const std::array<Eigen::Vector3d, 4>& feet,
+std::array<Eigen::Vector3d, 4> StaticContactForces(const std::array<Eigen::Vector3d, 4>& feet,
                                                    const std::array<double, 4>& weight,
                                                    const Eigen::Vector3d& com, double weight_force) {
   std::array<Eigen::Vector3d, 4> f;
@@ -166,7 +166,7 @@ std::array<Eigen::Vector3d, 4> staticContactForces(const std::array<Eigen::Vecto
   return f;
 }
 
-std::array<Eigen::Vector3d, 4> torqueAwareContactForces(
+std::array<Eigen::Vector3d, 4> TorqueAwareContactForces(
     const spot_kinematics::Model& model, spot_kinematics::Data& data,
     const std::array<Eigen::Vector3d, 4>& f0, const std::array<double, 4>& weight, double gravity,
     double friction, int reweighting_iterations) {
@@ -246,7 +246,7 @@ std::array<Eigen::Vector3d, 4> torqueAwareContactForces(
   return f;
 }
 
-SupportPoseScore scoreSupportPose(const spot_kinematics::Model& model, spot_kinematics::Data& data,
+SupportPoseScore ScoreSupportPose(const spot_kinematics::Model& model, spot_kinematics::Data& data,
                                   const spot_kinematics::BodyPose& body,
                                   const std::array<Eigen::Vector3d, 4>& feet_liftoff,
                                   const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing,
@@ -256,7 +256,7 @@ SupportPoseScore scoreSupportPose(const spot_kinematics::Model& model, spot_kine
   sc.com_margin = sc.leg_margin = std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d base = body.transform();
   const Eigen::Isometry3d inv = base.inverse();
-  const int L = legIndex(swing);
+  const int L = LegIndex(swing);
   std::array<int, 3> stance{};
   for (int l = 0, n = 0; l < kNumLegs; ++l) {
     if (l != L) stance[static_cast<std::size_t>(n++)] = l;
@@ -269,23 +269,23 @@ SupportPoseScore scoreSupportPose(const spot_kinematics::Model& model, spot_kine
     for (int l = 0; l < kNumLegs; ++l) {
       const auto I = static_cast<std::size_t>(l);
       Eigen::Vector3d ql;
-      const double m = spot_kinematics::legWorkspaceMargin(
-          model, spot_kinematics::kAllLegs[I], inv * spot_kinematics::footTargetFromContact(model, feet[I]),
+      const double m = spot_kinematics::LegWorkspaceMargin(
+          model, spot_kinematics::kAllLegs[I], inv * spot_kinematics::FootTargetFromContact(model, feet[I]),
           spot_kinematics::KneeBranch::kBackward, &ql);
       sc.leg_margin = std::min(sc.leg_margin, m);
       q.segment<3>(3 * l) = ql;
     }
     if (q_out != nullptr) (*q_out)[static_cast<std::size_t>(c)] = q;
-    spot_kinematics::computeKinematics(model, data, base, q);
+    spot_kinematics::ComputeKinematics(model, data, base, q);
     const Eigen::Vector3d com = data.com;
     sc.com_margin = std::min(
-        sc.com_margin, spot_kinematics::triangleMargin(
+        sc.com_margin, spot_kinematics::TriangleMargin(
                            com.head<2>(), feet[static_cast<std::size_t>(stance[0])].head<2>(),
                            feet[static_cast<std::size_t>(stance[1])].head<2>(),
                            feet[static_cast<std::size_t>(stance[2])].head<2>()));
     if (!(sc.leg_margin > -0.5)) continue;  // far out of reach: torques meaningless
-    const auto f0 = staticContactForces(feet, w, com, model.total_mass * gravity);
-    const auto f = torqueAwareContactForces(model, data, f0, w, gravity, friction, 6);
+    const auto f0 = StaticContactForces(feet, w, com, model.total_mass * gravity);
+    const auto f = TorqueAwareContactForces(model, data, f0, w, gravity, friction, 6);
     Vector12d tau = model.total_mass * gravity * data.com_jacobian.row(2).tail<12>().transpose();
     for (int l = 0; l < kNumLegs; ++l) {
       tau -= data.foot_jacobian[static_cast<std::size_t>(l)].rightCols<12>().transpose() *
@@ -304,7 +304,7 @@ namespace {
 /// ranks below every pose where none is, among themselves by the leg margin. (As a soft term the
 /// search traded a hind leg beyond its joint limits for CoM margin: the reference then
 /// interpolated that leg in joint space, its stance foot moved, 527 leg-knots on heights seed 6.)
-double supportObjective(const SupportPoseScore& s, const GaitTrajectoryOptions& o) {
+double SupportObjective(const SupportPoseScore& s, const GaitTrajectoryOptions& o) {
   if (!(s.leg_margin >= 0)) return -1e3 + std::max(s.leg_margin, -1e2);
   return std::min({(s.leg_margin - o.support_leg_margin) / 0.1,
                    (s.com_margin - o.support_com_margin) / 0.03,
@@ -313,7 +313,7 @@ double supportObjective(const SupportPoseScore& s, const GaitTrajectoryOptions& 
 
 }  // namespace
 
-spot_kinematics::BodyPose searchSupportPose(const spot_kinematics::Model& model,
+spot_kinematics::BodyPose SearchSupportPose(const spot_kinematics::Model& model,
                                             spot_kinematics::Data& data,
                                             const spot_kinematics::BodyPose& start,
                                             const std::array<Eigen::Vector3d, 4>& feet_liftoff,
@@ -321,8 +321,8 @@ spot_kinematics::BodyPose searchSupportPose(const spot_kinematics::Model& model,
                                             Leg swing, const GaitTrajectoryOptions& o,
                                             SupportPoseScore* score) {
   auto eval = [&](const BodyPose& b) {
-    return supportObjective(
-        scoreSupportPose(model, data, b, feet_liftoff, feet_touchdown, swing, o.gravity, o.force_friction), o);
+    return SupportObjective(
+        ScoreSupportPose(model, data, b, feet_liftoff, feet_touchdown, swing, o.gravity, o.force_friction), o);
   };
   BodyPose best = start;
   double best_f = eval(start);
@@ -362,49 +362,49 @@ spot_kinematics::BodyPose searchSupportPose(const spot_kinematics::Model& model,
     }
   }
   if (score != nullptr) {
-    *score = scoreSupportPose(model, data, best, feet_liftoff, feet_touchdown, swing, o.gravity,
+    *score = ScoreSupportPose(model, data, best, feet_liftoff, feet_touchdown, swing, o.gravity,
                               o.force_friction);
   }
   return best;
 }
 
-JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
+JointTrajectory TrajectoryFromGait(const spot_kinematics::Model& model,
                                    const std::vector<spot_kinematics::Stance>& stances,
                                    const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats) {
-  return trajectoryFromGaitImpl(model, stances, o, stats, nullptr);
+  return TrajectoryFromGaitImpl(model, stances, o, stats, nullptr);
 }
 
-JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
+JointTrajectory TrajectoryFromGait(const spot_kinematics::Model& model,
                                    const std::vector<spot_kinematics::Stance>& stances,
                                    const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
                                    const SwingTerrain& terrain) {
   if (terrain.terrain == nullptr || terrain.shapes == nullptr) {
-    throw std::invalid_argument("trajectoryFromGait: SwingTerrain needs a terrain and leg shapes");
+    throw std::invalid_argument("TrajectoryFromGait: SwingTerrain needs a terrain and leg shapes");
   }
-  return trajectoryFromGaitImpl(model, stances, o, stats, &terrain);
+  return TrajectoryFromGaitImpl(model, stances, o, stats, &terrain);
 }
 
 namespace {
 
-JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
+JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
                                        const std::vector<spot_kinematics::Stance>& stances,
                                        const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
                                        const SwingTerrain* terrain) {
-  if (stances.empty()) throw std::invalid_argument("trajectoryFromGait: expected >= 1 stance, got 0");
+  if (stances.empty()) throw std::invalid_argument("TrajectoryFromGait: expected >= 1 stance, got 0");
   if (!(o.shift_duration > 0) || !(o.swing_duration > 0) || !(o.final_shift_duration > 0) ||
       !(o.knot_dt > 0) || o.initial_hold < 0 || o.final_hold < 0 || o.swing_height < 0 ||
       !(o.swing_clearance >= 0) || !(o.swing_max_bulge >= 0) ||
       !(o.swing_terrain_clearance >= 0) || !(o.swing_lift_step > 0) || !(o.swing_max_lift >= 0)) {
-    throw std::invalid_argument("trajectoryFromGait: durations and knot_dt must be positive");
+    throw std::invalid_argument("TrajectoryFromGait: durations and knot_dt must be positive");
   }
   for (std::size_t k = 1; k < stances.size(); ++k) {
     if (!stances[k].swing || !stances[k].support) {
-      throw std::invalid_argument("trajectoryFromGait: stance " + std::to_string(k) +
+      throw std::invalid_argument("TrajectoryFromGait: stance " + std::to_string(k) +
                                   " has no swing leg or support phase");
     }
   }
   // Body height above the feet: the pendulum length of the ZMP rule.
-  auto shiftDuration = [&](const BodyPose& a, const BodyPose& b, const Feet& feet) {
+  auto shift_duration_for = [&](const BodyPose& a, const BodyPose& b, const Feet& feet) {
     const double dist = (b.xyz - a.xyz).head<2>().norm();
     double ground = 0.0;
     for (const auto& f : feet) ground += f.z() / kNumLegs;
@@ -442,14 +442,14 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
     const auto& prev = stances[k - 1];
     const auto& st = stances[k];
     const auto& sp = *st.support;
-    const int L = legIndex(*st.swing);
+    const int L = LegIndex(*st.swing);
     BodyPose support = sp.body;
     Vector12d q_lift = sp.q_liftoff, q_touch = sp.q_touchdown;
     if (o.search_support) {
       SupportPoseScore sc;
-      support = searchSupportPose(model, search_data, sp.body, prev.feet, st.feet, *st.swing, o, &sc);
+      support = SearchSupportPose(model, search_data, sp.body, prev.feet, st.feet, *st.swing, o, &sc);
       std::array<Vector12d, 2> qs;
-      (void)scoreSupportPose(model, search_data, support, prev.feet, st.feet, *st.swing, o.gravity,
+      (void)ScoreSupportPose(model, search_data, support, prev.feet, st.feet, *st.swing, o.gravity,
                              o.force_friction, &qs);
       if (sc.leg_margin >= 0) {
         q_lift = qs[0];
@@ -460,7 +460,7 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
       search_stats.max_support_torque_ratio = std::max(search_stats.max_support_torque_ratio, sc.torque_ratio);
     }
     Phase shift;
-    shift.duration = shiftDuration(body, support, prev.feet);
+    shift.duration = shift_duration_for(body, support, prev.feet);
     shift.body0 = body;
     shift.body1 = support;
     shift.feet0 = shift.feet1 = prev.feet;
@@ -485,7 +485,7 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
     swing.feet0 = prev.feet;
     swing.feet1 = st.feet;
     swing.swing = L;
-    swing.bulge = swingBulge(prev.feet, st.feet, *st.swing, support, o.swing_clearance,
+    swing.bulge = SwingBulge(prev.feet, st.feet, *st.swing, support, o.swing_clearance,
                              o.swing_max_bulge);
     if (swing.bulge.norm() > 0) {
       ++search_stats.bulged_swings;
@@ -500,13 +500,13 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
     if (terrain != nullptr) {
       const Eigen::Isometry3d sb = support.transform();
       const int knots = std::max(8, static_cast<int>(std::ceil(o.swing_duration / (2 * o.knot_dt))));
-      double best = swingClearance(model, search_data, sb, fa, fb, swing.bulge, swing.lift, L, q_lift,
+      double best = SwingClearance(model, search_data, sb, fa, fb, swing.bulge, swing.lift, L, q_lift,
                                    *terrain, knots);
       if (o.swing_terrain_clearance > 0 && best < o.swing_terrain_clearance) {
         const double base_lift = swing.lift;
         for (int j = 1; base_lift + j * o.swing_lift_step <= o.swing_max_lift + 1e-12; ++j) {
           const double lift = base_lift + j * o.swing_lift_step;
-          const double c = swingClearance(model, search_data, sb, fa, fb, swing.bulge, lift, L,
+          const double c = SwingClearance(model, search_data, sb, fa, fb, swing.bulge, lift, L,
                                           q_lift, *terrain, knots);
           if (c > best + 1e-4) {
             best = c;
@@ -519,9 +519,9 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
       search_stats.min_swing_clearance = std::min(search_stats.min_swing_clearance, best);
       search_stats.min_stance_leg_clearance = std::min(
           {search_stats.min_stance_leg_clearance,
-           stanceLegClearance(model, search_data, sb, q_lift, L, *terrain),
-           stanceLegClearance(model, search_data, sb, q_touch, L, *terrain),
-           stanceLegClearance(model, search_data, st.body.transform(), st.q, -1, *terrain)});
+           StanceLegClearance(model, search_data, sb, q_lift, L, *terrain),
+           StanceLegClearance(model, search_data, sb, q_touch, L, *terrain),
+           StanceLegClearance(model, search_data, st.body.transform(), st.q, -1, *terrain)});
     }
     search_stats.max_swing_lift = std::max(search_stats.max_swing_lift, swing.lift);
     add(swing);
@@ -538,7 +538,7 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
   const auto& last = stances.back();
   if (stances.size() > 1) {
     Phase fin;
-    fin.duration = std::max(o.final_shift_duration, shiftDuration(body, last.body, last.feet));
+    fin.duration = std::max(o.final_shift_duration, shift_duration_for(body, last.body, last.feet));
     fin.body0 = body;
     fin.body1 = last.body;
     fin.feet0 = fin.feet1 = last.feet;
@@ -576,13 +576,13 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
     if (swung >= 0 && p.swing != swung) roll[static_cast<std::size_t>(swung)].setZero();
     swung = p.swing;
     const double u = std::clamp((tk - p.t0) / p.duration, 0.0, 1.0);
-    const double s = minJerk(u);
-    const BodyPose bp = lerpBody(p.body0, p.body1, s);
+    const double s = MinJerk(u);
+    const BodyPose bp = LerpBody(p.body0, p.body1, s);
     const Eigen::Isometry3d base = bp.transform();
     Feet contact = p.feet0;
     if (p.swing >= 0) {
       const auto L = static_cast<std::size_t>(p.swing);
-      contact[L] = swingContactPoint(p.feet0[L], p.feet1[L], p.bulge, p.lift, u);
+      contact[L] = SwingContactPoint(p.feet0[L], p.feet1[L], p.bulge, p.lift, u);
     }
     // Stance feet roll: the sphere is rigid on the lower leg, so a change of the lower leg's
     // world orientation by a rotation vector dtheta moves its centre by r (dtheta_y, -dtheta_x)
@@ -599,7 +599,7 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
     if (p.swing >= 0) offset[static_cast<std::size_t>(p.swing)] *= 1.0 - s;
     for (int l = 0; l < kNumLegs; ++l) {
       const auto L = static_cast<std::size_t>(l);
-      centre[L] = spot_kinematics::footTargetFromContact(model, contact[L]) + offset[L];
+      centre[L] = spot_kinematics::FootTargetFromContact(model, contact[L]) + offset[L];
     }
     std::array<Eigen::Vector3d, kNumLegs> roll_next = roll;
     const int iterations = o.rolling_compensation ? 3 : 1;
@@ -607,7 +607,7 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
       for (int l = 0; l < kNumLegs; ++l) {
         const auto L = static_cast<std::size_t>(l);
         const auto leg = spot_kinematics::kAllLegs[L];
-        const auto r = spot_kinematics::legInverseKinematics(model, leg, base.inverse() * centre[L]);
+        const auto r = spot_kinematics::LegInverseKinematics(model, leg, base.inverse() * centre[L]);
         if (r.is_success()) {
           q.segment<3>(3 * l) = r.q;
         } else if (r.status == spot_kinematics::IkStatus::kJointLimit) {
@@ -624,7 +624,7 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
         }
       }
       if (!o.rolling_compensation) break;
-      spot_kinematics::forwardKinematics(model, data, base, q);
+      spot_kinematics::ForwardKinematics(model, data, base, q);
       for (int l = 0; l < kNumLegs; ++l) {
         const auto L = static_cast<std::size_t>(l);
         const int lower = model.leg(spot_kinematics::kAllLegs[L]).bodies[2];
@@ -636,7 +636,7 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
           const Eigen::Vector3d th = d.angle() * d.axis();
           roll_next[L] = roll[L] + model.foot_radius * Eigen::Vector3d(th.y(), -th.x(), 0.0);
         }
-        centre[L] = spot_kinematics::footTargetFromContact(model, contact[L]) +
+        centre[L] = spot_kinematics::FootTargetFromContact(model, contact[L]) +
                     (p.swing == l ? offset[L] : roll_next[L]);
         if (it + 1 == iterations) cur_R[L] = R;
       }
@@ -660,12 +660,12 @@ JointTrajectory trajectoryFromGaitImpl(const spot_kinematics::Model& model,
     if (p.weights_zero >= 0) w[static_cast<std::size_t>(p.weights_zero)] = 0.0;
     if (p.loading >= 0 && p.loading != p.unloading) w[static_cast<std::size_t>(p.loading)] = s;
     traj.in_contact.push_back(contact_flags);
-    spot_kinematics::computeKinematics(model, data, base, q);
+    spot_kinematics::ComputeKinematics(model, data, base, q);
     const Eigen::Vector3d com = data.com;
     std::array<Eigen::Vector3d, 4> f =
-        staticContactForces(contact, w, com, model.total_mass * o.gravity);
+        StaticContactForces(contact, w, com, model.total_mass * o.gravity);
     if (o.torque_aware_forces) {
-      f = torqueAwareContactForces(model, data, f, w, o.gravity, o.force_friction, 6);
+      f = TorqueAwareContactForces(model, data, f, w, o.gravity, o.force_friction, 6);
     }
     traj.contact_force.push_back(f);
   }

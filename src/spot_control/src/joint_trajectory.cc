@@ -8,7 +8,7 @@
 namespace spot_control {
 namespace {
 
-void expectSize(const char* what, std::size_t got, std::size_t expected, bool optional) {
+void ExpectSize(const char* what, std::size_t got, std::size_t expected, bool optional) {
   if ((optional && got == 0) || got == expected) return;
   throw std::invalid_argument(std::string("JointTrajectory: ") + what + " has " +
                               std::to_string(got) + " entries, expected " +
@@ -20,11 +20,11 @@ void expectSize(const char* what, std::size_t got, std::size_t expected, bool op
 void JointTrajectory::validate() const {
   if (t.empty()) throw std::invalid_argument("JointTrajectory: expected >= 1 knot, got 0");
   const std::size_t n = t.size();
-  expectSize("q", q.size(), n, false);
-  expectSize("v", v.size(), n, false);
-  expectSize("base", base.size(), n, true);
-  expectSize("contact_force", contact_force.size(), n, true);
-  expectSize("in_contact", in_contact.size(), n, true);
+  ExpectSize("q", q.size(), n, false);
+  ExpectSize("v", v.size(), n, false);
+  ExpectSize("base", base.size(), n, true);
+  ExpectSize("contact_force", contact_force.size(), n, true);
+  ExpectSize("in_contact", in_contact.size(), n, true);
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(t[i]) || (i > 0 && !(t[i] > t[i - 1]))) {
       throw std::invalid_argument("JointTrajectory: times must be finite and strictly increasing (knot " +

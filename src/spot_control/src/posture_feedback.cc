@@ -6,7 +6,7 @@
 #include <spot_kinematics/inverse_kinematics.h>
 #include <spot_kinematics/kinematics.h>
 
-#include "spot_control/gait_trajectory.h"  // minJerk
+#include "spot_control/gait_trajectory.h"  // MinJerk
 
 namespace spot_control {
 
@@ -43,7 +43,7 @@ void PostureFeedback::apply(double t_ref, const Eigen::Isometry3d& measured_base
   const Eigen::Isometry3d cmd_inv = cmd.inverse();
   const Eigen::Isometry3d swing_inv =
       options_.swing ? measured_base.inverse() : planned.inverse();
-  const auto& feet = spot_kinematics::footPositions(model_, data_, planned, s.q);
+  const auto& feet = spot_kinematics::FootPositions(model_, data_, planned, s.q);
   for (int l = 0; l < kNumLegs; ++l) {
     const auto L = static_cast<std::size_t>(l);
     const bool stance = !s.in_contact || (*s.in_contact)[L];
@@ -53,7 +53,7 @@ void PostureFeedback::apply(double t_ref, const Eigen::Isometry3d& measured_base
       if (stance) touchdown_inv_[L] = swing_inv;
     }
     const double b = options_.blend_time > 0
-                         ? minJerk((t_ref - switch_time_[L]) / options_.blend_time)
+                         ? MinJerk((t_ref - switch_time_[L]) / options_.blend_time)
                          : 1.0;
     const Eigen::Vector3d in_new = (stance ? cmd_inv : swing_inv) * feet[L];
     Eigen::Vector3d target = in_new;
@@ -61,7 +61,7 @@ void PostureFeedback::apply(double t_ref, const Eigen::Isometry3d& measured_base
       const Eigen::Vector3d in_old = (stance ? touchdown_inv_[L] : cmd_inv) * feet[L];
       target = (1.0 - b) * in_old + b * in_new;
     }
-    const auto r = spot_kinematics::legInverseKinematics(model_, spot_kinematics::kAllLegs[L], target);
+    const auto r = spot_kinematics::LegInverseKinematics(model_, spot_kinematics::kAllLegs[L], target);
     if (r.is_success()) s.q.segment<3>(3 * l) = r.q;
   }
 }

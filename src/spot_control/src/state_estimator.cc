@@ -11,7 +11,7 @@ namespace spot_control {
 
 namespace {
 
-Eigen::Quaterniond expQuat(const Eigen::Vector3d& phi) {
+Eigen::Quaterniond ExpQuat(const Eigen::Vector3d& phi) {
   const double a = phi.norm();
   if (a < 1e-12) return Eigen::Quaterniond::Identity();
   return Eigen::Quaterniond(Eigen::AngleAxisd(a, phi / a));
@@ -39,7 +39,7 @@ StateEstimator::StateEstimator(const spot_kinematics::Model& model, const Estima
 
 void StateEstimator::reset(const Eigen::Isometry3d& base, const Vector12d& q) {
   orientation_ = Eigen::Quaterniond(base.linear()).normalized();
-  const auto& feet = spot_kinematics::footPositions(model_, data_, base, q);
+  const auto& feet = spot_kinematics::FootPositions(model_, data_, base, q);
   x_.setZero();
   x_.head<3>() = base.translation();
   for (int l = 0; l < kNumLegs; ++l) x_.segment<3>(6 + 3 * l) = feet[static_cast<std::size_t>(l)];
@@ -66,7 +66,7 @@ void StateEstimator::update(const SensorData& s, const std::array<bool, kNumLegs
 
   // ---- orientation: gyro + accelerometer tilt correction
   if (dt > 0) {
-    orientation_ = (orientation_ * expQuat(w_body * dt)).normalized();
+    orientation_ = (orientation_ * ExpQuat(w_body * dt)).normalized();
     // Gravity as the accelerometer sees it: the specific force minus the body's own
     // acceleration (the low-passed derivative of the filter's velocity, which the legs'
     // odometry anchors), so a sustained body shift does not tilt the estimate.
@@ -77,7 +77,7 @@ void StateEstimator::update(const SensorData& s, const std::array<bool, kNumLegs
       const Eigen::Vector3d m = g_body / fn;                                    // measured up
       const Eigen::Vector3d u = orientation_.conjugate() * Eigen::Vector3d::UnitZ();  // estimated up
       const double k = std::min(1.0, dt / o.tilt_correction_time);
-      orientation_ = (orientation_ * expQuat(k * m.cross(u))).normalized();
+      orientation_ = (orientation_ * ExpQuat(k * m.cross(u))).normalized();
     }
   }
   const Eigen::Matrix3d R = orientation_.toRotationMatrix();
@@ -93,7 +93,7 @@ void StateEstimator::update(const SensorData& s, const std::array<bool, kNumLegs
   // Kinematics at the estimated orientation, origin at 0: foot_position = R r_i.
   Eigen::Isometry3d rot = Eigen::Isometry3d::Identity();
   rot.linear() = R;
-  spot_kinematics::computeKinematics(model_, data_, rot, s.q);
+  spot_kinematics::ComputeKinematics(model_, data_, rot, s.q);
   const Eigen::Vector3d r_ez(0, 0, model_.foot_radius);
   std::array<Eigen::Vector3d, kNumLegs> rel{}, roll_vel{};
   for (int l = 0; l < kNumLegs; ++l) {

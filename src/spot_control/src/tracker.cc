@@ -42,7 +42,7 @@ void TrajectoryTracker::reset(const Eigen::Isometry3d& start_base, const SensorD
 }
 
 const JointCommand& TrajectoryTracker::update(const SensorData& s, double t_ref, bool hold) {
-  const double t = hold ? reference_.startTime() : t_ref;
+  const double t = hold ? reference_.start_time() : t_ref;
   const TrajectorySample planned = reference_.sample(t);
   const std::array<bool, kNumLegs>* schedule =
       options_.estimator_uses_schedule && planned.in_contact ? &*planned.in_contact : nullptr;
@@ -62,7 +62,7 @@ const JointCommand& TrajectoryTracker::update(const SensorData& s, double t_ref,
   command_.v = ref.v;
   command_.tau_ff.setZero();
   if (options_.feedforward) {
-    command_.tau_ff = feedforwardTorque(model_, est.pose, s.q,
+    command_.tau_ff = FeedforwardTorque(model_, est.pose, s.q,
                                         ref.contact_force ? &*ref.contact_force : nullptr,
                                         options_.gravity);
   }

@@ -19,10 +19,10 @@ using test::model;
 constexpr double kDt = 0.002;
 
 /// Joints that put the four sphere centres at `feet` (world) from `base`.
-Vector12d ikAll(const Eigen::Isometry3d& base, const std::array<Eigen::Vector3d, 4>& feet) {
+Vector12d IkAll(const Eigen::Isometry3d& base, const std::array<Eigen::Vector3d, 4>& feet) {
   Vector12d q;
   for (int l = 0; l < 4; ++l) {
-    const auto r = spot_kinematics::legInverseKinematics(
+    const auto r = spot_kinematics::LegInverseKinematics(
         model(), spot_kinematics::kAllLegs[static_cast<std::size_t>(l)], base.inverse() * feet[static_cast<std::size_t>(l)]);
     EXPECT_TRUE(r.is_success());
     q.segment<3>(3 * l) = r.q;
@@ -40,7 +40,7 @@ struct Motion {
     Vector12d q0;
     for (int l = 0; l < 4; ++l) q0.segment<3>(3 * l) << 0.0, 1.04, -1.8;
     spot_kinematics::Data d(model());
-    feet0 = spot_kinematics::footPositions(model(), d, base0, q0);
+    feet0 = spot_kinematics::FootPositions(model(), d, base0, q0);
   }
   [[nodiscard]] static double x(double t) {
     const double u = std::clamp(t, 0.0, 1.0);
@@ -58,9 +58,9 @@ struct Motion {
   /// The joints at t with the feet rolled: a sphere centre moves by r (dtheta_y, -dtheta_x) when
   /// its lower leg turns (about y: hip_y + knee; about x: hip_x), two fixed-point passes.
   [[nodiscard]] Vector12d q(double t) const {
-    const Vector12d q_start = ikAll(base0, feet0);
+    const Vector12d q_start = IkAll(base0, feet0);
     std::array<Eigen::Vector3d, 4> feet = feet0;
-    Vector12d qt = ikAll(base(t), feet);
+    Vector12d qt = IkAll(base(t), feet);
     for (int it = 0; it < 3; ++it) {
       for (int l = 0; l < 4; ++l) {
         const double dty = (qt(3 * l + 1) + qt(3 * l + 2)) - (q_start(3 * l + 1) + q_start(3 * l + 2));
@@ -68,7 +68,7 @@ struct Motion {
         feet[static_cast<std::size_t>(l)] = feet0[static_cast<std::size_t>(l)] +
                                             model().foot_radius * Eigen::Vector3d(dty, -dtx, 0.0);
       }
-      qt = ikAll(base(t), feet);
+      qt = IkAll(base(t), feet);
     }
     return qt;
   }

@@ -21,7 +21,7 @@ class PostureSwitch : public ::testing::Test {
     planned_.translation() = Eigen::Vector3d(0.1, 0.0, 0.46);
     measured_ = planned_;
     measured_.translation().y() += 0.02;  // the body 2 cm off toward the left after a swing
-    feet_ = spot_kinematics::footPositions(model(), data_, planned_, q_);
+    feet_ = spot_kinematics::FootPositions(model(), data_, planned_, q_);
   }
   TrajectorySample sample(bool front_left_in_contact) const {
     TrajectorySample s;
@@ -31,8 +31,8 @@ class PostureSwitch : public ::testing::Test {
     return s;
   }
   /// Front-left joints of the IK of its reference foot from the body pose `body`.
-  Eigen::Vector3d ikFrom(const Eigen::Isometry3d& body) const {
-    const auto r = spot_kinematics::legInverseKinematics(model(), spot_kinematics::Leg::kFrontLeft,
+  Eigen::Vector3d IkFrom(const Eigen::Isometry3d& body) const {
+    const auto r = spot_kinematics::LegInverseKinematics(model(), spot_kinematics::Leg::kFrontLeft,
                                                          body.inverse() * feet_[0]);
     EXPECT_TRUE(r.is_success());
     return r.q;
@@ -54,7 +54,7 @@ TEST_F(PostureSwitch, LandingLegStartsFromTheTouchdownPoseHoldsItAndBlendsToTheC
   s = sample(false);
   pf.apply(0.0, measured_, s);
   const Eigen::Vector3d q_swing = s.q.head<3>();
-  EXPECT_LT((q_swing - ikFrom(measured_)).norm(), 1e-9);
+  EXPECT_LT((q_swing - IkFrom(measured_)).norm(), 1e-9);
   // Touchdown: the reference does not jump ...
   s = sample(true);
   pf.apply(kPeriod, measured_, s);
@@ -72,13 +72,13 @@ TEST_F(PostureSwitch, LandingLegStartsFromTheTouchdownPoseHoldsItAndBlendsToTheC
   pf.apply(kPeriod + opt_.blend_time, measured_, s);
   Eigen::Isometry3d cmd = planned_;
   cmd.translation() += opt_.gain * (planned_.translation() - measured_.translation());
-  const Eigen::Vector3d q_stance = ikFrom(cmd);
+  const Eigen::Vector3d q_stance = IkFrom(cmd);
   EXPECT_LT((s.q.head<3>() - q_stance).norm(), 1e-9);
   // The jump the blend removes: a 3 cm body error is > 0.05 rad at the hip_x.
   EXPECT_GT((q_stance - q_swing).cwiseAbs().maxCoeff(), 0.05);
   // The other legs, in stance throughout, follow the stance rule at every update.
   EXPECT_LT((s.q.segment<3>(3) -
-             spot_kinematics::legInverseKinematics(model(), spot_kinematics::Leg::kFrontRight,
+             spot_kinematics::LegInverseKinematics(model(), spot_kinematics::Leg::kFrontRight,
                                                    cmd.inverse() * feet_[1]).q).norm(), 1e-9);
 }
 
@@ -87,12 +87,12 @@ TEST_F(PostureSwitch, WithoutBlendTheLandingLegSwitchesAtOnce) {
   PostureFeedback pf(model(), opt_, kPeriod);
   TrajectorySample s = sample(false);
   pf.apply(0.0, measured_, s);
-  EXPECT_LT((s.q.head<3>() - ikFrom(measured_)).norm(), 1e-9);  // lift-off: at once too
+  EXPECT_LT((s.q.head<3>() - IkFrom(measured_)).norm(), 1e-9);  // lift-off: at once too
   s = sample(true);
   pf.apply(kPeriod, measured_, s);
   Eigen::Isometry3d cmd = planned_;
   cmd.translation() += opt_.gain * (planned_.translation() - measured_.translation());
-  EXPECT_LT((s.q.head<3>() - ikFrom(cmd)).norm(), 1e-9);
+  EXPECT_LT((s.q.head<3>() - IkFrom(cmd)).norm(), 1e-9);
 }
 
 TEST_F(PostureSwitch, OffOrWithoutBasePoseLeavesTheReference) {

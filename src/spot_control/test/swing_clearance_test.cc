@@ -30,7 +30,7 @@ struct StepDown {
   spot_kinematics::PairPlan plan;
 };
 
-StepDown stepDown(double drop, double edge, double gap, double first, double step, int steps) {
+StepDown MakeStepDown(double drop, double edge, double gap, double first, double step, int steps) {
   StepDown s;
   s.terrain.stones = {box("start", -1.5, edge, drop), box("low", edge + gap, 3.0, 0.0)};
   spot_kinematics::PlanStep p;
@@ -58,24 +58,24 @@ StepDown stepDown(double drop, double edge, double gap, double first, double ste
 /// The smallest clearance of a swing leg over every swing of `traj` (sampled every knot): its
 /// upper and lower leg and its foot sphere, where the foot is outside kSwingFootContactZone of
 /// where the swing starts and ends.
-double minSwingClearance(const JointTrajectory& traj, const GaitTrajectoryOptions& o,
+double MinSwingClearance(const JointTrajectory& traj, const GaitTrajectoryOptions& o,
                          const Terrain& terrain, const spot_kinematics::LegShapes& shapes) {
   spot_kinematics::Data d(model());
   double m = 1.0;
   for (const PlannedFoothold& f : traj.footholds) {
-    const int L = spot_kinematics::legIndex(f.leg);
+    const int L = spot_kinematics::LegIndex(f.leg);
     const double t0 = f.touchdown_time - o.swing_duration, t1 = f.touchdown_time;
     auto centre = [&](double t) {
       const auto s = traj.sample(t);
-      return spot_kinematics::footPositions(model(), d, *s.base, s.q)[static_cast<std::size_t>(L)];
+      return spot_kinematics::FootPositions(model(), d, *s.base, s.q)[static_cast<std::size_t>(L)];
     };
     const Eigen::Vector3d c0 = centre(t0), c1 = centre(t1);
     for (double t = t0 + o.knot_dt; t < t1 - 0.5 * o.knot_dt; t += o.knot_dt) {
       const auto s = traj.sample(t);
-      spot_kinematics::forwardKinematics(model(), d, *s.base, s.q);
+      spot_kinematics::ForwardKinematics(model(), d, *s.base, s.q);
       const Eigen::Vector3d p = d.foot_position[static_cast<std::size_t>(L)];
       if ((p - c0).norm() < kSwingFootContactZone || (p - c1).norm() < kSwingFootContactZone) continue;
-      const auto c = spot_kinematics::legClearance(model(), d, shapes, f.leg, terrain);
+      const auto c = spot_kinematics::ComputeLegClearance(model(), d, shapes, f.leg, terrain);
       m = std::min({m, c.legs(), c.foot});
     }
   }
@@ -84,7 +84,7 @@ double minSwingClearance(const JointTrajectory& traj, const GaitTrajectoryOption
 
 /// A walk from the start platform at z = 0 across a gap onto a stone `rise` higher (rise < 0:
 /// lower), front footholds `first` past that stone's edge, then every `step`.
-StepDown stepOnto(double rise, double first) { return stepDown(-rise, 0.3, 0.08, first + 0.08, 0.3, 6); }
+StepDown StepOnto(double rise, double first) { return MakeStepDown(-rise, 0.3, 0.08, first + 0.08, 0.3, 6); }
 
 // Stepping up 0.2 m onto a stone whose edge is 0.1 m before the footholds: with the plain
 // profile (no terrain given) some swing leg comes within 0 m of a stone (touches it); with the
@@ -93,23 +93,23 @@ StepDown stepOnto(double rise, double first) { return stepDown(-rise, 0.3, 0.08,
 // every lift within swing_max_lift. (Raised lifts reach 1-2 cm here, not the 3 cm asked: the
 // legs' configurations at lift-off and touch-down bound what a lift can do.)
 TEST(SwingTerrainClearance, RaisedSwingsClearAHigherStone) {
-  const auto shapes = spot_kinematics::loadDefaultLegShapes(model());
-  const StepDown s = stepOnto(0.2, 0.1);
-  const auto g = spot_kinematics::buildGait(model(), s.plan, s.terrain);
+  const auto shapes = spot_kinematics::LoadDefaultLegShapes(model());
+  const StepDown s = StepOnto(0.2, 0.1);
+  const auto g = spot_kinematics::BuildGait(model(), s.plan, s.terrain);
   ASSERT_TRUE(g.is_success()) << g.message;
   const GaitTrajectoryOptions o;
   GaitTrajectoryStats plain_stats, stats;
-  const auto plain = trajectoryFromGait(model(), g.stances, o, &plain_stats);
-  const auto raised = trajectoryFromGait(model(), g.stances, o, &stats, SwingTerrain{&s.terrain, &shapes});
-  EXPECT_LT(minSwingClearance(plain, o, s.terrain, shapes), 0.0);
-  const double c = minSwingClearance(raised, o, s.terrain, shapes);
+  const auto plain = TrajectoryFromGait(model(), g.stances, o, &plain_stats);
+  const auto raised = TrajectoryFromGait(model(), g.stances, o, &stats, SwingTerrain{&s.terrain, &shapes});
+  EXPECT_LT(MinSwingClearance(plain, o, s.terrain, shapes), 0.0);
+  const double c = MinSwingClearance(raised, o, s.terrain, shapes);
   EXPECT_GE(c, 0.01);
   EXPECT_GT(stats.raised_swings, 0);
   EXPECT_EQ(plain_stats.raised_swings, 0);
   EXPECT_LE(stats.max_swing_lift, o.swing_max_lift + 1e-12);
   // The stats' clearance (searched on the swing path without rolling) is the sampled one.
   EXPECT_NEAR(stats.min_swing_clearance, c, 0.01);
-  EXPECT_THROW((void)trajectoryFromGait(model(), g.stances, o, nullptr, SwingTerrain{}),
+  EXPECT_THROW((void)TrajectoryFromGait(model(), g.stances, o, nullptr, SwingTerrain{}),
                std::invalid_argument);
 }
 
@@ -119,8 +119,8 @@ TEST(SwingTerrainClearance, RaisedSwingsClearAHigherStone) {
 // joint limits, and continuous: no joint of a stance leg moves more than 0.01 rad between 5 ms knots (the
 // interpolation fallback jumped where the IK failed and succeeded again).
 TEST(GaitTrajectoryIk, ALegBeyondAJointLimitIsClampedContinuously) {
-  auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(2, 0.2),
-                                      test::flatKinematicsTerrain());
+  auto g = spot_kinematics::BuildGait(model(), spot_kinematics::StraightPairPlan(2, 0.2),
+                                      test::FlatKinematicsTerrain());
   ASSERT_TRUE(g.is_success()) << g.message;
   auto& st = g.stances[1];
   ASSERT_TRUE(st.support.has_value());
@@ -135,10 +135,10 @@ TEST(GaitTrajectoryIk, ALegBeyondAJointLimitIsClampedContinuously) {
     b.xyz.z() -= crouch;
     const Eigen::Isometry3d inv = b.transform().inverse();
     for (int l = 0; l < spot_kinematics::kNumLegs; ++l) {
-      if (l == spot_kinematics::legIndex(*st.swing)) continue;
-      const auto r = spot_kinematics::legInverseKinematics(
+      if (l == spot_kinematics::LegIndex(*st.swing)) continue;
+      const auto r = spot_kinematics::LegInverseKinematics(
           model(), spot_kinematics::kAllLegs[static_cast<std::size_t>(l)],
-          inv * spot_kinematics::footTargetFromContact(model(), prev.feet[static_cast<std::size_t>(l)]));
+          inv * spot_kinematics::FootTargetFromContact(model(), prev.feet[static_cast<std::size_t>(l)]));
       if (r.status == spot_kinematics::IkStatus::kJointLimit) shift = dy + 0.004;
     }
   }
@@ -148,7 +148,7 @@ TEST(GaitTrajectoryIk, ALegBeyondAJointLimitIsClampedContinuously) {
   GaitTrajectoryOptions o;
   o.search_support = false;  // keep the shifted pose
   GaitTrajectoryStats stats;
-  const JointTrajectory traj = trajectoryFromGait(model(), g.stances, o, &stats);
+  const JointTrajectory traj = TrajectoryFromGait(model(), g.stances, o, &stats);
   EXPECT_GT(stats.ik_clamped, 0);
   double largest_step = 0.0;
   for (std::size_t k = 0; k < traj.size(); ++k) {

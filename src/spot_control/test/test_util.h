@@ -13,12 +13,12 @@ namespace spot_control::test {
 
 /// The workspace's Spot model (spot_kinematics' default URDF), loaded once.
 inline const spot_kinematics::Model& model() {
-  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
+  static const spot_kinematics::Model m = spot_kinematics::LoadDefaultModel();
   return m;
 }
 
-/// spot_kinematics terrain of one big flat stone for buildGait.
-inline spot_kinematics::Terrain flatKinematicsTerrain(double x0 = -1.5, double x1 = 3.0) {
+/// spot_kinematics terrain of one big flat stone for BuildGait.
+inline spot_kinematics::Terrain FlatKinematicsTerrain(double x0 = -1.5, double x1 = 3.0) {
   spot_kinematics::Terrain t;
   spot_kinematics::Stone s;
   s.name = "ground";

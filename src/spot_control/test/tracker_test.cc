@@ -14,11 +14,11 @@ namespace {
 
 using test::model;
 
-JointTrajectory oneStep() {
-  const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(1, 0.15),
-                                            test::flatKinematicsTerrain());
+JointTrajectory OneStep() {
+  const auto g = spot_kinematics::BuildGait(model(), spot_kinematics::StraightPairPlan(1, 0.15),
+                                            test::FlatKinematicsTerrain());
   EXPECT_TRUE(g.is_success()) << g.message;
-  return trajectoryFromGait(model(), g.stances);
+  return TrajectoryFromGait(model(), g.stances);
 }
 
 SensorData standing(const JointTrajectory& traj, double t) {
@@ -31,7 +31,7 @@ SensorData standing(const JointTrajectory& traj, double t) {
 }
 
 TEST(Tracker, HoldsTheCommandBetweenUpdatesAndPassesTheReferenceThrough) {
-  const JointTrajectory traj = oneStep();
+  const JointTrajectory traj = OneStep();
   TrackerOptions o;
   o.rate = 100.0;  // every 10 ms
   o.posture.enabled = false;
@@ -40,7 +40,7 @@ TEST(Tracker, HoldsTheCommandBetweenUpdatesAndPassesTheReferenceThrough) {
   o.kd = 56.0;
   TrajectoryTracker tr(model(), traj, o);
   tr.reset(traj.base.front(), standing(traj, 0.0));
-  const double t0 = traj.startTime() + 1.0;  // inside the first shift: the reference moves
+  const double t0 = traj.start_time() + 1.0;  // inside the first shift: the reference moves
   Vector12d last = Vector12d::Zero();
   int changes = 0;
   for (int k = 0; k < 50; ++k) {  // 100 ms of 2 ms samples
@@ -62,22 +62,22 @@ TEST(Tracker, HoldsTheCommandBetweenUpdatesAndPassesTheReferenceThrough) {
 }
 
 TEST(Tracker, HoldAtTheStartAndFeedforwardAtTheEstimatedOrientation) {
-  const JointTrajectory traj = oneStep();
+  const JointTrajectory traj = OneStep();
   TrackerOptions o;
   TrajectoryTracker tr(model(), traj, o);
   tr.reset(traj.base.front(), standing(traj, 0.0));
   const JointCommand& c = tr.update(standing(traj, 0.0), 5.0, /*hold=*/true);
   EXPECT_EQ(c.q, traj.q.front());
   EXPECT_TRUE(c.v.isZero());
-  const TrajectorySample s0 = traj.sample(traj.startTime());
-  const Vector12d ff = feedforwardTorque(model(), tr.estimate().pose, traj.q.front(),
+  const TrajectorySample s0 = traj.sample(traj.start_time());
+  const Vector12d ff = FeedforwardTorque(model(), tr.estimate().pose, traj.q.front(),
                                          &*s0.contact_force, 9.81);
   EXPECT_LT((c.tau_ff - ff).norm(), 1e-9);
   EXPECT_GT(c.tau_ff.norm(), 10.0);  // the legs hold 50 kg: not zero
 }
 
 TEST(Tracker, RejectsBadOptions) {
-  const JointTrajectory traj = oneStep();
+  const JointTrajectory traj = OneStep();
   TrackerOptions o;
   o.rate = 0.0;
   EXPECT_THROW(TrajectoryTracker(model(), traj, o), std::invalid_argument);

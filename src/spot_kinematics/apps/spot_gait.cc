@@ -31,7 +31,7 @@ struct Range {
 };
 
 // The first option outside its range, as a message, or "".
-std::string checkRanges(const std::vector<Range>& ranges) {
+std::string CheckRanges(const std::vector<Range>& ranges) {
   for (const Range& r : ranges) {
     const double v = r.value;
     if (std::isfinite(v) && (r.open_low ? v > r.lo : v >= r.lo) && v <= r.hi) continue;
@@ -48,7 +48,7 @@ std::string checkRanges(const std::vector<Range>& ranges) {
 int main(int argc, char** argv) {
   using namespace spot_kinematics;
   CLI::App app{"Crawl gait for Spot from a GCS front-foot pair plan"};
-  std::string plan_path, terrain_path, out_path, urdf_path = defaultUrdfPath();
+  std::string plan_path, terrain_path, out_path, urdf_path = DefaultUrdfPath();
   GaitOptions opt;
   app.add_option("--plan", plan_path, "plan JSON written by footstep_plan")->required();
   app.add_option("--terrain", terrain_path, "terrain JSON the plan was made on")->required();
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? kOk : kBadInput;
   }
-  const std::string range_error = checkRanges({
+  const std::string range_error = CheckRanges({
       {"--height", opt.body.height, 0.1, 0.8, false, "m"},
       {"--com-margin", opt.com_margin, 0.0, 0.2, false, "m"},
       {"--max-yaw-change", opt.max_yaw_change, 0.0, 3.1416, true, "rad"},
@@ -92,21 +92,21 @@ int main(int argc, char** argv) {
   Terrain terrain;
   PairPlan plan;
   try {
-    model = loadModel(urdf_path);
-    terrain = loadTerrain(terrain_path);
-    plan = loadPlan(plan_path, &terrain);  // checked against the terrain
+    model = LoadModel(urdf_path);
+    terrain = LoadTerrain(terrain_path);
+    plan = LoadPlan(plan_path, &terrain);  // checked against the terrain
   } catch (const std::exception& e) {  // UrdfError, InputError
     std::cerr << "spot_gait: bad input: " << e.what() << "\n";
     return kBadInput;
   }
   try {
-    const GaitResult gait = buildGait(model, plan, terrain, opt);
+    const GaitResult gait = BuildGait(model, plan, terrain, opt);
     if (!gait.is_success()) {
       std::cerr << "spot_gait: gait cannot be built: " << gait.message << "; nothing written\n";
       return kNoGait;
     }
-    const std::string json = gaitToJson(model, gait) + "\n";
-    const std::string svg = svg_path.empty() ? "" : gaitToSvg(model, gait, terrain);
+    const std::string json = GaitToJson(model, gait) + "\n";
+    const std::string svg = svg_path.empty() ? "" : GaitToSvg(model, gait, terrain);
     std::vector<spot_io::FileContents> files{{out_path, json}};
     if (!svg_path.empty()) files.push_back({svg_path, svg});
     spot_io::WriteFilesAtomically(files);

@@ -14,7 +14,7 @@ namespace {
 using namespace spot_kinematics;
 
 const Model& model() {
-  static const Model m = loadDefaultModel();
+  static const Model m = LoadDefaultModel();
   return m;
 }
 
@@ -28,11 +28,11 @@ void BM_LegIk(benchmark::State& state) {
       q(k) = std::uniform_real_distribution<double>(m.q_lower(k) * 0.5 + m.q_upper(k) * 0.5 - 0.2,
                                                      m.q_lower(k) * 0.5 + m.q_upper(k) * 0.5 + 0.2)(rng);
     }
-    targets.push_back(legForwardKinematics(m, Leg::kFrontLeft, q));
+    targets.push_back(LegForwardKinematics(m, Leg::kFrontLeft, q));
   }
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(legInverseKinematics(m, Leg::kFrontLeft, targets[i++ & 1023]));
+    benchmark::DoNotOptimize(LegInverseKinematics(m, Leg::kFrontLeft, targets[i++ & 1023]));
   }
 }
 BENCHMARK(BM_LegIk);
@@ -46,11 +46,11 @@ void BM_LegWorkspaceMargin(benchmark::State& state) {
     for (int k = 0; k < 3; ++k) {
       q(k) = std::uniform_real_distribution<double>(m.q_lower(k), m.q_upper(k))(rng);
     }
-    targets.push_back(legForwardKinematics(m, Leg::kFrontLeft, q));
+    targets.push_back(LegForwardKinematics(m, Leg::kFrontLeft, q));
   }
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(legWorkspaceMargin(m, Leg::kFrontLeft, targets[i++ & 1023]));
+    benchmark::DoNotOptimize(LegWorkspaceMargin(m, Leg::kFrontLeft, targets[i++ & 1023]));
   }
 }
 BENCHMARK(BM_LegWorkspaceMargin);
@@ -63,7 +63,7 @@ void BM_FkComJacobians(benchmark::State& state) {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = 0.45;
   for (auto _ : state) {
-    computeKinematics(m, d, base, q);
+    ComputeKinematics(m, d, base, q);
     benchmark::DoNotOptimize(d.com_jacobian.data());
   }
 }
@@ -73,19 +73,19 @@ void BM_CentroidalMap(benchmark::State& state) {
   const Model& m = model();
   Data d(m);
   Vector12d q = Vector12d::Constant(-0.5);
-  forwardKinematics(m, d, Eigen::Isometry3d::Identity(), q);
+  ForwardKinematics(m, d, Eigen::Isometry3d::Identity(), q);
   for (auto _ : state) {
-    computeCentroidalMap(m, d);
+    ComputeCentroidalMap(m, d);
     benchmark::DoNotOptimize(d.centroidal_map.data());
   }
 }
 BENCHMARK(BM_CentroidalMap);
 
-void runGait(benchmark::State& state, const PairPlan& plan, const Terrain& terrain) {
+void RunGait(benchmark::State& state, const PairPlan& plan, const Terrain& terrain) {
   const Model& m = model();
   std::size_t stances = 0;
   for (auto _ : state) {
-    const GaitResult g = buildGait(m, plan, terrain);
+    const GaitResult g = BuildGait(m, plan, terrain);
     if (!g.is_success()) state.SkipWithError(g.message.c_str());
     stances = g.stances.size();
     benchmark::DoNotOptimize(g.stances.data());
@@ -94,26 +94,26 @@ void runGait(benchmark::State& state, const PairPlan& plan, const Terrain& terra
 }
 
 /// The target: a 30-step gait (0.15 m steps, the old benchmark's plan).
-void BM_Gait30Steps(benchmark::State& state) { runGait(state, StraightPairPlan(30, 0.15), Terrain{}); }
+void BM_Gait30Steps(benchmark::State& state) { RunGait(state, StraightPairPlan(30, 0.15), Terrain{}); }
 BENCHMARK(BM_Gait30Steps)->Unit(benchmark::kMicrosecond);
 
 /// 30 steps of the pipeline's longest step (0.4 m).
-void BM_Gait30Steps04(benchmark::State& state) { runGait(state, StraightPairPlan(30, 0.4), Terrain{}); }
+void BM_Gait30Steps04(benchmark::State& state) { RunGait(state, StraightPairPlan(30, 0.4), Terrain{}); }
 BENCHMARK(BM_Gait30Steps04)->Unit(benchmark::kMicrosecond);
 
 /// footstep_plan's output on the built-in default terrain with the pipeline's options (16 steps).
 void BM_GaitDefaultTerrain(benchmark::State& state) {
   const std::string data = SPOT_KINEMATICS_TEST_DATA;
-  const Terrain terrain = loadTerrain(data + "/default_terrain.json");
-  runGait(state, loadPlan(data + "/default_plan_recommended.json", &terrain), terrain);
+  const Terrain terrain = LoadTerrain(data + "/default_terrain.json");
+  RunGait(state, LoadPlan(data + "/default_plan_recommended.json", &terrain), terrain);
 }
 BENCHMARK(BM_GaitDefaultTerrain)->Unit(benchmark::kMicrosecond);
 
 /// footstep_plan's output on a jittered 2 x 8 grid with the pipeline's options (14 steps).
 void BM_GaitGridTerrain(benchmark::State& state) {
   const std::string data = SPOT_KINEMATICS_TEST_DATA;
-  const Terrain terrain = loadTerrain(data + "/grid_terrain.json");
-  runGait(state, loadPlan(data + "/grid_plan_recommended.json", &terrain), terrain);
+  const Terrain terrain = LoadTerrain(data + "/grid_terrain.json");
+  RunGait(state, LoadPlan(data + "/grid_plan_recommended.json", &terrain), terrain);
 }
 BENCHMARK(BM_GaitGridTerrain)->Unit(benchmark::kMicrosecond);
 

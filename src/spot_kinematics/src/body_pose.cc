@@ -11,10 +11,10 @@ Eigen::Isometry3d BodyPose::transform() const {
   return t;
 }
 
-BodyPose bodyPoseFromFootholds(const std::array<Eigen::Vector3d, kNumLegs>& f,
+BodyPose BodyPoseFromFootholds(const std::array<Eigen::Vector3d, kNumLegs>& f,
                                const BodyPoseOptions& options) {
-  const auto FL = legIndex(Leg::kFrontLeft), FR = legIndex(Leg::kFrontRight);
-  const auto RL = legIndex(Leg::kRearLeft), RR = legIndex(Leg::kRearRight);
+  const auto FL = LegIndex(Leg::kFrontLeft), FR = LegIndex(Leg::kFrontRight);
+  const auto RL = LegIndex(Leg::kRearLeft), RR = LegIndex(Leg::kRearRight);
   BodyPose pose;
   pose.xyz = (f[FL] + f[FR] + f[RL] + f[RR]) / 4.0;
   pose.xyz.z() += options.height;

@@ -14,7 +14,7 @@ namespace {
 using Feet = std::array<Eigen::Vector3d, kNumLegs>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double edgeDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+double EdgeDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     double orientation) {
   const Eigen::Vector2d e = b - a;
   const double len = e.norm();
@@ -23,7 +23,7 @@ double edgeDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Ei
   return orientation * (e.x() * d.y() - e.y() * d.x()) / len;
 }
 
-Eigen::Vector2d closestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+Eigen::Vector2d ClosestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                                  const Eigen::Vector2d& b) {
   const Eigen::Vector2d e = b - a;
   const double t = e.squaredNorm() > 0.0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0)
@@ -33,7 +33,7 @@ Eigen::Vector2d closestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d
 
 /// Min signed edge distance (positive inside) for a convex polygon of either orientation.
 template <typename Poly>
-double polygonMargin(const Eigen::Vector2d& p, const Poly& poly) {
+double PolygonMargin(const Eigen::Vector2d& p, const Poly& poly) {
   const std::size_t n = poly.size();
   double area2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -45,18 +45,18 @@ double polygonMargin(const Eigen::Vector2d& p, const Poly& poly) {
   const double orient = area2 > 0.0 ? 1.0 : -1.0;
   double m = kInf;
   for (std::size_t i = 0; i < n; ++i) {
-    m = std::min(m, edgeDistance(p, poly[i], poly[(i + 1) % n], orient));
+    m = std::min(m, EdgeDistance(p, poly[i], poly[(i + 1) % n], orient));
   }
   return m;
 }
 
 /// Closest point of a convex polygon (p itself if inside).
-Eigen::Vector2d closestInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
-  if (polygonMargin(p, poly) >= 0.0) return p;
+Eigen::Vector2d ClosestInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+  if (PolygonMargin(p, poly) >= 0.0) return p;
   Eigen::Vector2d best = poly[0];
   double bd = kInf;
   for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Eigen::Vector2d c = closestOnSegment(p, poly[i], poly[(i + 1) % poly.size()]);
+    const Eigen::Vector2d c = ClosestOnSegment(p, poly[i], poly[(i + 1) % poly.size()]);
     if ((c - p).norm() < bd) {
       bd = (c - p).norm();
       best = c;
@@ -67,7 +67,7 @@ Eigen::Vector2d closestInPolygon(const Eigen::Vector2d& p, const std::vector<Eig
 
 /// Signed margin of p inside the convex hull of four points: the best of the four triangles
 /// (>= 0 iff inside the hull; a lower bound of the distance to the hull's boundary).
-double hullMargin(const Eigen::Vector2d& p, const Feet& pts) {
+double HullMargin(const Eigen::Vector2d& p, const Feet& pts) {
   double best = -kInf;
   for (int skip = 0; skip < kNumLegs; ++skip) {
     std::array<Eigen::Vector2d, 3> t;
@@ -75,16 +75,16 @@ double hullMargin(const Eigen::Vector2d& p, const Feet& pts) {
     for (int i = 0; i < kNumLegs; ++i) {
       if (i != skip) t[n++] = pts[i].head<2>();
     }
-    best = std::max(best, polygonMargin(p, t));
+    best = std::max(best, PolygonMargin(p, t));
   }
   return best;
 }
 
-std::array<Eigen::Vector2d, 3> supportTriangle(const Feet& feet, Leg swing) {
+std::array<Eigen::Vector2d, 3> SupportTriangle(const Feet& feet, Leg swing) {
   std::array<Eigen::Vector2d, 3> tri;
   int n = 0;
   for (Leg leg : kAllLegs) {
-    if (leg != swing) tri[n++] = feet[legIndex(leg)].head<2>();
+    if (leg != swing) tri[n++] = feet[LegIndex(leg)].head<2>();
   }
   return tri;
 }
@@ -96,7 +96,7 @@ BodyPose interpolate(const BodyPose& a, const BodyPose& b, double t) {
   return p;
 }
 
-double meanZ(const Feet& f) { return (f[0].z() + f[1].z() + f[2].z() + f[3].z()) / 4.0; }
+double MeanZ(const Feet& f) { return (f[0].z() + f[1].z() + f[2].z() + f[3].z()) / 4.0; }
 
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
@@ -133,7 +133,7 @@ struct YawWindow {
     return u >= lo - tol && u <= hi + tol;
   }
   /// True if yaw sits on an edge of a limited window (the limit was binding).
-  [[nodiscard]] bool atEdge(double yaw) const {
+  [[nodiscard]] bool AtEdge(double yaw) const {
     if (!limited()) return false;
     const double mid = 0.5 * (lo + hi);
     const double u = mid + std::remainder(yaw - mid, kTwoPi);
@@ -149,7 +149,7 @@ struct Failure {
 
 /// One configuration (four contacts at a body pose) as seen by the body-pose search.
 struct Config {
-  double leg_margin = -kInf;  ///< min legWorkspaceMargin over the four legs (rad-like)
+  double leg_margin = -kInf;  ///< min LegWorkspaceMargin over the four legs (rad-like)
   Vector12d q = Vector12d::Zero();
 };
 
@@ -164,10 +164,10 @@ class PhaseBuilder {
     c.leg_margin = kInf;
     const Eigen::Isometry3d inv = body.transform().inverse();
     for (Leg leg : kAllLegs) {
-      const int l = legIndex(leg);
+      const int l = LegIndex(leg);
       Eigen::Vector3d q;
       const double m =
-          legWorkspaceMargin(model_, leg, inv * footTargetFromContact(model_, feet[l]),
+          LegWorkspaceMargin(model_, leg, inv * FootTargetFromContact(model_, feet[l]),
                              KneeBranch::kBackward, &q);
       c.q.segment<3>(3 * l) = q;
       c.leg_margin = std::min(c.leg_margin, m);
@@ -176,11 +176,11 @@ class PhaseBuilder {
   }
 
   Eigen::Vector3d com(const BodyPose& body, const Vector12d& q) {
-    return centerOfMass(model_, data_, body.transform(), q);
+    return CenterOfMass(model_, data_, body.transform(), q);
   }
 
   /// The definitive check: "" if every leg is in reach and inside its limits (q, c filled),
-  /// else the IK's reason naming the leg. legWorkspaceMargin >= 0 is exactly IK success and
+  /// else the IK's reason naming the leg. LegWorkspaceMargin >= 0 is exactly IK success and
   /// yields the same angles; the full IK runs only to word a failure.
   std::string solve(const Feet& feet, const BodyPose& body, Vector12d& q, Eigen::Vector3d& c,
                     std::optional<Leg>& bad_leg, double* leg_margin = nullptr) {
@@ -192,8 +192,8 @@ class PhaseBuilder {
       return "";
     }
     Feet targets;
-    for (int l = 0; l < kNumLegs; ++l) targets[l] = footTargetFromContact(model_, feet[l]);
-    const IkResult ik = inverseKinematics(model_, body.transform(), targets);
+    for (int l = 0; l < kNumLegs; ++l) targets[l] = FootTargetFromContact(model_, feet[l]);
+    const IkResult ik = InverseKinematics(model_, body.transform(), targets);
     if (!ik.is_success()) {
       bad_leg = ik.failed_leg;
       return ik.message(model_);
@@ -204,10 +204,10 @@ class PhaseBuilder {
   }
 
   /// The plan's overall direction of travel (yaw), also tried by the grid fallback.
-  void setReferenceYaw(double yaw) { ref_yaw_ = yaw; }
+  void SetReferenceYaw(double yaw) { ref_yaw_ = yaw; }
 
   /// The plan's start pair comes from the terrain: it is exempt from min_foot_separation.
-  void setStartPair(const Eigen::Vector3d& left, const Eigen::Vector3d& right) {
+  void SetStartPair(const Eigen::Vector3d& left, const Eigen::Vector3d& right) {
     start_left_ = left;
     start_right_ = right;
   }
@@ -215,13 +215,13 @@ class PhaseBuilder {
   std::string separation(const Feet& feet, std::optional<Leg>& bad_leg) const {
     for (int a = 0; a < kNumLegs; ++a) {
       for (int b = a + 1; b < kNumLegs; ++b) {
-        if (a == legIndex(Leg::kFrontLeft) && b == legIndex(Leg::kFrontRight) &&
+        if (a == LegIndex(Leg::kFrontLeft) && b == LegIndex(Leg::kFrontRight) &&
             feet[a] == start_left_ && feet[b] == start_right_) {
           continue;
         }
         if ((feet[a] - feet[b]).head<2>().norm() < opt_.min_foot_separation) {
           bad_leg = kAllLegs[b];
-          return std::string(legName(kAllLegs[a])) + " and " + std::string(legName(kAllLegs[b])) +
+          return std::string(LegName(kAllLegs[a])) + " and " + std::string(LegName(kAllLegs[b])) +
                  " footholds closer than " + std::to_string(opt_.min_foot_separation) + " m";
         }
       }
@@ -328,7 +328,7 @@ class PhaseBuilder {
         const std::string e = solve(feet, p, q, com_unused, bad_leg);
         if (!e.empty()) return e;
       }
-      if (t == 0.5 && hullMargin(com(p, c.q).head<2>(), feet) < 0.0) {
+      if (t == 0.5 && HullMargin(com(p, c.q).head<2>(), feet) < 0.0) {
         return "CoM leaves the support polygon";
       }
     }
@@ -339,8 +339,8 @@ class PhaseBuilder {
   /// `from` (the previous stance's).
   bool support(const Feet& before, const Feet& after, Leg swing, const BodyPose& from,
                const Eigen::Vector3d& from_com, SupportPhase& out, Failure& why, bool thorough) {
-    const auto tri = supportTriangle(before, swing);
-    const double z = 0.5 * (meanZ(before) + meanZ(after)) + opt_.body.height;
+    const auto tri = SupportTriangle(before, swing);
+    const double z = 0.5 * (MeanZ(before) + MeanZ(after)) + opt_.body.height;
     // The last complete evaluation, reused by the final check when it is the chosen pose.
     struct {
       BodyPose p;
@@ -359,8 +359,8 @@ class PhaseBuilder {
       const double legs = std::min({c0.leg_margin, c1.leg_margin, cm.leg_margin});
       if (legs < floor) return legs;
       last = {p, c0, c1, com(p, c0.q), com(p, c1.q), true};
-      const double m0 = triangleMargin(last.com0.head<2>(), tri[0], tri[1], tri[2]);
-      const double m1 = triangleMargin(last.com1.head<2>(), tri[0], tri[1], tri[2]);
+      const double m0 = TriangleMargin(last.com0.head<2>(), tri[0], tri[1], tri[2]);
+      const double m1 = TriangleMargin(last.com1.head<2>(), tri[0], tri[1], tri[2]);
       return std::min(legs, kComWeight * (std::min(m0, m1) - opt_.com_margin));
     };
     // Starts: the CoM (the previous stance's, from_com) moved onto the triangle shrunk by the
@@ -375,7 +375,7 @@ class PhaseBuilder {
     const double la = (tri[1] - tri[2]).norm(), lb = (tri[2] - tri[0]).norm(),
                  lc = (tri[0] - tri[1]).norm();
     const Eigen::Vector2d incentre = (la * tri[0] + lb * tri[1] + lc * tri[2]) / (la + lb + lc);
-    const double inradius = triangleMargin(incentre, tri[0], tri[1], tri[2]);
+    const double inradius = TriangleMargin(incentre, tri[0], tri[1], tri[2]);
     if (!(inradius > opt_.com_margin)) {
       why = {swing, "support triangle too narrow for the CoM margin"};
       return false;
@@ -385,7 +385,7 @@ class PhaseBuilder {
     for (const auto& v : tri) shrunk.push_back(incentre + std::max(0.0, s) * (v - incentre));
     BodyPose best = start;
     double best_s = -kInf;
-    for (const Eigen::Vector2d& goal : {closestInPolygon(c, shrunk), incentre}) {
+    for (const Eigen::Vector2d& goal : {ClosestInPolygon(c, shrunk), incentre}) {
       if (best_s >= kTargetScore) break;
       BodyPose p = start;
       p.xyz.head<2>() += (goal - c) / 0.85;
@@ -404,7 +404,7 @@ class PhaseBuilder {
       std::tie(best, best_s) = climb(g, gs, score, kTargetScore, z_lo, z, yaws);
     }
     // The yaw limit, when it bounds the chosen pose, is part of any failure's reason.
-    const std::string yaw_note = yaws.atEdge(best.yaw) ? yawNote() : std::string();
+    const std::string yaw_note = yaws.AtEdge(best.yaw) ? YawNote() : std::string();
     if (!yaws.contains(best.yaw)) {  // cannot happen: the search clamps; kept as the definitive check
       why = {swing, "support pose turns the body more than max_yaw_change"};
       return false;
@@ -433,8 +433,8 @@ class PhaseBuilder {
         return false;
       }
     }
-    sp.margin = std::min(triangleMargin(sp.com_liftoff.head<2>(), tri[0], tri[1], tri[2]),
-                         triangleMargin(sp.com_touchdown.head<2>(), tri[0], tri[1], tri[2]));
+    sp.margin = std::min(TriangleMargin(sp.com_liftoff.head<2>(), tri[0], tri[1], tri[2]),
+                         TriangleMargin(sp.com_touchdown.head<2>(), tri[0], tri[1], tri[2]));
     if (sp.margin < opt_.com_margin) {
       why = {swing, "no body pose keeps the CoM " + std::to_string(opt_.com_margin) +
                         " m inside the support triangle with every leg in reach" + yaw_note};
@@ -465,7 +465,7 @@ class PhaseBuilder {
       why = {bad, e};
       return false;
     }
-    const BodyPose paper = bodyPoseFromFootholds(feet, opt_.body);
+    const BodyPose paper = BodyPoseFromFootholds(feet, opt_.body);
     struct {
       BodyPose p;
       Config c;
@@ -479,7 +479,7 @@ class PhaseBuilder {
       if (from) legs = std::min(legs, evaluate(feet, interpolate(*from, p, 0.5)).leg_margin);
       if (legs < floor) return legs;
       last = {p, c, com(p, c.q), true};
-      return std::min(legs, kComWeight * hullMargin(last.com.head<2>(), feet));
+      return std::min(legs, kComWeight * HullMargin(last.com.head<2>(), feet));
     };
     BodyPose best = paper;
     best.yaw = yaws.clamp(paper.yaw);
@@ -494,7 +494,7 @@ class PhaseBuilder {
         std::tie(best, best_s) = climb(g, gs, score, kTargetScore, kInf, -kInf, yaws);
       }
     }
-    const std::string yaw_note = yaws.atEdge(best.yaw) ? yawNote() : std::string();
+    const std::string yaw_note = yaws.AtEdge(best.yaw) ? YawNote() : std::string();
     if (!yaws.contains(best.yaw)) {  // cannot happen: the search clamps; the definitive check
       why = {std::nullopt, "stance turns the body more than max_yaw_change"};
       return false;
@@ -509,7 +509,7 @@ class PhaseBuilder {
       why = {bad, e + yaw_note};
       return false;
     }
-    if (!insideConvexHull(out.com.head<2>(), feet, 0.0)) {
+    if (!InsideConvexHull(out.com.head<2>(), feet, 0.0)) {
       why = {std::nullopt, "CoM outside the stance support polygon" + yaw_note};
       return false;
     }
@@ -527,7 +527,7 @@ class PhaseBuilder {
   bool step(const Stance& prev, Leg swing, const Eigen::Vector3d& target, Stance& next,
             Failure& why, bool thorough) {
     Feet after = prev.feet;
-    after[legIndex(swing)] = target;
+    after[LegIndex(swing)] = target;
     std::optional<Leg> bad;
     if (auto e = separation(after, bad); !e.empty()) {
       why = {bad, e};
@@ -545,7 +545,7 @@ class PhaseBuilder {
   }
 
   /// Appended to a failure's reason when max_yaw_change bounded the pose that failed.
-  std::string yawNote() const {
+  std::string YawNote() const {
     return " (body yaw held within max_yaw_change = " + std::to_string(opt_.max_yaw_change) +
            " rad of the previous pose)";
   }
@@ -567,26 +567,26 @@ class PhaseBuilder {
 
 }  // namespace
 
-double triangleMargin(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+double TriangleMargin(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                       const Eigen::Vector2d& c) {
-  return polygonMargin(p, std::array<Eigen::Vector2d, 3>{a, b, c});
+  return PolygonMargin(p, std::array<Eigen::Vector2d, 3>{a, b, c});
 }
 
-bool insideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector3d, kNumLegs>& pts,
+bool InsideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector3d, kNumLegs>& pts,
                       double tol) {
-  return hullMargin(p, pts) >= -tol;
+  return HullMargin(p, pts) >= -tol;
 }
 
 /// Hind-pair stagger (m, along the heading) beyond which a hind candidate is tried late.
 constexpr double kHindStagger = 0.35;
 
-GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
+GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
                      const GaitOptions& options) {
   if (plan.steps.empty()) throw std::invalid_argument("plan has no steps: expected >= 1, got 0");
   GaitResult res;
   PhaseBuilder pb(model, options);
-  const int FL = legIndex(Leg::kFrontLeft), FR = legIndex(Leg::kFrontRight);
-  const int RL = legIndex(Leg::kRearLeft), RR = legIndex(Leg::kRearRight);
+  const int FL = LegIndex(Leg::kFrontLeft), FR = LegIndex(Leg::kFrontRight);
+  const int RL = LegIndex(Leg::kRearLeft), RR = LegIndex(Leg::kRearRight);
 
   // The front steps of the plan (zero steps dropped) and, per side, the front footholds in order
   // (index 0: the start); history_index = index of the step's foothold in its side's history.
@@ -597,7 +597,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
     int history_index;
   };
   const PlanStep& s0 = plan.steps.front();
-  pb.setStartPair(s0.left, s0.right);
+  pb.SetStartPair(s0.left, s0.right);
   std::array<std::vector<Eigen::Vector3d>, 2> history = {{{s0.left}, {s0.right}}};
   std::vector<FrontStep> fronts;
   for (std::size_t i = 1; i < plan.steps.size(); ++i) {
@@ -618,7 +618,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
   Eigen::Vector2d heading = midN - mid0;
   if (heading.norm() < 1e-6) heading = Eigen::Vector2d::UnitX();
   heading.normalize();
-  pb.setReferenceYaw(std::atan2(heading.y(), heading.x()));
+  pb.SetReferenceYaw(std::atan2(heading.y(), heading.x()));
   const double spacing = model.leg(Leg::kFrontLeft).hip_x_origin.x() -
                          model.leg(Leg::kRearLeft).hip_x_origin.x();
   // Candidate footholds near an ideal point: on flat ground (no stones) the point itself at the
@@ -630,7 +630,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
     for (const Stone& st : terrain.stones) {
       Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
       for (const auto& v : st.polygon) centroid += v / static_cast<double>(st.polygon.size());
-      std::vector<Eigen::Vector2d> pts = {closestInPolygon(ideal, st.polygon), centroid};
+      std::vector<Eigen::Vector2d> pts = {ClosestInPolygon(ideal, st.polygon), centroid};
       pts.insert(pts.end(), st.polygon.begin(), st.polygon.end());
       for (const Eigen::Vector2d& p : pts) {
         c.push_back({(p - ideal).norm(), Eigen::Vector3d(p.x(), p.y(), st.z)});
@@ -654,7 +654,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
   auto inradius = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
     const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
     const Eigen::Vector2d i = (la * a + lb * b + lc * c) / std::max(la + lb + lc, 1e-300);
-    return triangleMargin(i, a, b, c);
+    return TriangleMargin(i, a, b, c);
   };
   for (double f : {0.7, 0.85, 1.0, 0.55, 1.15}) {
     const auto cl = nearby(s0.left.head<2>() - f * spacing * heading, s0.left.z());
@@ -743,7 +743,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
   // front-hind distance on the hip spacing over the next front step; candidates that leave the
   // hind pair staggered by more than kHindStagger come after the others. Every candidate is tried
   // cheaply, then (if it failed) with the search's grid fallback.
-  auto makeLevel = [&](Kind kind, int j, int side) {
+  auto make_level = [&](Kind kind, int j, int side) {
     Level L{kind, j, side, res.stances.size(), hind_at, {}, 0, {}};
     const auto& h = history[static_cast<std::size_t>(side)];
     const int cur = current[static_cast<std::size_t>(j)][static_cast<std::size_t>(side)];
@@ -755,7 +755,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
     const double want = spacing - 0.5 * len;
     auto behind = [&](int c) { return (front - h[static_cast<std::size_t>(c)]).head<2>().dot(u); };
     const Eigen::Vector3d& other_hind =
-        now.feet[legIndex(side == 0 ? Leg::kRearRight : Leg::kRearLeft)];
+        now.feet[LegIndex(side == 0 ? Leg::kRearRight : Leg::kRearLeft)];
     auto stagger = [&](int c) {
       return std::max(0.0, std::abs((h[static_cast<std::size_t>(c)] - other_hind).head<2>().dot(u)) -
                                kHindStagger);
@@ -772,7 +772,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
 
     // A catch-up step comes first only if this hind foot lags more than the hip spacing behind
     // its front foot; otherwise "no step" is its first option.
-    const Eigen::Vector3d& hind_now = now.feet[legIndex(side == 0 ? Leg::kRearLeft : Leg::kRearRight)];
+    const Eigen::Vector3d& hind_now = now.feet[LegIndex(side == 0 ? Leg::kRearLeft : Leg::kRearRight)];
     const bool lagging = (front - hind_now).head<2>().dot(u) > spacing;
     const bool step_first = kind == Kind::kSameSide || lagging;
     if (!step_first) L.options.push_back({-1, false});
@@ -825,8 +825,8 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
   };
   // After front step j: the same-side hind decision, then the catch-up decision (both always
   // succeed: "no step" is among their options).
-  auto pushCatchUp = [&](int j) {
-    levels.push_back(makeLevel(Kind::kCatchUp, j, 1 - fronts[static_cast<std::size_t>(j)].side));
+  auto push_catch_up = [&](int j) {
+    levels.push_back(make_level(Kind::kCatchUp, j, 1 - fronts[static_cast<std::size_t>(j)].side));
     advance(levels.back());
   };
 
@@ -850,9 +850,9 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
                          pb.step(res.stances.back(), front, fs.foothold, next, why, true);
     if (stepped) {
       res.stances.push_back(next);
-      levels.push_back(makeLevel(Kind::kSameSide, static_cast<int>(j), fs.side));
+      levels.push_back(make_level(Kind::kSameSide, static_cast<int>(j), fs.side));
       advance(levels.back());
-      pushCatchUp(static_cast<int>(j));
+      push_catch_up(static_cast<int>(j));
       ++j;
       continue;
     }
@@ -864,7 +864,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
       Level& L = levels.back();
       if (advance(L)) {
         const int lj = L.j;
-        if (L.kind == Kind::kSameSide) pushCatchUp(lj);
+        if (L.kind == Kind::kSameSide) push_catch_up(lj);
         j = static_cast<std::size_t>(lj + 1);
         ok = true;
         break;
@@ -879,7 +879,7 @@ GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& te
     res.failed_plan_step = deepest_step;
     res.failed_leg = deepest_why.leg;
     res.message = "plan step " + std::to_string(deepest_step) +
-                  (deepest_why.leg ? ", " + std::string(legName(*deepest_why.leg)) : std::string()) +
+                  (deepest_why.leg ? ", " + std::string(LegName(*deepest_why.leg)) : std::string()) +
                   ": " + deepest_why.reason;
     return res;
   }

@@ -15,7 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-json parseJson(const std::string& text, const char* what) {
+json ParseJson(const std::string& text, const char* what) {
   try {
     return spot_io::ParseJson(text, what);
   } catch (const spot_io::IoError& e) {
@@ -66,7 +66,7 @@ const Stone* Terrain::find(const std::string& name) const {
   return nullptr;
 }
 
-Terrain fromTerrainIo(const terrain_io::Terrain& t) {
+Terrain FromTerrainIo(const terrain_io::Terrain& t) {
   Terrain out;
   for (const terrain_io::Stone& s : t.stones) out.stones.push_back({s.name(), s.vertices(), s.z()});
   return out;
@@ -74,7 +74,7 @@ Terrain fromTerrainIo(const terrain_io::Terrain& t) {
 
 namespace {
 
-std::string formatPoint(const Eigen::Vector2d& p) {
+std::string FormatPoint(const Eigen::Vector2d& p) {
   char buffer[80];
   std::snprintf(buffer, sizeof(buffer), "(%.6g, %.6g)", p.x(), p.y());
   return buffer;
@@ -82,7 +82,7 @@ std::string formatPoint(const Eigen::Vector2d& p) {
 
 // How far p lies outside the convex polygon (either orientation): the largest distance beyond
 // an edge's line, <= 0 inside.
-double outsideDistance(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+double OutsideDistance(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
   double area2 = 0;
   const std::size_t n = polygon.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -104,7 +104,7 @@ double outsideDistance(const std::vector<Eigen::Vector2d>& polygon, const Eigen:
 
 // A foothold of a plan checked against its terrain: the named stone exists, the point is on it
 // (or, without a name, on some stone), its height is the stone's.
-void checkFoothold(const Terrain& terrain, const std::string& stone_name,
+void CheckFoothold(const Terrain& terrain, const std::string& stone_name,
                    const Eigen::Vector3d& foot, bool z_given, const std::string& where) {
   constexpr double kTol = 1e-6;  // m, as footstep_planner's ValidatePlan
   const Eigen::Vector2d p = foot.head<2>();
@@ -114,11 +114,11 @@ void checkFoothold(const Terrain& terrain, const std::string& stone_name,
       throw InputError(where + "_stone: unknown stone \"" + spot_io::Printable(stone_name) +
                        "\" (not in the terrain)");
     }
-    const double miss = outsideDistance(stone->polygon, p);
+    const double miss = OutsideDistance(stone->polygon, p);
     if (!(miss <= kTol)) {  // NaN (overflowing coordinates) is off the stone too
       char buffer[64];
       std::snprintf(buffer, sizeof(buffer), "%.6g", miss);
-      throw InputError(where + ": foothold " + formatPoint(p) + " is not on its stone '" +
+      throw InputError(where + ": foothold " + FormatPoint(p) + " is not on its stone '" +
                        spot_io::Printable(stone_name) + "' (off by " + buffer + " m)");
     }
     if (z_given && std::abs(foot.z() - stone->z) > kTol) {
@@ -131,31 +131,31 @@ void checkFoothold(const Terrain& terrain, const std::string& stone_name,
     return;
   }
   for (const Stone& s : terrain.stones) {
-    if (outsideDistance(s.polygon, p) <= kTol) return;
+    if (OutsideDistance(s.polygon, p) <= kTol) return;
   }
-  throw InputError(where + ": foothold " + formatPoint(p) + " is not on any stone");
+  throw InputError(where + ": foothold " + FormatPoint(p) + " is not on any stone");
 }
 
 }  // namespace
 
-Terrain parseTerrain(const std::string& json_text) {
+Terrain ParseTerrain(const std::string& json_text) {
   try {
-    return fromTerrainIo(terrain_io::ParseTerrainJson(json_text, "terrain"));
+    return FromTerrainIo(terrain_io::ParseTerrainJson(json_text, "terrain"));
   } catch (const terrain_io::TerrainError& e) {
     throw InputError(e.what());
   }
 }
 
-Terrain loadTerrain(const std::string& path) {
+Terrain LoadTerrain(const std::string& path) {
   try {
-    return fromTerrainIo(terrain_io::LoadTerrainFile(path));
+    return FromTerrainIo(terrain_io::LoadTerrainFile(path));
   } catch (const terrain_io::TerrainError& e) {
     throw InputError(e.what());
   }
 }
 
-PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
-  const json j = parseJson(json_text, "plan");
+PairPlan ParsePlan(const std::string& json_text, const Terrain* terrain) {
+  const json j = ParseJson(json_text, "plan");
   PairPlan plan;
   plan.status = str(field(j, "status", "plan"), "plan.status");
   if (plan.status != "optimal" && plan.status != "feasible") {
@@ -173,11 +173,11 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
     PlanStep st;
     const Eigen::Vector2d l = point2(field(s, "left", where), where + ".left");
     const Eigen::Vector2d r = point2(field(s, "right", where), where + ".right");
-    auto stoneName = [&](const char* key) {
+    auto stone_name_of = [&](const char* key) {
       return s.contains(key) && !s[key].is_null() ? str(s[key], where + "." + key) : std::string();
     };
-    st.left_stone = stoneName("left_stone");
-    st.right_stone = stoneName("right_stone");
+    st.left_stone = stone_name_of("left_stone");
+    st.right_stone = stone_name_of("right_stone");
     auto height = [&](const char* key, const std::string& stone) {
       if (s.contains(key) && !s[key].is_null()) return number(s[key], where + "." + key);
       if (terrain != nullptr) {
@@ -188,9 +188,9 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
     st.left = Eigen::Vector3d(l.x(), l.y(), height("left_z", st.left_stone));
     st.right = Eigen::Vector3d(r.x(), r.y(), height("right_z", st.right_stone));
     if (terrain != nullptr) {
-      checkFoothold(*terrain, st.left_stone, st.left, s.contains("left_z") && !s["left_z"].is_null(),
+      CheckFoothold(*terrain, st.left_stone, st.left, s.contains("left_z") && !s["left_z"].is_null(),
                     where + ".left");
-      checkFoothold(*terrain, st.right_stone, st.right,
+      CheckFoothold(*terrain, st.right_stone, st.right,
                     s.contains("right_z") && !s["right_z"].is_null(), where + ".right");
     }
     if (s.contains("moved") && !s["moved"].is_null()) {
@@ -219,7 +219,7 @@ PairPlan parsePlan(const std::string& json_text, const Terrain* terrain) {
   return plan;
 }
 
-PairPlan loadPlan(const std::string& path, const Terrain* terrain) {
+PairPlan LoadPlan(const std::string& path, const Terrain* terrain) {
   std::string text;
   try {
     text = spot_io::ReadFile(path, "plan file");
@@ -227,13 +227,13 @@ PairPlan loadPlan(const std::string& path, const Terrain* terrain) {
     throw InputError(e.what());
   }
   try {
-    return parsePlan(text, terrain);
+    return ParsePlan(text, terrain);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }
 }
 
-std::string gaitToJson(const Model& model, const GaitResult& gait) {
+std::string GaitToJson(const Model& model, const GaitResult& gait) {
   json out;
   out["status"] = gait.is_success() ? "ok" : "unreachable";
   out["joint_names"] = model.joint_names;
@@ -241,9 +241,9 @@ std::string gaitToJson(const Model& model, const GaitResult& gait) {
   for (const Stance& s : gait.stances) {
     json st;
     json feet;
-    for (Leg leg : kAllLegs) feet[std::string(legName(leg))] = vec(s.feet[legIndex(leg)]);
+    for (Leg leg : kAllLegs) feet[std::string(LegName(leg))] = vec(s.feet[LegIndex(leg)]);
     st["feet"] = feet;
-    st["swing"] = s.swing ? json(std::string(legName(*s.swing))) : json(nullptr);
+    st["swing"] = s.swing ? json(std::string(LegName(*s.swing))) : json(nullptr);
     st["body"] = pose(s.body);
     st["q"] = vec(s.q);
     st["com"] = vec(s.com);
@@ -267,7 +267,7 @@ std::string gaitToJson(const Model& model, const GaitResult& gait) {
   out["catch_up_steps"] = gait.catch_up_steps;
   if (!gait.is_success()) {
     out["error"] = {{"plan_step", gait.failed_plan_step},
-                    {"foot", gait.failed_leg ? json(std::string(legName(*gait.failed_leg)))
+                    {"foot", gait.failed_leg ? json(std::string(LegName(*gait.failed_leg)))
                                              : json(nullptr)},
                     {"reason", gait.message}};
   }
@@ -314,7 +314,7 @@ struct GaitReader {
 
 }  // namespace
 
-std::vector<Stance> parseGait(const std::string& json_text, const Model* model, const std::string& source) {
+std::vector<Stance> ParseGait(const std::string& json_text, const Model* model, const std::string& source) {
   const GaitReader r{source};
   json j;
   try {
@@ -348,14 +348,14 @@ std::vector<Stance> parseGait(const std::string& json_text, const Model* model, 
     Stance st;
     const json& feet = r.field(s, "feet", w);
     for (Leg leg : kAllLegs) {
-      const std::string name(legName(leg));
-      st.feet[static_cast<std::size_t>(legIndex(leg))] =
+      const std::string name(LegName(leg));
+      st.feet[static_cast<std::size_t>(LegIndex(leg))] =
           r.vec<3>(r.field(feet, name.c_str(), w + "/feet"), w + "/feet/" + name);
     }
     if (r.has(s, "swing")) {
       if (!s["swing"].is_string()) r.fail(w + "/swing", "expected a leg name or null");
       try {
-        st.swing = legFromName(s["swing"].get<std::string>());
+        st.swing = LegFromName(s["swing"].get<std::string>());
       } catch (const std::invalid_argument&) {
         r.fail(w + "/swing", "unknown leg " + spot_io::Printable(s["swing"].dump(), 60));
       }
@@ -385,10 +385,10 @@ std::vector<Stance> parseGait(const std::string& json_text, const Model* model, 
     if (k > 0) {
       for (Leg leg : kAllLegs) {
         if (leg == *st.swing) continue;
-        const auto l = static_cast<std::size_t>(legIndex(leg));
+        const auto l = static_cast<std::size_t>(LegIndex(leg));
         if ((st.feet[l] - out.back().feet[l]).norm() > 1e-9) {
-          r.fail(w + "/feet/" + std::string(legName(leg)),
-                 "moved, but this stance's swing leg is " + std::string(legName(*st.swing)));
+          r.fail(w + "/feet/" + std::string(LegName(leg)),
+                 "moved, but this stance's swing leg is " + std::string(LegName(*st.swing)));
         }
       }
     }
@@ -397,24 +397,24 @@ std::vector<Stance> parseGait(const std::string& json_text, const Model* model, 
   return out;
 }
 
-std::vector<Stance> loadGait(const std::string& path, const Model* model) {
+std::vector<Stance> LoadGait(const std::string& path, const Model* model) {
   std::string text;
   try {
     text = spot_io::ReadFile(path, "gait file");  // size-limited (/dev/zero is refused)
   } catch (const spot_io::IoError& e) {
     throw InputError(e.what());
   }
-  return parseGait(text, model, path);
+  return ParseGait(text, model, path);
 }
 
-void checkGaitOnTerrain(const std::vector<Stance>& stances, const Terrain& terrain,
+void CheckGaitOnTerrain(const std::vector<Stance>& stances, const Terrain& terrain,
                         const std::string& source, const std::string& terrain_source) {
   for (std::size_t k = 0; k < stances.size(); ++k) {
     for (Leg leg : kAllLegs) {
-      const Eigen::Vector3d& p = stances[k].feet[static_cast<std::size_t>(legIndex(leg))];
+      const Eigen::Vector3d& p = stances[k].feet[static_cast<std::size_t>(LegIndex(leg))];
       const Stone* on = nullptr;
       for (const Stone& s : terrain.stones) {
-        if (outsideDistance(s.polygon, p.head<2>()) <= kGaitFootTolerance &&
+        if (OutsideDistance(s.polygon, p.head<2>()) <= kGaitFootTolerance &&
             std::abs(p.z() - s.z) <= kGaitHeightTolerance) {
           on = &s;
           break;
@@ -423,12 +423,12 @@ void checkGaitOnTerrain(const std::vector<Stance>& stances, const Terrain& terra
       if (on != nullptr) continue;
       char where[200];
       std::snprintf(where, sizeof(where), "/stances/%zu/feet/%s (%.4g, %.4g, %.4g)", k,
-                    std::string(legName(leg)).c_str(), p.x(), p.y(), p.z());
+                    std::string(LegName(leg)).c_str(), p.x(), p.y(), p.z());
       // Name the nearest stone in x-y to say what is wrong.
       const Stone* near = nullptr;
       double best = std::numeric_limits<double>::infinity();
       for (const Stone& s : terrain.stones) {
-        const double d = outsideDistance(s.polygon, p.head<2>());
+        const double d = OutsideDistance(s.polygon, p.head<2>());
         if (d < best) { best = d; near = &s; }
       }
       if (near != nullptr && best <= kGaitFootTolerance) {

@@ -15,7 +15,7 @@ constexpr std::array<const char*, kNumLegs> kLegColour = {"#d03030", "#3050d0", 
 
 /// Body outline: the rectangle through the four hips' leg planes (hip_x origin x, hip_x origin y
 /// + the leg-plane offset l1), from the model.
-std::array<Eigen::Vector2d, 4> bodyOutline(const Model& model, const BodyPose& body) {
+std::array<Eigen::Vector2d, 4> BodyOutline(const Model& model, const BodyPose& body) {
   std::array<Eigen::Vector2d, 4> out;
   const Eigen::Rotation2Dd R(body.yaw);
   const std::array<Leg, 4> order = {Leg::kFrontLeft, Leg::kFrontRight, Leg::kRearRight,
@@ -63,14 +63,14 @@ class Writer {
        << "/>\n";
   }
   /// A nested <svg> showing the world box [lo, hi] (y up) at pixel (x, y), `scale` px per m.
-  void beginView(double x, double y, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+  void BeginView(double x, double y, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
                  double scale) {
     const Eigen::Vector2d size = hi - lo;
     s_ << "<svg x=\"" << x << "\" y=\"" << y << "\" width=\"" << size.x() * scale
        << "\" height=\"" << size.y() * scale << "\" viewBox=\"" << lo.x() << " " << -hi.y()
        << " " << size.x() << " " << size.y() << "\">\n<g transform=\"scale(1,-1)\">\n";
   }
-  void endView() { s_ << "</g>\n</svg>\n"; }
+  void EndView() { s_ << "</g>\n</svg>\n"; }
   void text(double x, double y, const std::string& t, int size = 11) {
     s_ << "<text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << size << "\">"
        << spot_io::EscapeXml(t) << "</text>\n";
@@ -80,17 +80,17 @@ class Writer {
   std::ostringstream s_;
 };
 
-void drawStones(Writer& w, const Terrain& terrain, double width) {
+void DrawStones(Writer& w, const Terrain& terrain, double width) {
   for (const Stone& st : terrain.stones) w.polygon(st.polygon, "#e4e0d8", "#9a9080", width);
 }
 
-std::vector<Eigen::Vector2d> toVector(const std::array<Eigen::Vector2d, 4>& a) {
+std::vector<Eigen::Vector2d> ToVector(const std::array<Eigen::Vector2d, 4>& a) {
   return {a.begin(), a.end()};
 }
 
 }  // namespace
 
-std::string gaitToSvg(const Model& model, const GaitResult& gait, const Terrain& terrain) {
+std::string GaitToSvg(const Model& model, const GaitResult& gait, const Terrain& terrain) {
   Writer w;
   // Overview box: stones, feet and bodies.
   Box box;
@@ -99,7 +99,7 @@ std::string gaitToSvg(const Model& model, const GaitResult& gait, const Terrain&
   }
   for (const Stance& s : gait.stances) {
     for (const auto& f : s.feet) box.add(f.head<2>());
-    for (const auto& c : bodyOutline(model, s.body)) box.add(c);
+    for (const auto& c : BodyOutline(model, s.body)) box.add(c);
   }
   if (gait.stances.empty() && terrain.stones.empty()) box.add(Eigen::Vector2d::Zero());
   box.lo -= Eigen::Vector2d::Constant(0.1);
@@ -131,8 +131,8 @@ std::string gaitToSvg(const Model& model, const GaitResult& gait, const Terrain&
   w.text(gap, 16, title.str(), 12);
 
   // Overview: stones, the body path, every foothold.
-  w.beginView(gap, 24, box.lo, box.hi, overview_scale);
-  drawStones(w, terrain, 0.004);
+  w.BeginView(gap, 24, box.lo, box.hi, overview_scale);
+  DrawStones(w, terrain, 0.004);
   s << "<polyline fill=\"none\" stroke=\"#404040\" stroke-width=\"0.006\" points=\"";
   for (const Stance& st : gait.stances) s << st.body.xyz.x() << "," << st.body.xyz.y() << " ";
   s << "\"/>\n";
@@ -141,44 +141,44 @@ std::string gaitToSvg(const Model& model, const GaitResult& gait, const Terrain&
       w.circle(st.feet[l].head<2>(), model.foot_radius, "none", kLegColour[l], 0.006);
     }
   }
-  w.endView();
+  w.EndView();
 
   for (std::size_t k = 0; k < gait.stances.size(); ++k) {
     const Stance& st = gait.stances[k];
     const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
     const double x = gap + c * (pw + gap), y = top + r * (ph + label + gap);
     std::ostringstream lab;
-    lab << k << ": " << (st.swing ? std::string(legName(*st.swing)) : std::string("start"))
+    lab << k << ": " << (st.swing ? std::string(LegName(*st.swing)) : std::string("start"))
         << (st.body_adjusted ? " (body searched)" : "");
     w.text(x, y + 12, lab.str());
     const Eigen::Vector2d centre = st.body.xyz.head<2>();
-    w.beginView(x, y + label, centre - half, centre + half, panel_scale);
+    w.BeginView(x, y + label, centre - half, centre + half, panel_scale);
     s << "<rect x=\"" << (centre - half).x() << "\" y=\"" << (centre - half).y() << "\" width=\""
       << 2 * half.x() << "\" height=\"" << 2 * half.y()
       << "\" fill=\"#fbfbfb\" stroke=\"#c0c0c0\" stroke-width=\"0.008\"/>\n";
-    drawStones(w, terrain, 0.004);
+    DrawStones(w, terrain, 0.004);
     if (st.swing && st.support) {
       std::vector<Eigen::Vector2d> tri;
       for (Leg leg : kAllLegs) {
-        if (leg != *st.swing) tri.push_back(st.feet[legIndex(leg)].head<2>());
+        if (leg != *st.swing) tri.push_back(st.feet[LegIndex(leg)].head<2>());
       }
       w.polygon(tri, "#fff2a8", "#c8a800", 0.004);
-      w.polygon(toVector(bodyOutline(model, st.support->body)), "none", "#808080", 0.006,
+      w.polygon(ToVector(BodyOutline(model, st.support->body)), "none", "#808080", 0.006,
                 "stroke-dasharray=\"0.03,0.02\"");
       w.circle(st.support->com_touchdown.head<2>(), 0.012, "#c8a800", "#000000", 0.003);
       if (k > 0) {
-        const Eigen::Vector2d from = gait.stances[k - 1].feet[legIndex(*st.swing)].head<2>();
-        const Eigen::Vector2d to = st.feet[legIndex(*st.swing)].head<2>();
-        w.circle(from, model.foot_radius, "none", kLegColour[legIndex(*st.swing)], 0.006);
-        w.line(from, to, kLegColour[legIndex(*st.swing)], 0.006);
+        const Eigen::Vector2d from = gait.stances[k - 1].feet[LegIndex(*st.swing)].head<2>();
+        const Eigen::Vector2d to = st.feet[LegIndex(*st.swing)].head<2>();
+        w.circle(from, model.foot_radius, "none", kLegColour[LegIndex(*st.swing)], 0.006);
+        w.line(from, to, kLegColour[LegIndex(*st.swing)], 0.006);
       }
     }
-    w.polygon(toVector(bodyOutline(model, st.body)), "none", "#202020", 0.008);
+    w.polygon(ToVector(BodyOutline(model, st.body)), "none", "#202020", 0.008);
     for (int l = 0; l < kNumLegs; ++l) {
       w.circle(st.feet[l].head<2>(), model.foot_radius, kLegColour[l], "#000000", 0.003);
     }
     w.circle(st.com.head<2>(), 0.012, "#000000", "#000000", 0.0);
-    w.endView();
+    w.EndView();
   }
   s << "</svg>\n";
   return s.str();

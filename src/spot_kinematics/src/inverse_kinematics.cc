@@ -18,13 +18,13 @@ double wrap(double a) {
 }
 
 /// Angle of a sagittal (x, z) vector such that rotating about +y by t adds t to it.
-inline double sagittalAngle(double x, double z) { return std::atan2(x, z); }
+inline double SagittalAngle(double x, double z) { return std::atan2(x, z); }
 
 constexpr std::array<const char*, 3> kJointLabel = {"hip_x", "hip_y", "knee"};
 
 }  // namespace
 
-const char* toString(IkStatus status) {
+const char* ToString(IkStatus status) {
   switch (status) {
     case IkStatus::kSuccess: return "success";
     case IkStatus::kTooFar: return "target out of reach (beyond the stretched leg)";
@@ -38,15 +38,15 @@ const char* toString(IkStatus status) {
 
 std::string LegIkResult::message(const Model& model, Leg leg) const {
   std::ostringstream s;
-  s << legName(leg) << ": " << toString(status);
+  s << LegName(leg) << ": " << ToString(status);
   if (status == IkStatus::kJointLimit && joint >= 0) {
-    s << ": " << model.joint_names[3 * legIndex(leg) + joint] << " = " << q(joint)
+    s << ": " << model.joint_names[3 * LegIndex(leg) + joint] << " = " << q(joint)
       << (upper ? " > upper limit " : " < lower limit ") << limit;
   }
   return s.str();
 }
 
-Eigen::Vector3d legForwardKinematics(const Model& model, Leg leg, const Eigen::Vector3d& q_leg) {
+Eigen::Vector3d LegForwardKinematics(const Model& model, Leg leg, const Eigen::Vector3d& q_leg) {
   const LegGeometry& g = model.leg(leg);
   const Eigen::Vector3d lower =
       g.knee_origin + Eigen::AngleAxisd(q_leg(2), Eigen::Vector3d::UnitY()) * g.foot_offset;
@@ -55,7 +55,7 @@ Eigen::Vector3d legForwardKinematics(const Model& model, Leg leg, const Eigen::V
   return g.hip_x_origin + Eigen::AngleAxisd(q_leg(0), Eigen::Vector3d::UnitX()) * upper;
 }
 
-LegIkResult legInverseKinematics(const Model& model, Leg leg, const Eigen::Vector3d& foot_in_body,
+LegIkResult LegInverseKinematics(const Model& model, Leg leg, const Eigen::Vector3d& foot_in_body,
                                  KneeBranch branch, double limit_tol) {
   LegIkResult res;
   if (!foot_in_body.allFinite()) {
@@ -98,9 +98,9 @@ LegIkResult legInverseKinematics(const Model& model, Leg leg, const Eigen::Vecto
   const double c3 = std::cos(q3), s3 = std::sin(q3);
   const double wx = kx + c3 * fx + s3 * fz;
   const double wz = kz - s3 * fx + c3 * fz;
-  const double q2 = wrap(sagittalAngle(sx, sz) - sagittalAngle(wx, wz));
+  const double q2 = wrap(SagittalAngle(sx, sz) - SagittalAngle(wx, wz));
   res.q = Eigen::Vector3d(q1, q2, q3);
-  const int base = 3 * legIndex(leg);
+  const int base = 3 * LegIndex(leg);
   for (int k = 0; k < 3; ++k) {
     const double lo = model.q_lower(base + k), hi = model.q_upper(base + k);
     if (res.q(k) < lo - limit_tol || res.q(k) > hi + limit_tol) {
@@ -115,7 +115,7 @@ LegIkResult legInverseKinematics(const Model& model, Leg leg, const Eigen::Vecto
   return res;
 }
 
-double legWorkspaceMargin(const Model& model, Leg leg, const Eigen::Vector3d& foot_in_body,
+double LegWorkspaceMargin(const Model& model, Leg leg, const Eigen::Vector3d& foot_in_body,
                           KneeBranch branch, Eigen::Vector3d* q_out) {
   if (!foot_in_body.allFinite()) {
     if (q_out != nullptr) q_out->setZero();
@@ -143,10 +143,10 @@ double legWorkspaceMargin(const Model& model, Leg leg, const Eigen::Vector3d& fo
   const double c3 = std::cos(q3), s3 = std::sin(q3);
   const double wx = kx + c3 * fx + s3 * fz;
   const double wz = kz - s3 * fx + c3 * fz;
-  const double q2 = wrap(sagittalAngle(sx, sz) - sagittalAngle(wx, wz));
+  const double q2 = wrap(SagittalAngle(sx, sz) - SagittalAngle(wx, wz));
   const Eigen::Vector3d q(q1, q2, q3);
   if (q_out != nullptr) *q_out = q;
-  const int base = 3 * legIndex(leg);
+  const int base = 3 * LegIndex(leg);
   double margin = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k) {
     margin = std::min({margin, q(k) - model.q_lower(base + k), model.q_upper(base + k) - q(k)});
@@ -160,19 +160,19 @@ double legWorkspaceMargin(const Model& model, Leg leg, const Eigen::Vector3d& fo
 }
 
 std::string IkResult::message(const Model& model) const {
-  if (is_success() || !failed_leg) return toString(status);
-  return legs[legIndex(*failed_leg)].message(model, *failed_leg);
+  if (is_success() || !failed_leg) return ToString(status);
+  return legs[LegIndex(*failed_leg)].message(model, *failed_leg);
 }
 
-IkResult inverseKinematics(const Model& model, const Eigen::Isometry3d& base,
+IkResult InverseKinematics(const Model& model, const Eigen::Isometry3d& base,
                            const std::array<Eigen::Vector3d, kNumLegs>& feet_world,
                            KneeBranch branch) {
   IkResult out;
   out.status = IkStatus::kSuccess;
   const Eigen::Isometry3d inv = base.inverse();
   for (Leg leg : kAllLegs) {
-    const int l = legIndex(leg);
-    out.legs[l] = legInverseKinematics(model, leg, inv * feet_world[l], branch);
+    const int l = LegIndex(leg);
+    out.legs[l] = LegInverseKinematics(model, leg, inv * feet_world[l], branch);
     if (out.legs[l].is_success()) {
       out.q.segment<3>(3 * l) = out.legs[l].q;
     } else if (!out.failed_leg) {

@@ -7,7 +7,7 @@
 namespace spot_kinematics {
 namespace {
 
-void checkSize(const char* what, Eigen::Index got, Eigen::Index expected) {
+void CheckSize(const char* what, Eigen::Index got, Eigen::Index expected) {
   if (got != expected) {
     throw std::invalid_argument(std::string(what) + " has the wrong size: expected " +
                                 std::to_string(expected) + ", got " + std::to_string(got));
@@ -22,7 +22,7 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 /// Rotation by `angle` about the unit axis `a`; the coordinate axes (all of Spot's joints) skip
 /// the general Rodrigues formula.
-inline Eigen::Matrix3d axisRotation(const Eigen::Vector3d& a, double angle) {
+inline Eigen::Matrix3d AxisRotation(const Eigen::Vector3d& a, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   Eigen::Matrix3d r;
   if (a.y() == 0.0 && a.z() == 0.0 && a.x() == 1.0) {
@@ -45,10 +45,10 @@ Data::Data(const Model& model)
   for (auto& j : foot_jacobian) j.setZero();
 }
 
-void forwardKinematics(const Model& model, Data& data, const Eigen::Isometry3d& base,
+void ForwardKinematics(const Model& model, Data& data, const Eigen::Isometry3d& base,
                        const Eigen::Ref<const Eigen::VectorXd>& q) {
-  checkSize("q", q.size(), model.nq());
-  checkSize("data.body_pose", static_cast<Eigen::Index>(data.body_pose.size()),
+  CheckSize("q", q.size(), model.nq());
+  CheckSize("data.body_pose", static_cast<Eigen::Index>(data.body_pose.size()),
             static_cast<Eigen::Index>(model.bodies.size()));
   const std::size_t n = model.bodies.size();
   data.body_pose[0] = base;
@@ -60,28 +60,28 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Isometry3d& 
     Eigen::Isometry3d& pose = data.body_pose[i];
     pose.translation() = parent * b.placement.translation();
     const Eigen::Matrix3d joint_frame = parent.linear() * b.placement.linear();
-    pose.linear() = joint_frame * axisRotation(b.axis, q(b.q_index));
+    pose.linear() = joint_frame * AxisRotation(b.axis, q(b.q_index));
     data.axis_world[i] = joint_frame * b.axis;
     data.com_world[i] = pose * b.com;
   }
   for (Leg leg : kAllLegs) {
     const LegGeometry& g = model.leg(leg);
-    data.foot_position[legIndex(leg)] =
+    data.foot_position[LegIndex(leg)] =
         data.body_pose[static_cast<std::size_t>(g.bodies[2])] * g.foot_offset;
   }
 }
 
-const std::array<Eigen::Vector3d, kNumLegs>& footPositions(
+const std::array<Eigen::Vector3d, kNumLegs>& FootPositions(
     const Model& model, Data& data, const Eigen::Isometry3d& base,
     const Eigen::Ref<const Eigen::VectorXd>& q) {
-  forwardKinematics(model, data, base, q);
+  ForwardKinematics(model, data, base, q);
   return data.foot_position;
 }
 
-const std::array<Matrix3x18d, kNumLegs>& computeFootJacobians(const Model& model, Data& data) {
+const std::array<Matrix3x18d, kNumLegs>& ComputeFootJacobians(const Model& model, Data& data) {
   const Eigen::Vector3d& pb = data.body_pose[0].translation();
   for (Leg leg : kAllLegs) {
-    const int l = legIndex(leg);
+    const int l = LegIndex(leg);
     Matrix3x18d& J = data.foot_jacobian[l];
     J.setZero();
     const Eigen::Vector3d& p = data.foot_position[l];
@@ -96,7 +96,7 @@ const std::array<Matrix3x18d, kNumLegs>& computeFootJacobians(const Model& model
   return data.foot_jacobian;
 }
 
-const Eigen::Vector3d& centerOfMass(const Model& model, Data& data) {
+const Eigen::Vector3d& CenterOfMass(const Model& model, Data& data) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     sum += model.bodies[i].mass * data.com_world[i];
@@ -105,14 +105,14 @@ const Eigen::Vector3d& centerOfMass(const Model& model, Data& data) {
   return data.com;
 }
 
-const Eigen::Vector3d& centerOfMass(const Model& model, Data& data, const Eigen::Isometry3d& base,
+const Eigen::Vector3d& CenterOfMass(const Model& model, Data& data, const Eigen::Isometry3d& base,
                                     const Eigen::Ref<const Eigen::VectorXd>& q) {
-  forwardKinematics(model, data, base, q);
-  return centerOfMass(model, data);
+  ForwardKinematics(model, data, base, q);
+  return CenterOfMass(model, data);
 }
 
-const Matrix3x18d& computeComJacobian(const Model& model, Data& data) {
-  centerOfMass(model, data);
+const Matrix3x18d& ComputeComJacobian(const Model& model, Data& data) {
+  CenterOfMass(model, data);
   Matrix3x18d& J = data.com_jacobian;
   J.setZero();
   J.block<3, 3>(0, 0).setIdentity();
@@ -132,8 +132,8 @@ const Matrix3x18d& computeComJacobian(const Model& model, Data& data) {
   return J;
 }
 
-const Matrix6x18d& computeCentroidalMap(const Model& model, Data& data) {
-  centerOfMass(model, data);
+const Matrix6x18d& ComputeCentroidalMap(const Model& model, Data& data) {
+  CenterOfMass(model, data);
   const double m = model.total_mass;
   const Eigen::Vector3d& c = data.com;
   Matrix6x18d& A = data.centroidal_map;
@@ -166,24 +166,24 @@ const Matrix6x18d& computeCentroidalMap(const Model& model, Data& data) {
   return A;
 }
 
-const Eigen::Matrix<double, 6, 1>& computeCentroidalMomentum(
+const Eigen::Matrix<double, 6, 1>& ComputeCentroidalMomentum(
     const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v) {
-  checkSize("v", v.size(), model.nv());
-  computeCentroidalMap(model, data);
+  CheckSize("v", v.size(), model.nv());
+  ComputeCentroidalMap(model, data);
   data.centroidal_momentum = data.centroidal_map * v;
   return data.centroidal_momentum;
 }
 
-void computeKinematics(const Model& model, Data& data, const Eigen::Isometry3d& base,
+void ComputeKinematics(const Model& model, Data& data, const Eigen::Isometry3d& base,
                        const Eigen::Ref<const Eigen::VectorXd>& q) {
-  forwardKinematics(model, data, base, q);
-  computeFootJacobians(model, data);
-  computeComJacobian(model, data);
+  ForwardKinematics(model, data, base, q);
+  ComputeFootJacobians(model, data);
+  ComputeComJacobian(model, data);
 }
 
-Eigen::Isometry3d integrateBase(const Eigen::Isometry3d& base,
+Eigen::Isometry3d IntegrateBase(const Eigen::Isometry3d& base,
                                 const Eigen::Ref<const Eigen::VectorXd>& v, double dt) {
-  checkSize("v", v.size(), kNv);
+  CheckSize("v", v.size(), kNv);
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.translation() = base.translation() + dt * v.head<3>();
   const Eigen::Vector3d w = dt * v.segment<3>(3);

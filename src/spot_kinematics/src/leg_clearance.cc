@@ -14,7 +14,7 @@ namespace {
 
 /// Signed distance of p to a convex polygon (either orientation) in x-y: positive outside (the
 /// Euclidean distance), negative inside (minus the distance to the nearest edge).
-double polygonSignedDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+double PolygonSignedDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   const std::size_t n = poly.size();
   if (n == 0) return std::numeric_limits<double>::infinity();
   double area2 = 0.0;
@@ -46,7 +46,7 @@ struct Box2 {
   Eigen::Vector2d lo, hi;
 };
 
-Box2 stoneBox(const Stone& s) {
+Box2 StoneBox(const Stone& s) {
   Box2 b{Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()),
          Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity())};
   for (const auto& v : s.polygon) {
@@ -58,14 +58,14 @@ Box2 stoneBox(const Stone& s) {
 
 }  // namespace
 
-double stoneSignedDistance(const Stone& stone, const Eigen::Vector3d& p) {
-  const double dh = polygonSignedDistance(stone.polygon, p.head<2>());
+double StoneSignedDistance(const Stone& stone, const Eigen::Vector3d& p) {
+  const double dh = PolygonSignedDistance(stone.polygon, p.head<2>());
   const double dz = p.z() - stone.z;
   if (dh > 0 && dz > 0) return std::hypot(dh, dz);
   return std::max(dh, dz);  // inside both: minus the smaller depth; else the positive one
 }
 
-double capsuleClearance(const Terrain& terrain, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+double CapsuleClearance(const Terrain& terrain, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                         double radius, double cap) {
   double best = cap;
   const Eigen::Vector2d seg_lo = a.head<2>().cwiseMin(b.head<2>());
@@ -73,7 +73,7 @@ double capsuleClearance(const Terrain& terrain, const Eigen::Vector3d& a, const 
   const double seg_zmin = std::min(a.z(), b.z());
   for (const Stone& s : terrain.stones) {
     if (s.polygon.empty()) continue;
-    const Box2 box = stoneBox(s);
+    const Box2 box = StoneBox(s);
     const Eigen::Vector2d gap =
         (box.lo - seg_hi).cwiseMax(seg_lo - box.hi).cwiseMax(Eigen::Vector2d::Zero());
     const double gz = std::max(0.0, seg_zmin - s.z);
@@ -81,7 +81,7 @@ double capsuleClearance(const Terrain& terrain, const Eigen::Vector3d& a, const 
     // the segment may be inside the stone).
     const double lb = std::hypot(gap.norm(), gz);
     if (lb > 0 && lb - radius >= best) continue;
-    auto f = [&](double t) { return stoneSignedDistance(s, a + t * (b - a)); };
+    auto f = [&](double t) { return StoneSignedDistance(s, a + t * (b - a)); };
     // Golden-section search of the convex f on [0, 1].
     const double g = 0.5 * (std::sqrt(5.0) - 1.0);
     double lo = 0.0, hi = 1.0;
@@ -110,22 +110,22 @@ double capsuleClearance(const Terrain& terrain, const Eigen::Vector3d& a, const 
   return best;
 }
 
-LegClearance legClearance(const Model& model, const Data& data, const LegShapes& shapes, Leg leg,
+LegClearance ComputeLegClearance(const Model& model, const Data& data, const LegShapes& shapes, Leg leg,
                           const Terrain& terrain, double cap) {
   LegClearance c;
-  const auto L = static_cast<std::size_t>(legIndex(leg));
+  const auto L = static_cast<std::size_t>(LegIndex(leg));
   double* out[2] = {&c.upper_leg, &c.lower_leg};
   for (std::size_t k = 0; k < 2; ++k) {
     const LinkCapsule& cap_k = shapes.capsules[L][k];
     const Eigen::Isometry3d& T = data.body_pose[static_cast<std::size_t>(cap_k.body)];
-    *out[k] = capsuleClearance(terrain, T * cap_k.a, T * cap_k.b, cap_k.radius, cap);
+    *out[k] = CapsuleClearance(terrain, T * cap_k.a, T * cap_k.b, cap_k.radius, cap);
   }
   const Eigen::Vector3d& foot = data.foot_position[L];
-  c.foot = capsuleClearance(terrain, foot, foot, model.foot_radius, cap);
+  c.foot = CapsuleClearance(terrain, foot, foot, model.foot_radius, cap);
   return c;
 }
 
-LegShapes parseLegShapes(const Model& model, const std::string& urdf_xml) {
+LegShapes ParseLegShapes(const Model& model, const std::string& urdf_xml) {
   urdf::ModelInterfaceSharedPtr urdf;
   try {
     urdf = urdf::parseURDF(urdf_xml);
@@ -135,7 +135,7 @@ LegShapes parseLegShapes(const Model& model, const std::string& urdf_xml) {
   if (!urdf) throw UrdfError("URDF parse error: invalid XML");
   LegShapes shapes;
   for (Leg leg : kAllLegs) {
-    const auto L = static_cast<std::size_t>(legIndex(leg));
+    const auto L = static_cast<std::size_t>(LegIndex(leg));
     for (std::size_t k = 0; k < 2; ++k) {
       const int body = model.leg(leg).bodies[k + 1];  // upper leg, lower leg
       const std::string& name = model.bodies[static_cast<std::size_t>(body)].name;
@@ -165,16 +165,16 @@ LegShapes parseLegShapes(const Model& model, const std::string& urdf_xml) {
   return shapes;
 }
 
-LegShapes loadLegShapes(const Model& model, const std::string& path) {
+LegShapes LoadLegShapes(const Model& model, const std::string& path) {
   std::string text;
   try {
     text = spot_io::ReadFile(path, "URDF file", std::size_t{16} << 20);
   } catch (const spot_io::IoError& e) {
     throw UrdfError(e.what());
   }
-  return parseLegShapes(model, text);
+  return ParseLegShapes(model, text);
 }
 
-LegShapes loadDefaultLegShapes(const Model& model) { return loadLegShapes(model, defaultUrdfPath()); }
+LegShapes LoadDefaultLegShapes(const Model& model) { return LoadLegShapes(model, DefaultUrdfPath()); }
 
 }  // namespace spot_kinematics

@@ -35,20 +35,20 @@ class CaptureHandler final : public console_bridge::OutputHandler {
   std::string messages;
 };
 
-Eigen::Vector3d toEigen(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+Eigen::Vector3d ToEigen(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
-Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
+Eigen::Isometry3d ToEigen(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
                                   pose.rotation.z)
                    .normalized()
                    .toRotationMatrix();
-  t.translation() = toEigen(pose.position);
+  t.translation() = ToEigen(pose.position);
   return t;
 }
 
-bool isIdentityRotation(const urdf::Pose& pose) {
-  const Eigen::Isometry3d t = toEigen(pose);
+bool IsIdentityRotation(const urdf::Pose& pose) {
+  const Eigen::Isometry3d t = ToEigen(pose);
   return (t.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12;
 }
 
@@ -59,7 +59,7 @@ std::string fmt(const Eigen::Vector3d& v) {
 }
 
 /// Reads mass, CoM and inertia of a link and checks them physically.
-void readInertial(const urdf::Link& link, Body& body) {
+void ReadInertial(const urdf::Link& link, Body& body) {
   if (!link.inertial) throw UrdfError("link '" + link.name + "' has no <inertial>");
   const urdf::Inertial& in = *link.inertial;
   if (!std::isfinite(in.mass) || in.mass <= 0.0) {
@@ -81,7 +81,7 @@ void readInertial(const urdf::Link& link, Body& body) {
                     "': bad inertia: violates the triangle inequality (eigenvalues " + fmt(l) +
                     ")");
   }
-  const Eigen::Isometry3d origin = toEigen(in.origin);
+  const Eigen::Isometry3d origin = ToEigen(in.origin);
   body.mass = in.mass;
   body.com = origin.translation();
   body.inertia = origin.linear() * inertia * origin.linear().transpose();
@@ -89,24 +89,24 @@ void readInertial(const urdf::Link& link, Body& body) {
 
 }  // namespace
 
-std::string_view legName(Leg leg) { return kLegNames[legIndex(leg)]; }
+std::string_view LegName(Leg leg) { return kLegNames[LegIndex(leg)]; }
 
-Leg legFromName(std::string_view name) {
+Leg LegFromName(std::string_view name) {
   for (Leg leg : kAllLegs) {
-    if (legName(leg) == name) return leg;
+    if (LegName(leg) == name) return leg;
   }
   throw std::invalid_argument("unknown leg name '" + std::string(name) +
                               "', expected front_left, front_right, rear_left or rear_right");
 }
 
-int Model::jointIndex(std::string_view joint_name) const {
+int Model::JointIndex(std::string_view joint_name) const {
   for (int i = 0; i < kNumJoints; ++i) {
     if (joint_names[i] == joint_name) return i;
   }
   return -1;
 }
 
-Model parseModel(const std::string& urdf_xml) {
+Model ParseModel(const std::string& urdf_xml) {
   CaptureHandler capture;
   console_bridge::useOutputHandler(&capture);
   urdf::ModelInterfaceSharedPtr urdf;
@@ -130,7 +130,7 @@ Model parseModel(const std::string& urdf_xml) {
   std::set<std::string> used_links;
   Body base;
   base.name = root->name;
-  readInertial(*root, base);
+  ReadInertial(*root, base);
   model.bodies.push_back(base);
   used_links.insert(root->name);
 
@@ -144,8 +144,8 @@ Model parseModel(const std::string& urdf_xml) {
       Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY()};
   double foot_radius = -1.0;
   for (Leg leg : kAllLegs) {
-    const std::string prefix(legName(leg));
-    LegGeometry& geom = model.legs[legIndex(leg)];
+    const std::string prefix(LegName(leg));
+    LegGeometry& geom = model.legs[LegIndex(leg)];
     std::string parent_link = root->name;
     int parent_body = 0;
     for (int k = 0; k < 3; ++k) {
@@ -160,10 +160,10 @@ Model parseModel(const std::string& urdf_xml) {
                         "', got '" + joint->parent_link_name + "' -> '" +
                         joint->child_link_name + "'");
       }
-      if (!isIdentityRotation(joint->parent_to_joint_origin_transform)) {
+      if (!IsIdentityRotation(joint->parent_to_joint_origin_transform)) {
         throw UrdfError("joint '" + jname + "' origin must have rpy = 0 (closed-form IK)");
       }
-      const Eigen::Vector3d axis = toEigen(joint->axis);
+      const Eigen::Vector3d axis = ToEigen(joint->axis);
       if ((axis - expected_axis[k]).norm() > 1e-12) {
         throw UrdfError("joint '" + jname + "' axis must be " + fmt(expected_axis[k]) + ", got " +
                         fmt(axis));
@@ -181,10 +181,10 @@ Model parseModel(const std::string& urdf_xml) {
       body.name = lname;
       body.parent = parent_body;
       body.joint_name = jname;
-      body.placement = toEigen(joint->parent_to_joint_origin_transform);
+      body.placement = ToEigen(joint->parent_to_joint_origin_transform);
       body.axis = axis;
-      body.q_index = 3 * legIndex(leg) + k;
-      readInertial(*link, body);
+      body.q_index = 3 * LegIndex(leg) + k;
+      ReadInertial(*link, body);
       model.bodies.push_back(body);
       used_links.insert(lname);
       const int idx = static_cast<int>(model.bodies.size()) - 1;
@@ -209,10 +209,10 @@ Model parseModel(const std::string& urdf_xml) {
       throw UrdfError("joint '" + fj + "' must be a fixed joint '" + parent_link + "' -> '" + fl +
                       "'");
     }
-    if (!isIdentityRotation(foot_joint->parent_to_joint_origin_transform)) {
+    if (!IsIdentityRotation(foot_joint->parent_to_joint_origin_transform)) {
       throw UrdfError("joint '" + fj + "' origin must have rpy = 0");
     }
-    geom.foot_offset = toEigen(foot_joint->parent_to_joint_origin_transform.position);
+    geom.foot_offset = ToEigen(foot_joint->parent_to_joint_origin_transform.position);
     geom.l1 = geom.hip_y_origin.y() + geom.knee_origin.y() + geom.foot_offset.y();
     geom.l2 = std::hypot(geom.knee_origin.x(), geom.knee_origin.z());
     geom.l3 = std::hypot(geom.foot_offset.x(), geom.foot_offset.z());
@@ -229,7 +229,7 @@ Model parseModel(const std::string& urdf_xml) {
     double r = -1.0;
     for (const auto& c : foot->collision_array) {
       if (c && c->geometry && c->geometry->type == urdf::Geometry::SPHERE &&
-          toEigen(c->origin.position).norm() < 1e-12) {
+          ToEigen(c->origin.position).norm() < 1e-12) {
         r = std::static_pointer_cast<urdf::Sphere>(c->geometry)->radius;
       }
     }
@@ -260,7 +260,7 @@ namespace {
 constexpr std::size_t kMaxUrdfBytes = std::size_t{16} << 20;  // spot.urdf is 20 kB
 }  // namespace
 
-Model loadModel(const std::string& path) {
+Model LoadModel(const std::string& path) {
   std::string text;
   try {
     text = spot_io::ReadFile(path, "URDF file", kMaxUrdfBytes);
@@ -268,18 +268,18 @@ Model loadModel(const std::string& path) {
     throw UrdfError(e.what());
   }
   try {
-    return parseModel(text);
+    return ParseModel(text);
   } catch (const UrdfError& e) {
     throw UrdfError(path + ": " + e.what());
   }
 }
 
-std::string defaultUrdfPath() {
+std::string DefaultUrdfPath() {
   const std::string installed = SPOT_KINEMATICS_INSTALL_URDF;
   if (std::ifstream(installed).good()) return installed;
   return SPOT_KINEMATICS_SOURCE_URDF;
 }
 
-Model loadDefaultModel() { return loadModel(defaultUrdfPath()); }
+Model LoadDefaultModel() { return LoadModel(DefaultUrdfPath()); }
 
 }  // namespace spot_kinematics

@@ -19,7 +19,7 @@
 namespace spot_kinematics {
 namespace {
 
-using test::spotModel;
+using test::SpotModel;
 const std::string kData = SPOT_KINEMATICS_TEST_DATA;
 
 TEST(BodyPose, MeanHeightAndYaw) {
@@ -33,7 +33,7 @@ TEST(BodyPose, MeanHeightAndYaw) {
     f[l] = Eigen::Vector3d(p.x(), p.y(), 0.1);
   }
   f[0].x() += 0.1;  // one foot ahead: x-y mean moves by 0.1 / 4
-  const BodyPose b = bodyPoseFromFootholds(f);
+  const BodyPose b = BodyPoseFromFootholds(f);
   EXPECT_NEAR(b.xyz.x(), 1.0 + 0.025, 1e-12);
   EXPECT_NEAR(b.xyz.y(), 2.0, 1e-12);
   EXPECT_NEAR(b.xyz.z(), 0.1 + 0.45, 1e-12);
@@ -45,9 +45,9 @@ TEST(BodyPose, MeanHeightAndYaw) {
 class GaitFromPlan : public ::testing::Test {
  protected:
   void SetUp() override {
-    terrain_ = loadTerrain(kData + "/terrain.json");
-    plan_ = loadPlan(kData + "/plan.json", &terrain_);
-    gait_ = buildGait(spotModel(), plan_, terrain_);
+    terrain_ = LoadTerrain(kData + "/terrain.json");
+    plan_ = LoadPlan(kData + "/plan.json", &terrain_);
+    gait_ = BuildGait(SpotModel(), plan_, terrain_);
   }
   Terrain terrain_;
   PairPlan plan_;
@@ -61,7 +61,7 @@ TEST_F(GaitFromPlan, BuildsAndEveryPlanFootholdIsUsed) {
   EXPECT_LE(gait_.hind_steps_skipped, 4);
   std::size_t k = 1;
   for (std::size_t i = 1; i < plan_.steps.size(); ++i) {  // front feet follow the plan in order
-    while (k < gait_.stances.size() && !isFrontLeg(*gait_.stances[k].swing)) ++k;
+    while (k < gait_.stances.size() && !IsFrontLeg(*gait_.stances[k].swing)) ++k;
     ASSERT_LT(k, gait_.stances.size());
     EXPECT_LT((gait_.stances[k].feet[0] - plan_.steps[i].left).norm(), 1e-12);
     EXPECT_LT((gait_.stances[k].feet[1] - plan_.steps[i].right).norm(), 1e-12);
@@ -79,15 +79,15 @@ TEST_F(GaitFromPlan, OneFootMovesAndHindFeetReuseFrontFootholds) {
     for (int l = 0; l < kNumLegs; ++l) {
       if ((s.feet[l] - gait_.stances[k - 1].feet[l]).norm() > 1e-12) {
         ++moved;
-        EXPECT_EQ(l, legIndex(*s.swing));
+        EXPECT_EQ(l, LegIndex(*s.swing));
       }
     }
     EXPECT_EQ(moved, 1) << "stance " << k;
-    if (!isFrontLeg(*s.swing)) {
-      const int front = isLeftLeg(*s.swing) ? 0 : 1;
+    if (!IsFrontLeg(*s.swing)) {
+      const int front = IsLeftLeg(*s.swing) ? 0 : 1;
       bool found = false;
       for (std::size_t j = 0; j < k; ++j) {
-        found |= (gait_.stances[j].feet[front] - s.feet[legIndex(*s.swing)]).norm() < 1e-12;
+        found |= (gait_.stances[j].feet[front] - s.feet[LegIndex(*s.swing)]).norm() < 1e-12;
       }
       EXPECT_TRUE(found) << "stance " << k << ": hind foothold is not an earlier front foothold";
     }
@@ -96,40 +96,40 @@ TEST_F(GaitFromPlan, OneFootMovesAndHindFeetReuseFrontFootholds) {
 
 TEST_F(GaitFromPlan, StancesAreIkFeasibleAndStaticallyStable) {
   ASSERT_TRUE(gait_.is_success()) << gait_.message;
-  const Model& m = spotModel();
+  const Model& m = SpotModel();
   Data d(m);
-  auto checkConfig = [&](const std::array<Eigen::Vector3d, 4>& feet, const BodyPose& body,
+  auto check_config = [&](const std::array<Eigen::Vector3d, 4>& feet, const BodyPose& body,
                          const Vector12d& q) {
-    forwardKinematics(m, d, body.transform(), q);
+    ForwardKinematics(m, d, body.transform(), q);
     for (int l = 0; l < 4; ++l) {
-      EXPECT_LT((d.foot_position[l] - footTargetFromContact(m, feet[l])).norm(), 1e-9);
+      EXPECT_LT((d.foot_position[l] - FootTargetFromContact(m, feet[l])).norm(), 1e-9);
     }
     EXPECT_TRUE(((q - m.q_lower).array() >= 0).all() && ((m.q_upper - q).array() >= 0).all());
-    return centerOfMass(m, d);
+    return CenterOfMass(m, d);
   };
   for (std::size_t k = 0; k < gait_.stances.size(); ++k) {
     const Stance& s = gait_.stances[k];
-    const Eigen::Vector3d com = checkConfig(s.feet, s.body, s.q);
+    const Eigen::Vector3d com = check_config(s.feet, s.body, s.q);
     EXPECT_LT((com - s.com).norm(), 1e-12);
-    EXPECT_TRUE(insideConvexHull(com.head<2>(), s.feet)) << "stance " << k;
+    EXPECT_TRUE(InsideConvexHull(com.head<2>(), s.feet)) << "stance " << k;
     if (k == 0) continue;
     ASSERT_TRUE(s.support.has_value());
     const SupportPhase& sp = *s.support;
     std::array<Eigen::Vector2d, 3> tri;
     int n = 0;
     for (Leg leg : kAllLegs) {
-      if (leg != *s.swing) tri[n++] = s.feet[legIndex(leg)].head<2>();
+      if (leg != *s.swing) tri[n++] = s.feet[LegIndex(leg)].head<2>();
     }
-    const Eigen::Vector3d c0 = checkConfig(gait_.stances[k - 1].feet, sp.body, sp.q_liftoff);
-    const Eigen::Vector3d c1 = checkConfig(s.feet, sp.body, sp.q_touchdown);
+    const Eigen::Vector3d c0 = check_config(gait_.stances[k - 1].feet, sp.body, sp.q_liftoff);
+    const Eigen::Vector3d c1 = check_config(s.feet, sp.body, sp.q_touchdown);
     // CoM at least com_margin (0.02 m) inside the three stance feet's triangle, 1e-9 round-off.
-    EXPECT_GE(triangleMargin(c0.head<2>(), tri[0], tri[1], tri[2]), 0.02 - 1e-9) << "stance " << k;
-    EXPECT_GE(triangleMargin(c1.head<2>(), tri[0], tri[1], tri[2]), 0.02 - 1e-9) << "stance " << k;
+    EXPECT_GE(TriangleMargin(c0.head<2>(), tri[0], tri[1], tri[2]), 0.02 - 1e-9) << "stance " << k;
+    EXPECT_GE(TriangleMargin(c1.head<2>(), tri[0], tri[1], tri[2]), 0.02 - 1e-9) << "stance " << k;
   }
 }
 
 TEST_F(GaitFromPlan, PassesEveryGaitCheck) {
-  EXPECT_TRUE(test::validGait(spotModel(), plan_, terrain_, gait_));
+  EXPECT_TRUE(test::ValidGait(SpotModel(), plan_, terrain_, gait_));
 }
 
 // Plans written by footstep_plan (test/data, regenerate with the commands in README.md).
@@ -143,11 +143,11 @@ void PrintTo(const PlannerCase& c, std::ostream* os) { *os << c.terrain << " + "
 class GaitFromPlanner : public ::testing::TestWithParam<PlannerCase> {};
 
 TEST_P(GaitFromPlanner, BuildsAValidGait) {
-  const Terrain t = loadTerrain(kData + "/" + GetParam().terrain);
-  const PairPlan p = loadPlan(kData + "/" + GetParam().plan, &t);
-  const GaitResult g = buildGait(spotModel(), p, t);
+  const Terrain t = LoadTerrain(kData + "/" + GetParam().terrain);
+  const PairPlan p = LoadPlan(kData + "/" + GetParam().plan, &t);
+  const GaitResult g = BuildGait(SpotModel(), p, t);
   ASSERT_TRUE(g.is_success()) << g.message;
-  EXPECT_TRUE(test::validGait(spotModel(), p, t, g));
+  EXPECT_TRUE(test::ValidGait(SpotModel(), p, t, g));
   // The hind feet keep up: at most a third of the front steps go without a hind step.
   EXPECT_LE(3 * g.hind_steps_skipped, static_cast<int>(p.steps.size()) - 1);
 }
@@ -174,9 +174,9 @@ INSTANTIATE_TEST_SUITE_P(
 // The issue's first reproduction: the planner's defaults allow the front feet to meet and cross
 // (no left-right margin), which no crawl can walk; the gait reports it instead of building one.
 TEST(Gait, PlannerDefaultsWithoutLrMarginAreReported) {
-  const Terrain t = loadTerrain(kData + "/default_terrain.json");
+  const Terrain t = LoadTerrain(kData + "/default_terrain.json");
   const GaitResult g =
-      buildGait(spotModel(), loadPlan(kData + "/default_plan_planner_defaults.json", &t), t);
+      BuildGait(SpotModel(), LoadPlan(kData + "/default_plan_planner_defaults.json", &t), t);
   ASSERT_FALSE(g.is_success());
   EXPECT_EQ(g.failed_plan_step, 2);
   EXPECT_TRUE(std::regex_search(g.message, std::regex("front_left and front_right footholds closer than")))
@@ -186,48 +186,48 @@ TEST(Gait, PlannerDefaultsWithoutLrMarginAreReported) {
 
 // The checker itself: each corruption of a valid gait must be caught.
 TEST(GaitChecks, DetectCorruptedGaits) {
-  const Terrain t = loadTerrain(kData + "/default_terrain.json");
-  const PairPlan p = loadPlan(kData + "/default_plan_recommended.json", &t);
-  const GaitResult good = buildGait(spotModel(), p, t);
-  ASSERT_TRUE(test::validGait(spotModel(), p, t, good));
+  const Terrain t = LoadTerrain(kData + "/default_terrain.json");
+  const PairPlan p = LoadPlan(kData + "/default_plan_recommended.json", &t);
+  const GaitResult good = BuildGait(SpotModel(), p, t);
+  ASSERT_TRUE(test::ValidGait(SpotModel(), p, t, good));
   std::size_t hind = 0, front = 0;
   for (std::size_t k = 1; k < good.stances.size(); ++k) {
-    if (!isFrontLeg(*good.stances[k].swing) && hind == 0) hind = k;
-    if (isFrontLeg(*good.stances[k].swing) && front == 0) front = k;
+    if (!IsFrontLeg(*good.stances[k].swing) && hind == 0) hind = k;
+    if (IsFrontLeg(*good.stances[k].swing) && front == 0) front = k;
   }
   ASSERT_GT(hind, 0u);
   ASSERT_GT(front, 0u);
-  auto expectCaught = [&](const char* what, auto corrupt) {
+  auto expect_caught = [&](const char* what, auto corrupt) {
     GaitResult g = good;
     corrupt(g);
-    EXPECT_FALSE(test::validGait(spotModel(), p, t, g)) << what;
+    EXPECT_FALSE(test::ValidGait(SpotModel(), p, t, g)) << what;
   };
-  expectCaught("hind foot off the front footholds", [&](GaitResult& g) {
-    const int l = legIndex(*g.stances[hind].swing);
+  expect_caught("hind foot off the front footholds", [&](GaitResult& g) {
+    const int l = LegIndex(*g.stances[hind].swing);
     for (std::size_t k = hind; k < g.stances.size() && g.stances[k].feet[l] == good.stances[hind].feet[l]; ++k) {
       g.stances[k].feet[l].x() += 0.05;
     }
   });
-  expectCaught("two feet move", [&](GaitResult& g) { g.stances[front].feet[2].x() += 0.01; });
-  expectCaught("wrong joint angle", [&](GaitResult& g) { g.stances[front].q(4) += 0.01; });
-  expectCaught("support pose off", [&](GaitResult& g) { g.stances[front].support->body.xyz.x() += 0.3; });
-  expectCaught("CoM margin", [&](GaitResult& g) {
+  expect_caught("two feet move", [&](GaitResult& g) { g.stances[front].feet[2].x() += 0.01; });
+  expect_caught("wrong joint angle", [&](GaitResult& g) { g.stances[front].q(4) += 0.01; });
+  expect_caught("support pose off", [&](GaitResult& g) { g.stances[front].support->body.xyz.x() += 0.3; });
+  expect_caught("CoM margin", [&](GaitResult& g) {
     // Keep the IK consistent at a shifted support pose so only the CoM condition can fail.
     SupportPhase& sp = *g.stances[front].support;
     sp.body.xyz.head<2>() = good.stances[front - 1].body.xyz.head<2>();
     std::array<Eigen::Vector3d, 4> t0, t1;
     for (int l = 0; l < 4; ++l) {
-      t0[l] = footTargetFromContact(spotModel(), good.stances[front - 1].feet[l]);
-      t1[l] = footTargetFromContact(spotModel(), good.stances[front].feet[l]);
+      t0[l] = FootTargetFromContact(SpotModel(), good.stances[front - 1].feet[l]);
+      t1[l] = FootTargetFromContact(SpotModel(), good.stances[front].feet[l]);
     }
-    const IkResult a = inverseKinematics(spotModel(), sp.body.transform(), t0);
-    const IkResult b = inverseKinematics(spotModel(), sp.body.transform(), t1);
+    const IkResult a = InverseKinematics(SpotModel(), sp.body.transform(), t0);
+    const IkResult b = InverseKinematics(SpotModel(), sp.body.transform(), t1);
     ASSERT_TRUE(a.is_success() && b.is_success());
     sp.q_liftoff = a.q;
     sp.q_touchdown = b.q;
   });
-  expectCaught("a plan step missing", [&](GaitResult& g) { g.stances.resize(front); });
-  expectCaught("body not the paper's", [&](GaitResult& g) {
+  expect_caught("a plan step missing", [&](GaitResult& g) { g.stances.resize(front); });
+  expect_caught("body not the paper's", [&](GaitResult& g) {
     for (Stance& s : g.stances) {
       if (!s.body_adjusted) {
         s.body.yaw += 1e-6;
@@ -235,15 +235,15 @@ TEST(GaitChecks, DetectCorruptedGaits) {
       }
     }
   });
-  expectCaught("failed status", [&](GaitResult& g) { g.status = GaitStatus::kUnreachable; });
-  expectCaught("stance turned beyond max_yaw_change", [&](GaitResult& g) {
+  expect_caught("failed status", [&](GaitResult& g) { g.status = GaitStatus::kUnreachable; });
+  expect_caught("stance turned beyond max_yaw_change", [&](GaitResult& g) {
     g.stances[front].body.yaw += 0.25;
     g.stances[front].body_adjusted = true;
   });
 }
 
 // Max |wrapped yaw difference| over consecutive stances (and stance -> support -> stance).
-double maxYawChange(const GaitResult& g) {
+double MaxYawChange(const GaitResult& g) {
   auto turn = [](double a, double b) { return std::abs(std::remainder(b - a, 2.0 * 3.14159265358979323846)); };
   double worst = 0.0;
   for (std::size_t k = 1; k < g.stances.size(); ++k) {
@@ -270,47 +270,47 @@ TEST(Gait, ConsecutiveBodyYawsStayWithinMaxYawChange) {
        {std::pair{"grid_2x4_terrain.json", "grid_2x4_plan_recommended.json"},
         std::pair{"grid_terrain.json", "grid_plan_recommended.json"},
         std::pair{"default_terrain.json", "default_plan_recommended.json"}}) {
-    const Terrain t = loadTerrain(kData + "/" + terrain);
-    const PairPlan p = loadPlan(kData + "/" + plan, &t);
-    const GaitResult g = buildGait(spotModel(), p, t);
+    const Terrain t = LoadTerrain(kData + "/" + terrain);
+    const PairPlan p = LoadPlan(kData + "/" + plan, &t);
+    const GaitResult g = BuildGait(SpotModel(), p, t);
     ASSERT_TRUE(g.is_success()) << plan << ": " << g.message;
-    EXPECT_TRUE(test::validGait(spotModel(), p, t, g)) << plan;
-    EXPECT_LE(maxYawChange(g), GaitOptions{}.max_yaw_change + 1e-9) << plan;
+    EXPECT_TRUE(test::ValidGait(SpotModel(), p, t, g)) << plan;
+    EXPECT_LE(MaxYawChange(g), GaitOptions{}.max_yaw_change + 1e-9) << plan;
   }
   // A tighter limit is honoured too (or the gait says it cannot be built).
-  const Terrain t = loadTerrain(kData + "/grid_2x4_terrain.json");
-  const PairPlan p = loadPlan(kData + "/grid_2x4_plan_recommended.json", &t);
+  const Terrain t = LoadTerrain(kData + "/grid_2x4_terrain.json");
+  const PairPlan p = LoadPlan(kData + "/grid_2x4_plan_recommended.json", &t);
   GaitOptions tight;
   tight.max_yaw_change = 0.12;
-  const GaitResult g = buildGait(spotModel(), p, t, tight);
+  const GaitResult g = BuildGait(SpotModel(), p, t, tight);
   if (g.is_success()) {
-    EXPECT_TRUE(test::validGait(spotModel(), p, t, g, tight));
-    EXPECT_LE(maxYawChange(g), 0.12 + 1e-9);
+    EXPECT_TRUE(test::ValidGait(SpotModel(), p, t, g, tight));
+    EXPECT_LE(MaxYawChange(g), 0.12 + 1e-9);
   } else {
     EXPECT_FALSE(g.message.empty());
   }
 }
 
 TEST(Gait, UnreachableStepIsReported) {
-  const Terrain t = loadTerrain(kData + "/terrain.json");
-  const GaitResult g = buildGait(spotModel(), loadPlan(kData + "/plan_unreachable.json", &t), t);
+  const Terrain t = LoadTerrain(kData + "/terrain.json");
+  const GaitResult g = BuildGait(SpotModel(), LoadPlan(kData + "/plan_unreachable.json", &t), t);
   EXPECT_FALSE(g.is_success());
   EXPECT_EQ(g.failed_plan_step, 2);
   ASSERT_TRUE(g.failed_leg.has_value());
   EXPECT_EQ(*g.failed_leg, Leg::kFrontLeft);
   EXPECT_TRUE(std::regex_search(g.message, std::regex("front_left.*out of reach"))) << g.message;
   EXPECT_GE(g.stances.size(), 2u);  // the partial gait: the start and the first step at least
-  const std::string json = gaitToJson(spotModel(), g);
+  const std::string json = GaitToJson(SpotModel(), g);
   EXPECT_NE(json.find("\"error\""), std::string::npos);
   EXPECT_NE(json.find("\"unreachable\""), std::string::npos);
 }
 
 TEST(Gait, SvgShowsEveryStance) {
-  const Terrain t = loadTerrain(kData + "/default_terrain.json");
-  const PairPlan p = loadPlan(kData + "/default_plan_recommended.json", &t);
-  const GaitResult g = buildGait(spotModel(), p, t);
+  const Terrain t = LoadTerrain(kData + "/default_terrain.json");
+  const PairPlan p = LoadPlan(kData + "/default_plan_recommended.json", &t);
+  const GaitResult g = BuildGait(SpotModel(), p, t);
   ASSERT_TRUE(g.is_success()) << g.message;
-  const std::string svg = gaitToSvg(spotModel(), g, t);
+  const std::string svg = GaitToSvg(SpotModel(), g, t);
   auto count = [&](const std::string& what) {
     std::size_t n = 0;
     for (auto pos = svg.find(what); pos != std::string::npos; pos = svg.find(what, pos + 1)) ++n;
@@ -326,15 +326,15 @@ TEST(Gait, SvgShowsEveryStance) {
                 std::sregex_iterator(svg.begin(), svg.end(), label), std::sregex_iterator())),
             g.stances.size() - 1);
   // A failed gait still draws, with the reason in the title (escaped: "<" and ">").
-  const Terrain t0 = loadTerrain(kData + "/terrain.json");
+  const Terrain t0 = LoadTerrain(kData + "/terrain.json");
   const GaitResult bad =
-      buildGait(spotModel(), loadPlan(kData + "/plan_unreachable.json", &t0), t0);
-  const std::string bad_svg = gaitToSvg(spotModel(), bad, t0);
+      BuildGait(SpotModel(), LoadPlan(kData + "/plan_unreachable.json", &t0), t0);
+  const std::string bad_svg = GaitToSvg(SpotModel(), bad, t0);
   EXPECT_NE(bad_svg.find("FAILED: plan step 2"), std::string::npos);
 }
 
 TEST(Gait, MalformedPlanAndTerrain) {
-  auto expectError = [](auto fn, const std::string& pattern) {
+  auto expect_error = [](auto fn, const std::string& pattern) {
     try {
       fn();
       ADD_FAILURE() << "expected InputError matching " << pattern;
@@ -342,20 +342,20 @@ TEST(Gait, MalformedPlanAndTerrain) {
       EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what();
     }
   };
-  expectError([] { (void)loadPlan(kData + "/plan_malformed.json"); },
+  expect_error([] { (void)LoadPlan(kData + "/plan_malformed.json"); },
               "steps\\[0\\]\\.left: expected \\[x, y\\]");
-  expectError([] { (void)parsePlan("{\"status\": \"optimal\", \"steps\": [}"); }, "invalid JSON");
-  expectError([] { (void)parsePlan("{\"status\": \"infeasible\", \"steps\": []}"); },
+  expect_error([] { (void)ParsePlan("{\"status\": \"optimal\", \"steps\": [}"); }, "invalid JSON");
+  expect_error([] { (void)ParsePlan("{\"status\": \"infeasible\", \"steps\": []}"); },
               "plan.status");
-  expectError([] { (void)parsePlan("{\"status\": \"optimal\"}"); }, "missing field \"steps\"");
-  expectError([] {
-    (void)parsePlan(R"({"status": "optimal", "steps": [{"left": [0, 0.2], "right": [0, -0.2]},
+  expect_error([] { (void)ParsePlan("{\"status\": \"optimal\"}"); }, "missing field \"steps\"");
+  expect_error([] {
+    (void)ParsePlan(R"({"status": "optimal", "steps": [{"left": [0, 0.2], "right": [0, -0.2]},
                        {"left": [0.1, 0.2], "right": [0.1, -0.2], "moved": "left"}]})");
   }, "both front feet move");
   // terrain_io's reader: the JSON path and the problem.
-  expectError([] { (void)parseTerrain(R"({"stones": [{"name": "a", "polygon": [[0, 0]]}]})"); },
+  expect_error([] { (void)ParseTerrain(R"({"stones": [{"name": "a", "polygon": [[0, 0]]}]})"); },
               "/stones/0/polygon: .*at least 3");
-  expectError([] { (void)loadPlan("/nonexistent/plan.json"); }, "cannot open plan");
+  expect_error([] { (void)LoadPlan("/nonexistent/plan.json"); }, "cannot open plan");
 }
 
 TEST(Gait, CliExitCodes) {

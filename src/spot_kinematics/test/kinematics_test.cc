@@ -11,7 +11,7 @@
 namespace spot_kinematics {
 namespace {
 
-using test::spotModel;
+using test::SpotModel;
 
 // ---------------------------------------------------------------------------------------------
 // An independent chain: 4x4 homogeneous matrices, Rodrigues rotations and the joint origins /
@@ -34,7 +34,7 @@ struct ChainPoses {
   std::array<std::array<Eigen::Matrix4d, 3>, 4> link;  // hip, upper, lower per leg
   std::array<Eigen::Vector3d, 4> foot;
 };
-ChainPoses independentChain(const Eigen::Matrix4d& base, const Vector12d& q) {
+ChainPoses IndependentChain(const Eigen::Matrix4d& base, const Vector12d& q) {
   ChainPoses out;
   const double sx[4] = {1, 1, -1, -1}, sy[4] = {1, -1, 1, -1};
   for (int l = 0; l < 4; ++l) {
@@ -51,15 +51,15 @@ ChainPoses independentChain(const Eigen::Matrix4d& base, const Vector12d& q) {
 }
 
 TEST(ForwardKinematics, MatchesIndependentChain) {
-  const Model& m = spotModel();
+  const Model& m = SpotModel();
   Data d(m);
   std::mt19937_64 rng(1);
   double worst = 0.0;
   for (int trial = 0; trial < 200; ++trial) {
-    const Vector12d q = test::randomConfiguration(m, rng);
-    const Eigen::Isometry3d base = test::randomBase(rng);
-    forwardKinematics(m, d, base, q);
-    const ChainPoses ref = independentChain(base.matrix(), q);
+    const Vector12d q = test::RandomConfiguration(m, rng);
+    const Eigen::Isometry3d base = test::RandomBase(rng);
+    ForwardKinematics(m, d, base, q);
+    const ChainPoses ref = IndependentChain(base.matrix(), q);
     for (int l = 0; l < 4; ++l) {
       worst = std::max(worst, (d.foot_position[l] - ref.foot[l]).norm());
       for (int k = 0; k < 3; ++k) {
@@ -74,11 +74,11 @@ TEST(ForwardKinematics, MatchesIndependentChain) {
 TEST(ForwardKinematics, MenagerieHomeStance) {
   // SPOT_NOTES sec. 1: (hx, hy, kn) = (0, 1.04, -1.8) puts the foot at (0.266, +-0.166, -0.4275)
   // in the body frame (computed with the spot_simple lengths 0.1108 / 0.3200, hence 2 mm tol).
-  const Model& m = spotModel();
+  const Model& m = SpotModel();
   Data d(m);
   Vector12d q;
   for (int l = 0; l < 4; ++l) q.segment<3>(3 * l) << 0.0, 1.04, -1.8;
-  forwardKinematics(m, d, Eigen::Isometry3d::Identity(), q);
+  ForwardKinematics(m, d, Eigen::Isometry3d::Identity(), q);
   EXPECT_NEAR(d.foot_position[0].x(), 0.266, 2e-3);
   EXPECT_NEAR(d.foot_position[0].y(), 0.166, 2e-3);
   EXPECT_NEAR(d.foot_position[1].y(), -0.166, 2e-3);
@@ -87,21 +87,21 @@ TEST(ForwardKinematics, MenagerieHomeStance) {
 }
 
 TEST(ForwardKinematics, SizeChecks) {
-  const Model& m = spotModel();
+  const Model& m = SpotModel();
   Data d(m);
   try {
-    forwardKinematics(m, d, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(11));
+    ForwardKinematics(m, d, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(11));
     ADD_FAILURE() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_TRUE(std::regex_search(e.what(), std::regex("expected 12, got 11"))) << e.what();
   }
-  forwardKinematics(m, d, Eigen::Isometry3d::Identity(), Vector12d::Zero());
-  EXPECT_THROW((void)computeCentroidalMomentum(m, d, Eigen::VectorXd::Zero(12)),
+  ForwardKinematics(m, d, Eigen::Isometry3d::Identity(), Vector12d::Zero());
+  EXPECT_THROW((void)ComputeCentroidalMomentum(m, d, Eigen::VectorXd::Zero(12)),
                std::invalid_argument);
 }
 
 TEST(CenterOfMass, MatchesHandSum) {
-  const Model& m = spotModel();
+  const Model& m = SpotModel();
   Data d(m);
   std::mt19937_64 rng(2);
   // Link masses and CoMs typed from the URDF (source A) so the sum is independent of the Model.
@@ -113,9 +113,9 @@ TEST(CenterOfMass, MatchesHandSum) {
   const Eigen::Vector3d c_hip_fl(-0.005374345928430557, 0.012841847725212574, 9.875232353806496e-05);
   const Eigen::Vector3d c_hip_other(-0.005374345928430557, -0.012841847725212574, -9.875232353806496e-05);
   for (int trial = 0; trial < 50; ++trial) {
-    const Vector12d q = test::randomConfiguration(m, rng);
-    const Eigen::Isometry3d base = test::randomBase(rng);
-    const ChainPoses ref = independentChain(base.matrix(), q);
+    const Vector12d q = test::RandomConfiguration(m, rng);
+    const Eigen::Isometry3d base = test::RandomBase(rng);
+    const ChainPoses ref = IndependentChain(base.matrix(), q);
     auto pt = [](const Eigen::Matrix4d& t, const Eigen::Vector3d& p) {
       return (t * p.homogeneous()).head<3>().eval();
     };
@@ -127,17 +127,17 @@ TEST(CenterOfMass, MatchesHandSum) {
       sum += m_lower * pt(ref.link[l][2], c_lower);
       mass += m_hip + m_upper + m_lower;
     }
-    const Eigen::Vector3d com = centerOfMass(m, d, base, q);
+    const Eigen::Vector3d com = CenterOfMass(m, d, base, q);
     EXPECT_LT((com - sum / mass).norm(), 1e-12);
   }
 }
 
-/// Central difference of f along v (the base integrates with integrateBase()).
+/// Central difference of f along v (the base integrates with IntegrateBase()).
 template <typename F>
-Eigen::MatrixXd centralDifference(const Eigen::Isometry3d& base, const Vector12d& q,
+Eigen::MatrixXd CentralDifference(const Eigen::Isometry3d& base, const Vector12d& q,
                                   const Vector18d& v, double h, F f) {
-  const Eigen::MatrixXd plus = f(integrateBase(base, v, h), (q + h * v.tail<12>()).eval());
-  const Eigen::MatrixXd minus = f(integrateBase(base, v, -h), (q - h * v.tail<12>()).eval());
+  const Eigen::MatrixXd plus = f(IntegrateBase(base, v, h), (q + h * v.tail<12>()).eval());
+  const Eigen::MatrixXd minus = f(IntegrateBase(base, v, -h), (q - h * v.tail<12>()).eval());
   return (plus - minus) / (2 * h);
 }
 
@@ -147,23 +147,23 @@ constexpr double kFdStep = 1e-5;
 constexpr double kFdTol = 1e-7;
 
 TEST(Jacobians, FootAndComMatchFiniteDifferences) {
-  const Model& m = spotModel();
+  const Model& m = SpotModel();
   Data d(m), d2(m);
   std::mt19937_64 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int trial = 0; trial < 50; ++trial) {
-    const Vector12d q = test::randomConfiguration(m, rng);
-    const Eigen::Isometry3d base = test::randomBase(rng);
-    computeKinematics(m, d, base, q);
+    const Vector12d q = test::RandomConfiguration(m, rng);
+    const Eigen::Isometry3d base = test::RandomBase(rng);
+    ComputeKinematics(m, d, base, q);
     for (int k = 0; k < kNv; ++k) {  // column by column: unit velocities
       Vector18d v = Vector18d::Zero();
       v(k) = 1.0;
-      const Eigen::MatrixXd fd = centralDifference(base, q, v, kFdStep,
+      const Eigen::MatrixXd fd = CentralDifference(base, q, v, kFdStep,
           [&](const Eigen::Isometry3d& b, const Vector12d& qq) {
-            forwardKinematics(m, d2, b, qq);
+            ForwardKinematics(m, d2, b, qq);
             Eigen::MatrixXd out(3, 5);
             for (int l = 0; l < 4; ++l) out.col(l) = d2.foot_position[l];
-            out.col(4) = centerOfMass(m, d2);
+            out.col(4) = CenterOfMass(m, d2);
             return out;
           });
       for (int l = 0; l < 4; ++l) {
@@ -177,21 +177,21 @@ TEST(Jacobians, FootAndComMatchFiniteDifferences) {
 TEST(Centroidal, MomentumMatchesFiniteDifferencesOfBodyMotion) {
   // h_G from the definition: sum_i m_i c_i dot and sum_i (c_i - c) x m_i c_i dot + I_i^w w_i,
   // with c_i dot and w_i (from R dot R^T) taken by central differences of the body poses.
-  const Model& m = spotModel();
+  const Model& m = SpotModel();
   Data d(m), dp(m), dm(m);
   std::mt19937_64 rng(4);
   std::normal_distribution<double> n(0.0, 1.0);
   const double h = kFdStep;
   for (int trial = 0; trial < 50; ++trial) {
-    const Vector12d q = test::randomConfiguration(m, rng);
-    const Eigen::Isometry3d base = test::randomBase(rng);
+    const Vector12d q = test::RandomConfiguration(m, rng);
+    const Eigen::Isometry3d base = test::RandomBase(rng);
     Vector18d v;
     for (int i = 0; i < kNv; ++i) v(i) = n(rng);
-    forwardKinematics(m, d, base, q);
-    const Eigen::Matrix<double, 6, 1> hg = computeCentroidalMomentum(m, d, v);
-    forwardKinematics(m, dp, integrateBase(base, v, h), q + h * v.tail<12>());
-    forwardKinematics(m, dm, integrateBase(base, v, -h), q - h * v.tail<12>());
-    const Eigen::Vector3d c = centerOfMass(m, d);
+    ForwardKinematics(m, d, base, q);
+    const Eigen::Matrix<double, 6, 1> hg = ComputeCentroidalMomentum(m, d, v);
+    ForwardKinematics(m, dp, IntegrateBase(base, v, h), q + h * v.tail<12>());
+    ForwardKinematics(m, dm, IntegrateBase(base, v, -h), q - h * v.tail<12>());
+    const Eigen::Vector3d c = CenterOfMass(m, d);
     Eigen::Matrix<double, 6, 1> ref = Eigen::Matrix<double, 6, 1>::Zero();
     for (std::size_t i = 0; i < m.bodies.size(); ++i) {
       const Body& b = m.bodies[i];
@@ -206,7 +206,7 @@ TEST(Centroidal, MomentumMatchesFiniteDifferencesOfBodyMotion) {
     // |v| ~ 4 and masses up to 33 kg: scale the derivative tolerance by 1e2.
     EXPECT_LT((hg - ref).norm(), 1e2 * kFdTol) << "trial " << trial;
     // Linear part equals M * J_com v exactly (same algorithm family, different code path).
-    computeComJacobian(m, d);
+    ComputeComJacobian(m, d);
     EXPECT_LT((hg.head<3>() - m.total_mass * d.com_jacobian * v).norm(), 1e-10);
   }
 }

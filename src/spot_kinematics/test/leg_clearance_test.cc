@@ -13,7 +13,7 @@
 namespace spot_kinematics {
 namespace {
 
-using test::spotModel;
+using test::SpotModel;
 
 Stone box(double x0, double y0, double x1, double y1, double z, bool clockwise = false) {
   Stone s;
@@ -27,11 +27,11 @@ Stone box(double x0, double y0, double x1, double y1, double z, bool clockwise =
 TEST(LegClearance, StoneSignedDistanceClosedForms) {
   for (bool cw : {false, true}) {
     const Stone s = box(0, 0, 1, 1, 0.0, cw);
-    EXPECT_NEAR(stoneSignedDistance(s, {0.5, 0.5, 0.5}), 0.5, 1e-12);          // above the top
-    EXPECT_NEAR(stoneSignedDistance(s, {2.0, 0.5, -5.0}), 1.0, 1e-12);         // beside, in the pit
-    EXPECT_NEAR(stoneSignedDistance(s, {1.3, 1.4, 0.4}), std::hypot(0.5, 0.4), 1e-12);  // corner
-    EXPECT_NEAR(stoneSignedDistance(s, {0.5, 0.9, -0.05}), -0.05, 1e-12);      // inside, near top
-    EXPECT_NEAR(stoneSignedDistance(s, {0.5, 0.97, -0.5}), -0.03, 1e-12);      // inside, near side
+    EXPECT_NEAR(StoneSignedDistance(s, {0.5, 0.5, 0.5}), 0.5, 1e-12);          // above the top
+    EXPECT_NEAR(StoneSignedDistance(s, {2.0, 0.5, -5.0}), 1.0, 1e-12);         // beside, in the pit
+    EXPECT_NEAR(StoneSignedDistance(s, {1.3, 1.4, 0.4}), std::hypot(0.5, 0.4), 1e-12);  // corner
+    EXPECT_NEAR(StoneSignedDistance(s, {0.5, 0.9, -0.05}), -0.05, 1e-12);      // inside, near top
+    EXPECT_NEAR(StoneSignedDistance(s, {0.5, 0.97, -0.5}), -0.03, 1e-12);      // inside, near side
   }
 }
 
@@ -51,25 +51,25 @@ TEST(LegClearance, CapsuleClearanceMatchesDenseSampling) {
     const Eigen::Vector3d a(u(rng), u(rng) * 0.5, 0.2 * u(rng));
     const Eigen::Vector3d b(u(rng), u(rng) * 0.5, 0.2 * u(rng));
     const double r = 0.02;
-    const double got = capsuleClearance(t, a, b, r, 10.0);
+    const double got = CapsuleClearance(t, a, b, r, 10.0);
     double brute = 10.0;
     for (int i = 0; i <= 4000; ++i) {
       const Eigen::Vector3d x = a + (i / 4000.0) * (b - a);
-      for (const Stone& s : t.stones) brute = std::min(brute, stoneSignedDistance(s, x) - r);
+      for (const Stone& s : t.stones) brute = std::min(brute, StoneSignedDistance(s, x) - r);
     }
     // Golden section to 1e-4 of the segment, the samples 1/4000 apart, the distance 1-Lipschitz.
     EXPECT_NEAR(got, brute, 2e-4 * (b - a).norm() + 1e-9) << trial;
   }
   // The cap: a segment far above everything reports the cap.
-  EXPECT_DOUBLE_EQ(capsuleClearance(t, {0, 0, 5}, {0.1, 0, 5}, 0.02, 0.5), 0.5);
+  EXPECT_DOUBLE_EQ(CapsuleClearance(t, {0, 0, 5}, {0.1, 0, 5}, 0.02, 0.5), 0.5);
 }
 
 TEST(LegClearance, ShapesAreTheUrdfCylinders) {
-  const Model& m = spotModel();
-  const LegShapes s = loadDefaultLegShapes(m);
+  const Model& m = SpotModel();
+  const LegShapes s = LoadDefaultLegShapes(m);
   for (Leg leg : kAllLegs) {
-    const auto& up = s.capsules[static_cast<std::size_t>(legIndex(leg))][0];
-    const auto& lo = s.capsules[static_cast<std::size_t>(legIndex(leg))][1];
+    const auto& up = s.capsules[static_cast<std::size_t>(LegIndex(leg))][0];
+    const auto& lo = s.capsules[static_cast<std::size_t>(LegIndex(leg))][1];
     EXPECT_EQ(up.body, m.leg(leg).bodies[1]);
     EXPECT_EQ(lo.body, m.leg(leg).bodies[2]);
     EXPECT_DOUBLE_EQ(up.radius, 0.035);
@@ -79,7 +79,7 @@ TEST(LegClearance, ShapesAreTheUrdfCylinders) {
     EXPECT_NEAR((lo.b - Eigen::Vector3d(0, 0, -0.3005)).norm(), 0.0, 1e-12);
     EXPECT_NEAR((up.a - up.b).norm(), 0.25147, 1e-12);
   }
-  EXPECT_THROW((void)parseLegShapes(m, "<robot name='x'><link name='a'/></robot>"), UrdfError);
+  EXPECT_THROW((void)ParseLegShapes(m, "<robot name='x'><link name='a'/></robot>"), UrdfError);
 }
 
 /// The standing robot on one large flat stone: the feet touch it (clearance 0), and each leg
@@ -87,8 +87,8 @@ TEST(LegClearance, ShapesAreTheUrdfCylinders) {
 /// plane); a stone 0.15 m higher whose edge is 0.12 m behind a front foot cuts its lower leg, which
 /// trails behind and above the foot.
 TEST(LegClearance, StandingLegsAndAHigherStoneBehindAFoot) {
-  const Model& m = spotModel();
-  const LegShapes shapes = loadDefaultLegShapes(m);
+  const Model& m = SpotModel();
+  const LegShapes shapes = LoadDefaultLegShapes(m);
   Data d(m);
   BodyPose body;
   body.xyz = Eigen::Vector3d(0, 0, 0.45);
@@ -97,17 +97,17 @@ TEST(LegClearance, StandingLegsAndAHigherStoneBehindAFoot) {
   Vector12d q;
   const Eigen::Isometry3d base = body.transform();
   for (Leg leg : kAllLegs) {
-    const int l = legIndex(leg);
-    const auto r = legInverseKinematics(m, leg, base.inverse() * footTargetFromContact(m, feet[static_cast<std::size_t>(l)]));
+    const int l = LegIndex(leg);
+    const auto r = LegInverseKinematics(m, leg, base.inverse() * FootTargetFromContact(m, feet[static_cast<std::size_t>(l)]));
     ASSERT_TRUE(r.is_success());
     q.segment<3>(3 * l) = r.q;
   }
-  forwardKinematics(m, d, base, q);
+  ForwardKinematics(m, d, base, q);
   Terrain flat;
   flat.stones = {box(-1, -1, 1, 1, 0.0)};
   for (Leg leg : kAllLegs) {
-    const auto L = static_cast<std::size_t>(legIndex(leg));
-    const LegClearance c = legClearance(m, d, shapes, leg, flat);
+    const auto L = static_cast<std::size_t>(LegIndex(leg));
+    const LegClearance c = ComputeLegClearance(m, d, shapes, leg, flat);
     EXPECT_NEAR(c.foot, 0.0, 1e-9);
     for (std::size_t k = 0; k < 2; ++k) {
       const auto& cap = shapes.capsules[L][k];
@@ -119,7 +119,7 @@ TEST(LegClearance, StandingLegsAndAHigherStoneBehindAFoot) {
   }
   Terrain step = flat;
   step.stones = {box(0.18, 0.0, 0.6, 0.4, 0.0), box(-0.2, 0.0, 0.18, 0.4, 0.15)};
-  const LegClearance c = legClearance(m, d, shapes, Leg::kFrontLeft, step);
+  const LegClearance c = ComputeLegClearance(m, d, shapes, Leg::kFrontLeft, step);
   EXPECT_LT(c.lower_leg, 0.0);
   EXPECT_NEAR(c.foot, 0.0, 1e-9);
 }

@@ -11,27 +11,27 @@
 namespace spot_kinematics {
 namespace {
 
-std::string readFile(const std::string& path) {
+std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
-std::string urdfText() { return readFile(defaultUrdfPath()); }
+std::string UrdfText() { return ReadFile(DefaultUrdfPath()); }
 
 /// Replaces the first occurrence of `from` (which must exist) in the URDF text.
 std::string mutated(const std::string& from, const std::string& to) {
-  std::string s = urdfText();
+  std::string s = UrdfText();
   const auto pos = s.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) s.replace(pos, from.size(), to);
   return s;
 }
 
-void expectUrdfError(const std::string& xml, const std::string& pattern) {
+void ExpectUrdfError(const std::string& xml, const std::string& pattern) {
   try {
-    (void)parseModel(xml);
+    (void)ParseModel(xml);
     ADD_FAILURE() << "expected UrdfError matching " << pattern;
   } catch (const UrdfError& e) {
     EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern)))
@@ -40,7 +40,7 @@ void expectUrdfError(const std::string& xml, const std::string& pattern) {
 }
 
 TEST(Model, LoadsSpotFromUrdf) {
-  const Model& m = test::spotModel();
+  const Model& m = test::SpotModel();
   EXPECT_EQ(m.bodies.size(), 13u);
   EXPECT_EQ(m.name, "spot");
   // 32.86 + 4 * (1.68 + 2.34 + 0.35) = 50.34 kg (SPOT_NOTES sec. 1, spot_macro set).
@@ -49,20 +49,20 @@ TEST(Model, LoadsSpotFromUrdf) {
   EXPECT_EQ(m.joint_names[0], "front_left_hip_x");
   EXPECT_EQ(m.joint_names[5], "front_right_knee");
   EXPECT_EQ(m.joint_names[11], "rear_right_knee");
-  EXPECT_EQ(m.jointIndex("rear_left_hip_y"), 7);
-  EXPECT_EQ(m.jointIndex("nope"), -1);
+  EXPECT_EQ(m.JointIndex("rear_left_hip_y"), 7);
+  EXPECT_EQ(m.JointIndex("nope"), -1);
   EXPECT_NEAR(m.leg(Leg::kRearRight).hip_x_origin.x(), -0.29785, 1e-15);
   EXPECT_NEAR(m.leg(Leg::kRearRight).hip_y_origin.y(), -0.110945, 1e-15);
   EXPECT_NEAR(m.leg(Leg::kFrontLeft).knee_origin.x(), 0.025, 1e-15);
   EXPECT_NEAR(m.leg(Leg::kFrontLeft).foot_offset.z(), -0.3365, 1e-15);
-  EXPECT_NEAR(m.q_upper(m.jointIndex("rear_left_knee")), -0.267153, 1e-15);
+  EXPECT_NEAR(m.q_upper(m.JointIndex("rear_left_knee")), -0.267153, 1e-15);
   EXPECT_NEAR(m.effort_limit(2), 115.0, 1e-15);
   EXPECT_NEAR(m.velocity_limit(0), 17.647, 1e-15);
   // The IK constants derived at load (SPOT_NOTES sec. 6).
   for (Leg leg : kAllLegs) {
     const LegGeometry& g = m.leg(leg);
     EXPECT_NEAR(std::abs(g.l1), 0.110945, 1e-15);
-    EXPECT_EQ(g.l1 > 0.0, isLeftLeg(leg));
+    EXPECT_EQ(g.l1 > 0.0, IsLeftLeg(leg));
     EXPECT_NEAR(g.l2, std::hypot(0.025, 0.3205), 1e-15);
     EXPECT_NEAR(g.l3, 0.3365, 1e-15);
     EXPECT_NEAR(g.knee_angle_offset, -std::atan2(0.025, 0.3205), 1e-15);
@@ -71,39 +71,39 @@ TEST(Model, LoadsSpotFromUrdf) {
 }
 
 TEST(Model, LegNames) {
-  for (Leg leg : kAllLegs) EXPECT_EQ(legFromName(legName(leg)), leg);
-  EXPECT_THROW((void)legFromName("middle_left"), std::invalid_argument);
+  for (Leg leg : kAllLegs) EXPECT_EQ(LegFromName(LegName(leg)), leg);
+  EXPECT_THROW((void)LegFromName("middle_left"), std::invalid_argument);
 }
 
 TEST(Model, MalformedXml) {
-  expectUrdfError("<robot name='x'><link name='a'>", "URDF parse error");
-  expectUrdfError("not xml at all", "URDF parse error");
+  ExpectUrdfError("<robot name='x'><link name='a'>", "URDF parse error");
+  ExpectUrdfError("not xml at all", "URDF parse error");
 }
 
 TEST(Model, MissingFile) {
-  EXPECT_THROW((void)loadModel("/nonexistent/spot.urdf"), UrdfError);
+  EXPECT_THROW((void)LoadModel("/nonexistent/spot.urdf"), UrdfError);
 }
 
 TEST(Model, MissingJoint) {
-  expectUrdfError(mutated("name=\"rear_left_knee\"", "name=\"rear_left_kne\""),
+  ExpectUrdfError(mutated("name=\"rear_left_knee\"", "name=\"rear_left_kne\""),
                   "missing joint 'rear_left_knee'");
 }
 
 TEST(Model, BadInertia) {
   // Negative mass.
-  expectUrdfError(mutated("<mass value=\"2.34\"/>", "<mass value=\"-2.34\"/>"),
+  ExpectUrdfError(mutated("<mass value=\"2.34\"/>", "<mass value=\"-2.34\"/>"),
                   "front_left_upper_leg.*bad inertia.*mass");
   // Triangle inequality: izz > ixx + iyy.
-  expectUrdfError(mutated("izz=\"0.002265435737304666\"", "izz=\"0.01\""),
+  ExpectUrdfError(mutated("izz=\"0.002265435737304666\"", "izz=\"0.01\""),
                   "front_left_hip.*bad inertia.*triangle");
   // Not positive definite.
-  expectUrdfError(mutated("ixx=\"0.236866\"", "ixx=\"-0.1\""),
+  ExpectUrdfError(mutated("ixx=\"0.236866\"", "ixx=\"-0.1\""),
                   "body.*bad inertia.*positive definite");
 }
 
 TEST(Model, DegenerateLegLength) {
   // A knee origin on the hip_y axis leaves the IK without an upper-leg length.
-  expectUrdfError(mutated("<origin xyz=\"0.025 0 -0.3205\"", "<origin xyz=\"0 0 0\""),
+  ExpectUrdfError(mutated("<origin xyz=\"0.025 0 -0.3205\"", "<origin xyz=\"0 0 0\""),
                   "front_left.*sagittal length");
 }
 
@@ -113,8 +113,8 @@ TEST(Model, WrongAxisAndMissingFoot) {
                          "    <axis xyz=\"0 1 0\"/>";
   std::string bad = hy;
   bad.replace(bad.find("0 1 0"), 5, "1 0 0");
-  expectUrdfError(mutated(hy, bad), "front_left_hip_y' axis");
-  expectUrdfError(mutated("<sphere radius=\"0.036\"/>", "<box size=\"0.1 0.1 0.1\"/>"),
+  ExpectUrdfError(mutated(hy, bad), "front_left_hip_y' axis");
+  ExpectUrdfError(mutated("<sphere radius=\"0.036\"/>", "<box size=\"0.1 0.1 0.1\"/>"),
                   "front_left_foot' needs a <collision> sphere");
 }
 

@@ -20,7 +20,7 @@ struct PlannerLimits {
 };
 
 /// True if the pair stance (left, right) satisfies the limits (1e-12 slack).
-inline bool stanceOk(const Eigen::Vector3d& l, const Eigen::Vector3d& r, const PlannerLimits& lim) {
+inline bool StanceOk(const Eigen::Vector3d& l, const Eigen::Vector3d& r, const PlannerLimits& lim) {
   const Eigen::Vector2d d = (l - r).head<2>();
   return std::abs(d.x()) <= lim.sprawl_x + 1e-12 && std::abs(d.y()) <= lim.sprawl_y + 1e-12 &&
          d.y() >= lim.lr_margin - 1e-12 && d.norm() >= lim.min_separation - 1e-12;
@@ -38,7 +38,7 @@ inline constexpr double kMinStepLength = 0.06;
 /// +-step with probability 0.25, else uniform.
 /// Every step is at least kMinStepLength long and every stance satisfies the limits (rejection
 /// sampling; after 200 tries the other foot steps instead).
-inline PairPlan randomPlan(std::mt19937_64& rng, const PlannerLimits& lim, int steps,
+inline PairPlan RandomPlan(std::mt19937_64& rng, const PlannerLimits& lim, int steps,
                            double backward_fraction = 0.0) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   PairPlan plan;
@@ -50,7 +50,7 @@ inline PairPlan randomPlan(std::mt19937_64& rng, const PlannerLimits& lim, int s
     const double dx = (2.0 * u(rng) - 1.0) * std::min(0.1, lim.sprawl_x);
     s.left = Eigen::Vector3d(dx / 2, w / 2, 0.0);
     s.right = Eigen::Vector3d(-dx / 2, -w / 2, 0.0);
-    if (stanceOk(s.left, s.right, lim)) break;
+    if (StanceOk(s.left, s.right, lim)) break;
   }
   plan.steps.push_back(s);
   bool left = u(rng) < 0.5;
@@ -70,7 +70,7 @@ inline PairPlan randomPlan(std::mt19937_64& rng, const PlannerLimits& lim, int s
       PlanStep n = plan.steps.back();
       Eigen::Vector3d& f = left ? n.left : n.right;
       f += Eigen::Vector3d(dx, dy, 0.0);
-      if (!stanceOk(n.left, n.right, lim)) continue;
+      if (!StanceOk(n.left, n.right, lim)) continue;
       n.moved = left ? Side::kLeft : Side::kRight;
       plan.steps.push_back(n);
       stepped = true;

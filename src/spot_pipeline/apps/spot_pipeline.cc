@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
                                                               o.terrain_source);
     if (!count_error.empty()) throw std::invalid_argument(count_error);
     // A bad URDF is bad input, found before any work (not an internal error in the gait stage).
-    if (!o.urdf_path.empty()) (void)spot_kinematics::loadModel(o.urdf_path);
+    if (!o.urdf_path.empty()) (void)spot_kinematics::LoadModel(o.urdf_path);
   } catch (const terrain_io::TerrainError& e) {
     std::cerr << "spot_pipeline: bad terrain: " << e.what() << "\n";
     return kBadInput;

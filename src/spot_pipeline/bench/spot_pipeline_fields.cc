@@ -2,8 +2,8 @@
 // either reference tracker. Fields exactly as spot_sim_fields (both use spot_sim/benchmark_field.h):
 // terrain_io::GenerateGridTerrain, column 0 replaced by a start platform, plan and gait on the
 // stones shrunk by --plan-shrink (GCS optima lie on stone edges), the pipeline's recommended
-// planner options; then the reference (spot_wbc per step -> jointTrajectoryFromWbc, or
-// spot_control::trajectoryFromGait) and a Bullet run on the full-size stones.
+// planner options; then the reference (spot_wbc per step -> JointTrajectoryFromWbc, or
+// spot_control::TrajectoryFromGait) and a Bullet run on the full-size stones.
 //   spot_pipeline_fields [--tracker wbc|gait] [--seeds 1..30] [grid options as spot_sim_fields]
 //   spot_pipeline_fields --default-terrain [--tracker wbc] -v --trace 0.05   # diagnostics
 // One line per field, then: arrived N / M, median landing error, real-time factor (simulated
@@ -54,11 +54,11 @@ struct FieldReport {
 };
 
 /// Max |tau_ff| / effort of the reference's static torques (gravity - J^T f at the planned pose).
-double plannedTorqueRatio(const spot_kinematics::Model& model, const spot_control::JointTrajectory& traj,
+double PlannedTorqueRatio(const spot_kinematics::Model& model, const spot_control::JointTrajectory& traj,
                           double* t_worst, int* joint_worst) {
   double worst = 0.0;
   for (std::size_t i = 0; i < traj.size(); ++i) {
-    const Vector12d ff = spot_control::feedforwardTorque(model, traj.base[i], traj.q[i],
+    const Vector12d ff = spot_control::FeedforwardTorque(model, traj.base[i], traj.q[i],
                                                      &traj.contact_force[i], 9.81);
     int j = 0;
     const double r = ff.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff(&j);
@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
     std::cerr << "spot_pipeline_fields: bad --seeds '" << seeds_text << "'\n";
     return 2;
   }
-  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+  const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
 
   int simulated = 0, arrived = 0, no_plan = 0, no_gait = 0, wbc_failed = 0;
   std::vector<double> landing;
@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
     }
     const spot_kinematics::PairPlan plan = spot_pipeline::ToPairPlan(fp, plan_terrain);
     const spot_kinematics::GaitResult gait =
-        spot_kinematics::buildGait(model, plan, spot_kinematics::fromTerrainIo(plan_terrain), po.gait);
+        spot_kinematics::BuildGait(model, plan, spot_kinematics::FromTerrainIo(plan_terrain), po.gait);
     const std::size_t n_steps = plan.steps.empty() ? 0 : plan.steps.size() - 1;
     if (!gait.is_success()) {
       std::printf("%6llu %5zu no gait: %s\n", sd, n_steps, gait.message.c_str());
@@ -209,13 +209,13 @@ int main(int argc, char** argv) {
     FieldReport rep;
     spot_control::JointTrajectory traj;
     if (tracker == "wbc") {
-      const std::vector<spot_wbc::StepSpec> specs = spot_wbc::stepsFromStances(gait.stances);
+      const std::vector<spot_wbc::StepSpec> specs = spot_wbc::StepsFromStances(gait.stances);
       const double c0 = spot_sim::ThreadCpuSeconds();
-      const spot_wbc::GaitPlanResult wbc = spot_wbc::planGaitTrajectory(
+      const spot_wbc::GaitPlanResult wbc = spot_wbc::PlanGaitTrajectory(
           model, specs, po.wbc, [&](int k, int n, const spot_wbc::StepResult& s) {
             if (verbose || !s.is_success()) {
               std::printf("   wbc step %d/%d %s: %s, %d iterations, %.0f ms\n", k + 1, n,
-                          std::string(spot_kinematics::legName(specs[static_cast<std::size_t>(k)].swing)).c_str(),
+                          std::string(spot_kinematics::LegName(specs[static_cast<std::size_t>(k)].swing)).c_str(),
                           s.is_success() ? "success" : s.message().c_str(), s.iterations, s.total_ms);
             }
           });
@@ -231,12 +231,12 @@ int main(int argc, char** argv) {
         // The WBC's own knots: times, vertical forces and static torques (gravity - J^T f).
         for (std::size_t k = 0; k < wbc.steps.size(); ++k) {
           std::printf("   step %zu (%s) start %.2f\n", k + 1,
-                      std::string(spot_kinematics::legName(specs[k].swing)).c_str(), wbc.step_start[k]);
+                      std::string(spot_kinematics::LegName(specs[k].swing)).c_str(), wbc.step_start[k]);
           for (const auto& kn : wbc.steps[k].solution.knots) {
             Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
             base.linear() = kn.orientation.toRotationMatrix();
             base.translation() = kn.position;
-            const Vector12d ff = spot_control::feedforwardTorque(model, base, kn.joints, &kn.force, 9.81);
+            const Vector12d ff = spot_control::FeedforwardTorque(model, base, kn.joints, &kn.force, 9.81);
             int j = 0;
             const double rr = ff.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff(&j);
             std::printf("     t %.3f fz %4.0f %4.0f %4.0f %4.0f sum %4.0f tau %.2f (%s) com (%.3f %.3f %.3f)\n",
@@ -246,19 +246,19 @@ int main(int argc, char** argv) {
           }
         }
       }
-      traj = spot_pipeline::jointTrajectoryFromWbc(wbc, spot_wbc::denseReference(model, wbc, po.wbc_rate_hz),
+      traj = spot_pipeline::JointTrajectoryFromWbc(wbc, spot_wbc::DenseReference(model, wbc, po.wbc_rate_hz),
                                                   po.wbc_hold_last_forces);
     } else {
-      traj = spot_control::trajectoryFromGait(model, gait.stances, po.gait_trajectory);
+      traj = spot_control::TrajectoryFromGait(model, gait.stances, po.gait_trajectory);
     }
     double t_worst = 0.0;
     int j_worst = 0;
-    const double tau_ratio = plannedTorqueRatio(model, traj, &t_worst, &j_worst);
+    const double tau_ratio = PlannedTorqueRatio(model, traj, &t_worst, &j_worst);
     if (verbose) {
       std::printf("   planned static torque: max %.2f x effort at t %.2f (%s)\n", tau_ratio, t_worst,
                   model.joint_names[static_cast<std::size_t>(j_worst)].c_str());
       for (const auto& f : traj.footholds) {
-        std::printf("     touchdown %s at %.2f\n", std::string(spot_kinematics::legName(f.leg)).c_str(), f.touchdown_time);
+        std::printf("     touchdown %s at %.2f\n", std::string(spot_kinematics::LegName(f.leg)).c_str(), f.touchdown_time);
       }
     }
     spot_sim::SimOptions so = po.sim;
@@ -266,7 +266,7 @@ int main(int argc, char** argv) {
     spot_sim::RunOptions run = po.run;
     run.goal_polygon = terrain.goal;
     const double c0 = spot_sim::ThreadCpuSeconds();
-    const spot_sim::RunResult r = spot_sim::runTrajectory(sim, traj, run, po.control);
+    const spot_sim::RunResult r = spot_sim::RunTrajectory(sim, traj, run, po.control);
     rep.sim_cpu = spot_sim::ThreadCpuSeconds() - c0;
     rep.sim_time = r.sim_time;
     rep.kind = 3;
@@ -274,7 +274,7 @@ int main(int argc, char** argv) {
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
     std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f %7.0f %6.2f  %s\n", sd, n_steps,
-                gait.stances.size(), spot_sim::toString(r.status), spot_sim::Median(errs), r.max_landing_error,
+                gait.stances.size(), spot_sim::ToString(r.status), spot_sim::Median(errs), r.max_landing_error,
                 r.sim_time / rep.sim_cpu, rep.wbc_steps > 0 ? 1e3 * rep.wbc_cpu / rep.wbc_steps : 0.0,
                 tau_ratio, r.failure_reason.c_str());
     if (trace_dt > 0) {
@@ -283,8 +283,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < r.log.size(); i += static_cast<std::size_t>(every)) {
         const spot_sim::LogRow& row = r.log[i];
         const spot_control::TrajectorySample ref = traj.sample(row.t);
-        const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, row.base, row.q);
-        const Eigen::Vector3d com_ref = spot_kinematics::centerOfMass(model, d, *ref.base, ref.q);
+        const Eigen::Vector3d com = spot_kinematics::CenterOfMass(model, d, row.base, row.q);
+        const Eigen::Vector3d com_ref = spot_kinematics::CenterOfMass(model, d, *ref.base, ref.q);
         const Eigen::Vector3d e = row.base.translation() - ref.base->translation();
         const Eigen::Matrix3d Rb = row.base.linear();
         const Eigen::Matrix3d Rr = ref.base->linear();
@@ -294,7 +294,7 @@ int main(int argc, char** argv) {
                     e.x(), e.y(), e.z(), std::atan2(Rb(2, 1), Rb(2, 2)), -std::asin(std::clamp(Rb(2, 0), -1.0, 1.0)),
                     std::atan2(Rr(2, 1), Rr(2, 2)), -std::asin(std::clamp(Rr(2, 0), -1.0, 1.0)),
                     com.x(), com.y(), com_ref.x(), com_ref.y());
-        const Vector12d ff = spot_control::feedforwardTorque(model, *ref.base, ref.q, &*ref.contact_force, 9.81);
+        const Vector12d ff = spot_control::FeedforwardTorque(model, *ref.base, ref.q, &*ref.contact_force, 9.81);
         const Vector12d qe = ref.q - row.q;
         std::printf("     tau/eff");
         for (int j = 0; j < 12; ++j) std::printf(" %+.2f", row.tau(j) / model.effort_limit(j));
@@ -315,7 +315,7 @@ int main(int argc, char** argv) {
     if (verbose) {
       for (const auto& f : r.footholds) {
         std::printf("        stance %2d %-12s err %.4f planned (%.3f %.3f) t %.2f%s\n", f.stance_index,
-                    std::string(spot_kinematics::legName(f.leg)).c_str(), f.error, f.planned.x(),
+                    std::string(spot_kinematics::LegName(f.leg)).c_str(), f.error, f.planned.x(),
                     f.planned.y(), f.planned_time, f.in_contact ? "" : " NO CONTACT");
       }
     }

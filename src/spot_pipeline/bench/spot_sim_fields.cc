@@ -1,7 +1,7 @@
 // spot_sim_fields: the success benchmark. For each seed, a random stepping-stone field
 // (terrain_io::GenerateGridTerrain), a GCS footstep plan (footstep_planner::PlanFootsteps), a
-// crawl gait (spot_kinematics::buildGait), the gait trajectory (spot_sim::trajectoryFromGait) and
-// a Bullet run (spot_sim::runTrajectory) on the full-size stones; prints one line per field and
+// crawl gait (spot_kinematics::BuildGait), the gait trajectory (spot_sim::TrajectoryFromGait) and
+// a Bullet run (spot_sim::RunTrajectory) on the full-size stones; prints one line per field and
 // the success rate, the median landing error and the real-time factor (simulated time per CPU
 // second of this thread, i.e. on one core).
 //   spot_sim_fields [--seeds 1..30] [--rows 2 --cols 6 --stone-size 0.3 --gap 0.08
@@ -46,7 +46,7 @@ namespace {
 using namespace spot_sim;
 using spot_control::GaitTrajectoryOptions;
 using spot_control::GaitTrajectoryStats;
-using spot_control::trajectoryFromGait;
+using spot_control::TrajectoryFromGait;
 
 struct FieldReport {
   int kind = 0;  // 0 no plan, 1 no gait, 2 simulated
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   so.servo.mode = mode == "implicit" ? PdMode::kImplicit : PdMode::kExplicit;
   if (lr_margin >= 0) po.lr_margin = lr_margin;
   po.heading = footstep_planner::Heading::kPlusX;
-  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+  const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
 
   int simulated = 0, arrived = 0, no_plan = 0, no_gait = 0;
   std::vector<double> landing, field_medians;
@@ -216,13 +216,13 @@ int main(int argc, char** argv) {
     if (!gait_file.empty()) {
       try {
         terrain = terrain_io::LoadTerrainFile(terrain_file);
-        gait.stances = spot_kinematics::loadGait(gait_file, &model);
+        gait.stances = spot_kinematics::LoadGait(gait_file, &model);
         gait.status = spot_kinematics::GaitStatus::kSuccess;
       } catch (const std::exception& e) {
         gait.message = e.what();
       }
     } else {
-      gait = spot_kinematics::buildGait(model, plan, spot_kinematics::fromTerrainIo(plan_terrain), gopt);
+      gait = spot_kinematics::BuildGait(model, plan, spot_kinematics::FromTerrainIo(plan_terrain), gopt);
     }
     if (!gait.is_success()) {
       std::printf("%6llu %5zu no gait: %s\n", static_cast<unsigned long long>(seed),
@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
     }
     if (verbose) {
       for (const auto& st : gait.stances) {
-        std::printf("   %-12s", st.swing ? std::string(spot_kinematics::legName(*st.swing)).c_str() : "start");
+        std::printf("   %-12s", st.swing ? std::string(spot_kinematics::LegName(*st.swing)).c_str() : "start");
         for (const auto& f : st.feet) std::printf(" (%.3f %.3f)", f.x(), f.y());
         if (st.support) std::printf(" body (%.3f %.3f) margin %.3f", st.support->body.xyz.x(), st.support->body.xyz.y(), st.support->margin);
         std::printf("\n");
@@ -242,30 +242,30 @@ int main(int argc, char** argv) {
       if (st.support) min_margin = std::min(min_margin, st.support->margin);
     }
     GaitTrajectoryStats tstats;
-    const JointTrajectory traj = trajectoryFromGait(model, gait.stances, to, &tstats);
+    const JointTrajectory traj = TrajectoryFromGait(model, gait.stances, to, &tstats);
     if (verbose) {
       std::printf("   support poses: min CoM margin %.3f m, min leg margin %.3f rad, max torque ratio %.2f\n",
                   tstats.min_support_com_margin, tstats.min_support_leg_margin, tstats.max_support_torque_ratio);
       double worst = 0.0, t_worst = 0.0;
       for (std::size_t i = 0; i < traj.size(); ++i) {
-        const Vector12d ff = spot_control::feedforwardTorque(model, traj.base[i], traj.q[i], &traj.contact_force[i], 9.81);
+        const Vector12d ff = spot_control::FeedforwardTorque(model, traj.base[i], traj.q[i], &traj.contact_force[i], 9.81);
         const double rr = ff.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff();
         if (rr > worst) { worst = rr; t_worst = traj.t[i]; }
       }
       std::printf("   planned static torque: max ratio %.2f at t %.2f\n", worst, t_worst);
       {
         const TrajectorySample smp = traj.sample(t_worst);
-        const Vector12d ff = spot_control::feedforwardTorque(model, *smp.base, smp.q, &*smp.contact_force, 9.81);
+        const Vector12d ff = spot_control::FeedforwardTorque(model, *smp.base, smp.q, &*smp.contact_force, 9.81);
         spot_kinematics::Data d(model);
-        const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, *smp.base, smp.q);
-        const auto& fp = spot_kinematics::footPositions(model, d, *smp.base, smp.q);
+        const Eigen::Vector3d com = spot_kinematics::CenterOfMass(model, d, *smp.base, smp.q);
+        const auto& fp = spot_kinematics::FootPositions(model, d, *smp.base, smp.q);
         std::printf("     com (%.3f %.3f %.3f)\n", com.x(), com.y(), com.z());
         for (int l = 0; l < 4; ++l) {
           const auto& f = (*smp.contact_force)[static_cast<std::size_t>(l)];
           std::printf("     leg %d foot (%.3f %.3f %.3f) f (%.1f %.1f %.1f) tau (%.1f %.1f %.1f)\n", l, fp[l].x(), fp[l].y(), fp[l].z(), f.x(), f.y(), f.z(), ff(3*l), ff(3*l+1), ff(3*l+2));
         }
       }
-      for (const auto& f : traj.footholds) std::printf("     touchdown %s at %.2f\n", std::string(spot_kinematics::legName(f.leg)).c_str(), f.touchdown_time);
+      for (const auto& f : traj.footholds) std::printf("     touchdown %s at %.2f\n", std::string(spot_kinematics::LegName(f.leg)).c_str(), f.touchdown_time);
     }
     if (verbose) {
       double h = 0.0;
@@ -284,13 +284,13 @@ int main(int argc, char** argv) {
     RunOptions run = ro;
     run.goal_polygon = flat_steps > 0 && gait_file.empty() ? std::vector<Eigen::Vector2d>{} : terrain.goal;
     const double c0 = ThreadCpuSeconds();
-    const RunResult r = runTrajectory(sim, traj, run, tro);
+    const RunResult r = RunTrajectory(sim, traj, run, tro);
     const double cpu = ThreadCpuSeconds() - c0;
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
     std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f tau %.2f %s (gait margin %.3f)\n",
                 static_cast<unsigned long long>(seed), plan.steps.empty() ? 0 : plan.steps.size() - 1, gait.stances.size(),
-                toString(r.status), Median(errs), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
+                ToString(r.status), Median(errs), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
                 r.failure_reason.c_str(), min_margin);
     if (trace_dt > 0) {
       spot_kinematics::Data d(model);
@@ -298,8 +298,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < r.log.size(); i += static_cast<std::size_t>(every)) {
         const LogRow& row = r.log[i];
         const TrajectorySample ref = traj.sample(row.t);
-        const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, d, row.base, row.q);
-        const Eigen::Vector3d com_ref = spot_kinematics::centerOfMass(model, d, *ref.base, ref.q);
+        const Eigen::Vector3d com = spot_kinematics::CenterOfMass(model, d, row.base, row.q);
+        const Eigen::Vector3d com_ref = spot_kinematics::CenterOfMass(model, d, *ref.base, ref.q);
         const Eigen::Vector3d e = row.base.translation() - ref.base->translation();
         const Eigen::Matrix3d Rb = row.base.linear();
         const Eigen::Vector3d rpy(std::atan2(Rb(1, 0), Rb(0, 0)), -std::asin(std::clamp(Rb(2, 0), -1.0, 1.0)),
@@ -308,7 +308,7 @@ int main(int argc, char** argv) {
                     row.t, row.contact[0], row.contact[1], row.contact[2], row.contact[3],
                     (*ref.in_contact)[0], (*ref.in_contact)[1], (*ref.in_contact)[2], (*ref.in_contact)[3],
                     e.x(), e.y(), e.z(), rpy.x(), rpy.y(), rpy.z(), com.x(), com.y(), com_ref.x(), com_ref.y());
-        const Vector12d ff = spot_control::feedforwardTorque(model, row.base, row.q, &*ref.contact_force, 9.81);
+        const Vector12d ff = spot_control::FeedforwardTorque(model, row.base, row.q, &*ref.contact_force, 9.81);
         int jm = 0;
         double rm = 0;
         for (int j = 0; j < 12; ++j) {
@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
     if (verbose) {
       for (const auto& f : r.footholds) {
         std::printf("        stance %2d %-12s err %.4f (xy %.4f) planned (%.3f %.3f) t %.2f%s\n",
-                    f.stance_index, std::string(spot_kinematics::legName(f.leg)).c_str(), f.error, f.error_xy,
+                    f.stance_index, std::string(spot_kinematics::LegName(f.leg)).c_str(), f.error, f.error_xy,
                     f.planned.x(), f.planned.y(), f.planned_time, f.in_contact ? "" : " NO CONTACT");
       }
     }

@@ -193,7 +193,7 @@ void CheckPipelineOptions(const PipelineOptions& o) {
 
 namespace {
 
-double msSince(Clock::time_point t0) {
+double MsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
@@ -203,9 +203,9 @@ std::string fmt(const char* f, double x) {
   return buf;
 }
 
-json optionalNumber(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+json OptionalNumber(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
 
-json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
+json PipelineJson(const PipelineResult& r, const PipelineOptions& o) {
   json stages = json::array();
   for (const StageResult& s : r.stages) {
     stages.push_back({{"name", s.name}, {"status", ToString(s.status)}, {"ms", s.ms},
@@ -229,8 +229,8 @@ json pipelineJson(const PipelineResult& r, const PipelineOptions& o) {
                                                    ? json(nullptr) : json(r.first_failed_wbc_step)},
                      {"duration", r.trajectory_duration}, {"knots", r.trajectory_knots}};
   j["sim"] = {{"ran", r.sim_ran}, {"status", r.sim_ran ? json(r.sim_status) : json(nullptr)},
-              {"arrived", r.arrived}, {"fell", r.fell}, {"fall_time", optionalNumber(r.fall_time)},
-              {"failure_time", optionalNumber(r.failure_time)},
+              {"arrived", r.arrived}, {"fell", r.fell}, {"fall_time", OptionalNumber(r.fall_time)},
+              {"failure_time", OptionalNumber(r.failure_time)},
               {"failure_reason", r.sim_failure_reason.empty() ? json(nullptr) : json(r.sim_failure_reason)},
               {"sim_time", r.sim_time}, {"real_time_factor", r.real_time_factor},
               {"real_time_factor_wall", r.real_time_factor},
@@ -318,7 +318,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   auto finish = [&](bool ok, const std::string& message) {
     StageResult& s = r.stages[current];
     s.status = ok ? StageStatus::kOk : StageStatus::kFailed;
-    s.ms = msSince(t_stage);
+    s.ms = MsSince(t_stage);
     s.message = message;
     if (!ok) {
       r.failed_stage = s.name;
@@ -332,7 +332,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   // summary.json is written on every exit path once the directory exists.
   nlohmann::json sim_summary;  // spot_sim's summary, if the simulation ran
   auto write_summary = [&]() {
-    r.total_ms = msSince(t_total);
+    r.total_ms = MsSince(t_total);
     json j;
     if (r.sim_ran) {
       j = sim_summary;
@@ -340,7 +340,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
       j = {{"status", "failed"}, {"success", false},
            {"failure_reason", r.failed_stage + ": " + r.failure}};
     }
-    j["pipeline"] = pipelineJson(r, options);
+    j["pipeline"] = PipelineJson(r, options);
     const fs::path p = dir / "summary.json";
     spot_io::WriteFileAtomically(p.string(), j.dump(1) + "\n");
     add(p);
@@ -399,18 +399,18 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   // ---- gait
   begin(1);
   const spot_kinematics::Model model = options.urdf_path.empty()
-                                           ? spot_kinematics::loadDefaultModel()
-                                           : spot_kinematics::loadModel(options.urdf_path);
-  const spot_kinematics::Terrain kterrain = spot_kinematics::fromTerrainIo(plan_terrain);
-  const spot_kinematics::PairPlan pair = spot_kinematics::parsePlan(plan_json, &kterrain);
+                                           ? spot_kinematics::LoadDefaultModel()
+                                           : spot_kinematics::LoadModel(options.urdf_path);
+  const spot_kinematics::Terrain kterrain = spot_kinematics::FromTerrainIo(plan_terrain);
+  const spot_kinematics::PairPlan pair = spot_kinematics::ParsePlan(plan_json, &kterrain);
   const spot_kinematics::GaitResult gait =
-      spot_kinematics::buildGait(model, pair, kterrain, options.gait);
+      spot_kinematics::BuildGait(model, pair, kterrain, options.gait);
   r.gait_stances = static_cast<int>(gait.stances.size());
   spot_io::WriteFileAtomically((dir / "gait.json").string(),
-                                spot_kinematics::gaitToJson(model, gait) + "\n");
+                                spot_kinematics::GaitToJson(model, gait) + "\n");
   add(dir / "gait.json");
   spot_io::WriteFileAtomically((dir / "gait.svg").string(),
-                                spot_kinematics::gaitToSvg(model, gait, kterrain));
+                                spot_kinematics::GaitToSvg(model, gait, kterrain));
   add(dir / "gait.svg");
   if (!gait.is_success()) {
     r.gait_message = gait.message;
@@ -427,11 +427,11 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   spot_control::JointTrajectory traj;
   spot_control::GaitTrajectoryStats gt_stats;
   if (options.tracker == "wbc") {
-    const std::vector<spot_wbc::StepSpec> specs = spot_wbc::stepsFromStances(gait.stances);
+    const std::vector<spot_wbc::StepSpec> specs = spot_wbc::StepsFromStances(gait.stances);
     r.wbc_steps = static_cast<int>(specs.size());
-    const spot_wbc::GaitPlanResult wbc = spot_wbc::planGaitTrajectory(
+    const spot_wbc::GaitPlanResult wbc = spot_wbc::PlanGaitTrajectory(
         model, specs, options.wbc, [&](int k, int n, const spot_wbc::StepResult& s) {
-          const std::string leg(spot_kinematics::legName(specs[static_cast<std::size_t>(k)].swing));
+          const std::string leg(spot_kinematics::LegName(specs[static_cast<std::size_t>(k)].swing));
           detail("trajectory", "wbc step " + std::to_string(k + 1) + "/" + std::to_string(n) + " " +
                                    leg + ": " + (s.is_success() ? "success" : s.message()) + ", " +
                                    std::to_string(s.iterations) + " iterations, " +
@@ -450,29 +450,29 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
       finish(false, "WBC failed on " + std::to_string(r.wbc_failed) + " of " +
                         std::to_string(r.wbc_steps) + " steps; first: step " +
                         std::to_string(k + 1) + " (" +
-                        std::string(spot_kinematics::legName(specs[k].swing)) + "): " +
+                        std::string(spot_kinematics::LegName(specs[k].swing)) + "): " +
                         wbc.steps[k].message());
       write_summary();
       return;
     }
-    const std::vector<spot_wbc::DenseSample> dense = spot_wbc::denseReference(model, wbc, options.wbc_rate_hz);
+    const std::vector<spot_wbc::DenseSample> dense = spot_wbc::DenseReference(model, wbc, options.wbc_rate_hz);
     spot_io::WriteFileAtomically((dir / "traj.json").string(),
-                                  spot_wbc::trajectoryToJson(model, wbc, options.wbc, dense,
+                                  spot_wbc::TrajectoryToJson(model, wbc, options.wbc, dense,
                                                              options.wbc_rate_hz));
     add(dir / "traj.json");
-    traj = jointTrajectoryFromWbc(wbc, dense, options.wbc_hold_last_forces);
+    traj = JointTrajectoryFromWbc(wbc, dense, options.wbc_hold_last_forces);
   } else {
     // The swings clear the stones as the planner believes them (terrain error included), not
     // shrunk: the legs collide with the whole stones.
-    const spot_kinematics::Terrain swing_stones = spot_kinematics::fromTerrainIo(believed);
+    const spot_kinematics::Terrain swing_stones = spot_kinematics::FromTerrainIo(believed);
     const spot_kinematics::LegShapes shapes =
-        options.urdf_path.empty() ? spot_kinematics::loadDefaultLegShapes(model)
-                                  : spot_kinematics::loadLegShapes(model, options.urdf_path);
-    traj = spot_control::trajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats,
+        options.urdf_path.empty() ? spot_kinematics::LoadDefaultLegShapes(model)
+                                  : spot_kinematics::LoadLegShapes(model, options.urdf_path);
+    traj = spot_control::TrajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats,
                                             spot_control::SwingTerrain{&swing_stones, &shapes});
   }
   traj.validate();
-  r.trajectory_duration = traj.endTime() - traj.startTime();
+  r.trajectory_duration = traj.end_time() - traj.start_time();
   r.trajectory_knots = static_cast<int>(traj.size());
   finish(true, options.tracker + ": " + fmt("%.2f", r.trajectory_duration) + " s, " +
                    std::to_string(r.trajectory_knots) + " knots" +
@@ -497,7 +497,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
     const double t0 = options.run.settle_time;
     so.perturbation.pushes.push_back(spot_sim::RandomLateralPush(
         options.random_push_force, options.random_push_duration, t0,
-        t0 + traj.endTime() - traj.startTime(), options.random_push_seed));
+        t0 + traj.end_time() - traj.start_time(), options.random_push_seed));
   }
   spot_sim::Simulator sim(terrain.stones, so);
   spot_sim::RunOptions ro = options.run;
@@ -507,9 +507,9 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
       detail("sim", "t = " + fmt("%.1f", t) + " / " + fmt("%.1f", t_end) + " s");
     };
   }
-  const spot_sim::RunResult run = spot_sim::runTrajectory(sim, traj, ro, options.control);
+  const spot_sim::RunResult run = spot_sim::RunTrajectory(sim, traj, ro, options.control);
   r.sim_ran = true;
-  r.sim_status = spot_sim::toString(run.status);
+  r.sim_status = spot_sim::ToString(run.status);
   r.arrived = run.is_success();
   r.fell = run.status == spot_sim::RunStatus::kFell;
   r.fall_time = run.fall_time;
@@ -531,7 +531,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   for (const auto& f : run.footholds) errors.push_back(f.error);
   r.median_landing_error = spot_sim::Median(errors);
   r.max_landing_error = run.max_landing_error;
-  spot_io::WriteFileAtomically((dir / "sim.csv").string(), spot_sim::logToCsv(run, sim.model()));
+  spot_io::WriteFileAtomically((dir / "sim.csv").string(), spot_sim::LogToCsv(run, sim.model()));
   add(dir / "sim.csv");
   spot_sim::RunSummaryInput in;
   in.gait_file = "gait.json";  // in the run folder (dir may be a staging folder)
@@ -541,7 +541,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   in.gait_trajectory = options.gait_trajectory;
   in.gait_trajectory_stats = gt_stats;
   in.tracker = options.control;
-  sim_summary = json::parse(spot_sim::summaryToJson(run, so, ro, in, sim.model()));
+  sim_summary = json::parse(spot_sim::SummaryToJson(run, so, ro, in, sim.model()));
   const std::string numbers = "median landing error " + fmt("%.3f", r.median_landing_error) +
                               " m, speed " + fmt("%.3f", r.forward_speed) + " m/s, estimator drift " +
                               fmt("%.3f", r.estimator_final_position_error) + " m, real-time factor " +
@@ -597,11 +597,11 @@ PipelineResult RunPipeline(const terrain_io::Terrain& terrain, const PipelineOpt
       r.failure = st.message;
       break;
     }
-    r.total_ms = msSince(t_total);
+    r.total_ms = MsSince(t_total);
     json j = {{"status", "internal_error"}, {"success", false},
               {"failure_reason", r.failed_stage + ": " + r.failure}};
     const fs::path p = dir / "summary.json";
-    j["pipeline"] = pipelineJson(r, options);
+    j["pipeline"] = PipelineJson(r, options);
     spot_io::WriteFileAtomically(p.string(), j.dump(1) + "\n");
     r.files.push_back(p.string());
   }

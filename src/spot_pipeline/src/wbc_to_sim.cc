@@ -9,27 +9,27 @@ namespace spot_pipeline {
 namespace {
 
 // Index of the step containing time t: the last step with step_start <= t (0 before the first).
-std::size_t stepAt(const std::vector<double>& step_start, double t) {
+std::size_t StepAt(const std::vector<double>& step_start, double t) {
   const auto it = std::upper_bound(step_start.begin(), step_start.end(), t);
   return it == step_start.begin() ? 0 : static_cast<std::size_t>(it - step_start.begin()) - 1;
 }
 
 }  // namespace
 
-spot_control::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanResult& plan,
+spot_control::JointTrajectory JointTrajectoryFromWbc(const spot_wbc::GaitPlanResult& plan,
                                                  const std::vector<spot_wbc::DenseSample>& dense,
                                                  bool hold_last_forces) {
-  if (dense.empty()) throw std::invalid_argument("jointTrajectoryFromWbc: no dense samples");
-  if (plan.steps.empty()) throw std::invalid_argument("jointTrajectoryFromWbc: no steps");
+  if (dense.empty()) throw std::invalid_argument("JointTrajectoryFromWbc: no dense samples");
+  if (plan.steps.empty()) throw std::invalid_argument("JointTrajectoryFromWbc: no steps");
   if (plan.specs.size() != plan.steps.size() || plan.step_start.size() != plan.steps.size()) {
-    throw std::invalid_argument("jointTrajectoryFromWbc: specs, steps and step_start sizes differ (" +
+    throw std::invalid_argument("JointTrajectoryFromWbc: specs, steps and step_start sizes differ (" +
                                 std::to_string(plan.specs.size()) + ", " +
                                 std::to_string(plan.steps.size()) + ", " +
                                 std::to_string(plan.step_start.size()) + ")");
   }
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     if (plan.steps[k].solution.knots.empty()) {
-      throw std::invalid_argument("jointTrajectoryFromWbc: step " + std::to_string(k) +
+      throw std::invalid_argument("JointTrajectoryFromWbc: step " + std::to_string(k) +
                                   " has no knots");
     }
   }
@@ -50,7 +50,7 @@ spot_control::JointTrajectory jointTrajectoryFromWbc(const spot_wbc::GaitPlanRes
     base.translation() = s.position;
     out.base.push_back(base);
 
-    const std::size_t k = stepAt(plan.step_start, s.t);
+    const std::size_t k = StepAt(plan.step_start, s.t);
     const auto& knots = plan.steps[k].solution.knots;
     const double local = s.t - plan.step_start[k];
     // Knot interval [i, i+1] containing local time (clamped to the step's ends).

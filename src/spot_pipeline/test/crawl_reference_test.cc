@@ -48,18 +48,18 @@ ReferenceCheck CheckCrawlReference(terrain_io::TerrainFamily family, std::uint64
   EXPECT_EQ(r.stage("gait")->status, spot_pipeline::StageStatus::kOk) << r.failure;
   ReferenceCheck c;
   if (r.stage("gait")->status != spot_pipeline::StageStatus::kOk) return c;
-  const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
-  const auto stances = spot_kinematics::loadGait((dir / "gait.json").string(), &model);
+  const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
+  const auto stances = spot_kinematics::LoadGait((dir / "gait.json").string(), &model);
   spot_control::GaitTrajectoryStats stats;
   const spot_control::JointTrajectory traj =
-      spot_control::trajectoryFromGait(model, stances, o.gait_trajectory, &stats);
+      spot_control::TrajectoryFromGait(model, stances, o.gait_trajectory, &stats);
   c.bulged_swings = stats.bulged_swings;
   spot_kinematics::Data data(model);
   for (std::size_t i = 0; i < traj.size(); ++i) {
     const auto& contact = traj.in_contact[i];
-    const auto& feet = spot_kinematics::footPositions(model, data, traj.base[i], traj.q[i]);
+    const auto& feet = spot_kinematics::FootPositions(model, data, traj.base[i], traj.q[i]);
     const Eigen::Vector2d com =
-        spot_kinematics::centerOfMass(model, data, traj.base[i], traj.q[i]).head<2>();
+        spot_kinematics::CenterOfMass(model, data, traj.base[i], traj.q[i]).head<2>();
     std::array<Eigen::Vector2d, 3> tri;
     int down = 0;
     for (int l = 0; l < 4; ++l) {
@@ -71,15 +71,15 @@ ReferenceCheck CheckCrawlReference(terrain_io::TerrainFamily family, std::uint64
     if (down == 3) {
       ++c.swing_knots;
       c.min_swing_margin = std::min(c.min_swing_margin,
-                                    spot_kinematics::triangleMargin(com, tri[0], tri[1], tri[2]));
+                                    spot_kinematics::TriangleMargin(com, tri[0], tri[1], tri[2]));
     } else if (down == 4) {
       std::array<Eigen::Vector3d, 4> f4;
       for (int l = 0; l < 4; ++l) f4[static_cast<std::size_t>(l)] = feet[static_cast<std::size_t>(l)];
-      // insideConvexHull with a tolerance -m: the largest m it accepts is the hull margin.
+      // InsideConvexHull with a tolerance -m: the largest m it accepts is the hull margin.
       double lo = -0.5, hi = 0.5;
       for (int it = 0; it < 30; ++it) {
         const double m = 0.5 * (lo + hi);
-        (spot_kinematics::insideConvexHull(com, f4, -m) ? lo : hi) = m;
+        (spot_kinematics::InsideConvexHull(com, f4, -m) ? lo : hi) = m;
       }
       c.min_stance_margin = std::min(c.min_stance_margin, lo);
     }

@@ -20,13 +20,13 @@ using spot_pipeline::StageStatus;
 
 namespace {
 
-std::string outDir(const std::string& name) {
+std::string OutDir(const std::string& name) {
   const fs::path p = fs::path(SPOT_PIPELINE_TEST_OUT) / name;
   fs::remove_all(p);
   return p.string();
 }
 
-json readJson(const fs::path& p) {
+json ReadJson(const fs::path& p) {
   std::ifstream in(p);
   EXPECT_TRUE(in.good()) << p;
   std::stringstream ss;
@@ -35,7 +35,7 @@ json readJson(const fs::path& p) {
 }
 
 TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
-  const std::string dir = outDir("gait_tracker");
+  const std::string dir = OutDir("gait_tracker");
   spot_pipeline::PipelineOptions o;
   o.tracker = "gait";
   std::vector<std::string> started, finished;
@@ -96,7 +96,7 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
 
   for (const char* f : {"plan.json", "gait.json", "summary.json"}) {
     SCOPED_TRACE(f);
-    EXPECT_NO_THROW((void)readJson(fs::path(dir) / f));
+    EXPECT_NO_THROW((void)ReadJson(fs::path(dir) / f));
   }
   for (const char* f : {"plan.svg", "gait.svg", "sim.csv"}) {
     EXPECT_GT(fs::file_size(fs::path(dir) / f), 100u) << f;
@@ -113,12 +113,12 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
   EXPECT_EQ(terrain_io::LoadTerrainFile((fs::path(dir) / "terrain.json").string()).stones.size(),
             spot_pipeline_test::SmallGrid().stones.size());
 
-  const json plan = readJson(fs::path(dir) / "plan.json");
+  const json plan = ReadJson(fs::path(dir) / "plan.json");
   EXPECT_EQ(plan["steps"].size(), static_cast<std::size_t>(r.plan_steps + 1));
-  const json gait = readJson(fs::path(dir) / "gait.json");
+  const json gait = ReadJson(fs::path(dir) / "gait.json");
   EXPECT_EQ(gait["stances"].size(), static_cast<std::size_t>(r.gait_stances));
 
-  const json s = readJson(fs::path(dir) / "summary.json");
+  const json s = ReadJson(fs::path(dir) / "summary.json");
   for (const char* k : {"status", "success", "fall_time", "failure_time", "failure_reason",
                         "final_stance_reached", "goal_reached", "final_feet", "footholds",
                         "real_time_factor", "pipeline"}) {
@@ -158,13 +158,13 @@ TEST(Pipeline, GaitTrackerRunsEveryStageAndWritesEveryFile) {
 TEST(Pipeline, PlanShrinkKeepsFootholdsOffTheStoneEdges) {
   const terrain_io::Terrain grid = spot_pipeline_test::SmallGrid();
   const terrain_io::Terrain inner = terrain_io::ShrinkTerrain(grid, 0.05 - 1e-6);
-  const std::string dir = outDir("plan_shrink");
+  const std::string dir = OutDir("plan_shrink");
   spot_pipeline::PipelineOptions o;
   o.tracker = "gait";
   o.plan_shrink = 0.05;
   const auto r = spot_pipeline::RunPipeline(grid, o, dir);
   ASSERT_EQ(r.stage("plan")->status, StageStatus::kOk) << r.failure;
-  const json plan = readJson(fs::path(dir) / "plan.json");
+  const json plan = ReadJson(fs::path(dir) / "plan.json");
   ASSERT_GE(plan["steps"].size(), 2u);
   for (const auto& st : plan["steps"]) {
     for (const char* side : {"left", "right"}) {
@@ -172,11 +172,11 @@ TEST(Pipeline, PlanShrinkKeepsFootholdsOffTheStoneEdges) {
       EXPECT_GE(inner.FindStone(p), 0) << side << " foot at " << p.transpose() << " is within 5 cm of an edge";
     }
   }
-  const json s = readJson(fs::path(dir) / "summary.json");
+  const json s = ReadJson(fs::path(dir) / "summary.json");
   EXPECT_DOUBLE_EQ(s["pipeline"]["options"]["plan_shrink"].get<double>(), 0.05);
 
   o.plan_shrink = 0.5;  // nothing left of 0.3 m stones (0.5 m: the documented maximum)
-  const auto big = spot_pipeline::RunPipeline(grid, o, outDir("plan_shrink_big"));
+  const auto big = spot_pipeline::RunPipeline(grid, o, OutDir("plan_shrink_big"));
   EXPECT_EQ(big.failed_stage, "plan");
   EXPECT_NE(big.failure.find("plan_shrink"), std::string::npos) << big.failure;
   o.plan_shrink = -0.1;
@@ -186,7 +186,7 @@ TEST(Pipeline, PlanShrinkKeepsFootholdsOffTheStoneEdges) {
 }
 
 TEST(Pipeline, NoPlanStopsAtThePlanStage) {
-  const std::string dir = outDir("no_plan");
+  const std::string dir = OutDir("no_plan");
   terrain_io::GridTerrainOptions g;
   g.rows = 2;
   g.cols = 3;
@@ -202,7 +202,7 @@ TEST(Pipeline, NoPlanStopsAtThePlanStage) {
   EXPECT_EQ(r.stage("sim")->status, StageStatus::kNotRun);
   EXPECT_FALSE(fs::exists(fs::path(dir) / "plan.json"));
   EXPECT_FALSE(fs::exists(fs::path(dir) / "sim.csv"));
-  const json s = readJson(fs::path(dir) / "summary.json");
+  const json s = ReadJson(fs::path(dir) / "summary.json");
   EXPECT_EQ(s["status"], "failed");
   EXPECT_EQ(s["success"], false);
   EXPECT_EQ(s["pipeline"]["failed_stage"], "plan");
@@ -212,7 +212,7 @@ TEST(Pipeline, NoPlanStopsAtThePlanStage) {
 // is an internal error: the summary still says what happened and where (issue 15: "on an
 // internal error no summary.json is written although the code says it always is").
 TEST(Pipeline, InternalErrorStillWritesTheSummary) {
-  const std::string dir = outDir("internal_error");
+  const std::string dir = OutDir("internal_error");
   spot_pipeline::PipelineOptions o;
   o.tracker = "gait";
   const auto r = spot_pipeline::RunPipeline(
@@ -226,7 +226,7 @@ TEST(Pipeline, InternalErrorStillWritesTheSummary) {
   EXPECT_EQ(r.stage("plan")->status, StageStatus::kOk);
   EXPECT_EQ(r.stage("gait")->status, StageStatus::kFailed);
   EXPECT_EQ(r.stage("sim")->status, StageStatus::kNotRun);
-  const json s = readJson(fs::path(dir) / "summary.json");
+  const json s = ReadJson(fs::path(dir) / "summary.json");
   EXPECT_EQ(s["status"], "internal_error");
   EXPECT_EQ(s["success"], false);
   EXPECT_NE(s["failure_reason"].get<std::string>().find("injected failure"), std::string::npos);
@@ -241,7 +241,7 @@ TEST(Pipeline, InternalErrorStillWritesTheSummary) {
 // .prev, and no file of one run sits beside another's (issue 15: "after kill -9 of a rerun, the
 // new plan and gait sit beside the old trajectory, log and an 'arrived' summary.json").
 TEST(Pipeline, RunInFolderReplacesTheRunAsAUnit) {
-  const std::string out = outDir("unit_run");
+  const std::string out = OutDir("unit_run");
   fs::remove_all(out + ".prev");
   spot_pipeline::PipelineOptions o;
   o.tracker = "gait";
@@ -266,8 +266,8 @@ TEST(Pipeline, RunInFolderReplacesTheRunAsAUnit) {
   EXPECT_EQ(second.previous_run, out + ".prev");
   EXPECT_TRUE(fs::exists(fs::path(out) / "plan.json"));
   EXPECT_TRUE(fs::exists(fs::path(out) / "gait.json"));
-  EXPECT_EQ(readJson(fs::path(out) / "summary.json")["status"], "internal_error");
-  EXPECT_EQ(readJson(fs::path(out + ".prev") / "summary.json")["pipeline"]["failed_stage"], "plan");
+  EXPECT_EQ(ReadJson(fs::path(out) / "summary.json")["status"], "internal_error");
+  EXPECT_EQ(ReadJson(fs::path(out + ".prev") / "summary.json")["pipeline"]["failed_stage"], "plan");
   EXPECT_FALSE(fs::exists(fs::path(out + ".prev") / "plan.json"));
   for (const std::string& f : second.files) {
     EXPECT_EQ(fs::path(f).parent_path(), fs::path(out)) << f;
@@ -278,7 +278,7 @@ TEST(Pipeline, RunInFolderReplacesTheRunAsAUnit) {
     EXPECT_EQ(e.path().filename().string().find(".unit_run.staging-"), std::string::npos) << e.path();
   }
   // A folder that is not a run is refused and left alone.
-  const std::string other = outDir("not_a_run");
+  const std::string other = OutDir("not_a_run");
   fs::create_directories(other);
   std::ofstream(fs::path(other) / "notes.txt") << "keep me";
   EXPECT_THROW((void)spot_pipeline::RunPipelineInFolder(spot_pipeline_test::SmallGrid(), o, other),
@@ -299,17 +299,17 @@ TEST(Pipeline, RobotEnvelopePlansWhereThePreferredLimitsDoNot) {
   spot_pipeline::PipelineOptions o;
   o.tracker = "gait";
   o.gait.com_margin = 1.0;
-  const std::string dir = outDir("envelope");
+  const std::string dir = OutDir("envelope");
   const auto r = spot_pipeline::RunPipeline(terrain, o, dir);
   EXPECT_EQ(r.stage("plan")->status, StageStatus::kOk) << r.failure;
   EXPECT_EQ(r.plan_envelope, "robot");
   EXPECT_EQ(r.failed_stage, "gait");
-  const json s = readJson(fs::path(dir) / "summary.json");
+  const json s = ReadJson(fs::path(dir) / "summary.json");
   EXPECT_EQ(s["pipeline"]["plan"]["envelope"], "robot");
-  const json plan = readJson(fs::path(dir) / "plan.json");
+  const json plan = ReadJson(fs::path(dir) / "plan.json");
   EXPECT_DOUBLE_EQ(plan["options"]["sprawl_x"].get<double>(), 0.5);
   o.planner_envelope.reset();
-  const auto none = spot_pipeline::RunPipeline(terrain, o, outDir("envelope_none"));
+  const auto none = spot_pipeline::RunPipeline(terrain, o, OutDir("envelope_none"));
   EXPECT_EQ(none.failed_stage, "plan");
   EXPECT_EQ(none.plan_envelope, "preferred");
 }
@@ -317,7 +317,7 @@ TEST(Pipeline, RobotEnvelopePlansWhereThePreferredLimitsDoNot) {
 TEST(Pipeline, GaitFailureIsReported) {
   // Without the left-right margin the planner lets the front feet meet: no crawl walks that
   // (spot_kinematics README); the default terrain's plan fails at the gait stage.
-  const std::string dir = outDir("no_lr_margin");
+  const std::string dir = OutDir("no_lr_margin");
   spot_pipeline::PipelineOptions o;
   o.tracker = "gait";
   o.planner = footstep_planner::PlannerOptions{};
@@ -328,7 +328,7 @@ TEST(Pipeline, GaitFailureIsReported) {
   EXPECT_TRUE(fs::exists(fs::path(dir) / "plan.json"));
   EXPECT_TRUE(fs::exists(fs::path(dir) / "gait.json"));  // the partial gait with its error
   EXPECT_FALSE(fs::exists(fs::path(dir) / "sim.csv"));
-  const json s = readJson(fs::path(dir) / "summary.json");
+  const json s = ReadJson(fs::path(dir) / "summary.json");
   EXPECT_EQ(s["pipeline"]["failed_stage"], "gait");
 }
 
@@ -363,7 +363,7 @@ TEST(Pipeline, TerrainErrorMovesEveryStoneByAtMostTheError) {
 }
 
 TEST(Pipeline, BadOptionsThrowAndWriteNothing) {
-  const std::string dir = outDir("bad_options");
+  const std::string dir = OutDir("bad_options");
   spot_pipeline::PipelineOptions o;
   o.tracker = "wcb";
   EXPECT_THROW((void)spot_pipeline::RunPipeline(spot_pipeline_test::SmallGrid(), o, dir),
@@ -399,7 +399,7 @@ namespace {
 // (2026-12-12: spot_kinematics' turned stances violate spot_wbc's 0.1 rad orientation bound on
 // grids, "end_state:orientation", so this checks the failure path today).
 TEST(Pipeline, WbcTrackerOnAShortGait) {
-  const std::string dir = outDir("wbc_short");
+  const std::string dir = OutDir("wbc_short");
   terrain_io::GridTerrainOptions g;
   g.rows = 2;
   g.cols = 2;
@@ -422,7 +422,7 @@ TEST(Pipeline, WbcTrackerOnAShortGait) {
   EXPECT_LE(r.wbc_steps, 4);
   EXPECT_EQ(r.wbc_converged + r.wbc_failed, r.wbc_steps);
   EXPECT_EQ(details.size(), static_cast<std::size_t>(r.wbc_steps));  // one line per WBC step
-  const json s = readJson(fs::path(dir) / "summary.json");
+  const json s = ReadJson(fs::path(dir) / "summary.json");
   EXPECT_EQ(s["pipeline"]["trajectory"]["wbc_steps"], r.wbc_steps);
   EXPECT_EQ(s["pipeline"]["trajectory"]["wbc_converged"], r.wbc_converged);
   std::cout << "[ info     ] trajectory: " << r.stage("trajectory")->message << "\n";
@@ -436,7 +436,7 @@ TEST(Pipeline, WbcTrackerOnAShortGait) {
     EXPECT_EQ(s["pipeline"]["failed_stage"], "trajectory");
   } else {
     EXPECT_EQ(r.stage("trajectory")->status, StageStatus::kOk);
-    const json traj = readJson(fs::path(dir) / "traj.json");
+    const json traj = ReadJson(fs::path(dir) / "traj.json");
     EXPECT_EQ(traj["format"], "spot_wbc_trajectory");
     EXPECT_EQ(traj["status"], "ok");
     EXPECT_TRUE(r.sim_ran);

@@ -16,7 +16,7 @@ namespace {
 using spot_kinematics::Leg;
 
 // Two steps of 3 knots (t = 0, 0.5, 1 within each), steps starting at 0 and 1 s.
-spot_wbc::GaitPlanResult syntheticPlan() {
+spot_wbc::GaitPlanResult SyntheticPlan() {
   spot_wbc::GaitPlanResult plan;
   for (int k = 0; k < 2; ++k) {
     spot_wbc::StepSpec spec;
@@ -45,7 +45,7 @@ spot_wbc::GaitPlanResult syntheticPlan() {
   return plan;
 }
 
-std::vector<spot_wbc::DenseSample> randomDense(int count, double rate) {
+std::vector<spot_wbc::DenseSample> RandomDense(int count, double rate) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<spot_wbc::DenseSample> dense;
@@ -61,7 +61,7 @@ std::vector<spot_wbc::DenseSample> randomDense(int count, double rate) {
   return dense;
 }
 
-void expectSamplesPreserved(const std::vector<spot_wbc::DenseSample>& dense,
+void ExpectSamplesPreserved(const std::vector<spot_wbc::DenseSample>& dense,
                             const spot_control::JointTrajectory& traj) {
   ASSERT_EQ(traj.size(), dense.size());
   ASSERT_EQ(traj.q.size(), dense.size());
@@ -81,19 +81,19 @@ void expectSamplesPreserved(const std::vector<spot_wbc::DenseSample>& dense,
 }
 
 TEST(WbcToSim, PreservesSamplesExactly) {
-  const auto plan = syntheticPlan();
-  const auto dense = randomDense(21, 10.0);  // t = 0, 0.1, ..., 2.0
-  const auto traj = spot_pipeline::jointTrajectoryFromWbc(plan, dense);
-  expectSamplesPreserved(dense, traj);
+  const auto plan = SyntheticPlan();
+  const auto dense = RandomDense(21, 10.0);  // t = 0, 0.1, ..., 2.0
+  const auto traj = spot_pipeline::JointTrajectoryFromWbc(plan, dense);
+  ExpectSamplesPreserved(dense, traj);
 }
 
 // hold_last_forces: over each step's last interval (and at its last knot) the forces of knot
 // N-2; elsewhere unchanged.
 TEST(WbcToSim, HoldLastForcesUsesKnotNMinus2OverTheLastInterval) {
-  const auto plan = syntheticPlan();
-  const auto dense = randomDense(21, 10.0);
-  const auto lin = spot_pipeline::jointTrajectoryFromWbc(plan, dense, false);
-  const auto hold = spot_pipeline::jointTrajectoryFromWbc(plan, dense, true);
+  const auto plan = SyntheticPlan();
+  const auto dense = RandomDense(21, 10.0);
+  const auto lin = spot_pipeline::JointTrajectoryFromWbc(plan, dense, false);
+  const auto hold = spot_pipeline::JointTrajectoryFromWbc(plan, dense, true);
   ASSERT_EQ(hold.contact_force.size(), dense.size());
   for (std::size_t l = 0; l < 4; ++l) {
     const double fz1 = 100.0 * static_cast<double>(l + 1) + 10.0;  // knot 1 (= N-2)
@@ -111,9 +111,9 @@ TEST(WbcToSim, HoldLastForcesUsesKnotNMinus2OverTheLastInterval) {
 }
 
 TEST(WbcToSim, ForcesContactsFootholds) {
-  const auto plan = syntheticPlan();
-  const auto dense = randomDense(21, 10.0);
-  const auto traj = spot_pipeline::jointTrajectoryFromWbc(plan, dense);
+  const auto plan = SyntheticPlan();
+  const auto dense = RandomDense(21, 10.0);
+  const auto traj = spot_pipeline::JointTrajectoryFromWbc(plan, dense);
   ASSERT_EQ(traj.contact_force.size(), dense.size());
   ASSERT_EQ(traj.in_contact.size(), dense.size());
   // t = 0.2: step 0, between knots 0 and 1 (a = 0.4): fz = 100 (l+1) + 4, fy = 0.4.
@@ -142,10 +142,10 @@ TEST(WbcToSim, ForcesContactsFootholds) {
 }
 
 TEST(WbcToSim, RejectsEmptyInput) {
-  const auto plan = syntheticPlan();
-  EXPECT_THROW((void)spot_pipeline::jointTrajectoryFromWbc(plan, {}), std::invalid_argument);
+  const auto plan = SyntheticPlan();
+  EXPECT_THROW((void)spot_pipeline::JointTrajectoryFromWbc(plan, {}), std::invalid_argument);
   spot_wbc::GaitPlanResult empty;
-  EXPECT_THROW((void)spot_pipeline::jointTrajectoryFromWbc(empty, randomDense(3, 10.0)),
+  EXPECT_THROW((void)spot_pipeline::JointTrajectoryFromWbc(empty, RandomDense(3, 10.0)),
                std::invalid_argument);
 }
 
@@ -157,11 +157,11 @@ TEST(WbcToSim, RealWbcStepPreservedExactly) {
   ASSERT_TRUE(plan.is_success());
   spot_kinematics::Terrain kt;
   for (const auto& s : terrain.stones) kt.stones.push_back({s.name(), s.vertices(), s.z()});
-  const auto pair = spot_kinematics::parsePlan(footstep_planner::PlanToJson(plan, terrain, popt), &kt);
-  const auto model = spot_kinematics::loadDefaultModel();
-  const auto gait = spot_kinematics::buildGait(model, pair, kt);
+  const auto pair = spot_kinematics::ParsePlan(footstep_planner::PlanToJson(plan, terrain, popt), &kt);
+  const auto model = spot_kinematics::LoadDefaultModel();
+  const auto gait = spot_kinematics::BuildGait(model, pair, kt);
   ASSERT_TRUE(gait.is_success()) << gait.message;
-  const auto specs = spot_wbc::stepsFromStances(gait.stances);
+  const auto specs = spot_wbc::StepsFromStances(gait.stances);
   ASSERT_FALSE(specs.empty());
   // The first step whose end states spot_wbc accepts: failed end-state checks cost no Ipopt
   // run ("not_run"); at most two Ipopt solves. (2026-12-12: spot_kinematics' support poses may
@@ -171,15 +171,15 @@ TEST(WbcToSim, RealWbcStepPreservedExactly) {
   spot_wbc::StepSpec spec;
   int solves = 0;
   for (const auto& candidate : specs) {
-    wbc = spot_wbc::planGaitTrajectory(model, {candidate}, spot_wbc::WbcOptions{});
+    wbc = spot_wbc::PlanGaitTrajectory(model, {candidate}, spot_wbc::WbcOptions{});
     spec = candidate;
     if (wbc.all_success()) break;
     if (wbc.steps.front().ipopt_status != "not_run" && ++solves >= 2) break;
   }
   ASSERT_TRUE(wbc.all_success()) << wbc.steps.front().message();
-  const auto dense = spot_wbc::resampleTrajectory(wbc, 1000.0);
-  const auto traj = spot_pipeline::jointTrajectoryFromWbc(wbc, dense);
-  expectSamplesPreserved(dense, traj);
+  const auto dense = spot_wbc::ResampleTrajectory(wbc, 1000.0);
+  const auto traj = spot_pipeline::JointTrajectoryFromWbc(wbc, dense);
+  ExpectSamplesPreserved(dense, traj);
   ASSERT_EQ(traj.footholds.size(), 1u);
   EXPECT_EQ(traj.footholds[0].leg, spec.swing);
   EXPECT_NEAR(traj.footholds[0].touchdown_time, wbc.duration(), 1e-12);

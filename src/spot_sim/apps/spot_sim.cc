@@ -12,8 +12,8 @@
 // written); 1 internal error.
 //
 // Input: the gait (spot_gait's gait.json) is turned into a joint trajectory by
-// spot_control::trajectoryFromGait (IK of the stances, min-jerk body shifts and foot swings).
-// spot_wbc's trajectory is tracked by spot_pipeline (jointTrajectoryFromWbc).
+// spot_control::TrajectoryFromGait (IK of the stances, min-jerk body shifts and foot swings).
+// spot_wbc's trajectory is tracked by spot_pipeline (JointTrajectoryFromWbc).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -93,16 +93,16 @@ int main(int argc, char** argv) {
       std::cerr << "spot_sim: " << count_error << "\n";
       return 2;
     }
-    const spot_kinematics::Model model = so.urdf_path.empty() ? spot_kinematics::loadDefaultModel()
-                                                              : spot_kinematics::loadModel(so.urdf_path);
-    stances = spot_kinematics::loadGait(gait_path, &model);
+    const spot_kinematics::Model model = so.urdf_path.empty() ? spot_kinematics::LoadDefaultModel()
+                                                              : spot_kinematics::LoadModel(so.urdf_path);
+    stances = spot_kinematics::LoadGait(gait_path, &model);
     // The gait must stand on the terrain it is simulated on (issue 15: a gait is validated
     // against its terrain wherever it is read).
-    spot_kinematics::checkGaitOnTerrain(stances, spot_kinematics::fromTerrainIo(terrain),
+    spot_kinematics::CheckGaitOnTerrain(stances, spot_kinematics::FromTerrainIo(terrain),
                                         gait_path, terrain_path);
-    traj = spot_control::trajectoryFromGait(model, stances, go, &stats);
+    traj = spot_control::TrajectoryFromGait(model, stances, go, &stats);
     const std::string sim_error = ApplySimCliOptions(
-        sim_cli, ro.settle_time, ro.settle_time + traj.endTime() - traj.startTime(), &so);
+        sim_cli, ro.settle_time, ro.settle_time + traj.end_time() - traj.start_time(), &so);
     if (!sim_error.empty()) {
       std::cerr << "spot_sim: " << sim_error << "\n";
       return 2;
@@ -127,12 +127,12 @@ int main(int argc, char** argv) {
     ro.goal_polygon = terrain.goal;
     if (!quiet) {
       std::cout << "spot_sim: " << stances.size() << " stances, " << traj.footholds.size()
-                << " footholds, " << traj.endTime() << " s of trajectory\n";
+                << " footholds, " << traj.end_time() << " s of trajectory\n";
       ro.on_progress = [](double t, double t_end) {
         std::cout << "  t = " << t << " / " << t_end << " s\n" << std::flush;
       };
     }
-    const RunResult r = runTrajectory(*sim, traj, ro, to);
+    const RunResult r = RunTrajectory(*sim, traj, ro, to);
     RunSummaryInput in;
     in.gait_file = gait_path;
     in.terrain_file = terrain_path;
@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
     in.tracker = to;
     // sim.csv, summary.json and the stones the robot walked on (the replay reads them) as one
     // unit: on a full disk none is replaced.
-    const std::string csv = logToCsv(r, sim->model());
-    const std::string summary = summaryToJson(r, so, ro, in, sim->model());
+    const std::string csv = LogToCsv(r, sim->model());
+    const std::string summary = SummaryToJson(r, so, ro, in, sim->model());
     const std::string terrain_copy = (dir / "terrain.json").string();
     const std::string terrain_text = terrain_io::TerrainToJson(terrain);
     std::vector<spot_io::FileContents> files{{(dir / "sim.csv").string(), csv},
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
     if (!spot_io::SameFile(terrain_copy, terrain_path)) files.push_back({terrain_copy, terrain_text});
     spot_io::WriteFilesAtomically(files);
     spot_view::WriteReplay(dir.string());
-    std::cout << "spot_sim: " << toString(r.status);
+    std::cout << "spot_sim: " << ToString(r.status);
     if (r.failure_time) std::cout << " at t = " << *r.failure_time << " s: " << r.failure_reason;
     std::cout << "; max landing error " << r.max_landing_error << " m, estimator drift "
               << r.estimator_final_position_error << " m, real-time factor " << r.real_time_factor

@@ -7,14 +7,14 @@
 #include <spot_control/gait_trajectory.h>
 #include "spot_sim/runner.h"
 #include "spot_sim/simulator.h"
-#include "test_util.h"  // model(), flatKinematicsTerrain(), shared with the tests
+#include "test_util.h"  // model(), FlatKinematicsTerrain(), shared with the tests
 
 namespace {
 
 using namespace spot_sim;
 
 const spot_kinematics::Model& model() {
-  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
+  static const spot_kinematics::Model m = spot_kinematics::LoadDefaultModel();
   return m;
 }
 
@@ -22,14 +22,14 @@ const spot_kinematics::Model& model() {
 void run(benchmark::State& state, PdMode mode, int iterations, int steps, bool feedforward) {
   spot_kinematics::Terrain kt;
   kt.stones.push_back({"ground", {{-1.5, -1.0}, {3.0, -1.0}, {3.0, 1.0}, {-1.5, 1.0}}, 0.0});
-  const auto gait = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(steps, 0.15), kt);
+  const auto gait = spot_kinematics::BuildGait(model(), spot_kinematics::StraightPairPlan(steps, 0.15), kt);
   if (!gait.is_success()) {
     state.SkipWithError("gait failed");
     return;
   }
   GaitTrajectoryOptions go;
   if (steps == 0) go.final_hold = 5.0;
-  const JointTrajectory traj = trajectoryFromGait(model(), gait.stances, go);
+  const JointTrajectory traj = TrajectoryFromGait(model(), gait.stances, go);
   SimOptions so;
   so.servo.mode = mode;
   spot_control::TrackerOptions to;
@@ -40,7 +40,7 @@ void run(benchmark::State& state, PdMode mode, int iterations, int steps, bool f
   long n_steps = 0;
   bool ok = true;
   for (auto _ : state) {
-    const RunResult r = runTrajectory(sim, traj, {}, to);
+    const RunResult r = RunTrajectory(sim, traj, {}, to);
     sim_time += r.sim_time;
     n_steps += r.steps;
     ok = ok && r.is_success();

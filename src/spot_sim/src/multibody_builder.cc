@@ -12,7 +12,7 @@
 namespace spot_sim::internal {
 namespace {
 
-Eigen::Isometry3d toEigen(const urdf::Pose& p) {
+Eigen::Isometry3d ToEigen(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
                    .normalized()
@@ -22,7 +22,7 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
 }
 
 /// Mass, CoM and inertia about the CoM in the link frame; zero mass if the link has none.
-void linkInertial(const urdf::Link& link, double& mass, Eigen::Vector3d& com, Eigen::Matrix3d& I) {
+void LinkInertial(const urdf::Link& link, double& mass, Eigen::Vector3d& com, Eigen::Matrix3d& I) {
   mass = 0.0;
   com.setZero();
   I.setZero();
@@ -33,14 +33,14 @@ void linkInertial(const urdf::Link& link, double& mass, Eigen::Vector3d& com, Ei
   }
   Eigen::Matrix3d Ii;
   Ii << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  const Eigen::Isometry3d o = toEigen(in.origin);
+  const Eigen::Isometry3d o = ToEigen(in.origin);
   mass = in.mass;
   com = o.translation();
   I = o.linear() * Ii * o.linear().transpose();
 }
 
 /// Adds body (m2, c2, I2) to (m, c, I) (same frame, inertias about their own CoMs).
-void mergeInertia(double& m, Eigen::Vector3d& c, Eigen::Matrix3d& I, double m2,
+void MergeInertia(double& m, Eigen::Vector3d& c, Eigen::Matrix3d& I, double m2,
                   const Eigen::Vector3d& c2, const Eigen::Matrix3d& I2) {
   if (m2 <= 0.0) return;
   const double mt = m + m2;
@@ -53,13 +53,13 @@ void mergeInertia(double& m, Eigen::Vector3d& c, Eigen::Matrix3d& I, double m2,
   c = ct;
 }
 
-void addCollisions(const urdf::Link& link, const Eigen::Isometry3d& link_in_owner,
+void AddCollisions(const urdf::Link& link, const Eigen::Isometry3d& link_in_owner,
                    std::vector<CollisionPrimitive>& out) {
   for (const auto& col : link.collision_array) {
     if (!col || !col->geometry) continue;
     CollisionPrimitive p;
     p.from_link = link.name;
-    p.origin = link_in_owner * toEigen(col->origin);
+    p.origin = link_in_owner * ToEigen(col->origin);
     switch (col->geometry->type) {
       case urdf::Geometry::BOX: {
         const auto b = std::dynamic_pointer_cast<urdf::Box>(col->geometry);
@@ -92,16 +92,16 @@ void addCollisions(const urdf::Link& link, const Eigen::Isometry3d& link_in_owne
 
 /// Fills mass/inertia/collisions of `owner` from `link` and, recursively, its fixed children.
 /// Records every URDF link's (owner body, pose in owner) in `where`.
-void collectBody(const urdf::Link& link, const Eigen::Isometry3d& link_in_owner, BuiltLink& owner,
+void CollectBody(const urdf::Link& link, const Eigen::Isometry3d& link_in_owner, BuiltLink& owner,
                  std::map<std::string, std::pair<int, Eigen::Isometry3d>>& where, int owner_index) {
   double m;
   Eigen::Vector3d c;
   Eigen::Matrix3d I;
-  linkInertial(link, m, c, I);
+  LinkInertial(link, m, c, I);
   const Eigen::Vector3d c_owner = link_in_owner * c;
   const Eigen::Matrix3d I_owner = link_in_owner.linear() * I * link_in_owner.linear().transpose();
-  mergeInertia(owner.mass, owner.com, owner.inertia, m, c_owner, I_owner);
-  addCollisions(link, link_in_owner, owner.collisions);
+  MergeInertia(owner.mass, owner.com, owner.inertia, m, c_owner, I_owner);
+  AddCollisions(link, link_in_owner, owner.collisions);
   where[link.name] = {owner_index, link_in_owner};
   for (const auto& j : link.child_joints) {
     if (j->type != urdf::Joint::FIXED) continue;
@@ -111,12 +111,12 @@ void collectBody(const urdf::Link& link, const Eigen::Isometry3d& link_in_owner,
     }
     if (!cl) throw std::runtime_error("URDF joint '" + j->name + "': child link not found");
     owner.merged_links.push_back(cl->name);
-    collectBody(*cl, link_in_owner * toEigen(j->parent_to_joint_origin_transform), owner, where,
+    CollectBody(*cl, link_in_owner * ToEigen(j->parent_to_joint_origin_transform), owner, where,
                 owner_index);
   }
 }
 
-void finishInertia(BuiltLink& b) {
+void FinishInertia(BuiltLink& b) {
   if (!(b.mass > 0.0)) {
     throw std::runtime_error("URDF link '" + b.name + "': a moving body needs a positive mass");
   }
@@ -129,12 +129,12 @@ void finishInertia(BuiltLink& b) {
   if (b.principal_axes.determinant() < 0.0) b.principal_axes.col(2) *= -1.0;
 }
 
-btCollisionShape* makeShape(const CollisionPrimitive& p,
+btCollisionShape* MakeShape(const CollisionPrimitive& p,
                             std::vector<std::unique_ptr<btCollisionShape>>& shapes) {
   btCollisionShape* s = nullptr;
   switch (p.type) {
     case CollisionPrimitive::Type::kBox:
-      s = new btBoxShape(toBt(Eigen::Vector3d(p.size / 2.0)));
+      s = new btBoxShape(ToBt(Eigen::Vector3d(p.size / 2.0)));
       break;
     case CollisionPrimitive::Type::kCylinder:
       s = new btCylinderShapeZ(btVector3(p.size.x(), p.size.y(), p.size.z() / 2.0));
@@ -149,20 +149,20 @@ btCollisionShape* makeShape(const CollisionPrimitive& p,
 
 }  // namespace
 
-btTransform toBt(const Eigen::Isometry3d& t) {
+btTransform ToBt(const Eigen::Isometry3d& t) {
   const Eigen::Quaterniond q(t.linear());
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), toBt(Eigen::Vector3d(t.translation())));
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBt(Eigen::Vector3d(t.translation())));
 }
 
-Eigen::Isometry3d fromBt(const btTransform& t) {
+Eigen::Isometry3d FromBt(const btTransform& t) {
   const btQuaternion q = t.getRotation();
   Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
   e.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  e.translation() = fromBt(t.getOrigin());
+  e.translation() = FromBt(t.getOrigin());
   return e;
 }
 
-RobotInfo describeUrdf(const std::string& urdf_xml, const std::vector<std::string>& joint_order) {
+RobotInfo DescribeUrdf(const std::string& urdf_xml, const std::vector<std::string>& joint_order) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
   if (!model) throw std::runtime_error("URDF could not be parsed");
   const auto root = model->getRoot();
@@ -187,8 +187,8 @@ RobotInfo describeUrdf(const std::string& urdf_xml, const std::vector<std::strin
   std::map<std::string, std::pair<int, Eigen::Isometry3d>> where;
   info.base.name = root->name;
   info.base.index = -1;
-  collectBody(*root, Eigen::Isometry3d::Identity(), info.base, where, -1);
-  finishInertia(info.base);
+  CollectBody(*root, Eigen::Isometry3d::Identity(), info.base, where, -1);
+  FinishInertia(info.base);
   for (std::size_t i = 0; i < joint_order.size(); ++i) {
     const auto j = model->getJoint(joint_order[i]);
     if (!j) throw std::runtime_error("URDF has no joint '" + joint_order[i] + "'");
@@ -206,7 +206,7 @@ RobotInfo describeUrdf(const std::string& urdf_xml, const std::vector<std::strin
     b.joint = j->name;
     b.index = static_cast<int>(i);
     b.parent = parent_it->second.first;
-    b.joint_origin = parent_it->second.second * toEigen(j->parent_to_joint_origin_transform);
+    b.joint_origin = parent_it->second.second * ToEigen(j->parent_to_joint_origin_transform);
     b.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
     if (!(b.axis.norm() > 0.0)) throw std::runtime_error("URDF joint '" + j->name + "': zero axis");
     b.axis.normalize();
@@ -219,8 +219,8 @@ RobotInfo describeUrdf(const std::string& urdf_xml, const std::vector<std::strin
                                "': limits must satisfy lower < upper and effort > 0");
     }
     const auto child = model->getLink(j->child_link_name);
-    collectBody(*child, Eigen::Isometry3d::Identity(), b, where, b.index);
-    finishInertia(b);
+    CollectBody(*child, Eigen::Isometry3d::Identity(), b, where, b.index);
+    FinishInertia(b);
     info.links.push_back(std::move(b));
   }
   if (static_cast<int>(where.size()) != info.urdf_links) {
@@ -236,21 +236,21 @@ BuiltMultiBody::~BuiltMultiBody() = default;
 
 namespace {
 
-btTransform inertialFrame(const BuiltLink& b) {
+btTransform InertialFrame(const BuiltLink& b) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = b.principal_axes;
   t.translation() = b.com;
-  return toBt(t);
+  return ToBt(t);
 }
 
-btCollisionShape* compoundFor(const BuiltLink& b, const btTransform& inertial,
+btCollisionShape* CompoundFor(const BuiltLink& b, const btTransform& inertial,
                               std::vector<std::unique_ptr<btCollisionShape>>& shapes) {
   if (b.collisions.empty()) return nullptr;
   auto* compound = new btCompoundShape(/*enableDynamicAabbTree=*/false,
                                        static_cast<int>(b.collisions.size()));
   for (const auto& p : b.collisions) {
-    btCollisionShape* s = makeShape(p, shapes);
-    compound->addChildShape(inertial.inverse() * toBt(p.origin), s);
+    btCollisionShape* s = MakeShape(p, shapes);
+    compound->addChildShape(inertial.inverse() * ToBt(p.origin), s);
   }
   shapes.emplace_back(compound);
   return compound;
@@ -258,12 +258,12 @@ btCollisionShape* compoundFor(const BuiltLink& b, const btTransform& inertial,
 
 }  // namespace
 
-std::unique_ptr<BuiltMultiBody> buildMultiBody(const RobotInfo& info) {
+std::unique_ptr<BuiltMultiBody> BuildMultiBody(const RobotInfo& info) {
   auto out = std::make_unique<BuiltMultiBody>();
   out->info = info;
   const int n = static_cast<int>(info.links.size());
-  out->base_inertial = inertialFrame(info.base);
-  out->body = std::make_unique<btMultiBody>(n, info.base.mass, toBt(info.base.principal_inertia),
+  out->base_inertial = InertialFrame(info.base);
+  out->body = std::make_unique<btMultiBody>(n, info.base.mass, ToBt(info.base.principal_inertia),
                                             /*fixedBase=*/false, /*canSleep=*/false);
   out->link_inertial.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -271,22 +271,22 @@ std::unique_ptr<BuiltMultiBody> buildMultiBody(const RobotInfo& info) {
     if (b.parent >= i) throw std::runtime_error("joint '" + b.joint + "' precedes its parent");
     const btTransform parent_inertial =
         b.parent < 0 ? out->base_inertial : out->link_inertial[static_cast<std::size_t>(b.parent)];
-    const btTransform inertial = inertialFrame(b);
+    const btTransform inertial = InertialFrame(b);
     out->link_inertial[static_cast<std::size_t>(i)] = inertial;
     // As bullet3's URDF2Bullet.cpp: the joint frame in the parent's and in this body's
     // inertial (Bullet link) frame.
-    const btTransform offset_in_a = parent_inertial.inverse() * toBt(b.joint_origin);
+    const btTransform offset_in_a = parent_inertial.inverse() * ToBt(b.joint_origin);
     const btTransform offset_in_b = inertial.inverse();
     const btQuaternion parent_rot_to_this =
         offset_in_b.getRotation() * offset_in_a.inverse().getRotation();
-    out->body->setupRevolute(i, b.mass, toBt(b.principal_inertia), b.parent, parent_rot_to_this,
-                             quatRotate(offset_in_b.getRotation(), toBt(b.axis)),
+    out->body->setupRevolute(i, b.mass, ToBt(b.principal_inertia), b.parent, parent_rot_to_this,
+                             quatRotate(offset_in_b.getRotation(), ToBt(b.axis)),
                              offset_in_a.getOrigin(), -offset_in_b.getOrigin(),
                              /*disableParentCollision=*/true);
   }
   out->body->finalizeMultiDof();
   // Base and link colliders (compound of the URDF primitives, in the Bullet link frame).
-  if (btCollisionShape* s = compoundFor(info.base, out->base_inertial, out->shapes)) {
+  if (btCollisionShape* s = CompoundFor(info.base, out->base_inertial, out->shapes)) {
     out->base_collider = std::make_unique<btMultiBodyLinkCollider>(out->body.get(), -1);
     out->base_collider->setCollisionShape(s);
     out->body->setBaseCollider(out->base_collider.get());
@@ -295,7 +295,7 @@ std::unique_ptr<BuiltMultiBody> buildMultiBody(const RobotInfo& info) {
   for (int i = 0; i < n; ++i) {
     const BuiltLink& b = info.links[static_cast<std::size_t>(i)];
     if (btCollisionShape* s =
-            compoundFor(b, out->link_inertial[static_cast<std::size_t>(i)], out->shapes)) {
+            CompoundFor(b, out->link_inertial[static_cast<std::size_t>(i)], out->shapes)) {
       auto col = std::make_unique<btMultiBodyLinkCollider>(out->body.get(), i);
       col->setCollisionShape(s);
       out->body->getLink(i).m_collider = col.get();

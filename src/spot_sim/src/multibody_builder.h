@@ -19,7 +19,7 @@ namespace spot_sim::internal {
 /// body must come earlier); every other movable joint is an error; fixed joints are merged into
 /// their parent (mass, inertia by the parallel-axis theorem, collision shapes).
 /// @throws std::runtime_error naming the link or joint that cannot be used.
-RobotInfo describeUrdf(const std::string& urdf_xml, const std::vector<std::string>& joint_order);
+RobotInfo DescribeUrdf(const std::string& urdf_xml, const std::vector<std::string>& joint_order);
 
 /// Owns the Bullet objects of the robot. The multibody's base/link frames are the principal
 /// inertial frames (CoM + principal axes) of the bodies, as Bullet requires; base_inertial /
@@ -38,11 +38,11 @@ struct BuiltMultiBody {
 
 /// Builds the btMultiBody (floating base, revolute links, URDF masses and inertias, compound
 /// collision shapes, joint-limit constraints). Colliders and constraints are NOT yet in a world.
-std::unique_ptr<BuiltMultiBody> buildMultiBody(const RobotInfo& info);
+std::unique_ptr<BuiltMultiBody> BuildMultiBody(const RobotInfo& info);
 
-btTransform toBt(const Eigen::Isometry3d& t);
-Eigen::Isometry3d fromBt(const btTransform& t);
-inline btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-inline Eigen::Vector3d fromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btTransform ToBt(const Eigen::Isometry3d& t);
+Eigen::Isometry3d FromBt(const btTransform& t);
+inline btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+inline Eigen::Vector3d FromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
 
 }  // namespace spot_sim::internal

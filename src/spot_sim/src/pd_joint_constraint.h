@@ -17,7 +17,7 @@ class PdJointConstraint final : public btMultiBodyConstraint {
  public:
   PdJointConstraint(btMultiBody* body, int link, double max_torque);
 
-  void setTarget(double q_ref, double v_ref, double tau_ff, double kp, double kd) {
+  void SetTarget(double q_ref, double v_ref, double tau_ff, double kp, double kd) {
     q_ref_ = q_ref;
     v_ref_ = v_ref;
     tau_ff_ = tau_ff;
@@ -25,7 +25,7 @@ class PdJointConstraint final : public btMultiBodyConstraint {
     kd_ = kd;
   }
   /// Torque applied in the last step (N m).
-  [[nodiscard]] double appliedTorque(double dt) { return getAppliedImpulse(0) / dt; }
+  [[nodiscard]] double AppliedTorque(double dt) { return getAppliedImpulse(0) / dt; }
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;

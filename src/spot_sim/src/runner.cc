@@ -14,7 +14,7 @@
 
 namespace spot_sim {
 
-const char* toString(RunStatus s) {
+const char* ToString(RunStatus s) {
   switch (s) {
     case RunStatus::kArrived: return "arrived";
     case RunStatus::kFell: return "fell";
@@ -25,7 +25,7 @@ const char* toString(RunStatus s) {
 
 namespace {
 
-bool insidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+bool InsidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
   // Convex polygon of either orientation.
   double sign = 0.0;
   for (std::size_t i = 0; i < poly.size(); ++i) {
@@ -38,7 +38,7 @@ bool insidePolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>&
   return true;
 }
 
-int stoneAt(const std::vector<terrain_io::Stone>& stones, const Eigen::Vector3d& p) {
+int StoneAt(const std::vector<terrain_io::Stone>& stones, const Eigen::Vector3d& p) {
   int best = -1;
   double best_dz = 0.02;  // the point must be on the stone's top surface (within 2 cm)
   for (std::size_t i = 0; i < stones.size(); ++i) {
@@ -54,16 +54,16 @@ int stoneAt(const std::vector<terrain_io::Stone>& stones, const Eigen::Vector3d&
 
 }  // namespace
 
-static double threadCpuSeconds() {
+static double ThreadCpuSeconds() {
   timespec ts{};
   ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
+RunResult RunTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
                         const spot_control::TrackerOptions& tracker_options) {
   traj.validate();
-  // The controller: it gets the sensors and the plan, never sim.groundTruth(). It is made here
+  // The controller: it gets the sensors and the plan, never sim.ground_truth(). It is made here
   // (not in the loop below) only to reset it at the start placement, which the loop sets.
   std::optional<spot_control::TrajectoryTracker> tracker;
   bool started = false;
@@ -79,20 +79,20 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     out.command = tracker->update(s, t_ref, hold);
     out.estimate = tracker->estimate();
   };
-  return runTrajectory(sim, traj, o, local);
+  return RunTrajectory(sim, traj, o, local);
 }
 
-RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
+RunResult RunTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
                         const Controller& controller) {
   traj.validate();
-  if (!controller) throw std::invalid_argument("runTrajectory: no controller");
+  if (!controller) throw std::invalid_argument("RunTrajectory: no controller");
   Eigen::Isometry3d start;
   if (o.start_base) {
     start = *o.start_base;
   } else if (!traj.base.empty()) {
     start = traj.base.front();
   } else {
-    throw std::invalid_argument("runTrajectory: the trajectory has no base pose; set start_base");
+    throw std::invalid_argument("RunTrajectory: the trajectory has no base pose; set start_base");
   }
   start.translation().z() += o.start_clearance;
   const SimOptions& so = sim.options();
@@ -104,23 +104,23 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
 
   RunResult res;
   const auto wall0 = std::chrono::steady_clock::now();
-  const double cpu0 = threadCpuSeconds();
+  const double cpu0 = ThreadCpuSeconds();
   sim.reset(start, traj.q.front());
   ControllerOutput ctl;
   auto control = [&](double t_ref, bool hold) {
     ctl.estimate.reset();
     controller(sim.sensors(), t_ref, hold, ctl);
     if (!ctl.estimate) res.estimator_measured = false;
-    sim.setCommand(ctl.command);
+    sim.SetCommand(ctl.command);
   };
   spot_kinematics::Data data(model);
   const double torque_limit_ratio = o.torque_limit_ratio;
   long torque_limit_steps = 0, metric_steps = 0;
   double est_pos_sq = 0.0, est_vel_sq = 0.0;
   long est_samples = 0;
-  auto estimatorMetrics = [&]() {
+  auto estimator_metrics = [&]() {
     if (!ctl.estimate) return;
-    const RobotState& gt = sim.groundTruth();
+    const RobotState& gt = sim.ground_truth();
     const spot_control::BaseEstimate& e = *ctl.estimate;
     const double ep = (e.pose.translation() - gt.base.translation()).norm();
     const double ev = (e.linear_velocity - gt.base_linear_velocity).norm();
@@ -135,13 +135,13 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   };
   const long settle_steps = std::lround(o.settle_time / dt);
   for (long i = 0; i < settle_steps; ++i) {
-    control(traj.startTime(), /*hold=*/true);
+    control(traj.start_time(), /*hold=*/true);
     sim.step();
-    estimatorMetrics();
+    estimator_metrics();
   }
-  const double t_offset = sim.groundTruth().time - traj.startTime();  // t_ref = sim time - offset
-  const double x_start = sim.groundTruth().base.translation().x();
-  const long run_steps = std::lround((traj.endTime() - traj.startTime()) / dt);
+  const double t_offset = sim.ground_truth().time - traj.start_time();  // t_ref = sim time - offset
+  const double x_start = sim.ground_truth().base.translation().x();
+  const long run_steps = std::lround((traj.end_time() - traj.start_time()) / dt);
   // Slip of each stance: the integral of the contact point's material velocity (horizontal).
   std::array<Eigen::Vector2d, kNumLegs> slip_acc{};
   std::array<bool, kNumLegs> in_stance{};
@@ -149,10 +149,10 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   for (int l = 0; l < kNumLegs; ++l) {
     const auto L = static_cast<std::size_t>(l);
     slip_acc[L].setZero();
-    in_stance[L] = sim.groundTruth().foot_contact[L];
-    prev_foot[L] = sim.groundTruth().foot_position[L];
+    in_stance[L] = sim.ground_truth().foot_contact[L];
+    prev_foot[L] = sim.ground_truth().foot_position[L];
   }
-  auto closeStance = [&](std::size_t L) {
+  auto close_stance = [&](std::size_t L) {
     res.stance_slips.push_back(slip_acc[L].norm());
     slip_acc[L].setZero();
   };
@@ -174,12 +174,12 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   std::array<std::optional<double>, kNumLegs> touchdown{};
   long k = 0;
   for (; k <= run_steps; ++k) {
-    const double t_ref = traj.startTime() + k * dt;
+    const double t_ref = traj.start_time() + k * dt;
     control(t_ref, /*hold=*/false);
     if (k > 0) sim.step();
-    const RobotState& st = sim.groundTruth();
+    const RobotState& st = sim.ground_truth();
     const double t_now = st.time - t_offset;
-    estimatorMetrics();
+    estimator_metrics();
     if (k > 0) {
       ++metric_steps;
       bool at_limit = false;
@@ -188,7 +188,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       }
       if (at_limit) ++torque_limit_steps;
       int down = 0;
-      spot_kinematics::forwardKinematics(model, data, st.base, st.q);  // axis_world
+      spot_kinematics::ForwardKinematics(model, data, st.base, st.q);  // axis_world
       for (int l = 0; l < kNumLegs; ++l) {
         const auto L = static_cast<std::size_t>(l);
         down += st.foot_contact[L] ? 1 : 0;
@@ -218,7 +218,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
           in_stance[L] = true;
         } else if (in_stance[L]) {
           in_stance[L] = false;
-          closeStance(L);
+          close_stance(L);
         }
       }
       if (down <= 2) res.time_two_or_fewer_feet += dt;
@@ -250,7 +250,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       res.max_height_error = std::max(res.max_height_error, std::abs(z - ref.base->translation().z()));
     }
     if (!res.failure_time) {
-      for (const ForbiddenContact& c : sim.forbiddenContacts()) {
+      for (const ForbiddenContact& c : sim.forbidden_contacts()) {
         if (c.stone < 0) {
           fail(RunStatus::kFell, t_now, c.link + " on the pit floor");
         } else {
@@ -277,7 +277,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     while (next_foothold < traj.footholds.size() &&
            t_now + 1e-9 >= traj.footholds[next_foothold].touchdown_time + o.landing_delay) {
       const PlannedFoothold& pf = traj.footholds[next_foothold];
-      const auto L = static_cast<std::size_t>(spot_kinematics::legIndex(pf.leg));
+      const auto L = static_cast<std::size_t>(spot_kinematics::LegIndex(pf.leg));
       FootholdResult fr;
       fr.leg = pf.leg;
       fr.stance_index = pf.stance_index;
@@ -288,7 +288,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       fr.actual = st.foot_position[L] - Eigen::Vector3d(0, 0, model.foot_radius);
       fr.error = (fr.actual - fr.planned).norm();
       fr.error_xy = (fr.actual - fr.planned).head<2>().norm();
-      fr.planned_stone = stoneAt(sim.stones(), pf.contact);
+      fr.planned_stone = StoneAt(sim.stones(), pf.contact);
       fr.stone = st.foot_stone[L];
       fr.in_contact = st.foot_contact[L];
       res.max_landing_error = std::max(res.max_landing_error, fr.error);
@@ -317,15 +317,15 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
       }
       row.base_ref = ref.base;
       row.q_ref = ref.q;
-      row.com = spot_kinematics::centerOfMass(model, data, st.base, st.q);
+      row.com = spot_kinematics::CenterOfMass(model, data, st.base, st.q);
       res.log.push_back(row);
     }
-    if (o.on_progress && k % progress_every == 0) o.on_progress(t_now, traj.endTime());
+    if (o.on_progress && k % progress_every == 0) o.on_progress(t_now, traj.end_time());
     if (stop_at && (*stop_at)-- <= 0) break;
   }
-  const RobotState& st = sim.groundTruth();
+  const RobotState& st = sim.ground_truth();
   for (int l = 0; l < kNumLegs; ++l) {
-    if (in_stance[static_cast<std::size_t>(l)]) closeStance(static_cast<std::size_t>(l));
+    if (in_stance[static_cast<std::size_t>(l)]) close_stance(static_cast<std::size_t>(l));
   }
   if (!res.stance_slips.empty()) {
     std::vector<double> sl = res.stance_slips;
@@ -341,7 +341,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     res.estimator_rms_velocity_error = std::sqrt(est_vel_sq / static_cast<double>(est_samples));
   }
   {
-    const double t_run = st.time - t_offset - traj.startTime();
+    const double t_run = st.time - t_offset - traj.start_time();
     res.forward_speed = t_run > 0 ? (st.base.translation().x() - x_start) / t_run : 0.0;
   }
   // Final stance.
@@ -352,11 +352,11 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     res.final_feet[L] = st.foot_position[L] - Eigen::Vector3d(0, 0, model.foot_radius);
     if (traj.final_feet) {
       const Eigen::Vector3d& want = (*traj.final_feet)[L];
-      const int stone = stoneAt(sim.stones(), want);
+      const int stone = StoneAt(sim.stones(), want);
       const double d = (res.final_feet[L] - want).norm();
       if (d > o.final_foot_tolerance || !st.foot_contact[L] || st.foot_stone[L] != stone) {
         if (reached) {
-          final_detail = std::string(spot_kinematics::legName(spot_kinematics::kAllLegs[L])) +
+          final_detail = std::string(spot_kinematics::LegName(spot_kinematics::kAllLegs[L])) +
                          " is " + std::to_string(d) + " m from its final foothold, " +
                          (st.foot_contact[L] ? "on stone " + std::to_string(st.foot_stone[L])
                                              : std::string("not in contact")) +
@@ -370,7 +370,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   res.goal_reached = true;
   if (!o.goal_polygon.empty()) {
     for (int l = 0; l < 2; ++l) {
-      if (!insidePolygon(res.final_feet[static_cast<std::size_t>(l)].head<2>(), o.goal_polygon)) {
+      if (!InsidePolygon(res.final_feet[static_cast<std::size_t>(l)].head<2>(), o.goal_polygon)) {
         res.goal_reached = false;
       }
     }
@@ -392,7 +392,7 @@ RunResult runTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   res.steps = settle_steps + k;
   res.sim_time = st.time;
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  res.cpu_time = threadCpuSeconds() - cpu0;
+  res.cpu_time = ThreadCpuSeconds() - cpu0;
   res.real_time_factor = res.wall_time > 0 ? res.sim_time / res.wall_time : 0.0;
   res.real_time_factor_cpu = res.cpu_time > 0 ? res.sim_time / res.cpu_time : 0.0;
   return res;

@@ -26,13 +26,13 @@ std::string num(double v) {
   return s.str();
 }
 
-json vecJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-json optJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json VecJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json OptJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json FiniteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 }  // namespace
 
-std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
+std::string LogToCsv(const RunResult& r, const spot_kinematics::Model& model) {
   std::ostringstream o;
   auto rpy = [](const Eigen::Matrix3d& R) {
     return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0)),
@@ -40,19 +40,19 @@ std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
   };
   o << "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw";
   for (const auto& n : model.joint_names) o << "," << n;
-  for (auto leg : spot_kinematics::kAllLegs) o << ",contact_" << spot_kinematics::legName(leg);
+  for (auto leg : spot_kinematics::kAllLegs) o << ",contact_" << spot_kinematics::LegName(leg);
   o << ",vx,vy,vz,est_x,est_y,est_z,est_roll,est_pitch,est_yaw,est_vx,est_vy,est_vz";
   for (const auto& n : model.joint_names) o << ",cmd_" << n;
   for (const auto& n : model.joint_names) o << ",tau_" << n;
   for (auto leg : spot_kinematics::kAllLegs) {
-    const std::string l(spot_kinematics::legName(leg));
+    const std::string l(spot_kinematics::LegName(leg));
     o << ",foot_" << l << "_x,foot_" << l << "_y,foot_" << l << "_z";
   }
   for (auto leg : spot_kinematics::kAllLegs) {
-    const std::string l(spot_kinematics::legName(leg));
+    const std::string l(spot_kinematics::LegName(leg));
     o << ",force_" << l << "_x,force_" << l << "_y,force_" << l << "_z";
   }
-  for (auto leg : spot_kinematics::kAllLegs) o << ",switch_" << spot_kinematics::legName(leg);
+  for (auto leg : spot_kinematics::kAllLegs) o << ",switch_" << spot_kinematics::LegName(leg);
   o << ",ref_x,ref_y,ref_z,ref_qw,ref_qx,ref_qy,ref_qz";
   for (const auto& n : model.joint_names) o << ",ref_" << n;
   o << ",com_x,com_y,com_z";
@@ -92,31 +92,31 @@ std::string logToCsv(const RunResult& r, const spot_kinematics::Model& model) {
   return o.str();
 }
 
-std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOptions& run,
+std::string SummaryToJson(const RunResult& r, const SimOptions& sim, const RunOptions& run,
                           const RunSummaryInput& in, const spot_kinematics::Model& model) {
   json j;
-  j["status"] = toString(r.status);
+  j["status"] = ToString(r.status);
   j["success"] = r.is_success();
-  j["fall_time"] = optJson(r.fall_time);
-  j["failure_time"] = optJson(r.failure_time);
+  j["fall_time"] = OptJson(r.fall_time);
+  j["failure_time"] = OptJson(r.failure_time);
   j["failure_reason"] = r.failure_reason.empty() ? json(nullptr) : json(r.failure_reason);
   j["final_stance_reached"] = r.final_stance_reached;
   j["goal_reached"] = r.goal_reached;
   json ff = json::object();
   for (auto leg : spot_kinematics::kAllLegs) {
-    ff[std::string(spot_kinematics::legName(leg))] =
-        vecJson(r.final_feet[static_cast<std::size_t>(spot_kinematics::legIndex(leg))]);
+    ff[std::string(spot_kinematics::LegName(leg))] =
+        VecJson(r.final_feet[static_cast<std::size_t>(spot_kinematics::LegIndex(leg))]);
   }
   j["final_feet"] = ff;
   json fh = json::array();
   for (const FootholdResult& f : r.footholds) {
-    fh.push_back({{"leg", std::string(spot_kinematics::legName(f.leg))},
+    fh.push_back({{"leg", std::string(spot_kinematics::LegName(f.leg))},
                   {"stance", f.stance_index},
                   {"planned_time", f.planned_time},
                   {"measured_time", f.measured_time},
-                  {"touchdown_time", optJson(f.touchdown_time)},
-                  {"planned", vecJson(f.planned)},
-                  {"actual", vecJson(f.actual)},
+                  {"touchdown_time", OptJson(f.touchdown_time)},
+                  {"planned", VecJson(f.planned)},
+                  {"actual", VecJson(f.actual)},
                   {"error", f.error},
                   {"error_xy", f.error_xy},
                   {"in_contact", f.in_contact},
@@ -145,7 +145,7 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
                {"per_stance", r.stance_slips}};
   j["time_two_or_fewer_feet"] = r.time_two_or_fewer_feet;
   j["forward_speed"] = r.forward_speed;
-  j["self_collision_time"] = optJson(r.self_collision_time);
+  j["self_collision_time"] = OptJson(r.self_collision_time);
   j["self_collision_links"] = r.self_collision_links.empty() ? json(nullptr) : json(r.self_collision_links);
   j["estimator_error"] = {{"max_position", r.estimator_max_position_error},
                           {"rms_position", r.estimator_rms_position_error},
@@ -182,7 +182,7 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
                    {"cone_friction", c.cone_friction}, {"stone_margin", c.stone_margin},
                    {"contact_distance", c.contact_distance}, {"foot_tolerance", c.foot_tolerance},
                    {"self_collision", c.self_collision}}},
-      {"servo", {{"mode", toString(sv.mode)}, {"joint_damping", sv.joint_damping},
+      {"servo", {{"mode", ToString(sv.mode)}, {"joint_damping", sv.joint_damping},
                  {"command_latency", sv.command_latency}}},
       {"sensors", {{"seed", se.seed}, {"encoder_noise", se.encoder_noise},
                    {"encoder_velocity_noise", se.encoder_velocity_noise},
@@ -217,9 +217,9 @@ std::string summaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
                       {"raised_swings", in.gait_trajectory_stats.raised_swings},
                       {"max_swing_lift", in.gait_trajectory_stats.max_swing_lift},
                       // +infinity (no terrain given) is written as null
-                      {"min_swing_clearance", finiteOrNull(in.gait_trajectory_stats.min_swing_clearance)},
+                      {"min_swing_clearance", FiniteOrNull(in.gait_trajectory_stats.min_swing_clearance)},
                       {"min_stance_leg_clearance",
-                       finiteOrNull(in.gait_trajectory_stats.min_stance_leg_clearance)}}}};
+                       FiniteOrNull(in.gait_trajectory_stats.min_stance_leg_clearance)}}}};
   return j.dump(2) + "\n";
 }
 

@@ -19,11 +19,11 @@
 
 namespace spot_sim {
 
-using internal::fromBt;
-using internal::toBt;
+using internal::FromBt;
+using internal::ToBt;
 using spot_kinematics::Leg;
 
-const char* toString(PdMode mode) {
+const char* ToString(PdMode mode) {
   return mode == PdMode::kImplicit ? "implicit" : "explicit";
 }
 
@@ -41,7 +41,7 @@ Push RandomLateralPush(double force, double duration, double t0, double t1, unsi
 
 namespace {
 
-std::string readFile(const std::string& path) {
+std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read URDF '" + path + "'");
   std::ostringstream ss;
@@ -108,7 +108,7 @@ struct Simulator::Impl {
   Impl(const std::vector<terrain_io::Stone>& s, const SimOptions& o)
       : opt(o),
         stones(s),
-        model(spot_kinematics::loadModel(o.urdf_path.empty() ? spot_kinematics::defaultUrdfPath()
+        model(spot_kinematics::LoadModel(o.urdf_path.empty() ? spot_kinematics::DefaultUrdfPath()
                                                              : o.urdf_path)),
         data(model),
         rng(o.sensors.seed) {
@@ -129,13 +129,13 @@ struct Simulator::Impl {
         throw std::invalid_argument("a push needs a finite start, duration >= 0 and a finite force");
       }
     }
-    const std::string urdf = readFile(opt.urdf_path.empty() ? spot_kinematics::defaultUrdfPath()
+    const std::string urdf = ReadFile(opt.urdf_path.empty() ? spot_kinematics::DefaultUrdfPath()
                                                             : opt.urdf_path);
     std::vector<std::string> order(model.joint_names.begin(), model.joint_names.end());
-    robot = internal::buildMultiBody(internal::describeUrdf(urdf, order));
+    robot = internal::BuildMultiBody(internal::DescribeUrdf(urdf, order));
     for (Leg leg : spot_kinematics::kAllLegs) {
       const int body = model.leg(leg).bodies[2];
-      foot_link[spot_kinematics::legIndex(leg)] = model.bodies[static_cast<std::size_t>(body)].q_index;
+      foot_link[spot_kinematics::LegIndex(leg)] = model.bodies[static_cast<std::size_t>(body)].q_index;
     }
 
     config = std::make_unique<btDefaultCollisionConfiguration>();
@@ -223,17 +223,17 @@ struct Simulator::Impl {
     mb->setUseGyroTerm(true);
     mb->setCanSleep(false);
     world->addMultiBody(mb, btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::StaticFilter);
-    auto addCollider = [&](btMultiBodyLinkCollider* c) {
+    auto add_collider = [&](btMultiBodyLinkCollider* c) {
       if (c == nullptr) return;
       c->setFriction(1.0);
       c->setRestitution(opt.contact.restitution);
       c->setActivationState(DISABLE_DEACTIVATION);
       world->addCollisionObject(c, btBroadphaseProxy::DefaultFilter, robot_mask);
     };
-    addCollider(robot->base_collider.get());
-    for (auto& c : robot->link_colliders) addCollider(c.get());
+    add_collider(robot->base_collider.get());
+    for (auto& c : robot->link_colliders) add_collider(c.get());
     limit_active.assign(robot->limits.size(), false);
-    updateLimits();
+    UpdateLimits();
     if (opt.servo.mode == PdMode::kImplicit) {
       for (int i = 0; i < kNumJoints; ++i) {
         pd.push_back(std::make_unique<internal::PdJointConstraint>(mb, i, model.effort_limit(i)));
@@ -262,7 +262,7 @@ struct Simulator::Impl {
   // a third of the solver time.
   static constexpr double kLimitBand = 0.05;  // rad; 17.6 rad/s x 1 ms = 0.018 rad per step at most
   std::vector<bool> limit_active;
-  void updateLimits() {
+  void UpdateLimits() {
     const btMultiBody* mb = robot->body.get();
     for (int i = 0; i < kNumJoints; ++i) {
       const auto I = static_cast<std::size_t>(i);
@@ -274,7 +274,7 @@ struct Simulator::Impl {
     }
   }
 
-  void syncTransforms() {
+  void SyncTransforms() {
     btMultiBody* mb = robot->body.get();
     scratch_q.resize(mb->getNumLinks() + 1);
     scratch_m.resize(mb->getNumLinks() + 1);
@@ -287,15 +287,15 @@ struct Simulator::Impl {
       throw std::invalid_argument("reset: non-finite state");
     }
     btMultiBody* mb = robot->body.get();
-    mb->setBaseWorldTransform(toBt(base) * robot->base_inertial);
+    mb->setBaseWorldTransform(ToBt(base) * robot->base_inertial);
     mb->setBaseVel(btVector3(0, 0, 0));
     mb->setBaseOmega(btVector3(0, 0, 0));
     for (int i = 0; i < kNumJoints; ++i) {
       mb->setJointPos(i, q(i));
       mb->setJointVel(i, v(i));
     }
-    syncTransforms();
-    if (!limit_active.empty()) updateLimits();
+    SyncTransforms();
+    if (!limit_active.empty()) UpdateLimits();
     // Forget contacts of the previous placement (warm-starting impulses, cached manifolds).
     for (auto& c : robot->link_colliders) {
       if (c) world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
@@ -312,18 +312,18 @@ struct Simulator::Impl {
     pending.clear();
     state = RobotState();
     forbidden.clear();
-    readState(0.0);
+    ReadState(0.0);
     prev_base_velocity = state.base_linear_velocity;
-    readSensors(0.0);
+    ReadSensors(0.0);
   }
 
-  void setCommand(const spot_control::JointCommand& c) {
+  void SetCommand(const spot_control::JointCommand& c) {
     if (!c.q.allFinite() || !c.v.allFinite() || !c.tau_ff.allFinite() || !c.kp.allFinite() ||
         !c.kd.allFinite()) {
-      throw std::invalid_argument("setCommand: non-finite command");
+      throw std::invalid_argument("SetCommand: non-finite command");
     }
     if ((c.kp.array() < 0).any() || (c.kd.array() < 0).any()) {
-      throw std::invalid_argument("setCommand: negative gain");
+      throw std::invalid_argument("SetCommand: negative gain");
     }
     if (opt.servo.command_latency <= 0) {
       cmd = c;
@@ -333,7 +333,7 @@ struct Simulator::Impl {
   }
 
   // Sensors from the true state: noise and biases, contact switches from the normal force.
-  void readSensors(double dt) {
+  void ReadSensors(double dt) {
     const SensorOptions& so = opt.sensors;
     spot_control::SensorData& s = sensed;
     s.time = state.time;
@@ -358,7 +358,7 @@ struct Simulator::Impl {
     }
   }
 
-  void applyControl() {
+  void ApplyControl() {
     while (!pending.empty() && pending.front().first <= state.time + 1e-12) {
       cmd = pending.front().second;
       pending.pop_front();
@@ -374,20 +374,20 @@ struct Simulator::Impl {
             cmd.kp(i) * (cmd.q(i) - q) + cmd.kd(i) * (cmd.v(i) - v) + cmd.tau_ff(i), -lim, lim);
         extra += tau;
       } else {
-        pd[static_cast<std::size_t>(i)]->setTarget(cmd.q(i), cmd.v(i), cmd.tau_ff(i), cmd.kp(i), cmd.kd(i));
+        pd[static_cast<std::size_t>(i)]->SetTarget(cmd.q(i), cmd.v(i), cmd.tau_ff(i), cmd.kp(i), cmd.kd(i));
       }
       explicit_tau(i) = extra;
       if (extra != 0.0) mb->addJointTorque(i, extra);
     }
   }
 
-  void applyPerturbations() {
+  void ApplyPerturbations() {
     btMultiBody* mb = robot->body.get();
     const PerturbationOptions& p = opt.perturbation;
     if (p.payload_mass > 0) {
       const Eigen::Vector3d r = state.base.linear() * payload_offset;
       const Eigen::Vector3d tau = r.cross(Eigen::Vector3d(0, 0, -p.payload_mass * opt.world.gravity));
-      mb->addBaseTorque(toBt(tau));
+      mb->addBaseTorque(ToBt(tau));
     }
     for (const Push& push : p.pushes) {
       if (state.time + 1e-12 >= push.start && state.time < push.start + push.duration - 1e-12) {
@@ -397,30 +397,30 @@ struct Simulator::Impl {
   }
 
   void step() {
-    updateLimits();
-    applyControl();
-    applyPerturbations();
+    UpdateLimits();
+    ApplyControl();
+    ApplyPerturbations();
     world->stepSimulation(opt.world.time_step, 0, opt.world.time_step);
-    readState(state.time + opt.world.time_step);
-    readSensors(opt.world.time_step);
+    ReadState(state.time + opt.world.time_step);
+    ReadSensors(opt.world.time_step);
   }
 
-  void readState(double t) {
+  void ReadState(double t) {
     btMultiBody* mb = robot->body.get();
     state.time = t;
     const btTransform bi = mb->getBaseWorldTransform();
-    state.base = fromBt(bi * robot->base_inertial.inverse());
-    const Eigen::Vector3d w = fromBt(mb->getBaseOmega());
-    const Eigen::Vector3d v_com = fromBt(mb->getBaseVel());
+    state.base = FromBt(bi * robot->base_inertial.inverse());
+    const Eigen::Vector3d w = FromBt(mb->getBaseOmega());
+    const Eigen::Vector3d v_com = FromBt(mb->getBaseVel());
     state.base_angular_velocity = w;
-    state.base_linear_velocity = v_com + w.cross(state.base.translation() - fromBt(bi.getOrigin()));
+    state.base_linear_velocity = v_com + w.cross(state.base.translation() - FromBt(bi.getOrigin()));
     for (int i = 0; i < kNumJoints; ++i) {
       state.q(i) = mb->getJointPos(i);
       state.v(i) = mb->getJointVel(i);
       state.tau(i) = explicit_tau(i) + (pd.empty() || t == 0.0 ? 0.0
-                                         : pd[static_cast<std::size_t>(i)]->appliedTorque(opt.world.time_step));
+                                         : pd[static_cast<std::size_t>(i)]->AppliedTorque(opt.world.time_step));
     }
-    const auto& feet = spot_kinematics::footPositions(model, data, state.base, state.q);
+    const auto& feet = spot_kinematics::FootPositions(model, data, state.base, state.q);
     for (int l = 0; l < kNumLegs; ++l) {
       state.foot_position[static_cast<std::size_t>(l)] = feet[static_cast<std::size_t>(l)];
       state.foot_contact[static_cast<std::size_t>(l)] = false;
@@ -462,7 +462,7 @@ struct Simulator::Impl {
       for (int p = 0; p < man->getNumContacts(); ++p) {
         const btManifoldPoint& pt = man->getContactPoint(p);
         const Eigen::Vector3d on_robot =
-            fromBt(robot_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+            FromBt(robot_is_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
         int leg = -1;
         for (int l = 0; l < kNumLegs; ++l) {
           if (rc->m_link == foot_link[static_cast<std::size_t>(l)] &&
@@ -476,9 +476,9 @@ struct Simulator::Impl {
           if (pt.getDistance() > opt.contact.contact_distance) continue;
           const auto L = static_cast<std::size_t>(leg);
           // normalWorldOnB points from B to A.
-          const Eigen::Vector3d nrm = fromBt(pt.m_normalWorldOnB) * (robot_is_a ? 1.0 : -1.0);
-          const Eigen::Vector3d t1 = fromBt(pt.m_lateralFrictionDir1) * (robot_is_a ? 1.0 : -1.0);
-          const Eigen::Vector3d t2 = fromBt(pt.m_lateralFrictionDir2) * (robot_is_a ? 1.0 : -1.0);
+          const Eigen::Vector3d nrm = FromBt(pt.m_normalWorldOnB) * (robot_is_a ? 1.0 : -1.0);
+          const Eigen::Vector3d t1 = FromBt(pt.m_lateralFrictionDir1) * (robot_is_a ? 1.0 : -1.0);
+          const Eigen::Vector3d t2 = FromBt(pt.m_lateralFrictionDir2) * (robot_is_a ? 1.0 : -1.0);
           state.foot_force[L] += (pt.getAppliedImpulse() * nrm + pt.m_appliedImpulseLateral1 * t1 +
                                   pt.m_appliedImpulseLateral2 * t2) / dt;
           if (pt.getAppliedImpulse() >= 5.0 * dt) {
@@ -490,7 +490,7 @@ struct Simulator::Impl {
           state.foot_stone[L] = stone;
         } else if (touching) {
           ForbiddenContact f;
-          f.link = leg >= 0 ? "foot of " + std::string(spot_kinematics::legName(spot_kinematics::kAllLegs[static_cast<std::size_t>(leg)]))
+          f.link = leg >= 0 ? "foot of " + std::string(spot_kinematics::LegName(spot_kinematics::kAllLegs[static_cast<std::size_t>(leg)]))
                             : (rc->m_link < 0 ? robot->info.base.name
                                               : robot->info.links[static_cast<std::size_t>(rc->m_link)].name);
           f.stone = stone;
@@ -501,7 +501,7 @@ struct Simulator::Impl {
     }
   }
 
-  [[nodiscard]] btTransform bulletFrame(int link) const {
+  [[nodiscard]] btTransform BulletFrame(int link) const {
     const btMultiBody* mb = robot->body.get();
     if (link < 0) return mb->getBaseWorldTransform();
     return mb->getLink(link).m_cachedWorldTransform;
@@ -516,38 +516,38 @@ void Simulator::reset(const Eigen::Isometry3d& base, const Vector12d& q, const V
   impl_->reset(base, q, v);
 }
 
-void Simulator::setCommand(const spot_control::JointCommand& command) { impl_->setCommand(command); }
+void Simulator::SetCommand(const spot_control::JointCommand& command) { impl_->SetCommand(command); }
 
 void Simulator::step() { impl_->step(); }
 const spot_control::SensorData& Simulator::sensors() const { return impl_->sensed; }
-const RobotState& Simulator::groundTruth() const { return impl_->state; }
-const std::vector<ForbiddenContact>& Simulator::forbiddenContacts() const { return impl_->forbidden; }
+const RobotState& Simulator::ground_truth() const { return impl_->state; }
+const std::vector<ForbiddenContact>& Simulator::forbidden_contacts() const { return impl_->forbidden; }
 const spot_kinematics::Model& Simulator::model() const { return impl_->model; }
-const RobotInfo& Simulator::robotInfo() const { return impl_->robot->info; }
+const RobotInfo& Simulator::robot_info() const { return impl_->robot->info; }
 const SimOptions& Simulator::options() const { return impl_->opt; }
 const std::vector<terrain_io::Stone>& Simulator::stones() const { return impl_->stones; }
 
-Eigen::Isometry3d Simulator::bulletLinkPose(int link) const {
+Eigen::Isometry3d Simulator::BulletLinkPose(int link) const {
   const btTransform inertial =
       link < 0 ? impl_->robot->base_inertial
                : impl_->robot->link_inertial.at(static_cast<std::size_t>(link));
-  return fromBt(impl_->bulletFrame(link) * inertial.inverse());
+  return FromBt(impl_->BulletFrame(link) * inertial.inverse());
 }
 
-double Simulator::bulletLinkMass(int link) const {
+double Simulator::BulletLinkMass(int link) const {
   const btMultiBody* mb = impl_->robot->body.get();
   return link < 0 ? mb->getBaseMass() : mb->getLinkMass(link);
 }
 
-Eigen::Matrix3d Simulator::bulletLinkInertiaWorld(int link) const {
+Eigen::Matrix3d Simulator::BulletLinkInertiaWorld(int link) const {
   const btMultiBody* mb = impl_->robot->body.get();
-  const Eigen::Vector3d d = fromBt(link < 0 ? mb->getBaseInertia() : mb->getLinkInertia(link));
-  const Eigen::Matrix3d R = fromBt(impl_->bulletFrame(link)).linear();
+  const Eigen::Vector3d d = FromBt(link < 0 ? mb->getBaseInertia() : mb->getLinkInertia(link));
+  const Eigen::Matrix3d R = FromBt(impl_->BulletFrame(link)).linear();
   return R * d.asDiagonal() * R.transpose();
 }
 
-Eigen::Vector3d Simulator::bulletLinkCom(int link) const {
-  return fromBt(impl_->bulletFrame(link).getOrigin());
+Eigen::Vector3d Simulator::BulletLinkCom(int link) const {
+  return FromBt(impl_->BulletFrame(link).getOrigin());
 }
 
 }  // namespace spot_sim

@@ -19,23 +19,23 @@ namespace {
 using spot_kinematics::Model;
 
 const Model& model() {
-  static const Model m = spot_kinematics::loadDefaultModel();
+  static const Model m = spot_kinematics::LoadDefaultModel();
   return m;
 }
 
-std::string readUrdf() {
-  std::ifstream in(spot_kinematics::defaultUrdfPath());
+std::string ReadUrdf() {
+  std::ifstream in(spot_kinematics::DefaultUrdfPath());
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
-std::vector<std::string> jointOrder() {
+std::vector<std::string> JointOrder() {
   return {model().joint_names.begin(), model().joint_names.end()};
 }
 
 TEST(Builder, CountsAndJointOrderMatchTheUrdf) {
-  const RobotInfo info = internal::describeUrdf(readUrdf(), jointOrder());
+  const RobotInfo info = internal::DescribeUrdf(ReadUrdf(), JointOrder());
   EXPECT_EQ(info.urdf_links, 17);  // body + 4 x (hip, upper leg, lower leg, foot)
   EXPECT_EQ(info.urdf_revolute_joints, 12);
   EXPECT_EQ(info.urdf_fixed_joints, 4);
@@ -69,7 +69,7 @@ TEST(Builder, CountsAndJointOrderMatchTheUrdf) {
 }
 
 TEST(Builder, MassesAndInertiasAreTheFileValuesNotRecomputed) {
-  const RobotInfo info = internal::describeUrdf(readUrdf(), jointOrder());
+  const RobotInfo info = internal::DescribeUrdf(ReadUrdf(), JointOrder());
   const Model& m = model();
   auto check = [&](const BuiltLink& l) {
     int b = -1;
@@ -115,43 +115,43 @@ TEST(Builder, BulletStateMatchesSpotKinematicsForwardKinematics) {
                         .toRotationMatrix();
     base.translation() = Eigen::Vector3d(u(rng), u(rng), 1.0 + u(rng));
     sim.reset(base, q);
-    EXPECT_LT((sim.groundTruth().q - q).norm(), 1e-12);
-    EXPECT_LT((sim.groundTruth().base.matrix() - base.matrix()).norm(), 1e-12);
-    spot_kinematics::forwardKinematics(m, data, base, q);
-    double total = sim.bulletLinkMass(-1);
+    EXPECT_LT((sim.ground_truth().q - q).norm(), 1e-12);
+    EXPECT_LT((sim.ground_truth().base.matrix() - base.matrix()).norm(), 1e-12);
+    spot_kinematics::ForwardKinematics(m, data, base, q);
+    double total = sim.BulletLinkMass(-1);
     for (int link = -1; link < 12; ++link) {
       const int b = link < 0 ? 0 : m.joint_body[static_cast<std::size_t>(link)];
       const auto& body = m.bodies[static_cast<std::size_t>(b)];
-      EXPECT_LT((sim.bulletLinkPose(link).matrix() - data.body_pose[static_cast<std::size_t>(b)].matrix()).norm(), 1e-12)
+      EXPECT_LT((sim.BulletLinkPose(link).matrix() - data.body_pose[static_cast<std::size_t>(b)].matrix()).norm(), 1e-12)
           << body.name;
-      EXPECT_LT((sim.bulletLinkCom(link) - data.com_world[static_cast<std::size_t>(b)]).norm(), 1e-12) << body.name;
+      EXPECT_LT((sim.BulletLinkCom(link) - data.com_world[static_cast<std::size_t>(b)]).norm(), 1e-12) << body.name;
       const Eigen::Matrix3d R = data.body_pose[static_cast<std::size_t>(b)].linear();
-      EXPECT_LT((sim.bulletLinkInertiaWorld(link) - R * body.inertia * R.transpose()).norm(), 1e-12)
+      EXPECT_LT((sim.BulletLinkInertiaWorld(link) - R * body.inertia * R.transpose()).norm(), 1e-12)
           << body.name;
-      EXPECT_NEAR(sim.bulletLinkMass(link), body.mass, 1e-12);
-      if (link >= 0) total += sim.bulletLinkMass(link);
+      EXPECT_NEAR(sim.BulletLinkMass(link), body.mass, 1e-12);
+      if (link >= 0) total += sim.BulletLinkMass(link);
     }
     EXPECT_NEAR(total, m.total_mass, 1e-12);
     for (int l = 0; l < 4; ++l) {
-      EXPECT_LT((sim.groundTruth().foot_position[static_cast<std::size_t>(l)] -
+      EXPECT_LT((sim.ground_truth().foot_position[static_cast<std::size_t>(l)] -
                  data.foot_position[static_cast<std::size_t>(l)]).norm(), 1e-12);
     }
   }
 }
 
 TEST(Builder, RejectsUnusableUrdfs) {
-  const std::string urdf = readUrdf();
-  EXPECT_THROW((void)internal::describeUrdf("<robot", jointOrder()), std::runtime_error);
-  auto order = jointOrder();
+  const std::string urdf = ReadUrdf();
+  EXPECT_THROW((void)internal::DescribeUrdf("<robot", JointOrder()), std::runtime_error);
+  auto order = JointOrder();
   order.pop_back();
-  EXPECT_THROW((void)internal::describeUrdf(urdf, order), std::runtime_error);
-  order = jointOrder();
+  EXPECT_THROW((void)internal::DescribeUrdf(urdf, order), std::runtime_error);
+  order = JointOrder();
   std::swap(order[0], order[1]);  // hip_y before its parent hip_x
-  EXPECT_THROW((void)internal::describeUrdf(urdf, order), std::runtime_error);
+  EXPECT_THROW((void)internal::DescribeUrdf(urdf, order), std::runtime_error);
   std::string bad = urdf;
   const auto pos = bad.find("<sphere radius=\"0.036\"/>");
   bad.replace(pos, std::string("<sphere radius=\"0.036\"/>").size(), "<mesh filename=\"foot.stl\"/>");
-  EXPECT_THROW((void)internal::describeUrdf(bad, jointOrder()), std::runtime_error);
+  EXPECT_THROW((void)internal::DescribeUrdf(bad, JointOrder()), std::runtime_error);
 }
 
 }  // namespace

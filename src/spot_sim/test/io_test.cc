@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 
 using test::model;
 
-spot_kinematics::GaitResult flatGait(int n, double step) {
-  return spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(n, step), test::flatKinematicsTerrain());
+spot_kinematics::GaitResult FlatGait(int n, double step) {
+  return spot_kinematics::BuildGait(model(), spot_kinematics::StraightPairPlan(n, step), test::FlatKinematicsTerrain());
 }
 
 // gait.json reading: spot_kinematics' gait_file_test (the one gait reader).
@@ -44,7 +44,7 @@ TEST(SimOutputs, CsvAndSummary) {
   r.log[1].base_ref = Eigen::Isometry3d(Eigen::Translation3d(1.5, -0.25, 0.5));
   r.log[1].q_ref(11) = -1.25;
   r.log[1].com = Eigen::Vector3d(0.125, 0.25, 0.375);
-  const std::string csv = logToCsv(r, model());
+  const std::string csv = LogToCsv(r, model());
   std::istringstream in(csv);
   std::string header, line;
   std::getline(in, header);
@@ -86,7 +86,7 @@ TEST(SimOutputs, CsvAndSummary) {
   EXPECT_EQ(t1[19], "0.125");
   EXPECT_EQ(t1[20], "0.25");
   EXPECT_EQ(t1[21], "0.375");
-  const auto j = nlohmann::json::parse(summaryToJson(r, SimOptions{}, RunOptions{}, RunSummaryInput{}, model()));
+  const auto j = nlohmann::json::parse(SummaryToJson(r, SimOptions{}, RunOptions{}, RunSummaryInput{}, model()));
   EXPECT_EQ(j["status"], "fell");
   EXPECT_EQ(j["success"], false);
   EXPECT_EQ(j["fall_time"], 1.25);
@@ -124,7 +124,7 @@ struct Cli {
   }
 };
 
-terrain_io::Terrain terrainWith(std::vector<terrain_io::Stone> stones, double goal_x0) {
+terrain_io::Terrain TerrainWith(std::vector<terrain_io::Stone> stones, double goal_x0) {
   terrain_io::Terrain t;
   t.stones = std::move(stones);
   t.start.left = Eigen::Vector2d(0.3, 0.17);
@@ -137,8 +137,8 @@ TEST(Cli, WalksAGaitFileAndWritesBothOutputs) {
   const Cli c("ok");
   // One front step (plus the hind step that may follow): multi-step spot_gait gaits can tip over
   // at the first front-right swing (README, known issues).
-  c.write("gait.json", spot_kinematics::gaitToJson(model(), flatGait(1, 0.15)));
-  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
+  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGait(1, 0.15)));
+  terrain_io::SaveTerrainFile(TerrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
                               (c.dir / "t.json").string());
   const std::string d = c.dir.string();
   ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 0);
@@ -161,14 +161,14 @@ TEST(Cli, WalksAGaitFileAndWritesBothOutputs) {
 // with the fall time.
 TEST(Cli, FootOffAStoneIsBadInputAndAFallExitsThree) {
   const Cli c("fall");
-  c.write("gait.json", spot_kinematics::gaitToJson(model(), flatGait(1, 0.20)));
+  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGait(1, 0.20)));
   terrain_io::SaveTerrainFile(
-      terrainWith({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)}, 0.8),
+      TerrainWith({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)}, 0.8),
       (c.dir / "t.json").string());
   const std::string d = c.dir.string();
   ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 2);
   EXPECT_FALSE(fs::exists(c.dir / "out" / "summary.json"));
-  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.8),
+  terrain_io::SaveTerrainFile(TerrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.8),
                               (c.dir / "ground.json").string());
   ASSERT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/ground.json --out " + d +
                   "/out --push 0.6,0.4,0,2500,0"),
@@ -182,7 +182,7 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
   const Cli c("bad");
   const std::string d = c.dir.string();
   c.write("gait.json", "{\"stances\": []}");
-  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.35),
+  terrain_io::SaveTerrainFile(TerrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.35),
                               (c.dir / "t.json").string());
   EXPECT_EQ(c.run("--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out"), 2);
   EXPECT_EQ(c.run("--gait " + d + "/missing.json --terrain " + d + "/t.json --out " + d + "/out"), 2);
@@ -203,8 +203,8 @@ namespace {
 // the simulator (the summary lists them as used).
 TEST(Cli, RobotOptionsAreCheckedAndApplied) {
   const Cli c("robot_options");
-  c.write("gait.json", spot_kinematics::gaitToJson(model(), flatGait(1, 0.15)));
-  terrain_io::SaveTerrainFile(terrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
+  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGait(1, 0.15)));
+  terrain_io::SaveTerrainFile(TerrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
                               (c.dir / "t.json").string());
   const std::string d = c.dir.string();
   const std::string base = "--gait " + d + "/gait.json --terrain " + d + "/t.json --out " + d + "/out ";

@@ -14,15 +14,15 @@ namespace {
 
 using test::model;
 
-/// Crawl gait on flat ground (spot_kinematics::buildGait) for a straight plan.
-std::vector<spot_kinematics::Stance> flatGait(int n_steps, double step) {
-  const auto g = spot_kinematics::buildGait(model(), spot_kinematics::StraightPairPlan(n_steps, step),
-                                            test::flatKinematicsTerrain());
+/// Crawl gait on flat ground (spot_kinematics::BuildGait) for a straight plan.
+std::vector<spot_kinematics::Stance> FlatGait(int n_steps, double step) {
+  const auto g = spot_kinematics::BuildGait(model(), spot_kinematics::StraightPairPlan(n_steps, step),
+                                            test::FlatKinematicsTerrain());
   EXPECT_TRUE(g.is_success()) << g.message;
   return g.stances;
 }
 
-double maxBaseDrift(const RunResult& r) {
+double MaxBaseDrift(const RunResult& r) {
   double d = 0.0;
   for (const auto& row : r.log) {
     d = std::max(d, (row.base.translation() - r.log.front().base.translation()).norm());
@@ -30,7 +30,7 @@ double maxBaseDrift(const RunResult& r) {
   return d;
 }
 
-double maxFootDrift(const RunResult& r) {
+double MaxFootDrift(const RunResult& r) {
   double d = 0.0;
   for (const auto& row : r.log) {
     for (int l = 0; l < 4; ++l) d = std::max(d, (row.feet[l] - r.log.front().feet[l]).norm());
@@ -44,12 +44,12 @@ TEST(Sim, StandingHoldsNominalStanceFiveSeconds) {
   GaitTrajectoryOptions go;
   go.initial_hold = 0.0;
   go.final_hold = 5.0;
-  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(0, 0.15), go);
-  const RunResult r = runTrajectory(sim, traj);
+  const JointTrajectory traj = TrajectoryFromGait(model(), FlatGait(0, 0.15), go);
+  const RunResult r = RunTrajectory(sim, traj);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
   EXPECT_NEAR(r.log.back().t - r.log.front().t, 5.0, 0.011);
-  EXPECT_LT(maxBaseDrift(r), 0.01);
-  EXPECT_LT(maxFootDrift(r), 0.01);
+  EXPECT_LT(MaxBaseDrift(r), 0.01);
+  EXPECT_LT(MaxFootDrift(r), 0.01);
   EXPECT_LT(r.max_height_error, 0.01);  // the PD sag without feed-forward: ~4 mm measured
   EXPECT_LT(r.max_roll_pitch, 0.02);
   for (const auto& row : r.log) {
@@ -62,10 +62,10 @@ TEST(Sim, StandingHoldsNominalStanceFiveSeconds) {
 // Issue check "One step": a single step executes with landing error <= 2 cm.
 TEST(Sim, OneStepLandsWithinTwoCentimetres) {
   Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
-  const auto stances = flatGait(1, 0.15);
-  const JointTrajectory traj = trajectoryFromGait(model(), stances);
+  const auto stances = FlatGait(1, 0.15);
+  const JointTrajectory traj = TrajectoryFromGait(model(), stances);
   ASSERT_GE(traj.footholds.size(), 1u);
-  const RunResult r = runTrajectory(sim, traj);
+  const RunResult r = RunTrajectory(sim, traj);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
   ASSERT_EQ(r.footholds.size(), traj.footholds.size());
   const FootholdResult& f = r.footholds.front();
@@ -78,7 +78,7 @@ TEST(Sim, OneStepLandsWithinTwoCentimetres) {
   {
     spot_control::TrackerOptions no_posture;
     no_posture.posture.enabled = false;
-    const RunResult r0 = runTrajectory(sim, traj, {}, no_posture);
+    const RunResult r0 = RunTrajectory(sim, traj, {}, no_posture);
     ASSERT_TRUE(r0.is_success()) << r0.failure_reason;
     EXPECT_TRUE(r0.footholds.front().in_contact);
     EXPECT_LE(r0.footholds.front().error, 0.02);
@@ -91,10 +91,10 @@ TEST(Sim, OneStepLandsWithinTwoCentimetres) {
 // Without the feed-forward (the paper's plain PD) the step still lands <= 2 cm.
 TEST(Sim, OneStepWithoutFeedforward) {
   Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
-  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.15));
+  const JointTrajectory traj = TrajectoryFromGait(model(), FlatGait(1, 0.15));
   spot_control::TrackerOptions no_ff;
   no_ff.feedforward = false;
-  const RunResult r = runTrajectory(sim, traj, {}, no_ff);
+  const RunResult r = RunTrajectory(sim, traj, {}, no_ff);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
   EXPECT_LE(r.max_landing_error, 0.02);
 }
@@ -103,11 +103,11 @@ TEST(Sim, OneStepWithoutFeedforward) {
 // stone ends at x = 0.42 and the next one starts at x = 0.75: the foot steps into the pit.
 TEST(Sim, FootOffTheStoneFallsAndTheTimeIsReported) {
   Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)});
-  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.20));
+  const JointTrajectory traj = TrajectoryFromGait(model(), FlatGait(1, 0.20));
   ASSERT_GE(traj.footholds.size(), 1u);
   ASSERT_EQ(traj.footholds[0].leg, Leg::kFrontLeft);
   const double touchdown = traj.footholds[0].touchdown_time;
-  const RunResult r = runTrajectory(sim, traj);
+  const RunResult r = RunTrajectory(sim, traj);
   EXPECT_EQ(r.status, RunStatus::kFell) << r.failure_reason;
   ASSERT_TRUE(r.fall_time.has_value());
   // The foot finds no stone at touchdown (it hangs over the pit, the leg fully planned), and
@@ -131,8 +131,8 @@ TEST(Sim, FootOffTheStoneFallsAndTheTimeIsReported) {
 // The same gait on stones that carry the foot arrives (so the test above fails for the pit).
 TEST(Sim, FootOnTheNextStoneArrives) {
   Simulator sim({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("next", 0.47, 2.0, -1.0, 1.0)});
-  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(1, 0.20));
-  const RunResult r = runTrajectory(sim, traj);
+  const JointTrajectory traj = TrajectoryFromGait(model(), FlatGait(1, 0.20));
+  const RunResult r = RunTrajectory(sim, traj);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
   ASSERT_EQ(r.footholds.size(), traj.footholds.size());
   // Front left onto "next" (x-y inside it: see OneStepLandsWithinTwoCentimetres on the hover).
@@ -146,12 +146,12 @@ TEST(Sim, ReferencesAtThirtyTwoHertzStillStand) {
   Simulator sim({test::square("ground", -1.5, 2.0, -1.0, 1.0)});
   GaitTrajectoryOptions go;
   go.final_hold = 1.0;
-  const JointTrajectory traj = trajectoryFromGait(model(), flatGait(0, 0.15), go);
+  const JointTrajectory traj = TrajectoryFromGait(model(), FlatGait(0, 0.15), go);
   spot_control::TrackerOptions to;
   to.rate = 32.0;
-  const RunResult r = runTrajectory(sim, traj, {}, to);
+  const RunResult r = RunTrajectory(sim, traj, {}, to);
   ASSERT_TRUE(r.is_success()) << r.failure_reason;
-  EXPECT_LT(maxBaseDrift(r), 0.01);
+  EXPECT_LT(MaxBaseDrift(r), 0.01);
 }
 
 TEST(Sim, RejectsBadOptionsAndReferences) {
@@ -167,16 +167,16 @@ TEST(Sim, RejectsBadOptionsAndReferences) {
   Simulator sim({test::square("g", 0, 1, 0, 1)});
   spot_control::JointCommand bad;
   bad.q(3) = std::nan("");
-  EXPECT_THROW(sim.setCommand(bad), std::invalid_argument);
+  EXPECT_THROW(sim.SetCommand(bad), std::invalid_argument);
   bad = spot_control::JointCommand();
   bad.kd(0) = -1.0;
-  EXPECT_THROW(sim.setCommand(bad), std::invalid_argument);
+  EXPECT_THROW(sim.SetCommand(bad), std::invalid_argument);
   JointTrajectory t;  // no knots
-  EXPECT_THROW((void)runTrajectory(sim, t), std::invalid_argument);
+  EXPECT_THROW((void)RunTrajectory(sim, t), std::invalid_argument);
   t.t = {0.0};
   t.q = {Vector12d::Zero()};
   t.v = {Vector12d::Zero()};
-  EXPECT_THROW((void)runTrajectory(sim, t), std::invalid_argument);  // no start base pose
+  EXPECT_THROW((void)RunTrajectory(sim, t), std::invalid_argument);  // no start base pose
 }
 
 }  // namespace
@@ -225,21 +225,21 @@ TEST(Sim, SixStepStoneWalkArrivesWithin3cm) {
     s.moved = spot_kinematics::Side::kRight;
     plan.steps.push_back(s);
   }
-  const auto gait = spot_kinematics::buildGait(model(), plan, kt);
+  const auto gait = spot_kinematics::BuildGait(model(), plan, kt);
   ASSERT_TRUE(gait.is_success()) << gait.message;
   GaitTrajectoryStats stats;
-  const JointTrajectory traj = trajectoryFromGait(model(), gait.stances, {}, &stats);
+  const JointTrajectory traj = TrajectoryFromGait(model(), gait.stances, {}, &stats);
   ASSERT_GE(traj.footholds.size(), 6u);
   Simulator sim(stones);
-  const RunResult r = runTrajectory(sim, traj);
+  const RunResult r = RunTrajectory(sim, traj);
   ASSERT_TRUE(r.is_success()) << r.failure_reason << " at t = " << r.failure_time.value_or(-1);
   ASSERT_EQ(r.footholds.size(), traj.footholds.size());
   for (const FootholdResult& f : r.footholds) {
-    EXPECT_LE(f.error, 0.03) << spot_kinematics::legName(f.leg) << " stance " << f.stance_index;
+    EXPECT_LE(f.error, 0.03) << spot_kinematics::LegName(f.leg) << " stance " << f.stance_index;
     // On the planned stone (in x-y: 0.1 s after touchdown the foot may still hover ~2 mm).
     ASSERT_GE(f.planned_stone, 0);
     EXPECT_TRUE(stones[static_cast<std::size_t>(f.planned_stone)].Contains(f.actual.head<2>(), 0.0))
-        << spot_kinematics::legName(f.leg) << " stance " << f.stance_index;
+        << spot_kinematics::LegName(f.leg) << " stance " << f.stance_index;
     EXPECT_LT(f.actual.z(), 0.01);
   }
   EXPECT_GE(stats.min_support_com_margin, 0.03);

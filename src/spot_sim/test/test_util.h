@@ -12,14 +12,14 @@
 namespace spot_sim {
 using spot_control::GaitTrajectoryOptions;
 using spot_control::GaitTrajectoryStats;
-using spot_control::trajectoryFromGait;
+using spot_control::TrajectoryFromGait;
 }  // namespace spot_sim
 
 namespace spot_sim::test {
 
 /// The workspace's Spot model (spot_kinematics' default URDF), loaded once.
 inline const spot_kinematics::Model& model() {
-  static const spot_kinematics::Model m = spot_kinematics::loadDefaultModel();
+  static const spot_kinematics::Model m = spot_kinematics::LoadDefaultModel();
   return m;
 }
 
@@ -29,8 +29,8 @@ inline terrain_io::Stone square(const std::string& name, double x0, double x1, d
   return terrain_io::Stone(name, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, z);
 }
 
-/// spot_kinematics terrain of one big flat stone for buildGait.
-inline spot_kinematics::Terrain flatKinematicsTerrain(double x0 = -1.5, double x1 = 3.0) {
+/// spot_kinematics terrain of one big flat stone for BuildGait.
+inline spot_kinematics::Terrain FlatKinematicsTerrain(double x0 = -1.5, double x1 = 3.0) {
   spot_kinematics::Terrain t;
   spot_kinematics::Stone s;
   s.name = "ground";

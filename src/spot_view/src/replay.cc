@@ -213,7 +213,7 @@ struct Doc {
     if (!std::isfinite(v)) fail(where, "not finite");
     return v;
   }
-  json optNumber(const json& j, const char* key, const std::string& where) const {
+  json OptNumber(const json& j, const char* key, const std::string& where) const {
     if (!j.contains(key) || j[key].is_null()) return nullptr;
     return number(j[key], where + "/" + key);
   }
@@ -244,8 +244,8 @@ json SummaryData(const std::string& path) {
     d.fail("/status", "expected \"arrived\", \"fell\" or \"failed\", got \"" + spot_io::Printable(status, 40) + "\"");
   }
   out["status"] = status;
-  out["fall_time"] = d.optNumber(j, "fall_time", "");
-  out["failure_time"] = d.optNumber(j, "failure_time", "");
+  out["fall_time"] = d.OptNumber(j, "fall_time", "");
+  out["failure_time"] = d.OptNumber(j, "failure_time", "");
   if (status == "fell" && out["fall_time"].is_null()) d.fail("/fall_time", "a fallen run needs its fall time");
   out["failure_reason"] = nullptr;
   if (j.contains("failure_reason") && !j["failure_reason"].is_null()) {
@@ -265,7 +265,7 @@ json SummaryData(const std::string& path) {
     footholds.push_back({{"leg", leg},
                          {"planned_time", d.number(d.at(f, "planned_time", w), w + "/planned_time")},
                          {"measured_time", d.number(d.at(f, "measured_time", w), w + "/measured_time")},
-                         {"touchdown_time", d.optNumber(f, "touchdown_time", w)},
+                         {"touchdown_time", d.OptNumber(f, "touchdown_time", w)},
                          {"planned", d.vec(d.at(f, "planned", w), 3, w + "/planned")},
                          {"actual", d.vec(d.at(f, "actual", w), 3, w + "/actual")},
                          {"error", d.number(d.at(f, "error", w), w + "/error")}});
@@ -370,11 +370,11 @@ std::string BuildReplayHtml(const std::string& run_dir, const ReplayOptions& opt
   const std::string summary_path = require("summary.json");
   const std::string terrain_path = require("terrain.json");
 
-  const std::string urdf_path = options.urdf_path.empty() ? spot_kinematics::defaultUrdfPath() : options.urdf_path;
+  const std::string urdf_path = options.urdf_path.empty() ? spot_kinematics::DefaultUrdfPath() : options.urdf_path;
   const std::string urdf = spot_io::ReadFile(urdf_path, "URDF", std::size_t{16} << 20);
   spot_kinematics::Model model;
   try {
-    model = spot_kinematics::parseModel(urdf);
+    model = spot_kinematics::ParseModel(urdf);
   } catch (const spot_kinematics::UrdfError& e) {
     throw ReplayInputError(urdf_path, "", e.what());
   }

@@ -25,7 +25,7 @@ namespace {
 constexpr double kMaxSamples = 1e6;  // ~450 MB of trajectory text
 
 // The first option outside its documented range (see the top of this file), or "".
-std::string checkOptions(const spot_wbc::WbcOptions& o, double rate) {
+std::string CheckOptions(const spot_wbc::WbcOptions& o, double rate) {
   struct Range {
     const char* flag;
     double value, lo, hi;
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
                  "the gait's terrain JSON: every foot of the gait must be on its stones (checked "
                  "before any step is solved)");
   app.add_flag("--lbfgs", lbfgs, "limited-memory Hessian instead of the exact one");
-  std::string hessian = spot_wbc::toString(o.hessian);
+  std::string hessian = spot_wbc::ToString(o.hessian);
   app.add_option("--hessian", hessian,
                  "second derivatives: partial (without the kinematic chain's) or exact")
       ->check(CLI::IsMember({"partial", "exact"}))
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   o.hessian = hessian == "exact" ? spot_wbc::HessianModel::kExact : spot_wbc::HessianModel::kPartial;
   o.warm_start = !no_warm;
   o.ipopt.print_level = verbose ? 5 : 0;
-  if (const std::string e = checkOptions(o, rate); !e.empty()) {
+  if (const std::string e = CheckOptions(o, rate); !e.empty()) {
     std::cerr << "spot_wbc: bad input: " << e << "\n";
     return 2;
   }
@@ -107,14 +107,14 @@ int main(int argc, char** argv) {
   spot_kinematics::Model model;
   std::vector<spot_wbc::StepSpec> steps;
   try {
-    model = urdf.empty() ? spot_kinematics::loadDefaultModel() : spot_kinematics::loadModel(urdf);
-    const auto stances = spot_kinematics::loadGait(gait_path, &model);
+    model = urdf.empty() ? spot_kinematics::LoadDefaultModel() : spot_kinematics::LoadModel(urdf);
+    const auto stances = spot_kinematics::LoadGait(gait_path, &model);
     if (!terrain_path.empty()) {
-      spot_kinematics::checkGaitOnTerrain(stances, spot_kinematics::loadTerrain(terrain_path), gait_path,
+      spot_kinematics::CheckGaitOnTerrain(stances, spot_kinematics::LoadTerrain(terrain_path), gait_path,
                                           terrain_path);
     }
     try {
-      steps = spot_wbc::stepsFromStances(stances);
+      steps = spot_wbc::StepsFromStances(stances);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(gait_path + ": " + e.what());
     }
@@ -133,9 +133,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const auto plan = spot_wbc::planGaitTrajectory(
+    const auto plan = spot_wbc::PlanGaitTrajectory(
         model, steps, o, [&steps](int k, int n, const spot_wbc::StepResult& r) {
-          const std::string leg(spot_kinematics::legName(steps[static_cast<std::size_t>(k)].swing));
+          const std::string leg(spot_kinematics::LegName(steps[static_cast<std::size_t>(k)].swing));
           std::printf("step %d/%d %s: %s, %d iterations, %.1f ms\n", k + 1, n, leg.c_str(),
                       r.is_success() ? "success" : r.message().c_str(), r.iterations, r.total_ms);
           std::fflush(stdout);
@@ -145,8 +145,8 @@ int main(int argc, char** argv) {
                 << " steps failed; " << out_path << " not written\n";
       return 3;
     }
-    const auto dense = spot_wbc::denseReference(model, plan, rate);
-    spot_wbc::writeFileAtomically(out_path, spot_wbc::trajectoryToJson(model, plan, o, dense, rate));
+    const auto dense = spot_wbc::DenseReference(model, plan, rate);
+    spot_wbc::WriteFileAtomically(out_path, spot_wbc::TrajectoryToJson(model, plan, o, dense, rate));
     std::printf("wrote %s: %zu steps, %.3f s, %zu samples at %g Hz\n", out_path.c_str(),
                 plan.steps.size(), plan.duration(), dense.size(), rate);
   } catch (const spot_io::IoError& e) {

@@ -3,7 +3,7 @@
 //                  [--hessian exact|partial] [--max-iter 300]
 // Each terrain: one flat stone at a random height z in [0, 0.3] m, a random heading, and a
 // front-foot plan of `pairs` left/right steps with random lengths in [0.15, 0.25] m and random
-// lateral offsets in [-0.03, 0.03] m; spot_kinematics::buildGait makes the crawl gait (hind
+// lateral offsets in [-0.03, 0.03] m; spot_kinematics::BuildGait makes the crawl gait (hind
 // steps included). Prints median / p95 / max per-step time (build + solve; CPU time of the
 // solving thread, and wall time), iterations,
 // convergence rate and the peak resident memory of the process.
@@ -24,7 +24,7 @@
 
 namespace {
 
-spot_kinematics::GaitResult randomGait(const spot_kinematics::Model& model, std::mt19937_64& rng,
+spot_kinematics::GaitResult RandomGait(const spot_kinematics::Model& model, std::mt19937_64& rng,
                                        int pairs) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double z = 0.3 * u(rng), yaw = (u(rng) - 0.5) * 2.0 * 3.14159;
@@ -57,7 +57,7 @@ spot_kinematics::GaitResult randomGait(const spot_kinematics::Model& model, std:
     foot.y() = side + 0.06 * (u(rng) - 0.5);
     push(i % 2 == 0 ? spot_kinematics::Side::kLeft : spot_kinematics::Side::kRight);
   }
-  return spot_kinematics::buildGait(model, plan, terrain);
+  return spot_kinematics::BuildGait(model, plan, terrain);
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -98,19 +98,19 @@ int main(int argc, char** argv) {
     }
   }
   o.ipopt.max_iter = max_iter;
-  const auto model = spot_kinematics::loadDefaultModel();
+  const auto model = spot_kinematics::LoadDefaultModel();
   std::mt19937_64 rng(seed);
   std::vector<double> ms, cpu, iters;
   double sum_solve = 0, sum_hess = 0, sum_jac = 0, sum_fun = 0;
   int steps = 0, converged = 0, gaits_skipped = 0;
   for (int t = 0; t < terrains; ++t) {
-    const auto gait = randomGait(model, rng, pairs);
+    const auto gait = RandomGait(model, rng, pairs);
     if (!gait.is_success()) {
       ++gaits_skipped;
       continue;
     }
-    const auto specs = spot_wbc::stepsFromStances(gait.stances);
-    const auto plan = spot_wbc::planGaitTrajectory(model, specs, o);
+    const auto specs = spot_wbc::StepsFromStances(gait.stances);
+    const auto plan = spot_wbc::PlanGaitTrajectory(model, specs, o);
     for (const auto& r : plan.steps) {
       ++steps;
       converged += r.is_success() ? 1 : 0;
@@ -131,8 +131,8 @@ int main(int argc, char** argv) {
   }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("hessian %s, warm start %s, %d terrains (%d gaits skipped: buildGait failed), %d steps\n",
-              o.ipopt.exact_hessian ? spot_wbc::toString(o.hessian) : "limited-memory", o.warm_start ? "on" : "off",
+  std::printf("hessian %s, warm start %s, %d terrains (%d gaits skipped: BuildGait failed), %d steps\n",
+              o.ipopt.exact_hessian ? spot_wbc::ToString(o.hessian) : "limited-memory", o.warm_start ? "on" : "off",
               terrains, gaits_skipped, steps);
   std::printf("per step CPU ms: median %.1f  p95 %.1f  max %.1f  mean %.1f\n", percentile(cpu, 0.5),
               percentile(cpu, 0.95), percentile(cpu, 1.0),

@@ -43,7 +43,7 @@ CentroidalChain::CentroidalChain(const spot_kinematics::Model& model) {
       throw std::invalid_argument("CentroidalChain: unexpected leg chain");
     }
   }
-  // The per-leg decomposition (legMassMoment, legMomentum) needs every body to be the base or
+  // The per-leg decomposition (LegMassMoment, LegMomentum) needs every body to be the base or
   // in exactly one leg chain.
   std::vector<int> owner(bodies.size(), -1);
   owner[0] = 0;

@@ -95,12 +95,12 @@ ComKinematicsConstraint::~ComKinematicsConstraint() = default;
 namespace {
 
 /// Position of each element-local variable in e.nonlinear (-1 if linear).
-void nonlinearPositions(const nlp::Element& e, int* pos) {
+void NonlinearPositions(const nlp::Element& e, int* pos) {
   for (std::size_t i = 0; i < e.vars.size(); ++i) pos[i] = -1;
   for (std::size_t c = 0; c < e.nonlinear.size(); ++c) pos[e.nonlinear[c]] = static_cast<int>(c);
 }
 
-void clearColumns(const nlp::Element& e, double (&columns)[kMaxElementVars][kMaxElementVars]) {
+void ClearColumns(const nlp::Element& e, double (&columns)[kMaxElementVars][kMaxElementVars]) {
   for (std::size_t c = 0; c < e.nonlinear.size(); ++c) {
     for (std::size_t i = 0; i < e.vars.size(); ++i) columns[c][i] = 0.0;
   }
@@ -115,16 +115,16 @@ void ComKinematicsConstraint::CustomElementHessian(const nlp::Element& e, const 
   // S = sum_l S_l(phi, q_l): the Hessian is the sum of the legs' 6 x 6 blocks.
   using T = FixedAd2<6, 6>;
   int pos[kMaxElementVars];
-  nonlinearPositions(e, pos);
-  clearColumns(e, columns);
+  NonlinearPositions(e, pos);
+  ClearColumns(e, columns);
   const int all[6] = {0, 1, 2, 3, 4, 5};
   for (int leg = 0; leg < spot_kinematics::kNumLegs; ++leg) {
     const int local[6] = {3, 4, 5, 6 + 3 * leg, 7 + 3 * leg, 8 + 3 * leg};
     double y[6];
     for (int i = 0; i < 6; ++i) y[i] = x[local[i]];
     T ya[6];
-    seedSecondOrder<6, 6>(y, 6, all, 6, ya);
-    const Vec3<T> sl = chain_.legMassMoment<T>(leg, heading_, ya, ya + 3);
+    SeedSecondOrder<6, 6>(y, 6, all, 6, ya);
+    const Vec3<T> sl = chain_.LegMassMoment<T>(leg, heading_, ya, ya + 3);
     for (int a = 0; a < 6; ++a) {
       const int c = pos[local[a]];
       if (c < 0) continue;
@@ -141,7 +141,7 @@ void CentroidalMomentumConstraint::CustomElementHessian(const nlp::Element& e, c
                                                         const double* lambda,
                                                         HessianColumns& columns) const {
   // [phi (3), joints (12), v (18), H (3)]: lambda^T g = lambda^T H - lambda^T h_G / M with
-  // h_G = sum_l K_l - S x P / M (CentroidalChain::legMomentum), so
+  // h_G = sum_l K_l - S x P / M (CentroidalChain::LegMomentum), so
   //   Hess = sum_l Hess(-lambda^T K_l / M + wS^T S_l + wP^T P_l)
   //          + (J_S^T B J_P + J_P^T B^T J_S) / M^2,
   // lambda^T (S x P) = S^T B P, B = -[lambda]x, wS = B P / M^2 = (P x lambda) / M^2,
@@ -150,8 +150,8 @@ void CentroidalMomentumConstraint::CustomElementHessian(const nlp::Element& e, c
   constexpr int kN = 36;
   const double M = chain_.total_mass;
   int pos[kMaxElementVars];
-  nonlinearPositions(e, pos);
-  clearColumns(e, columns);
+  NonlinearPositions(e, pos);
+  ClearColumns(e, columns);
   const int nonlinear6[6] = {0, 1, 2, 3, 4, 5};
   // Per leg: S_l, P_l, K_l with first and second derivatives over the leg's 12 variables
   // y = [phi (3), q_l (3), omega (3), qdot_l (3)].
@@ -171,9 +171,9 @@ void CentroidalMomentumConstraint::CustomElementHessian(const nlp::Element& e, c
     double y[12];
     for (int i = 0; i < 12; ++i) y[i] = x[loc[static_cast<std::size_t>(i)]];
     T ya[12];
-    seedSecondOrder<12, 6>(y, 12, nonlinear6, 6, ya);
+    SeedSecondOrder<12, 6>(y, 12, nonlinear6, 6, ya);
     auto& t = terms[static_cast<std::size_t>(leg)];
-    chain_.legMomentum<T>(leg, heading_, ya, ya + 3, ya + 6, ya + 9, t[0], t[1], t[2]);
+    chain_.LegMomentum<T>(leg, heading_, ya, ya + 3, ya + 6, ya + 9, t[0], t[1], t[2]);
     for (int k = 0; k < 3; ++k) {
       S(k) += t[0](k).value().value();
       P(k) += t[1](k).value().value();
@@ -236,7 +236,7 @@ CentroidalMomentumConstraint::CentroidalMomentumConstraint(const StepLayout& L,
 CentroidalMomentumConstraint::~CentroidalMomentumConstraint() = default;
 
 namespace {
-nlp::Element footElement(const StepLayout& L, const FootTarget& t, int index) {
+nlp::Element FootElement(const StepLayout& L, const FootTarget& t, int index) {
   nlp::Element e;
   e.vars = range(L.p(t.knot, 0), 6);               // p, phi
   append(e.vars, range(L.joint(t.knot, 3 * t.leg), 3));  // the leg's joints
@@ -253,7 +253,7 @@ StanceFootConstraint::StanceFootConstraint(const StepLayout& L, const Centroidal
                                            const std::vector<FootTarget>& targets)
     : ElementConstraintSet("stance_feet"), chain_(chain), heading_(heading), targets_(targets) {
   for (std::size_t i = 0; i < targets_.size(); ++i) {
-    AddElement(footElement(L, targets_[i], static_cast<int>(i)), zeros(3), zeros(3));
+    AddElement(FootElement(L, targets_[i], static_cast<int>(i)), zeros(3), zeros(3));
   }
 }
 StanceFootConstraint::~StanceFootConstraint() = default;
@@ -263,7 +263,7 @@ SwingClearanceConstraint::SwingClearanceConstraint(const StepLayout& L, const Ce
                                                    const std::vector<FootTarget>& targets)
     : ElementConstraintSet("swing_clearance"), chain_(chain), heading_(heading) {
   for (std::size_t i = 0; i < targets.size(); ++i) {
-    AddElement(footElement(L, targets[i], static_cast<int>(i)), {targets[i].min_sole_z}, {kInf});
+    AddElement(FootElement(L, targets[i], static_cast<int>(i)), {targets[i].min_sole_z}, {kInf});
   }
 }
 SwingClearanceConstraint::~SwingClearanceConstraint() = default;
@@ -334,7 +334,7 @@ TotalTimeConstraint::TotalTimeConstraint(const StepLayout& L, double lo, double 
 }
 TotalTimeConstraint::~TotalTimeConstraint() = default;
 
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts) {
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts) {
   std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
@@ -356,7 +356,7 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts) {
   return h;
 }
 
-double polygonMargin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+double PolygonMargin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   double m = kInf;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % poly.size()];
@@ -370,7 +370,7 @@ double polygonMargin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vect
 
 namespace {
 /// [a_n, a_{n+1}, b_n, b_{n+1}, (c_n, c_{n+1},) h] (3 each), nonlinear only in h.
-nlp::Element integrationElement(const std::vector<int>& firsts, int h, int knot, int kind) {
+nlp::Element IntegrationElement(const std::vector<int>& firsts, int h, int knot, int kind) {
   nlp::Element e;
   for (int first : firsts) append(e.vars, range(first, 3));
   e.vars.push_back(h);
@@ -384,10 +384,10 @@ nlp::Element integrationElement(const std::vector<int>& firsts, int h, int knot,
 ComDynamicsConstraint::ComDynamicsConstraint(const StepLayout& L, const ContactSchedule& contact)
     : ElementConstraintSet("com_dynamics") {
   for (int n = 0; n + 1 < L.knots; ++n) {
-    AddElement(integrationElement({L.r(n, 0), L.r(n + 1, 0), L.rd(n, 0), L.rdd(n, 0), L.rdd(n + 1, 0)},
+    AddElement(IntegrationElement({L.r(n, 0), L.r(n + 1, 0), L.rd(n, 0), L.rdd(n, 0), L.rdd(n + 1, 0)},
                                   L.h(n), n, 0),
                zeros(3), zeros(3));
-    AddElement(integrationElement({L.rd(n, 0), L.rd(n + 1, 0), L.rdd(n, 0), L.rdd(n + 1, 0)}, L.h(n), n, 2),
+    AddElement(IntegrationElement({L.rd(n, 0), L.rd(n + 1, 0), L.rdd(n, 0), L.rdd(n + 1, 0)}, L.h(n), n, 2),
                zeros(3), zeros(3));
   }
   for (int n = 0; n < L.knots; ++n) {
@@ -408,7 +408,7 @@ AngularMomentumDynamicsConstraint::AngularMomentumDynamicsConstraint(
     const std::vector<std::array<Eigen::Vector3d, 4>>& points)
     : ElementConstraintSet("angular_momentum_dynamics"), contact_(contact), points_(points) {
   for (int n = 0; n + 1 < L.knots; ++n) {
-    AddElement(integrationElement({L.H(n, 0), L.H(n + 1, 0), L.Hd(n, 0), L.Hd(n + 1, 0)}, L.h(n), n, 0),
+    AddElement(IntegrationElement({L.H(n, 0), L.H(n + 1, 0), L.Hd(n, 0), L.Hd(n + 1, 0)}, L.h(n), n, 0),
                zeros(3), zeros(3));
   }
   for (int n = 0; n < L.knots; ++n) {

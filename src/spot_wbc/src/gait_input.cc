@@ -4,7 +4,7 @@
 
 namespace spot_wbc {
 
-std::vector<StepSpec> stepsFromStances(const std::vector<spot_kinematics::Stance>& stances) {
+std::vector<StepSpec> StepsFromStances(const std::vector<spot_kinematics::Stance>& stances) {
   if (stances.size() < 2) {
     throw std::invalid_argument("a gait of " + std::to_string(stances.size()) +
                                 " stance(s) has no step (at least 2 stances expected)");

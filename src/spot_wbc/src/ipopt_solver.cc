@@ -16,7 +16,7 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-double threadCpuMs() {
+double ThreadCpuMs() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
@@ -25,8 +25,8 @@ double threadCpuMs() {
 /// Adds the CPU time of its scope to a counter.
 class CpuTimer {
  public:
-  explicit CpuTimer(double& acc) : acc_(acc), t0_(threadCpuMs()) {}
-  ~CpuTimer() { acc_ += threadCpuMs() - t0_; }
+  explicit CpuTimer(double& acc) : acc_(acc), t0_(ThreadCpuMs()) {}
+  ~CpuTimer() { acc_ += ThreadCpuMs() - t0_; }
   CpuTimer(const CpuTimer&) = delete;
   CpuTimer& operator=(const CpuTimer&) = delete;
 
@@ -142,7 +142,7 @@ class ProblemTnlp final : public Ipopt::TNLP {
   double function_ms_ = 0.0, jacobian_ms_ = 0.0, hessian_ms_ = 0.0;
 };
 
-const char* ipoptStatusName(Ipopt::ApplicationReturnStatus s) {
+const char* IpoptStatusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
     case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
@@ -169,7 +169,7 @@ const char* ipoptStatusName(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-const char* toString(SolveStatus s) {
+const char* ToString(SolveStatus s) {
   switch (s) {
     case SolveStatus::kSuccess: return "success";
     case SolveStatus::kInfeasible: return "infeasible";
@@ -179,7 +179,7 @@ const char* toString(SolveStatus s) {
   return "failed";
 }
 
-SolveResult solveWithIpopt(nlp::Problem& problem, const IpoptOptions& options,
+SolveResult SolveWithIpopt(nlp::Problem& problem, const IpoptOptions& options,
                            const DualStart* duals) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& o = *app->Options();
@@ -206,18 +206,18 @@ SolveResult solveWithIpopt(nlp::Problem& problem, const IpoptOptions& options,
   Ipopt::SmartPtr<ProblemTnlp> tnlp =
       new ProblemTnlp(problem, options.warm_start_duals ? duals : nullptr);
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = threadCpuMs();
+  const double cpu0 = ThreadCpuMs();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   const auto t1 = std::chrono::steady_clock::now();
 
   SolveResult r;
   r.solve_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  r.solve_cpu_ms = threadCpuMs() - cpu0;
+  r.solve_cpu_ms = ThreadCpuMs() - cpu0;
   r.hessian_cpu_ms = tnlp->hessian_ms_;
   r.jacobian_cpu_ms = tnlp->jacobian_ms_;
   r.function_cpu_ms = tnlp->function_ms_;
   r.ipopt_status = static_cast<int>(st);
-  r.ipopt_message = ipoptStatusName(st);
+  r.ipopt_message = IpoptStatusName(st);
   switch (st) {
     case Ipopt::Solve_Succeeded:
       r.status = SolveStatus::kSuccess;

@@ -5,12 +5,12 @@
 
 namespace spot_wbc {
 
-Eigen::Vector3d rotationLog(const Eigen::Matrix3d& r) {
+Eigen::Vector3d RotationLog(const Eigen::Matrix3d& r) {
   const Eigen::AngleAxisd aa(r);
   return aa.angle() * aa.axis();
 }
 
-Eigen::Matrix3d yawRotation(double yaw) {
+Eigen::Matrix3d YawRotation(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 

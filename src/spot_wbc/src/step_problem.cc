@@ -21,7 +21,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 using Vector18 = Eigen::Matrix<double, 18, 1>;
 
-double wrapAngle(double a) {
+double WrapAngle(double a) {
   while (a > kPi) a -= 2.0 * kPi;
   while (a < -kPi) a += 2.0 * kPi;
   return a;
@@ -29,7 +29,7 @@ double wrapAngle(double a) {
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
-void checkOptions(const WbcOptions& o) {
+void CheckOptions(const WbcOptions& o) {
   auto bad = [](const std::string& what) { throw std::invalid_argument("WbcOptions: " + what); };
   if (o.knots < 4) bad("knots must be >= 4, got " + std::to_string(o.knots));
   if (!(o.duration > 0.0) || !std::isfinite(o.duration)) bad("duration must be > 0");
@@ -53,7 +53,7 @@ void checkOptions(const WbcOptions& o) {
 }
 
 /// CPU time of the calling thread in ms (the machine is shared: wall time is noisy).
-double threadCpuMs() {
+double ThreadCpuMs() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
@@ -67,11 +67,11 @@ double StepSolution::duration() const {
   return s;
 }
 
-const char* toString(HessianModel m) {
+const char* ToString(HessianModel m) {
   return m == HessianModel::kExact ? "exact" : "partial";
 }
 
-const char* toString(StepStatus s) {
+const char* ToString(StepStatus s) {
   switch (s) {
     case StepStatus::kSuccess: return "success";
     case StepStatus::kInfeasible: return "infeasible";
@@ -83,7 +83,7 @@ const char* toString(StepStatus s) {
 std::string StepResult::message() const {
   if (is_success()) return "success";
   std::ostringstream os;
-  os << toString(status) << " (" << ipopt_status << ")";
+  os << ToString(status) << " (" << ipopt_status << ")";
   for (std::size_t i = 0; i < violated.size(); ++i) {
     os << (i == 0 ? ": " : "; ") << violated[i].group << " violated by " << violated[i].violation
        << " (row " << violated[i].row << ")";
@@ -94,15 +94,15 @@ std::string StepResult::message() const {
 StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalChain& chain,
                          const StepSpec& spec, const WbcOptions& options)
     : model_(model), chain_(chain), spec_(spec), options_(options) {
-  checkOptions(options_);
-  const int sw = spot_kinematics::legIndex(spec_.swing);
+  CheckOptions(options_);
+  const int sw = spot_kinematics::LegIndex(spec_.swing);
   for (int l = 0; l < kNumLegs; ++l) {
     const auto& a = spec_.start.feet[static_cast<std::size_t>(l)];
     const auto& b = spec_.end.feet[static_cast<std::size_t>(l)];
     if (!finite(a) || !finite(b)) throw std::invalid_argument("StepSpec: non-finite foothold");
     if (l != sw && (a - b).norm() > 1e-9) {
       throw std::invalid_argument("StepSpec: stance foot " +
-                                  std::string(spot_kinematics::legName(static_cast<Leg>(l))) +
+                                  std::string(spot_kinematics::LegName(static_cast<Leg>(l))) +
                                   " moves; only the swing foot may");
     }
   }
@@ -111,8 +111,8 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
       !std::isfinite(spec_.end.body.yaw)) {
     throw std::invalid_argument("StepSpec: non-finite stance state");
   }
-  heading_ = spec_.start.body.yaw + 0.5 * wrapAngle(spec_.end.body.yaw - spec_.start.body.yaw);
-  heading_rotation_ = yawRotation(heading_);
+  heading_ = spec_.start.body.yaw + 0.5 * WrapAngle(spec_.end.body.yaw - spec_.start.body.yaw);
+  heading_rotation_ = YawRotation(heading_);
 
   const int N = options_.knots;
   contact_.assign(static_cast<std::size_t>(N), {true, true, true, true});
@@ -136,7 +136,7 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
     for (int l = 0; l < kNumLegs; ++l) {
       if (contact_[static_cast<std::size_t>(n)][static_cast<std::size_t>(l)]) p2.push_back(pts[static_cast<std::size_t>(l)].head<2>());
     }
-    polygons_[static_cast<std::size_t>(n)] = convexHull(p2);
+    polygons_[static_cast<std::size_t>(n)] = ConvexHull(p2);
   }
   BuildVariables();
   // The reference needs the variable layout (CompleteGuess); build it before the costs.
@@ -155,15 +155,15 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
     for (int n = 1; n < N - 1; ++n) {
       const double s = static_cast<double>(n) / (N - 1);
       Vector18 qn = (1.0 - s) * q.front() + s * q.back();
-      const Eigen::Vector3d c0 = chain_.centerOfMass<double>(heading_rotation_, q.front().data(),
+      const Eigen::Vector3d c0 = chain_.CenterOfMass<double>(heading_rotation_, q.front().data(),
                                                               q.front().data() + 3, q.front().data() + 6);
-      const Eigen::Vector3d c1 = chain_.centerOfMass<double>(heading_rotation_, q.back().data(),
+      const Eigen::Vector3d c1 = chain_.CenterOfMass<double>(heading_rotation_, q.back().data(),
                                                               q.back().data() + 3, q.back().data() + 6);
       const Eigen::Vector2d c = ((1.0 - s) * c0 + s * c1).head<2>();
       qn.head<2>() += 0.6 * (centroid - c);
       Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
       base.translation() = qn.head<3>();
-      base.linear() = heading_rotation_ * rotationExp<double>(qn.segment<3>(3));
+      base.linear() = heading_rotation_ * RotationExp<double>(qn.segment<3>(3));
       for (int l = 0; l < kNumLegs; ++l) {
         Eigen::Vector3d contact_pt = spec_.start.feet[static_cast<std::size_t>(l)];
         if (l == sw) {
@@ -175,8 +175,8 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
           if (u == 0.0) contact_pt = swing_from;
           if (u == 1.0) contact_pt = swing_to;
         }
-        const Eigen::Vector3d target = spot_kinematics::footTargetFromContact(model_, contact_pt);
-        const auto ik = spot_kinematics::legInverseKinematics(
+        const Eigen::Vector3d target = spot_kinematics::FootTargetFromContact(model_, contact_pt);
+        const auto ik = spot_kinematics::LegInverseKinematics(
             model_, static_cast<Leg>(l), base.inverse() * target, spot_kinematics::KneeBranch::kBackward, 1e-9);
         if (ik.is_success()) qn.segment<3>(6 + 3 * l) = ik.q;
       }
@@ -215,7 +215,7 @@ StepProblem::StepProblem(const spot_kinematics::Model& model, const CentroidalCh
 Vector18 StepProblem::EndConfiguration(const StanceState& s) const {
   Vector18 q;
   q.head<3>() = s.body.xyz;
-  q.segment<3>(3) = Eigen::Vector3d(0.0, 0.0, wrapAngle(s.body.yaw - heading_));
+  q.segment<3>(3) = Eigen::Vector3d(0.0, 0.0, WrapAngle(s.body.yaw - heading_));
   q.tail<12>() = s.q;
   return q;
 }
@@ -254,7 +254,7 @@ void StepProblem::BuildVariables() {
   for (const auto& p : spec_.start.feet) zmean += p.z() / kNumLegs;
   {
     spot_kinematics::Data data(model_);
-    const double c0z = spot_kinematics::centerOfMass(model_, data, spec_.start.body.transform(), spec_.start.q).z();
+    const double c0z = spot_kinematics::CenterOfMass(model_, data, spec_.start.body.transform(), spec_.start.q).z();
     const double lo = zmean + options_.com_height_factor * (c0z - zmean);
     for (int n = 0; n < N; ++n) r->SetBounds(3 * n + 2, lo, kInf);
   }
@@ -284,7 +284,7 @@ void StepProblem::BuildVariables() {
 
 void StepProblem::BuildConstraints() {
   const int N = options_.knots;
-  const int sw = spot_kinematics::legIndex(spec_.swing);
+  const int sw = spot_kinematics::LegIndex(spec_.swing);
   const double T = options_.duration;
   problem_.AddConstraintSet(std::make_shared<TotalTimeConstraint>(
       layout_, (1.0 - options_.total_time_slack) * T, (1.0 + options_.total_time_slack) * T));
@@ -314,17 +314,17 @@ void StepProblem::BuildConstraints() {
       t.leg = l;
       if (l == sw && n < options_.liftoff_knot) {
         // Still on its old foothold (shift phase before lift-off).
-        t.position = spot_kinematics::footTargetFromContact(model_, spec_.start.feet[static_cast<std::size_t>(l)]);
+        t.position = spot_kinematics::FootTargetFromContact(model_, spec_.start.feet[static_cast<std::size_t>(l)]);
         stance.push_back(t);
       } else if (l == sw && n >= N - 1 - options_.landing_knots) {
         // Already on its new foothold (shift phase after touchdown).
-        t.position = spot_kinematics::footTargetFromContact(model_, spec_.end.feet[static_cast<std::size_t>(l)]);
+        t.position = spot_kinematics::FootTargetFromContact(model_, spec_.end.feet[static_cast<std::size_t>(l)]);
         stance.push_back(t);
       } else if (l == sw) {
         t.min_sole_z = z_top + (n == N / 2 ? options_.mid_clearance : options_.min_clearance);
         swing.push_back(t);
       } else {
-        t.position = spot_kinematics::footTargetFromContact(model_, spec_.start.feet[static_cast<std::size_t>(l)]);
+        t.position = spot_kinematics::FootTargetFromContact(model_, spec_.start.feet[static_cast<std::size_t>(l)]);
         stance.push_back(t);
       }
     }
@@ -401,15 +401,15 @@ Eigen::VectorXd StepProblem::CompleteGuess(const std::vector<Vector18>& q, const
     const double hn = h[static_cast<std::size_t>(n)];
     Vector18& vn = v[static_cast<std::size_t>(n)];
     vn.head<3>() = (b.head<3>() - a.head<3>()) / hn;
-    const Eigen::Matrix3d dR = rotationExp<double>(b.segment<3>(3)) * rotationExp<double>(a.segment<3>(3)).transpose();
-    vn.segment<3>(3) = heading_rotation_ * rotationLog(dR) / hn;
+    const Eigen::Matrix3d dR = RotationExp<double>(b.segment<3>(3)) * RotationExp<double>(a.segment<3>(3)).transpose();
+    vn.segment<3>(3) = heading_rotation_ * RotationLog(dR) / hn;
     vn.tail<12>() = (b.tail<12>() - a.tail<12>()) / hn;
   }
   std::vector<Eigen::Vector3d> r(static_cast<std::size_t>(N)), Hm(static_cast<std::size_t>(N));
   for (int n = 0; n < N; ++n) {
     const Vector18& qn = q[static_cast<std::size_t>(n)];
-    r[static_cast<std::size_t>(n)] = chain_.centerOfMass<double>(heading_rotation_, qn.data(), qn.data() + 3, qn.data() + 6);
-    Hm[static_cast<std::size_t>(n)] = chain_.angularMomentum<double>(heading_rotation_, qn.data() + 3, qn.data() + 6,
+    r[static_cast<std::size_t>(n)] = chain_.CenterOfMass<double>(heading_rotation_, qn.data(), qn.data() + 3, qn.data() + 6);
+    Hm[static_cast<std::size_t>(n)] = chain_.AngularMomentum<double>(heading_rotation_, qn.data() + 3, qn.data() + 6,
                                                 v[static_cast<std::size_t>(n)].data()) / m;
     x.segment<kVSize>(layout_.v(n, 0)) = v[static_cast<std::size_t>(n)];
     x.segment<3>(layout_.r(n, 0)) = r[static_cast<std::size_t>(n)];
@@ -488,7 +488,7 @@ StepSolution StepProblem::Extract(const Eigen::VectorXd& x) const {
     }
     k.position = x.segment<3>(layout_.p(n, 0));
     k.phi = x.segment<3>(layout_.phi(n, 0));
-    k.orientation = Eigen::Quaterniond(heading_rotation_ * rotationExp<double>(k.phi)).normalized();
+    k.orientation = Eigen::Quaterniond(heading_rotation_ * RotationExp<double>(k.phi)).normalized();
     k.joints = x.segment<12>(layout_.joint(n, 0));
     k.v = x.segment<kVSize>(layout_.v(n, 0));
     for (int l = 0; l < kNumLegs; ++l) {
@@ -531,12 +531,12 @@ std::vector<nlp::GroupViolation> StepProblem::CheckEndStates() const {
     }
     report("end_state:orientation", q.segment<3>(3).norm() - options_.orientation_bound, n);
     for (int l = 0; l < kNumLegs; ++l) {
-      const Eigen::Vector3d p = chain_.footPosition<double>(l, heading_rotation_, q.data(), q.data() + 3, q.data() + 6 + 3 * l);
-      const Eigen::Vector3d target = spot_kinematics::footTargetFromContact(model_, st.feet[static_cast<std::size_t>(l)]);
+      const Eigen::Vector3d p = chain_.FootPosition<double>(l, heading_rotation_, q.data(), q.data() + 3, q.data() + 6 + 3 * l);
+      const Eigen::Vector3d target = spot_kinematics::FootTargetFromContact(model_, st.feet[static_cast<std::size_t>(l)]);
       report("end_state:stance_feet", (p - target).norm(), n);
     }
-    const Eigen::Vector3d c = chain_.centerOfMass<double>(heading_rotation_, q.data(), q.data() + 3, q.data() + 6);
-    report("end_state:support_polygon", options_.com_margin - polygonMargin(polygons_[static_cast<std::size_t>(n)], c.head<2>()), n);
+    const Eigen::Vector3d c = chain_.CenterOfMass<double>(heading_rotation_, q.data(), q.data() + 3, q.data() + 6);
+    report("end_state:support_polygon", options_.com_margin - PolygonMargin(polygons_[static_cast<std::size_t>(n)], c.head<2>()), n);
   }
   // The interior polygon must admit a point at distance com_margin from every edge: for a
   // triangle that is its inradius 2A / perimeter.
@@ -553,11 +553,11 @@ std::vector<nlp::GroupViolation> StepProblem::CheckEndStates() const {
   return out;
 }
 
-StepResult solveStep(const spot_kinematics::Model& model, const CentroidalChain& chain,
+StepResult SolveStep(const spot_kinematics::Model& model, const CentroidalChain& chain,
                      const StepSpec& spec, const WbcOptions& options, const WarmStart* warm,
                      std::shared_ptr<const StepProblem>* problem_out) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = threadCpuMs();
+  const double cpu0 = ThreadCpuMs();
   auto sp = std::make_shared<StepProblem>(model, chain, spec, options);
   if (problem_out != nullptr) *problem_out = sp;
   StepResult res;
@@ -570,7 +570,7 @@ StepResult solveStep(const spot_kinematics::Model& model, const CentroidalChain&
     res.x = sp->reference();
     res.solution = sp->Extract(res.x);
     res.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    res.cpu_ms = threadCpuMs() - cpu0;
+    res.cpu_ms = ThreadCpuMs() - cpu0;
     return res;
   }
   auto& problem = std::const_pointer_cast<StepProblem>(sp)->problem();
@@ -585,7 +585,7 @@ StepResult solveStep(const spot_kinematics::Model& model, const CentroidalChain&
     }
     problem.SetX(x0);
   }
-  const SolveResult sr = solveWithIpopt(problem, options.ipopt);
+  const SolveResult sr = SolveWithIpopt(problem, options.ipopt);
   res.ipopt_status = sr.ipopt_message;
   res.iterations = sr.iterations;
   res.solve_ms = sr.solve_ms;
@@ -609,7 +609,7 @@ StepResult solveStep(const spot_kinematics::Model& model, const CentroidalChain&
               [](const auto& a, const auto& b) { return a.violation > b.violation; });
   }
   res.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  res.cpu_ms = threadCpuMs() - cpu0;
+  res.cpu_ms = ThreadCpuMs() - cpu0;
   return res;
 }
 

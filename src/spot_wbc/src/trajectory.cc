@@ -21,7 +21,7 @@ using Vector18 = Eigen::Matrix<double, 18, 1>;
 Vector18 coords(const KnotState& k, const Eigen::Matrix3d& heading) {
   Vector18 y;
   y.head<3>() = k.position;
-  y.segment<3>(3) = rotationLog(heading.transpose() * k.orientation.toRotationMatrix());
+  y.segment<3>(3) = RotationLog(heading.transpose() * k.orientation.toRotationMatrix());
   y.tail<12>() = k.joints;
   return y;
 }
@@ -43,7 +43,7 @@ std::string arr(const V& v) {
   return s + "]";
 }
 
-std::string qVector(const Eigen::Vector3d& p, const Eigen::Quaterniond& o,
+std::string QVector(const Eigen::Vector3d& p, const Eigen::Quaterniond& o,
                     const spot_kinematics::Vector12d& j) {
   Eigen::Matrix<double, 19, 1> q;
   q << p, o.w(), o.x(), o.y(), o.z(), j;
@@ -74,7 +74,7 @@ double GaitPlanResult::duration() const {
   return steps.empty() ? 0.0 : step_start.back() + steps.back().solution.duration();
 }
 
-GaitPlanResult planGaitTrajectory(const spot_kinematics::Model& model,
+GaitPlanResult PlanGaitTrajectory(const spot_kinematics::Model& model,
                                   const std::vector<StepSpec>& steps, const WbcOptions& options,
                                   const StepCallback& callback) {
   const CentroidalChain chain(model);
@@ -83,10 +83,10 @@ GaitPlanResult planGaitTrajectory(const spot_kinematics::Model& model,
   std::map<int, WarmStart> warm;  // last successful step per swing leg
   double t = 0.0;
   for (std::size_t k = 0; k < steps.size(); ++k) {
-    const int leg = spot_kinematics::legIndex(steps[k].swing);
+    const int leg = spot_kinematics::LegIndex(steps[k].swing);
     const auto it = warm.find(leg);
     std::shared_ptr<const StepProblem> built;
-    StepResult r = solveStep(model, chain, steps[k], options,
+    StepResult r = SolveStep(model, chain, steps[k], options,
                              it != warm.end() ? &it->second : nullptr, &built);
     if (r.is_success()) warm[leg] = WarmStart{built, r.x};
     out.step_start.push_back(t);
@@ -97,7 +97,7 @@ GaitPlanResult planGaitTrajectory(const spot_kinematics::Model& model,
   return out;
 }
 
-Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& phi) {
+Eigen::Matrix3d LeftJacobian(const Eigen::Vector3d& phi) {
   const double t2 = phi.squaredNorm();
   const Eigen::Matrix3d k = skew<double>(phi);
   double a, b;
@@ -122,12 +122,12 @@ struct Spline {
   std::vector<Vector18> y, m;
 };
 
-std::vector<Spline> buildSplines(const GaitPlanResult& plan) {
+std::vector<Spline> BuildSplines(const GaitPlanResult& plan) {
   const std::size_t S = plan.steps.size();
   std::vector<Spline> sp(S);
   for (std::size_t k = 0; k < S; ++k) {
     const StepSolution& s = plan.steps[k].solution;
-    sp[k].heading = yawRotation(s.heading);
+    sp[k].heading = YawRotation(s.heading);
     for (const KnotState& kn : s.knots) {
       sp[k].t.push_back(plan.step_start[k] + kn.t);
       sp[k].y.push_back(coords(kn, sp[k].heading));
@@ -184,17 +184,17 @@ struct Cursor {
   }
 };
 
-std::size_t sampleCount(const GaitPlanResult& plan, double rate_hz) {
+std::size_t SampleCount(const GaitPlanResult& plan, double rate_hz) {
   return static_cast<std::size_t>(std::floor(plan.duration() * rate_hz + 1e-9)) + 1;
 }
 
 }  // namespace
 
-std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan, double rate_hz) {
-  if (!(rate_hz > 0.0)) throw std::invalid_argument("resampleTrajectory: rate must be > 0");
-  if (plan.steps.empty()) throw std::invalid_argument("resampleTrajectory: empty plan");
-  const std::vector<Spline> sp = buildSplines(plan);
-  const std::size_t count = sampleCount(plan, rate_hz);
+std::vector<DenseSample> ResampleTrajectory(const GaitPlanResult& plan, double rate_hz) {
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("ResampleTrajectory: rate must be > 0");
+  if (plan.steps.empty()) throw std::invalid_argument("ResampleTrajectory: empty plan");
+  const std::vector<Spline> sp = BuildSplines(plan);
+  const std::size_t count = SampleCount(plan, rate_hz);
   std::vector<DenseSample> out;
   out.reserve(count);
   Cursor cur;
@@ -211,24 +211,24 @@ std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan, double r
     d.t = t;
     d.position = y.head<3>();
     const Eigen::Vector3d phi = y.segment<3>(3);
-    d.orientation = Eigen::Quaterniond(c.heading * rotationExp<double>(phi)).normalized();
+    d.orientation = Eigen::Quaterniond(c.heading * RotationExp<double>(phi)).normalized();
     d.joints = y.tail<12>();
     d.v.head<3>() = yd.head<3>();
-    d.v.segment<3>(3) = c.heading * leftJacobian(phi) * yd.segment<3>(3);
+    d.v.segment<3>(3) = c.heading * LeftJacobian(phi) * yd.segment<3>(3);
     d.v.tail<12>() = yd.tail<12>();
     out.push_back(d);
   }
   return out;
 }
 
-std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
+std::vector<DenseSample> DenseReference(const spot_kinematics::Model& model,
                                         const GaitPlanResult& plan, double rate_hz) {
-  if (!(rate_hz > 0.0)) throw std::invalid_argument("denseReference: rate must be > 0");
-  if (plan.steps.empty()) throw std::invalid_argument("denseReference: empty plan");
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("DenseReference: rate must be > 0");
+  if (plan.steps.empty()) throw std::invalid_argument("DenseReference: empty plan");
   if (plan.specs.size() != plan.steps.size() || plan.step_start.size() != plan.steps.size()) {
-    throw std::invalid_argument("denseReference: specs, steps and step_start sizes differ");
+    throw std::invalid_argument("DenseReference: specs, steps and step_start sizes differ");
   }
-  const std::vector<Spline> sp = buildSplines(plan);
+  const std::vector<Spline> sp = BuildSplines(plan);
   spot_kinematics::Data data(model);
   // Swing-foot knot positions (sphere centres by FK of the knots) per step and leg.
   std::vector<std::vector<std::array<Eigen::Vector3d, kNumLegs>>> foot(plan.steps.size());
@@ -237,10 +237,10 @@ std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
       Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
       base.translation() = kn.position;
       base.linear() = kn.orientation.normalized().toRotationMatrix();
-      foot[k].push_back(spot_kinematics::footPositions(model, data, base, kn.joints));
+      foot[k].push_back(spot_kinematics::FootPositions(model, data, base, kn.joints));
     }
   }
-  const std::size_t count = sampleCount(plan, rate_hz);
+  const std::size_t count = SampleCount(plan, rate_hz);
   std::vector<DenseSample> out;
   out.reserve(count);
   std::vector<Eigen::Isometry3d> bases;
@@ -266,18 +266,18 @@ std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
     d.com = a.com + tau * a.com_velocity + 0.5 * tau * tau * a.com_acceleration + tau * tau * tau / 6.0 * jerk;
     d.com_velocity = a.com_velocity + tau * a.com_acceleration + 0.5 * tau * tau * jerk;
     d.com_acceleration = a.com_acceleration + tau * jerk;
-    const Eigen::Matrix3d R = c.heading * rotationExp<double>(Eigen::Vector3d(y.segment<3>(3)));
+    const Eigen::Matrix3d R = c.heading * RotationExp<double>(Eigen::Vector3d(y.segment<3>(3)));
     d.orientation = Eigen::Quaterniond(R).normalized();
     // Foot targets (sphere centres).
     std::array<Eigen::Vector3d, kNumLegs> target;
-    const int sw = spot_kinematics::legIndex(spec.swing);
+    const int sw = spot_kinematics::LegIndex(spec.swing);
     for (int l = 0; l < kNumLegs; ++l) {
       const auto L = static_cast<std::size_t>(l);
       if (a.contact[L] && e.contact[L]) {
         // On the foothold over the whole interval: the start stance's, or the end stance's
         // for the swing foot once it has landed.
         const bool landed = l == sw && n + 1 > knots.size() / 2;
-        target[L] = spot_kinematics::footTargetFromContact(model, landed ? spec.end.feet[L] : spec.start.feet[L]);
+        target[L] = spot_kinematics::FootTargetFromContact(model, landed ? spec.end.feet[L] : spec.start.feet[L]);
         continue;
       }
       // In the air: Hermite through the knot positions, zero slope where it leaves or reaches
@@ -295,12 +295,12 @@ std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
     base.linear() = R;
     base.translation() = y.head<3>();
     for (int it = 0; it < 20; ++it) {
-      const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, data, base, q);
+      const Eigen::Vector3d com = spot_kinematics::CenterOfMass(model, data, base, q);
       const Eigen::Vector3d shift = d.com - com;
       base.translation() += shift;  // the CoM moves with the base one to one
       const Eigen::Isometry3d inv = base.inverse();
       for (int l = 0; l < kNumLegs; ++l) {
-        const auto ik = spot_kinematics::legInverseKinematics(
+        const auto ik = spot_kinematics::LegInverseKinematics(
             model, static_cast<Leg>(l), inv * target[static_cast<std::size_t>(l)],
             spot_kinematics::KneeBranch::kBackward, 1e-9);
         if (ik.is_success()) q.segment<3>(3 * l) = ik.q;
@@ -320,13 +320,13 @@ std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
     const double span = static_cast<double>(j1 - j0) * delta;
     DenseSample& d = out[j];
     d.v.head<3>() = (bases[j1].translation() - bases[j0].translation()) / span;
-    d.v.segment<3>(3) = rotationLog(Eigen::Matrix3d(bases[j1].linear() * bases[j0].linear().transpose())) / span;
+    d.v.segment<3>(3) = RotationLog(Eigen::Matrix3d(bases[j1].linear() * bases[j0].linear().transpose())) / span;
     d.v.tail<12>() = (out[j1].joints - out[j0].joints) / span;
   }
   return out;
 }
 
-std::string trajectoryToJson(const spot_kinematics::Model& model, const GaitPlanResult& plan,
+std::string TrajectoryToJson(const spot_kinematics::Model& model, const GaitPlanResult& plan,
                              const WbcOptions& o, const std::vector<DenseSample>& dense,
                              double rate_hz) {
   std::ostringstream os;
@@ -342,8 +342,8 @@ std::string trajectoryToJson(const spot_kinematics::Model& model, const GaitPlan
   os << "\"duration\": " << num(plan.duration()) << ",\n\"steps\": [\n";
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const StepResult& r = plan.steps[k];
-    os << "{\"index\": " << k << ", \"swing\": " << quote(std::string(spot_kinematics::legName(plan.specs[k].swing)))
-       << ", \"status\": " << quote(toString(r.status)) << ", \"ipopt_status\": " << quote(r.ipopt_status)
+    os << "{\"index\": " << k << ", \"swing\": " << quote(std::string(spot_kinematics::LegName(plan.specs[k].swing)))
+       << ", \"status\": " << quote(ToString(r.status)) << ", \"ipopt_status\": " << quote(r.ipopt_status)
        << ", \"iterations\": " << r.iterations << ", \"solve_ms\": " << num(r.solve_ms)
        << ", \"constraint_violation\": " << num(r.constraint_violation)
        << ", \"objective\": " << num(r.objective) << ", \"t_start\": " << num(plan.step_start[k])
@@ -355,10 +355,10 @@ std::string trajectoryToJson(const spot_kinematics::Model& model, const GaitPlan
     os << "],\n \"knots\": [\n";
     for (std::size_t n = 0; n < r.solution.knots.size(); ++n) {
       const KnotState& kn = r.solution.knots[n];
-      os << "  {\"t\": " << num(plan.step_start[k] + kn.t) << ", \"q\": " << qVector(kn.position, kn.orientation, kn.joints)
+      os << "  {\"t\": " << num(plan.step_start[k] + kn.t) << ", \"q\": " << QVector(kn.position, kn.orientation, kn.joints)
          << ", \"v\": " << arr(kn.v) << ", \"forces\": {";
       for (int l = 0; l < kNumLegs; ++l) {
-        os << (l ? ", " : "") << quote(std::string(spot_kinematics::legName(static_cast<Leg>(l)))) << ": "
+        os << (l ? ", " : "") << quote(std::string(spot_kinematics::LegName(static_cast<Leg>(l)))) << ": "
            << arr(kn.force[static_cast<std::size_t>(l)]);
       }
       os << "}, \"contact\": [";
@@ -372,7 +372,7 @@ std::string trajectoryToJson(const spot_kinematics::Model& model, const GaitPlan
   os << "],\n\"dense\": {\"rate_hz\": " << num(rate_hz) << ", \"count\": " << dense.size()
      << ", \"t0\": 0,\n \"q\": [\n";
   for (std::size_t j = 0; j < dense.size(); ++j) {
-    os << "  " << qVector(dense[j].position, dense[j].orientation, dense[j].joints) << (j + 1 < dense.size() ? ",\n" : "\n");
+    os << "  " << QVector(dense[j].position, dense[j].orientation, dense[j].joints) << (j + 1 < dense.size() ? ",\n" : "\n");
   }
   os << " ],\n \"v\": [\n";
   for (std::size_t j = 0; j < dense.size(); ++j) {
@@ -382,7 +382,7 @@ std::string trajectoryToJson(const spot_kinematics::Model& model, const GaitPlan
   return os.str();
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
+void WriteFileAtomically(const std::string& path, const std::string& content) {
   spot_io::WriteFileAtomically(path, content);
 }
 

@@ -13,14 +13,14 @@ namespace spot_wbc {
 namespace {
 
 TEST(CentroidalChain, MatchesSpotKinematics) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
   spot_kinematics::Data data(model);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 200; ++trial) {
     const double yaw = 3.0 * u(rng);
-    const Eigen::Matrix3d Rh = yawRotation(yaw);
+    const Eigen::Matrix3d Rh = YawRotation(yaw);
     Eigen::Matrix<double, 18, 1> q;
     for (int i = 0; i < 6; ++i) q(i) = (i < 3 ? 2.0 : 0.5) * u(rng);
     for (int j = 0; j < 12; ++j) {
@@ -31,15 +31,15 @@ TEST(CentroidalChain, MatchesSpotKinematics) {
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation() = q.head<3>();
     base.linear() = Rh * Eigen::AngleAxisd(q.segment<3>(3).norm(), q.segment<3>(3).normalized()).toRotationMatrix();
-    spot_kinematics::forwardKinematics(model, data, base, q.tail<12>());
+    spot_kinematics::ForwardKinematics(model, data, base, q.tail<12>());
     for (int l = 0; l < 4; ++l) {
-      const Eigen::Vector3d p = chain.footPosition<double>(l, Rh, q.data(), q.data() + 3, q.data() + 6 + 3 * l);
+      const Eigen::Vector3d p = chain.FootPosition<double>(l, Rh, q.data(), q.data() + 3, q.data() + 6 + 3 * l);
       EXPECT_LT((p - data.foot_position[static_cast<std::size_t>(l)]).norm(), 1e-12);
     }
-    const Eigen::Vector3d c = chain.centerOfMass<double>(Rh, q.data(), q.data() + 3, q.data() + 6);
-    EXPECT_LT((c - spot_kinematics::centerOfMass(model, data)).norm(), 1e-12);
-    const Eigen::Vector3d h = chain.angularMomentum<double>(Rh, q.data() + 3, q.data() + 6, v.data());
-    const auto hg = spot_kinematics::computeCentroidalMomentum(model, data, v);
+    const Eigen::Vector3d c = chain.CenterOfMass<double>(Rh, q.data(), q.data() + 3, q.data() + 6);
+    EXPECT_LT((c - spot_kinematics::CenterOfMass(model, data)).norm(), 1e-12);
+    const Eigen::Vector3d h = chain.AngularMomentum<double>(Rh, q.data() + 3, q.data() + 6, v.data());
+    const auto hg = spot_kinematics::ComputeCentroidalMomentum(model, data, v);
     EXPECT_LT((h - hg.tail<3>()).norm(), 1e-11 * (1.0 + hg.tail<3>().norm()));
   }
   EXPECT_NEAR(chain.total_mass, model.total_mass, 0.0);
@@ -50,10 +50,10 @@ TEST(Rotation, ExpMatchesAngleAxisIncludingSeriesBranch) {
     const Eigen::Vector3d phi = scale * Eigen::Vector3d(0.3, -0.8, 0.52).normalized();
     const Eigen::Matrix3d ref = scale == 0.0 ? Eigen::Matrix3d::Identity()
                                              : Eigen::AngleAxisd(scale, phi.normalized()).toRotationMatrix();
-    EXPECT_LT((rotationExp<double>(phi) - ref).cwiseAbs().maxCoeff(), 1e-15) << scale;
-    EXPECT_LT((rotationLog(ref) - phi).norm(), 1e-12) << scale;
+    EXPECT_LT((RotationExp<double>(phi) - ref).cwiseAbs().maxCoeff(), 1e-15) << scale;
+    EXPECT_LT((RotationLog(ref) - phi).norm(), 1e-12) << scale;
     // sine vector = sin(angle) axis
-    EXPECT_LT((rotationSineVector<double>(ref) - std::sin(scale) * (scale == 0.0 ? phi : phi.normalized())).norm(), 1e-15);
+    EXPECT_LT((RotationSineVector<double>(ref) - std::sin(scale) * (scale == 0.0 ? phi : phi.normalized())).norm(), 1e-15);
   }
 }
 
@@ -68,7 +68,7 @@ TEST(Rotation, ExpDerivativesAreExactAtZero) {
         x[k].derivatives().resize(1);
         x[k].derivatives()(0) = Ad1(k == j ? 1.0 : 0.0, AdVector::Zero(3));
       }
-      const Mat3<Ad2> r = rotationExp(Vec3<Ad2>(x[0], x[1], x[2]));
+      const Mat3<Ad2> r = RotationExp(Vec3<Ad2>(x[0], x[1], x[2]));
       const Eigen::Matrix3d Ki = skew<double>(Eigen::Vector3d::Unit(i)), Kj = skew<double>(Eigen::Vector3d::Unit(j));
       const Eigen::Matrix3d d2 = 0.5 * (Ki * Kj + Kj * Ki);
       for (int a = 0; a < 3; ++a) {
@@ -85,9 +85,9 @@ TEST(Rotation, LeftJacobianMatchesFiniteDifferences) {
   const Eigen::Vector3d phi(0.05, -0.07, 0.4), d(0.3, 0.1, -0.2);
   const double h = 1e-6;
   // Exp(phi + h d) Exp(phi)^T ~ exp(h [J_l d]x)
-  const Eigen::Matrix3d dR = rotationExp<double>(Eigen::Vector3d(phi + h * d)) * rotationExp<double>(phi).transpose();
-  const Eigen::Vector3d fd = rotationLog(dR) / h;
-  EXPECT_LT((fd - leftJacobian(phi) * d).norm(), 1e-6);  // O(h) forward difference
+  const Eigen::Matrix3d dR = RotationExp<double>(Eigen::Vector3d(phi + h * d)) * RotationExp<double>(phi).transpose();
+  const Eigen::Vector3d fd = RotationLog(dR) / h;
+  EXPECT_LT((fd - LeftJacobian(phi) * d).norm(), 1e-6);  // O(h) forward difference
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The dense reference (denseReference) against the laws it must satisfy, on a solved gait:
+// The dense reference (DenseReference) against the laws it must satisfy, on a solved gait:
 // Newton's law for the whole-body CoM, Euler's law for the centroidal angular momentum, and
 // feet on their footholds standing still, every 1 ms sample, all computed with
 // spot_kinematics' own functions from the dense (base, joints) alone.
@@ -23,7 +23,7 @@
 namespace spot_wbc {
 namespace {
 
-Eigen::Isometry3d poseOf(const DenseSample& d) {
+Eigen::Isometry3d PoseOf(const DenseSample& d) {
   Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
   b.translation() = d.position;
   b.linear() = d.orientation.normalized().toRotationMatrix();
@@ -46,10 +46,10 @@ Residuals measure(const spot_kinematics::Model& model, const GaitPlanResult& pla
   std::vector<Eigen::Vector3d> com(n), H(n);
   std::vector<std::array<Eigen::Vector3d, 4>> feet(n);
   for (std::size_t j = 0; j < n; ++j) {
-    const Eigen::Isometry3d base = poseOf(dense[j]);
-    com[j] = spot_kinematics::centerOfMass(model, data, base, dense[j].joints);
+    const Eigen::Isometry3d base = PoseOf(dense[j]);
+    com[j] = spot_kinematics::CenterOfMass(model, data, base, dense[j].joints);
     feet[j] = data.foot_position;
-    H[j] = spot_kinematics::computeCentroidalMomentum(model, data, dense[j].v).tail<3>();
+    H[j] = spot_kinematics::ComputeCentroidalMomentum(model, data, dense[j].v).tail<3>();
   }
   Residuals r;
   const double dt = 1.0 / rate;
@@ -64,7 +64,7 @@ Residuals measure(const spot_kinematics::Model& model, const GaitPlanResult& pla
     while (i + 2 < knots.size() && knots[i + 1].t <= local) ++i;
     const double a = std::clamp((local - knots[i].t) / (knots[i + 1].t - knots[i].t), 0.0, 1.0);
     Eigen::Vector3d fsum = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-    const int sw = spot_kinematics::legIndex(plan.specs[k].swing);
+    const int sw = spot_kinematics::LegIndex(plan.specs[k].swing);
     for (std::size_t l = 0; l < 4; ++l) {
       const Eigen::Vector3d f = (1 - a) * knots[i].force[l] + a * knots[i + 1].force[l];
       const bool landed = static_cast<int>(l) == sw && i + 1 > knots.size() / 2;
@@ -93,15 +93,15 @@ Residuals measure(const spot_kinematics::Model& model, const GaitPlanResult& pla
 }
 
 TEST(DenseReference, SatisfiesNewtonEulerAndHoldsStanceFeet) {
-  const auto& model = test::spotModel();
-  const auto steps = test::straightSteps(1, 0.2);
+  const auto& model = test::SpotModel();
+  const auto steps = test::StraightSteps(1, 0.2);
   const WbcOptions o;
-  const GaitPlanResult plan = planGaitTrajectory(model, steps, o);
+  const GaitPlanResult plan = PlanGaitTrajectory(model, steps, o);
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     ASSERT_TRUE(plan.steps[k].is_success()) << "step " << k << ": " << plan.steps[k].message();
   }
   const double rate = 1000.0;
-  const auto dense = denseReference(model, plan, rate);
+  const auto dense = DenseReference(model, plan, rate);
   ASSERT_EQ(dense.size(), static_cast<std::size_t>(std::floor(plan.duration() * rate + 1e-9)) + 1);
   const double mg = model.total_mass * kGravity;
   const Residuals r = measure(model, plan, dense, rate);
@@ -123,21 +123,21 @@ TEST(DenseReference, SatisfiesNewtonEulerAndHoldsStanceFeet) {
   }
   // The knot interpolation alone (the former reference) breaks Newton's law on the same plan:
   // the comparison shows what the check detects.
-  const Residuals old = measure(model, plan, resampleTrajectory(plan, rate), rate);
+  const Residuals old = measure(model, plan, ResampleTrajectory(plan, rate), rate);
   std::printf("knot interpolation: Newton %.2f N, Euler %.2f N m, feet %.2e m, %.2e m/s\n", old.newton,
               old.euler, old.foot_position, old.foot_speed);
   EXPECT_GT(old.newton, r.newton);
 }
 
 TEST(DenseReference, RejectsBadInput) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   GaitPlanResult empty;
-  EXPECT_THROW((void)denseReference(model, empty, 1000.0), std::invalid_argument);
+  EXPECT_THROW((void)DenseReference(model, empty, 1000.0), std::invalid_argument);
   GaitPlanResult one;
   one.steps.resize(1);
   one.step_start = {0.0};
-  EXPECT_THROW((void)denseReference(model, one, 1000.0), std::invalid_argument);  // no specs
-  EXPECT_THROW((void)denseReference(model, one, 0.0), std::invalid_argument);
+  EXPECT_THROW((void)DenseReference(model, one, 1000.0), std::invalid_argument);  // no specs
+  EXPECT_THROW((void)DenseReference(model, one, 0.0), std::invalid_argument);
 }
 
 }  // namespace

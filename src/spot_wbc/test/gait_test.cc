@@ -16,11 +16,11 @@ namespace {
 std::string data(const std::string& name) { return std::string(SPOT_WBC_TEST_DATA) + "/" + name; }
 
 TEST(GaitInput, ParsesSpotGaitOutput) {
-  const auto stances = spot_kinematics::loadGait(data("gait_terrain.json"));
+  const auto stances = spot_kinematics::LoadGait(data("gait_terrain.json"));
   ASSERT_EQ(stances.size(), 31u);
   EXPECT_FALSE(stances[0].swing.has_value());
   EXPECT_EQ(*stances[1].swing, Leg::kFrontLeft);
-  const auto steps = stepsFromStances(stances);
+  const auto steps = StepsFromStances(stances);
   ASSERT_EQ(steps.size(), 30u);
   EXPECT_EQ(steps[3].swing, Leg::kRearLeft);
   EXPECT_LT((steps[3].start.q - stances[3].q).norm(), 1e-15);
@@ -29,33 +29,33 @@ TEST(GaitInput, ParsesSpotGaitOutput) {
 
 TEST(GaitInput, RejectsMalformedInput) {
   using spot_kinematics::InputError;
-  EXPECT_THROW((void)spot_kinematics::loadGait(data("gait_malformed.json")), InputError);
-  EXPECT_THROW((void)spot_kinematics::loadGait(data("does_not_exist.json")), InputError);
+  EXPECT_THROW((void)spot_kinematics::LoadGait(data("gait_malformed.json")), InputError);
+  EXPECT_THROW((void)spot_kinematics::LoadGait(data("does_not_exist.json")), InputError);
   try {
-    (void)spot_kinematics::loadGait(data("gait_bad_q.json"));
+    (void)spot_kinematics::LoadGait(data("gait_bad_q.json"));
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/stances/2/q"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("gait_bad_q.json"), std::string::npos) << e.what();
   }
-  EXPECT_THROW((void)spot_kinematics::parseGait(R"({"status": "unreachable", "stances": []})"), InputError);
-  EXPECT_THROW((void)spot_kinematics::parseGait(R"({"stances": [{"feet": {}}]})"), InputError);
+  EXPECT_THROW((void)spot_kinematics::ParseGait(R"({"status": "unreachable", "stances": []})"), InputError);
+  EXPECT_THROW((void)spot_kinematics::ParseGait(R"({"stances": [{"feet": {}}]})"), InputError);
 }
 
 TEST(GaitInput, OneStanceIsNoStep) {
-  auto stances = spot_kinematics::loadGait(data("gait_terrain.json"));
+  auto stances = spot_kinematics::LoadGait(data("gait_terrain.json"));
   stances.resize(1);
-  EXPECT_THROW((void)stepsFromStances(stances), std::invalid_argument);
+  EXPECT_THROW((void)StepsFromStances(stances), std::invalid_argument);
 }
 
 TEST(Gait, WholeGaitJoinsExactlyWithMonotoneTime) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   // Flat terrain, one pair of front steps of 0.2 m and the hind steps that follow.
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   ASSERT_GE(steps.size(), 3u);
   const WbcOptions o;
   int calls = 0;
-  const GaitPlanResult plan = planGaitTrajectory(model, steps, o, [&](int k, int n, const StepResult&) {
+  const GaitPlanResult plan = PlanGaitTrajectory(model, steps, o, [&](int k, int n, const StepResult&) {
     EXPECT_EQ(k, calls++);
     EXPECT_EQ(n, static_cast<int>(steps.size()));
   });
@@ -85,7 +85,7 @@ TEST(Gait, WholeGaitJoinsExactlyWithMonotoneTime) {
     }
   }
   // Dense resampling: interpolates the knots, 1 kHz, continuous.
-  const auto dense = resampleTrajectory(plan, 1000.0);
+  const auto dense = ResampleTrajectory(plan, 1000.0);
   EXPECT_EQ(dense.size(), static_cast<std::size_t>(std::floor(plan.duration() * 1000.0 + 1e-9)) + 1);
   for (std::size_t j = 1; j < dense.size(); ++j) {
     ASSERT_NEAR(dense[j].t - dense[j - 1].t, 1e-3, 1e-12);
@@ -99,7 +99,7 @@ TEST(Gait, WholeGaitJoinsExactlyWithMonotoneTime) {
   EXPECT_LT((dense[j].joints - k1.joints).cwiseAbs().maxCoeff(), 0.02);
   EXPECT_LT((dense.front().joints - steps.front().start.q).cwiseAbs().maxCoeff(), 1e-12);
   // The file text: sections present, the dense block as long as the samples.
-  const std::string json = trajectoryToJson(model, plan, o, dense, 1000.0);
+  const std::string json = TrajectoryToJson(model, plan, o, dense, 1000.0);
   EXPECT_NE(json.find("\"format\": \"spot_wbc_trajectory\""), std::string::npos);
   EXPECT_NE(json.find("\"count\": " + std::to_string(dense.size())), std::string::npos);
 }
@@ -127,7 +127,7 @@ TEST(Trajectory, HermiteResamplingHitsKnotsExactly) {
   // make the junction consistent: step 1 starts where step 0 ends
   plan.steps[1].solution.knots[0] = plan.steps[0].solution.knots[4];
   plan.steps[1].solution.knots[0].t = 0.0;
-  const auto dense = resampleTrajectory(plan, 4.0);  // samples exactly at the knots
+  const auto dense = ResampleTrajectory(plan, 4.0);  // samples exactly at the knots
   ASSERT_EQ(dense.size(), 9u);
   for (int j = 0; j < 4; ++j) {
     EXPECT_LT((dense[static_cast<std::size_t>(j)].position - plan.steps[0].solution.knots[static_cast<std::size_t>(j)].position).norm(), 1e-12);
@@ -135,17 +135,17 @@ TEST(Trajectory, HermiteResamplingHitsKnotsExactly) {
   }
   EXPECT_LT(dense[0].v.norm(), 1e-12);   // starts at rest
   EXPECT_LT(dense[8].v.norm(), 1e-12);   // ends at rest
-  EXPECT_THROW((void)resampleTrajectory(plan, 0.0), std::invalid_argument);
+  EXPECT_THROW((void)ResampleTrajectory(plan, 0.0), std::invalid_argument);
 }
 
 TEST(Trajectory, AtomicWriteLeavesNoTemporary) {
   const std::string path = ::testing::TempDir() + "/spot_wbc_atomic.json";
-  writeFileAtomically(path, "{}\n");
+  WriteFileAtomically(path, "{}\n");
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), "{}\n");
-  EXPECT_THROW(writeFileAtomically("/nonexistent_dir/x.json", "{}"), std::runtime_error);
+  EXPECT_THROW(WriteFileAtomically("/nonexistent_dir/x.json", "{}"), std::runtime_error);
 }
 
 }  // namespace
@@ -155,20 +155,20 @@ TEST(Gait, TestFixtureIsACrawl) {
   // The hand-made flat gait used by the other tests: one foot swings per step, each front foot
   // once per front pair, each hind foot at least once (spot_kinematics' gait skips a hind step
   // when the hind foot can stay), never the same foot twice in a row.
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   ASSERT_GE(steps.size(), 6u);
   ASSERT_LE(steps.size(), 8u);
   std::array<int, 4> count{};
   for (std::size_t k = 0; k < steps.size(); ++k) {
-    ++count[static_cast<std::size_t>(spot_kinematics::legIndex(steps[k].swing))];
+    ++count[static_cast<std::size_t>(spot_kinematics::LegIndex(steps[k].swing))];
     if (k > 0) {
       EXPECT_NE(steps[k].swing, steps[k - 1].swing);
     }
   }
   using spot_kinematics::Leg;
-  EXPECT_EQ(count[spot_kinematics::legIndex(Leg::kFrontLeft)], 2);
-  EXPECT_EQ(count[spot_kinematics::legIndex(Leg::kFrontRight)], 2);
-  EXPECT_GE(count[spot_kinematics::legIndex(Leg::kRearLeft)], 1);
-  EXPECT_GE(count[spot_kinematics::legIndex(Leg::kRearRight)], 1);
+  EXPECT_EQ(count[spot_kinematics::LegIndex(Leg::kFrontLeft)], 2);
+  EXPECT_EQ(count[spot_kinematics::LegIndex(Leg::kFrontRight)], 2);
+  EXPECT_GE(count[spot_kinematics::LegIndex(Leg::kRearLeft)], 1);
+  EXPECT_GE(count[spot_kinematics::LegIndex(Leg::kRearRight)], 1);
 }
 }  // namespace spot_wbc

@@ -7,8 +7,8 @@
 // robot) that is <= 2e-9 + 2e-11, so 1e-6 (relative to max(1, |J|)) has a 500x margin while
 // any wrong entry (O(1e-2) or more) fails. For the Hessian we difference the exact Jacobian
 // (h = 1e-5): error <= ~1e-8, tolerance 1e-5. These checks use HessianModel::kExact, so they
-// cover the per-leg Hessians of the kinematic chain (CentroidalChain::legMassMoment /
-// legMomentum) and the fixed-size AutoDiff paths; FastHessiansMatchNestedAutoDiff compares
+// cover the per-leg Hessians of the kinematic chain (CentroidalChain::LegMassMoment /
+// LegMomentum) and the fixed-size AutoDiff paths; FastHessiansMatchNestedAutoDiff compares
 // those element by element with the generic nested AutoDiff.
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@
 namespace spot_wbc {
 namespace {
 
-Eigen::VectorXd testPoint(const StepProblem& sp, unsigned seed) {
+Eigen::VectorXd TestPoint(const StepProblem& sp, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Eigen::VectorXd x = sp.reference();
@@ -38,15 +38,15 @@ Eigen::VectorXd testPoint(const StepProblem& sp, unsigned seed) {
 class BlockDerivatives : public ::testing::TestWithParam<int> {};
 
 TEST_P(BlockDerivatives, JacobianAndHessianMatchFiniteDifferences) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   const StepSpec& spec = steps[static_cast<std::size_t>(GetParam())];  // several swing legs
   WbcOptions o;
   o.hessian = HessianModel::kExact;  // every block's second derivatives
   o.torque_limit_ratio = 0.8;        // and the optional joint_torque block
   const StepProblem sp(model, chain, spec, o);
-  const Eigen::VectorXd x = testPoint(sp, 11 + static_cast<unsigned>(GetParam()));
+  const Eigen::VectorXd x = TestPoint(sp, 11 + static_cast<unsigned>(GetParam()));
   const int n = static_cast<int>(x.size());
   int checked = 0;
   for (const auto& c : sp.problem().constraint_sets()) {
@@ -141,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(SwingLegs, BlockDerivatives, ::testing::Values(0, 1, 2)
 /// element (one pass per nonlinear variable), with random multipliers. Both are exact, so
 /// they agree to rounding: 1e-9 relative to max(1, |column|).
 template <class Set>
-int compareWithNestedAutoDiff(const nlp::ConstraintSet& base, const Eigen::VectorXd& x) {
+int CompareWithNestedAutoDiff(const nlp::ConstraintSet& base, const Eigen::VectorXd& x) {
   const auto* set = dynamic_cast<const Set*>(&base);
   if (set == nullptr) return 0;
   std::mt19937_64 rng(9);
@@ -169,26 +169,26 @@ int compareWithNestedAutoDiff(const nlp::ConstraintSet& base, const Eigen::Vecto
 }
 
 TEST(BlockDerivatives, FastHessiansMatchNestedAutoDiff) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   for (std::size_t k : {std::size_t{0}, std::size_t{1}}) {
     WbcOptions o;
     o.hessian = HessianModel::kExact;
     o.torque_limit_ratio = 0.8;
     const StepProblem sp(model, chain, steps[k], o);
-    const Eigen::VectorXd x = testPoint(sp, 21 + static_cast<unsigned>(k));
+    const Eigen::VectorXd x = TestPoint(sp, 21 + static_cast<unsigned>(k));
     int sets = 0;
     for (const auto& c : sp.problem().constraint_sets()) {
-      const int n = compareWithNestedAutoDiff<ComKinematicsConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<CentroidalMomentumConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<StanceFootConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<SwingClearanceConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<VelocityConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<OrientationConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<ComDynamicsConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<AngularMomentumDynamicsConstraint>(*c, x) +
-                    compareWithNestedAutoDiff<JointTorqueConstraint>(*c, x);
+      const int n = CompareWithNestedAutoDiff<ComKinematicsConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<CentroidalMomentumConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<StanceFootConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<SwingClearanceConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<VelocityConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<OrientationConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<ComDynamicsConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<AngularMomentumDynamicsConstraint>(*c, x) +
+                    CompareWithNestedAutoDiff<JointTorqueConstraint>(*c, x);
       sets += n > 0 ? 1 : 0;
     }
     EXPECT_EQ(sets, 9);  // every block with second derivatives
@@ -196,9 +196,9 @@ TEST(BlockDerivatives, FastHessiansMatchNestedAutoDiff) {
 }
 
 TEST(BlockDerivatives, PartialHessianLeavesOutOnlyTheKinematicChain) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   WbcOptions exact, partial;
   exact.hessian = HessianModel::kExact;
   partial.hessian = HessianModel::kPartial;
@@ -207,7 +207,7 @@ TEST(BlockDerivatives, PartialHessianLeavesOutOnlyTheKinematicChain) {
   const auto& ca = a.problem().constraint_sets();
   const auto& cb = b.problem().constraint_sets();
   ASSERT_EQ(ca.size(), cb.size());
-  const Eigen::VectorXd x = testPoint(a, 4);
+  const Eigen::VectorXd x = TestPoint(a, 4);
   for (std::size_t i = 0; i < ca.size(); ++i) {
     SCOPED_TRACE(ca[i]->name());
     const bool chain_block = ca[i]->name() == "com_kinematics" || ca[i]->name() == "centroidal_momentum" ||
@@ -234,9 +234,9 @@ TEST(BlockDerivatives, PartialHessianLeavesOutOnlyTheKinematicChain) {
 // own Jacobians (M g J_com,z - J_foot^T f per leg, divided by the effort), at random
 // configurations and forces: both are exact, so 1e-9.
 TEST(BlockDerivatives, JointTorqueMatchesSpotKinematicsStaticTorque) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   WbcOptions o;
   o.torque_limit_ratio = 0.8;
   const StepProblem sp(model, chain, steps[0], o);
@@ -261,10 +261,10 @@ TEST(BlockDerivatives, JointTorqueMatchesSpotKinematicsStaticTorque) {
     set->EvalElement<double>(e, xl, g);
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation() = Eigen::Vector3d(u(rng), u(rng), 0.5);
-    base.linear() = Rh * rotationExp<double>(Eigen::Vector3d(xl[0], xl[1], xl[2]));
+    base.linear() = Rh * RotationExp<double>(Eigen::Vector3d(xl[0], xl[1], xl[2]));
     spot_kinematics::Vector12d q = ref.segment<12>(sp.layout().joint(e.knot, 0));
     q.segment<3>(3 * e.leg) = Eigen::Vector3d(xl[3], xl[4], xl[5]);
-    spot_kinematics::computeKinematics(model, data, base, q);
+    spot_kinematics::ComputeKinematics(model, data, base, q);
     const Eigen::Vector3d f = Eigen::Vector3d(xl[6], xl[7], xl[8]) * model.total_mass * kGravity;
     const spot_kinematics::Vector12d tau = model.total_mass * kGravity * data.com_jacobian.row(2).tail<12>().transpose() -
                                            data.foot_jacobian[static_cast<std::size_t>(e.leg)].rightCols<12>().transpose() * f;
@@ -279,11 +279,11 @@ TEST(BlockDerivatives, JointTorqueMatchesSpotKinematicsStaticTorque) {
 }
 
 TEST(BlockDerivatives, CostGradientMatchesFiniteDifferences) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   const StepProblem sp(model, chain, steps[0], WbcOptions{});
-  const Eigen::VectorXd x = testPoint(sp, 3);
+  const Eigen::VectorXd x = TestPoint(sp, 3);
   Eigen::VectorXd g(x.size());
   sp.problem().EvaluateCostGradient(x.data(), g.data());
   double worst = 0.0;

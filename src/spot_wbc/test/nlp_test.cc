@@ -105,7 +105,7 @@ TEST(Nlp, IpoptSolvesToyAndReportsViolations) {
     t.x->mutable_values() << 1.0, 1.0, 1.0, 0.0;
     IpoptOptions o;
     o.exact_hessian = exact;
-    const SolveResult r = solveWithIpopt(t.p, o);
+    const SolveResult r = SolveWithIpopt(t.p, o);
     ASSERT_TRUE(r.is_success()) << r.ipopt_message;
     EXPECT_LT(r.constraint_violation, 1e-7);
     Eigen::VectorXd g(2);
@@ -118,7 +118,7 @@ TEST(Nlp, IpoptSolvesToyAndReportsViolations) {
   Toy t;
   t.x->SetBounds(0, -3.0, 0.0);
   t.x->SetBounds(1, -3.0, 0.0);
-  const SolveResult r = solveWithIpopt(t.p, IpoptOptions{});
+  const SolveResult r = SolveWithIpopt(t.p, IpoptOptions{});
   EXPECT_FALSE(r.is_success());
   bool found = false;
   for (const auto& v : t.p.Violations(r.x)) found |= (v.group == "toy" && v.violation > 0.5);

@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kTol = 1e-6;
 
-Eigen::Isometry3d basePose(const KnotState& k) {
+Eigen::Isometry3d BasePose(const KnotState& k) {
   Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
   b.translation() = k.position;
   b.linear() = k.orientation.toRotationMatrix();
@@ -23,12 +23,12 @@ Eigen::Isometry3d basePose(const KnotState& k) {
 }
 
 /// Checks every constraint of the step's solution to kTol.
-void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const WbcOptions& o,
+void VerifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const WbcOptions& o,
                 const StepSolution& s) {
   const int N = o.knots;
   ASSERT_EQ(static_cast<int>(s.knots.size()), N);
   const double m = model.total_mass, g = kGravity;
-  const int sw = spot_kinematics::legIndex(spec.swing);
+  const int sw = spot_kinematics::LegIndex(spec.swing);
   spot_kinematics::Data data(model);
   // 1) time steps and the total-time window.
   double total = 0.0;
@@ -78,11 +78,11 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
     }
     // 4) orientation within the bound of the heading.
     EXPECT_LE(Eigen::AngleAxisd(Rh.transpose() * k.orientation.toRotationMatrix()).angle(), o.orientation_bound + kTol);
-    // 5) velocity consistency, on the manifold (spot_kinematics::integrateBase).
+    // 5) velocity consistency, on the manifold (spot_kinematics::IntegrateBase).
     if (n + 1 < N) {
       const KnotState& k1 = s.knots[static_cast<std::size_t>(n + 1)];
       const double h = s.h[static_cast<std::size_t>(n)];
-      const Eigen::Isometry3d next = spot_kinematics::integrateBase(basePose(k), k.v, h);
+      const Eigen::Isometry3d next = spot_kinematics::IntegrateBase(BasePose(k), k.v, h);
       EXPECT_LT((next.translation() - k1.position).norm(), kTol);
       EXPECT_LT((next.linear() - k1.orientation.toRotationMatrix()).cwiseAbs().maxCoeff(), kTol);
       EXPECT_LT((k.joints + h * k.v.tail<12>() - k1.joints).cwiseAbs().maxCoeff(), kTol);
@@ -107,9 +107,9 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
       }
     }
     // 8) CoM and angular momentum equal their functions of (q, v).
-    const Eigen::Vector3d com = spot_kinematics::centerOfMass(model, data, basePose(k), k.joints);
+    const Eigen::Vector3d com = spot_kinematics::CenterOfMass(model, data, BasePose(k), k.joints);
     EXPECT_LT((com - k.com).norm(), kTol);
-    const auto hg = spot_kinematics::computeCentroidalMomentum(model, data, k.v);
+    const auto hg = spot_kinematics::ComputeCentroidalMomentum(model, data, k.v);
     EXPECT_LT((hg.tail<3>() - k.angular_momentum).norm(), kTol * m);
     // 10), 11) CoM and angular momentum dynamics (exact integration for forces linear in
     // time, trapezoidal for the angular momentum; was forward Euler).
@@ -132,7 +132,7 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
                  0.5 * h * (k.angular_momentum_rate + k1.angular_momentum_rate)).norm(), kTol * m);
     }
     // 12) stance feet fixed at their footholds (stone z), 13) swing clearance.
-    const auto& feet = spot_kinematics::footPositions(model, data, basePose(k), k.joints);
+    const auto& feet = spot_kinematics::FootPositions(model, data, BasePose(k), k.joints);
     for (int l = 0; l < 4; ++l) {
       const Eigen::Vector3d sole = feet[static_cast<std::size_t>(l)] - Eigen::Vector3d(0, 0, model.foot_radius);
       if (l != sw) {
@@ -152,12 +152,12 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
       if (!k.loaded[static_cast<std::size_t>(l)]) continue;  // the polygon of the loaded feet
       pts.push_back((n >= touchdown ? spec.end.feet : spec.start.feet)[static_cast<std::size_t>(l)].head<2>());
     }
-    EXPECT_GE(polygonMargin(convexHull(pts), com.head<2>()), o.com_margin - kTol);
+    EXPECT_GE(PolygonMargin(ConvexHull(pts), com.head<2>()), o.com_margin - kTol);
     // WbcOptions::torque_limit_ratio: the static torques of the legs in contact, as spot_sim's
     // feed-forward computes them (M g J_com,z - sum J_foot^T f, from spot_kinematics'
     // Jacobians), within ratio x effort (rows are tau / effort, solved to 1e-6).
     if (o.torque_limit_ratio > 0.0) {
-      spot_kinematics::computeKinematics(model, data, basePose(k), k.joints);
+      spot_kinematics::ComputeKinematics(model, data, BasePose(k), k.joints);
       spot_kinematics::Vector12d tau = m * g * data.com_jacobian.row(2).tail<12>().transpose();
       for (int l = 0; l < 4; ++l) tau -= data.foot_jacobian[static_cast<std::size_t>(l)].rightCols<12>().transpose() * k.force[static_cast<std::size_t>(l)];
       for (int l = 0; l < 4; ++l) {
@@ -172,47 +172,47 @@ void verifyStep(const spot_kinematics::Model& model, const StepSpec& spec, const
 }
 
 TEST(Step, SingleStepSolvesAndSatisfiesEveryConstraint) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   // Both Hessian models reach the same tolerances (exact first derivatives either way).
   for (HessianModel m : {HessianModel::kPartial, HessianModel::kExact}) {
     WbcOptions o;
     o.hessian = m;
     // Step 0 moves the front-left foot; the first hind step follows later.
     for (std::size_t k : {std::size_t{0}, std::size_t{2}}) {
-      SCOPED_TRACE(std::string("hessian ") + toString(m) + ", step " + std::to_string(k));
-      const StepResult r = solveStep(model, chain, steps[k], o);
+      SCOPED_TRACE(std::string("hessian ") + ToString(m) + ", step " + std::to_string(k));
+      const StepResult r = SolveStep(model, chain, steps[k], o);
       ASSERT_TRUE(r.is_success()) << r.message();
       EXPECT_LE(r.constraint_violation, 1e-6);
       EXPECT_GT(r.iterations, 0);
       EXPECT_EQ(r.ipopt_status, "Solve_Succeeded");
       EXPECT_GT(r.cpu_ms, 0.0);
       EXPECT_LE(r.hessian_cpu_ms + r.jacobian_cpu_ms + r.function_cpu_ms, r.solve_cpu_ms + 1e-9);
-      verifyStep(model, steps[k], o, r.solution);
+      VerifyStep(model, steps[k], o, r.solution);
     }
   }
 }
 
 TEST(Step, JointTorqueLimitsAreHonoured) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   WbcOptions o;
   o.torque_limit_ratio = 0.5;  // binding on this walk: without it the hind legs' hip_y and knees reach more
   double worst_off = 0.0;
   for (std::size_t k : {std::size_t{0}, std::size_t{2}}) {
     SCOPED_TRACE("step " + std::to_string(k));
-    const StepResult r = solveStep(model, chain, steps[k], o);
+    const StepResult r = SolveStep(model, chain, steps[k], o);
     ASSERT_TRUE(r.is_success()) << r.message();
-    verifyStep(model, steps[k], o, r.solution);
+    VerifyStep(model, steps[k], o, r.solution);
     WbcOptions no_limit;
     no_limit.torque_limit_ratio = 0.0;
-    const StepResult off = solveStep(model, chain, steps[k], no_limit);
+    const StepResult off = SolveStep(model, chain, steps[k], no_limit);
     ASSERT_TRUE(off.is_success()) << off.message();
     spot_kinematics::Data data(model);
     for (const KnotState& kn : off.solution.knots) {
-      spot_kinematics::computeKinematics(model, data, basePose(kn), kn.joints);
+      spot_kinematics::ComputeKinematics(model, data, BasePose(kn), kn.joints);
       spot_kinematics::Vector12d tau = model.total_mass * kGravity * data.com_jacobian.row(2).tail<12>().transpose();
       for (int l = 0; l < 4; ++l) tau -= data.foot_jacobian[static_cast<std::size_t>(l)].rightCols<12>().transpose() * kn.force[static_cast<std::size_t>(l)];
       for (int l = 0; l < 4; ++l) {
@@ -226,26 +226,26 @@ TEST(Step, JointTorqueLimitsAreHonoured) {
 }
 
 TEST(Step, FrictionCoefficientIsHonoured) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   WbcOptions o;
   o.mu = 0.4;
-  const StepResult r = solveStep(model, chain, steps[1], o);
+  const StepResult r = SolveStep(model, chain, steps[1], o);
   ASSERT_TRUE(r.is_success()) << r.message();
-  verifyStep(model, steps[1], o, r.solution);
+  VerifyStep(model, steps[1], o, r.solution);
 }
 
 TEST(Step, UnreachableNextStanceReportsTheGroup) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   const WbcOptions o;
   {
     // The next stance's foothold is 0.6 m further than its IK configuration reaches.
     StepSpec s = steps[0];
     s.end.feet[0].x() += 0.6;
-    const StepResult r = solveStep(model, chain, s, o);
+    const StepResult r = SolveStep(model, chain, s, o);
     EXPECT_EQ(r.status, StepStatus::kInfeasible);
     ASSERT_FALSE(r.violated.empty());
     EXPECT_EQ(r.violated.front().group, "end_state:stance_feet");
@@ -257,7 +257,7 @@ TEST(Step, UnreachableNextStanceReportsTheGroup) {
     // Turned by 0.5 rad: both ends cannot be within 0.1 rad of one heading.
     StepSpec s = steps[0];
     s.end.body.yaw += 0.5;
-    const StepResult r = solveStep(model, chain, s, o);
+    const StepResult r = SolveStep(model, chain, s, o);
     EXPECT_EQ(r.status, StepStatus::kInfeasible);
     bool orientation = false;
     for (const auto& g : r.violated) orientation |= g.group == "end_state:orientation";
@@ -268,14 +268,14 @@ TEST(Step, UnreachableNextStanceReportsTheGroup) {
 TEST(Step, InfeasibleDynamicsAreReportedNotSoftened) {
   // 0.05 s for a step: the CoM would need ~100 g of acceleration to reach the support
   // triangle; the ends stay hard and the solver's failure names the violated groups.
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   WbcOptions o;
   o.duration = 0.05;
   o.ipopt.max_iter = 25;
   std::shared_ptr<const StepProblem> sp;
-  const StepResult r = solveStep(model, chain, steps[0], o, nullptr, &sp);
+  const StepResult r = SolveStep(model, chain, steps[0], o, nullptr, &sp);
   ASSERT_FALSE(r.is_success());
   ASSERT_FALSE(r.violated.empty()) << r.message();
   // Every reported group is really violated at the returned point, and the ends are exact.
@@ -290,9 +290,9 @@ TEST(Step, InfeasibleDynamicsAreReportedNotSoftened) {
 }
 
 TEST(Step, RejectsInconsistentSpecsAndOptions) {
-  const auto& model = test::spotModel();
+  const auto& model = test::SpotModel();
   const CentroidalChain chain(model);
-  const auto steps = test::straightSteps(2, 0.2);
+  const auto steps = test::StraightSteps(2, 0.2);
   StepSpec s = steps[0];
   s.end.feet[1].x() += 0.1;  // a stance foot moves
   EXPECT_THROW(StepProblem(model, chain, s, WbcOptions{}), std::invalid_argument);

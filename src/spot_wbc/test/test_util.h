@@ -10,14 +10,14 @@
 
 namespace spot_wbc::test {
 
-inline const spot_kinematics::Model& spotModel() {
-  static const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+inline const spot_kinematics::Model& SpotModel() {
+  static const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
   return model;
 }
 
 /// Flat terrain (one big stone at height z) and a front-foot plan of `pairs` alternating
 /// steps of length `step` along +x starting with the left foot.
-inline spot_kinematics::GaitResult straightGait(int pairs, double step, double z = 0.0) {
+inline spot_kinematics::GaitResult StraightGait(int pairs, double step, double z = 0.0) {
   spot_kinematics::Terrain terrain;
   spot_kinematics::Stone st;
   st.name = "ground";
@@ -42,13 +42,13 @@ inline spot_kinematics::GaitResult straightGait(int pairs, double step, double z
     }
     plan.steps.push_back(s);
   }
-  return spot_kinematics::buildGait(spotModel(), plan, terrain);
+  return spot_kinematics::BuildGait(SpotModel(), plan, terrain);
 }
 
-inline std::vector<StepSpec> straightSteps(int pairs, double step, double z = 0.0) {
-  const auto gait = straightGait(pairs, step, z);
+inline std::vector<StepSpec> StraightSteps(int pairs, double step, double z = 0.0) {
+  const auto gait = StraightGait(pairs, step, z);
   if (!gait.is_success()) throw std::runtime_error("test gait failed: " + gait.message);
-  return stepsFromStances(gait.stances);
+  return StepsFromStances(gait.stances);
 }
 
 }  // namespace spot_wbc::test

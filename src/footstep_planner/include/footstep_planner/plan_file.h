@@ -19,7 +19,7 @@ namespace footstep_planner {
 
 std::string PlanToJson(const FootstepPlan& plan, const terrain_io::Terrain& terrain,
                        const PlannerOptions& options);
-// The plan file's one reader is spot_kinematics::parsePlan / loadPlan (the robot side reads
+// The plan file's one reader is spot_kinematics::ParsePlan / LoadPlan (the robot side reads
 // plans; it validates them against their terrain).
 
 /// Stones, start and goal, left feet red and right feet blue, numbered in order (paper Fig. 1).

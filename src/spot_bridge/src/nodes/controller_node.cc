@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   InstallStopHandlers();
   NodeReport report("controller", c.report);
   try {
-    const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+    const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
     const spot_control::TrackerOptions tracker_options;  // spot_pipeline's controller
     Participant p(MakeParticipantOptions(c, "controller"));
     Reader<spot_gcs_msgs::msg::ReferenceTrajectoryPubSubType> ref_in(p, "/reference", Qos::kLatched);
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
         started = true;
       }
       const bool hold = s.time < start_time - 1e-9;
-      const double t_ref = traj->startTime() + std::max(0.0, s.time - start_time + lead);
+      const double t_ref = traj->start_time() + std::max(0.0, s.time - start_time + lead);
       const spot_control::JointCommand& cmd = tracker->update(s, t_ref, hold);
       const spot_control::BaseEstimate& est = tracker->estimate();
       nav_msgs::msg::Odometry odom = ToOdometry(s.time, est.pose, est.linear_velocity,

@@ -46,11 +46,11 @@ constexpr TopicSpec kTopics[] = {
     {"/clock", "rosgraph_msgs/msg/Clock", false, true},
     {"/sim/run_record", "spot_gcs_msgs/msg/RunRecord", true, false},
 };
-std::string ddsTypeName(const std::string& ros) {  // pkg/msg/T -> pkg::msg::dds_::T_
+std::string DdsTypeName(const std::string& ros) {  // pkg/msg/T -> pkg::msg::dds_::T_
   const auto a = ros.find('/'), b = ros.rfind('/');
   return ros.substr(0, a) + "::msg::dds_::" + ros.substr(b + 1) + "_";
 }
-std::uint64_t nowNs() {
+std::uint64_t NowNs() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                         std::chrono::system_clock::now().time_since_epoch()).count());
 }
@@ -87,12 +87,12 @@ int main(int argc, char** argv) {
     };
     std::vector<Sub> subs;
     for (const TopicSpec& t : kTopics) {
-      TypeSupport ts(new RawPubSubType(ddsTypeName(t.type)));
+      TypeSupport ts(new RawPubSubType(DdsTypeName(t.type)));
       Topic* topic = p.topic(t.topic, ts);
       DataReader* r = p.subscriber()->create_datareader(topic, spot_bridge::ReaderQos(t.latched ? Qos::kLatched : Qos::kStream));
       if (!r) throw std::runtime_error(std::string("cannot subscribe to ") + t.topic);
-      const std::uint16_t schema = mcap.addSchema(t.type, "ros2msg", Ros2MsgSchema(t.type));
-      const std::uint16_t ch = mcap.addChannel(schema, t.topic, "cdr",
+      const std::uint16_t schema = mcap.AddSchema(t.type, "ros2msg", Ros2MsgSchema(t.type));
+      const std::uint16_t ch = mcap.AddChannel(schema, t.topic, "cdr",
                                                {{"offered_qos_profiles", OfferedQosYaml(t.latched, t.latched ? 1 : 10)}});
       subs.push_back({&t, r, ch});
     }
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
           if (s.spec->stream && (s.seen++ % static_cast<std::uint64_t>(decimate)) != 0) continue;
           const auto& st = info.source_timestamp;
           const std::uint64_t pub = static_cast<std::uint64_t>(st.seconds()) * 1000000000ULL + st.nanosec();
-          mcap.addMessage(s.channel, nowNs(), pub, sample.bytes.data(), sample.bytes.size());
+          mcap.AddMessage(s.channel, NowNs(), pub, sample.bytes.data(), sample.bytes.size());
           ++s.kept;
         }
       }
@@ -120,10 +120,10 @@ int main(int argc, char** argv) {
     mcap.close(out);
     nlohmann::json topics = nlohmann::json::object();
     for (const Sub& s : subs) topics[s.spec->topic] = s.kept;
-    report.extra()["messages"] = mcap.messageCount();
+    report.extra()["messages"] = mcap.message_count();
     report.extra()["topics"] = topics;
     report.extra()["file"] = out;
-    std::fprintf(stderr, "recorder: %llu messages -> %s\n", static_cast<unsigned long long>(mcap.messageCount()), out.c_str());
+    std::fprintf(stderr, "recorder: %llu messages -> %s\n", static_cast<unsigned long long>(mcap.message_count()), out.c_str());
     return report.finish(0, "");
   } catch (const std::exception& e) {
     return report.finish(1, e.what());

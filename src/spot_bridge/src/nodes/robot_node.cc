@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
     auto wall0 = std::chrono::steady_clock::now();
     bool clock_started = false;
 
-    auto noteRoundTrip = [&](long long stamp) {
+    auto note_round_trip = [&](long long stamp) {
       while (!published.empty() && published.front().first < stamp) published.pop_front();
       if (!published.empty() && published.front().first == stamp) {
         round_trip_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() -
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
       have_command = true;
       return true;
     };
-    auto takeEstimate = [&](long long want_ns) {
+    auto take_estimate = [&](long long want_ns) {
       // The controller's estimate for the sample (lockstep: waits up to 0.2 s for it; it is
       // written just before the command, on another topic) or the newest (realtime).
       const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(want_ns < 0 ? 0 : 200);
@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
     const spot_sim::Controller remote = [&](const spot_control::SensorData& s, double, bool,
                                             spot_sim::ControllerOutput& out) {
       if (g_stop.load()) throw Stopped("stopped");
-      // A new servo step (runTrajectory calls this every servo step, and twice with the same
+      // A new servo step (RunTrajectory calls this every servo step, and twice with the same
       // sample where the trajectory starts); a control tick is a new step at a multiple of the
       // control period: the sample is published and (lockstep) its command awaited.
       const bool new_step = !last_step || s.time != *last_step;
@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
         for (auto now = std::chrono::steady_clock::now(); now < due; now = std::chrono::steady_clock::now()) {
           if (cmd_in.take(cm, std::chrono::duration_cast<std::chrono::microseconds>(due - now)) && accept(cm)) {
             last_valid_time = FromTime(cm.header().stamp());
-            noteRoundTrip(Nanoseconds(cm.header().stamp()));
+            note_round_trip(Nanoseconds(cm.header().stamp()));
           }
         }
       }
@@ -288,7 +288,7 @@ int main(int argc, char** argv) {
         clk.clock(ToTime(s.time));
         clock_out.write(clk);
         if (tick++ % odom_every == 0) {
-          const spot_sim::RobotState& gt = sim.groundTruth();
+          const spot_sim::RobotState& gt = sim.ground_truth();
           nav_msgs::msg::Odometry o = ToOdometry(s.time, gt.base, gt.base_linear_velocity,
                                                  gt.base_angular_velocity, "world", "body");
           odom_out.write(o);
@@ -313,16 +313,16 @@ int main(int argc, char** argv) {
             if (!cmd_in.take(cm, std::chrono::milliseconds(20))) continue;
             if (Nanoseconds(cm.header().stamp()) != want) continue;  // an old answer
             got = accept(cm);
-            if (got) noteRoundTrip(want);
+            if (got) note_round_trip(want);
           }
-          takeEstimate(want);
+          take_estimate(want);
           lockstep_wait_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           last_valid_time = s.time;
         } else {
           while (cmd_in.take(cm)) {  // late answers (already counted as missed)
             if (accept(cm)) last_valid_time = FromTime(cm.header().stamp());
           }
-          takeEstimate(-1);
+          take_estimate(-1);
         }
       }
       if (realtime && (!have_command || s.time - last_valid_time > watchdog)) {
@@ -346,22 +346,22 @@ int main(int argc, char** argv) {
     };
     spot_sim::RunResult run;
     try {
-      run = spot_sim::runTrajectory(sim, traj, ro, remote);
+      run = spot_sim::RunTrajectory(sim, traj, ro, remote);
     } catch (const Timeout& e) {
       return finish(4, e.what());
     } catch (const Stopped&) {
       return finish(1, "stopped before the run ended");
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    report.extra()["sim"] = {{"status", spot_sim::toString(run.status)}, {"arrived", run.is_success()},
+    report.extra()["sim"] = {{"status", spot_sim::ToString(run.status)}, {"arrived", run.is_success()},
                              {"sim_time", run.sim_time}, {"wall_time", wall},
                              {"footholds", run.footholds.size()}, {"max_landing_error", run.max_landing_error}};
     spot_sim::RunSummaryInput in;
     in.gait_file = (std::filesystem::path(out_dir) / "gait.json").string();
     in.terrain_file = "/terrain";
     in.reference = "gait";
-    const std::string summary = spot_sim::summaryToJson(run, so, ro, in, model) + "\n";
-    const std::string csv = spot_sim::logToCsv(run, model);
+    const std::string summary = spot_sim::SummaryToJson(run, so, ro, in, model) + "\n";
+    const std::string csv = spot_sim::LogToCsv(run, model);
     if (!out_dir.empty()) {
       std::filesystem::create_directories(out_dir);
       spot_io::WriteFilesAtomically({{(std::filesystem::path(out_dir) / "sim.csv").string(), csv},
@@ -372,11 +372,11 @@ int main(int argc, char** argv) {
     // it, so the recorder stopped after this node ends still writes it.
     spot_gcs_msgs::msg::RunRecord record = ToRunRecord(csv, summary, run.sim_time);
     record_out.write(record);
-    if (record_out.matched() > 0 && !record_out.waitAcknowledged(std::chrono::seconds(10))) {
+    if (record_out.matched() > 0 && !record_out.WaitAcknowledged(std::chrono::seconds(10))) {
       std::fprintf(stderr, "robot: /sim/run_record (%u log rows) not acknowledged by every reader within 10 s\n", record.rows());
     }
     std::fprintf(stderr, "robot: %s after %.1f s simulated (%.1f s wall), max landing error %.4f m%s\n",
-                 spot_sim::toString(run.status), run.sim_time, wall, run.max_landing_error,
+                 spot_sim::ToString(run.status), run.sim_time, wall, run.max_landing_error,
                  run.failure_reason.empty() ? "" : (": " + run.failure_reason).c_str());
     return finish(run.is_success() ? 0 : 3, run.is_success() ? "" : "Spot did not arrive: " + run.failure_reason);
   } catch (const std::exception& e) {

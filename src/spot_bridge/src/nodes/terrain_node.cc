@@ -83,10 +83,10 @@ int main(int argc, char** argv) {
     Participant p(MakeParticipantOptions(c, "terrain"));
     Writer<spot_gcs_msgs::msg::SteppingStonesPubSubType> w(p, "/terrain", Qos::kLatched);
     spot_gcs_msgs::msg::SteppingStones m = ToMsg(terrain);
-    auto stampNow = [&]() {  // wall clock: each publication is a new terrain version
+    auto stamp_now = [&]() {  // wall clock: each publication is a new terrain version
       m.header().stamp(ToTime(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()));
     };
-    stampNow();
+    stamp_now();
     w.write(m);
     std::fprintf(stderr, "terrain: published %zu stones\n", terrain.stones.size());
     const auto t0 = std::chrono::steady_clock::now();
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (republish_after > 0 && !republished &&
           std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(republish_after)) {
-        stampNow();
+        stamp_now();
         w.write(m);
         republished = true;
         std::fprintf(stderr, "terrain: published again\n");

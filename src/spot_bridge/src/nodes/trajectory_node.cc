@@ -24,14 +24,14 @@
 using namespace spot_bridge;
 
 namespace {
-bool samePoint(const geometry_msgs::msg::Point& a, const geometry_msgs::msg::Point& b) {
+bool SamePoint(const geometry_msgs::msg::Point& a, const geometry_msgs::msg::Point& b) {
   return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
 }
-bool sameSteps(const spot_gcs_msgs::msg::FootstepPlan& a, const spot_gcs_msgs::msg::FootstepPlan& b) {
+bool SameSteps(const spot_gcs_msgs::msg::FootstepPlan& a, const spot_gcs_msgs::msg::FootstepPlan& b) {
   if (a.steps().size() != b.steps().size()) return false;
   for (std::size_t i = 0; i < a.steps().size(); ++i) {
     const auto &x = a.steps()[i], &y = b.steps()[i];
-    if (!samePoint(x.left(), y.left()) || !samePoint(x.right(), y.right()) ||
+    if (!SamePoint(x.left(), y.left()) || !SamePoint(x.right(), y.right()) ||
         x.left_stone() != y.left_stone() || x.right_stone() != y.right_stone()) {
       return false;
     }
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   NodeReport report("trajectory", c.report);
   try {
     const spot_pipeline::PipelineOptions po;  // the gait and gait-trajectory options of spot_pipeline
-    const spot_kinematics::Model model = spot_kinematics::loadDefaultModel();
+    const spot_kinematics::Model model = spot_kinematics::LoadDefaultModel();
     Participant p(MakeParticipantOptions(c, "trajectory"));
     Reader<spot_gcs_msgs::msg::SteppingStonesPubSubType> terrain_in(p, "/terrain", Qos::kLatched);
     Reader<spot_gcs_msgs::msg::FootstepPlanPubSubType> plan_in(p, "/footstep_plan", Qos::kLatched);
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       terrain_in.take(tm);
       // The same plan again (a restarted planner re-plans the same terrain): keep the reference
       // the controller is tracking.
-      if (have_last && sameSteps(pm, last_plan) && Nanoseconds(tm.header().stamp()) == last_terrain_stamp) {
+      if (have_last && SameSteps(pm, last_plan) && Nanoseconds(tm.header().stamp()) == last_terrain_stamp) {
         std::fprintf(stderr, "trajectory: the same plan again, reference kept\n");
         continue;
       }
@@ -109,12 +109,12 @@ int main(int argc, char** argv) {
       spot_kinematics::Terrain kt;
       for (const terrain_io::Stone& s : t.stones) kt.stones.push_back({s.name(), s.vertices(), s.z()});
       const spot_kinematics::PairPlan pair = ToPairPlan(pm);
-      const spot_kinematics::GaitResult gait = spot_kinematics::buildGait(model, pair, kt, po.gait);
+      const spot_kinematics::GaitResult gait = spot_kinematics::BuildGait(model, pair, kt, po.gait);
       if (!out_dir.empty()) {
         std::filesystem::create_directories(out_dir);
         spot_io::WriteFilesAtomically(
-            {{(std::filesystem::path(out_dir) / "gait.json").string(), spot_kinematics::gaitToJson(model, gait) + "\n"},
-             {(std::filesystem::path(out_dir) / "gait.svg").string(), spot_kinematics::gaitToSvg(model, gait, kt)}});
+            {{(std::filesystem::path(out_dir) / "gait.json").string(), spot_kinematics::GaitToJson(model, gait) + "\n"},
+             {(std::filesystem::path(out_dir) / "gait.svg").string(), spot_kinematics::GaitToSvg(model, gait, kt)}});
       }
       report.extra()["gait"] = {{"stances", gait.stances.size()},
                                 {"message", gait.is_success() ? nlohmann::json(nullptr) : nlohmann::json(gait.message)}};
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
       }
       spot_control::GaitTrajectoryStats stats;
       const spot_control::JointTrajectory traj =
-          spot_control::trajectoryFromGait(model, gait.stances, po.gait_trajectory, &stats);
+          spot_control::TrajectoryFromGait(model, gait.stances, po.gait_trajectory, &stats);
       traj.validate();
       spot_gcs_msgs::msg::ReferenceTrajectory rm = ToMsg(traj, model);
       rm.header().stamp(pm.header().stamp());
@@ -133,10 +133,10 @@ int main(int argc, char** argv) {
       ref_out.write(rm);
       jt_out.write(jt);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      report.extra()["trajectory"] = {{"tracker", "gait"}, {"duration", traj.endTime() - traj.startTime()},
+      report.extra()["trajectory"] = {{"tracker", "gait"}, {"duration", traj.end_time() - traj.start_time()},
                                       {"knots", traj.size()}, {"ms", ms}};
       std::fprintf(stderr, "trajectory: %zu stances, reference %.2f s, %zu knots (%.0f ms)\n",
-                   gait.stances.size(), traj.endTime() - traj.startTime(), traj.size(), ms);
+                   gait.stances.size(), traj.end_time() - traj.start_time(), traj.size(), ms);
       if (once) return finish(0, "");
     }
     return finish(0, "");

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A reference trajectory straight from a crawl gait (spot_kinematics::buildGait stances),
+/// A reference trajectory straight from a crawl gait (spot_kinematics::BuildGait stances),
 /// without the WBC: the fallback path and the test path of the simulator.
 ///
 /// Phases, each with min-jerk timing s(u) = 10u^3 - 15u^4 + 6u^5 (zero velocity and
@@ -65,7 +65,7 @@ struct GaitTrajectoryOptions {
   /// reaction rolled the body. 0 disables the bulge.
   double swing_clearance = 0.15;
   double swing_max_bulge = 0.08;      ///< m, see swing_clearance
-  /// m: with a terrain (trajectoryFromGait's SwingTerrain), each swing's lift is raised in steps
+  /// m: with a terrain (TrajectoryFromGait's SwingTerrain), each swing's lift is raised in steps
   /// of swing_lift_step up to swing_max_lift until the swing leg (upper leg, lower leg: the
   /// URDF's collision cylinders; the foot sphere) clears every stone by this at every knot of
   /// the swing outside the contact zones (kSwingFootContactZone; there the leg is in its stance
@@ -84,18 +84,18 @@ struct GaitTrajectoryOptions {
   /// Follow the rolling of the stance feet's spheres (see the file comment). Off: the sphere
   /// centres stay fixed, which the rigid sphere can only do by sliding.
   bool rolling_compensation = true;
-  /// Add internal forces (torqueAwareContactForces) to the quasi-static contact forces so the
+  /// Add internal forces (TorqueAwareContactForces) to the quasi-static contact forces so the
   /// feed-forward torques stay within the effort limits: with spot_macro's 50 kg the vertical
   /// forces alone ask 1.1-1.7x the 45 N m hip_y limit of a front leg whose foot is 0.26 m behind
   /// its hip while a hind foot swings (measured, flat 0.25 m steps), and the leg yields.
   bool torque_aware_forces = true;
   double force_friction = 0.5;  ///< friction pyramid of those forces (the sim's mu is 0.8)
   /// Replace each support pose of the gait (the body pose held while a foot swings) by the pose
-  /// found by searchSupportPose(): the gait's poses keep the CoM only 2 cm inside the support
+  /// found by SearchSupportPose(): the gait's poses keep the CoM only 2 cm inside the support
   /// triangle and ignore the effort limits (see torque_aware_forces).
   bool search_support = true;
   double support_com_margin = 0.05;    ///< m, wanted CoM margin in the support triangle
-  double support_leg_margin = 0.05;    ///< rad, wanted legWorkspaceMargin of every leg
+  double support_leg_margin = 0.05;    ///< rad, wanted LegWorkspaceMargin of every leg
   double support_torque_ratio = 0.85;  ///< wanted max |tau_ff| / effort of the static torques
   double support_search_radius = 0.25; ///< m, x-y search box half-width around the gait's pose
 };
@@ -129,7 +129,7 @@ struct GaitTrajectoryStats {
 inline constexpr double kSwingFootContactZone = 0.04;
 
 /// The terrain the swings must clear (the stones as the planner believes them, not shrunk) and
-/// the legs' collision shapes (spot_kinematics::loadLegShapes of the model's URDF).
+/// the legs' collision shapes (spot_kinematics::LoadLegShapes of the model's URDF).
 struct SwingTerrain {
   const spot_kinematics::Terrain* terrain = nullptr;
   const spot_kinematics::LegShapes* shapes = nullptr;
@@ -138,64 +138,64 @@ struct SwingTerrain {
 /// How well a body pose supports a swing (at lift-off and at touch-down of the swing foot).
 struct SupportPoseScore {
   double com_margin = 0.0;    ///< m, min CoM distance inside the three stance feet's triangle
-  double leg_margin = 0.0;    ///< rad, min spot_kinematics::legWorkspaceMargin of the four legs
+  double leg_margin = 0.0;    ///< rad, min spot_kinematics::LegWorkspaceMargin of the four legs
   double torque_ratio = 0.0;  ///< max |tau| / effort of the static torques with the
-                              ///< torqueAwareContactForces of the three stance feet
+                              ///< TorqueAwareContactForces of the three stance feet
 };
 
 /// @throws std::invalid_argument if stances is empty, a stance k >= 1 has no swing or support
 ///   phase, or an option is not positive (holds may be 0).
-[[nodiscard]] JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
+[[nodiscard]] JointTrajectory TrajectoryFromGait(const spot_kinematics::Model& model,
                                                  const std::vector<spot_kinematics::Stance>& stances,
                                                  const GaitTrajectoryOptions& options = {},
                                                  GaitTrajectoryStats* stats = nullptr);
 /// The same with each swing's lift chosen against `terrain` (swing_terrain_clearance).
 /// @throws std::invalid_argument as above, or if terrain.terrain or terrain.shapes is null.
-[[nodiscard]] JointTrajectory trajectoryFromGait(const spot_kinematics::Model& model,
+[[nodiscard]] JointTrajectory TrajectoryFromGait(const spot_kinematics::Model& model,
                                                  const std::vector<spot_kinematics::Stance>& stances,
                                                  const GaitTrajectoryOptions& options,
                                                  GaitTrajectoryStats* stats,
                                                  const SwingTerrain& terrain);
 
 /// The swing foot's contact point at phase u in [0, 1] of a swing from a to b (the file
-/// comment's profile): horizontally a + minJerk(u) (b - a) + 16 u^2 (1-u)^2 bulge, vertically
-/// a.z + minJerk(u) (b.z - a.z) + lift 64 u^3 (1-u)^3.
-[[nodiscard]] Eigen::Vector3d swingContactPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+/// comment's profile): horizontally a + MinJerk(u) (b - a) + 16 u^2 (1-u)^2 bulge, vertically
+/// a.z + MinJerk(u) (b.z - a.z) + lift 64 u^3 (1-u)^3.
+[[nodiscard]] Eigen::Vector3d SwingContactPoint(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                                 const Eigen::Vector2d& bulge, double lift, double u);
 
 /// The outward offset (world x-y, at mid-swing) of the swing of `swing` from feet_before to
 /// feet_after with the body at `body`: along the body's y away from its midline (+y for the
 /// left legs), by the largest shortfall of clearance - distance(other foot, straight path) over
 /// the other feet on the path's inner side, at most max_bulge; zero if none falls short.
-[[nodiscard]] Eigen::Vector2d swingBulge(const std::array<Eigen::Vector3d, 4>& feet_before,
+[[nodiscard]] Eigen::Vector2d SwingBulge(const std::array<Eigen::Vector3d, 4>& feet_before,
                                          const std::array<Eigen::Vector3d, 4>& feet_after, Leg swing,
                                          const spot_kinematics::BodyPose& body, double clearance,
                                          double max_bulge);
 
 /// Min-jerk progress s(u), u clamped to [0, 1].
-[[nodiscard]] double minJerk(double u);
+[[nodiscard]] double MinJerk(double u);
 
 /// Quasi-static contact forces (vertical, on the feet) that hold mass*g at the CoM with the feet
 /// of weight w > 0 (weighted least-norm: f_i = w_i (a + b.(p_i - c))); feet with w = 0 carry
 /// nothing. Negative solutions are clipped to 0 and the rest rescaled to sum m g.
-[[nodiscard]] std::array<Eigen::Vector3d, 4> staticContactForces(
+[[nodiscard]] std::array<Eigen::Vector3d, 4> StaticContactForces(
     const std::array<Eigen::Vector3d, 4>& feet, const std::array<double, 4>& weight,
     const Eigen::Vector3d& com, double weight_force);
 
 /// Contact forces with the same net force and moment about data.com as f0 (vertical forces, e.g.
-/// staticContactForces) plus internal forces between the loaded feet (weight > 0) that minimise
+/// StaticContactForces) plus internal forces between the loaded feet (weight > 0) that minimise
 /// sum_j (tau_j / effort_j)^2 (reweighted `reweighting_iterations` times toward the largest
 /// ratios), tau = gravity compensation - J^T f, regularised by 1e-6 |df_i|^2 / weight_i; the
 /// correction is scaled down until every loaded foot is inside the friction pyramid `friction`.
-/// @pre spot_kinematics::computeKinematics(model, data, base, q) ran at the configuration.
-[[nodiscard]] std::array<Eigen::Vector3d, 4> torqueAwareContactForces(
+/// @pre spot_kinematics::ComputeKinematics(model, data, base, q) ran at the configuration.
+[[nodiscard]] std::array<Eigen::Vector3d, 4> TorqueAwareContactForces(
     const spot_kinematics::Model& model, spot_kinematics::Data& data,
     const std::array<Eigen::Vector3d, 4>& f0, const std::array<double, 4>& weight, double gravity,
     double friction, int reweighting_iterations = 3);
 
 /// Scores a support pose for the swing of `swing` from feet_liftoff to feet_touchdown (contact
 /// points). q_out, if given, receives the IK of both configurations (unclamped where out of reach).
-[[nodiscard]] SupportPoseScore scoreSupportPose(
+[[nodiscard]] SupportPoseScore ScoreSupportPose(
     const spot_kinematics::Model& model, spot_kinematics::Data& data,
     const spot_kinematics::BodyPose& body, const std::array<Eigen::Vector3d, 4>& feet_liftoff,
     const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing, double gravity,
@@ -204,7 +204,7 @@ struct SupportPoseScore {
 /// The support pose (x, y, yaw; z kept) that maximises min((leg margin - support_leg_margin) /
 /// 0.1 rad, (CoM margin - support_com_margin) / 3 cm, (support_torque_ratio - torque ratio) /
 /// 0.15): a 13 x 13 grid of +-support_search_radius around `start`, then a compass search.
-[[nodiscard]] spot_kinematics::BodyPose searchSupportPose(
+[[nodiscard]] spot_kinematics::BodyPose SearchSupportPose(
     const spot_kinematics::Model& model, spot_kinematics::Data& data,
     const spot_kinematics::BodyPose& start, const std::array<Eigen::Vector3d, 4>& feet_liftoff,
     const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing,

@@ -54,8 +54,8 @@ struct JointTrajectory {
   /// @throws std::invalid_argument "... expected N, got M" on size mismatches, fewer than one
   ///   knot, non-increasing times or non-finite values.
   void validate() const;
-  [[nodiscard]] double startTime() const { return t.front(); }
-  [[nodiscard]] double endTime() const { return t.back(); }
+  [[nodiscard]] double start_time() const { return t.front(); }
+  [[nodiscard]] double end_time() const { return t.back(); }
   [[nodiscard]] std::size_t size() const { return t.size(); }
   /// @pre validate() passed.
   [[nodiscard]] TrajectorySample sample(double time) const;

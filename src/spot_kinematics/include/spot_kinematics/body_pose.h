@@ -22,7 +22,7 @@ struct BodyPose {
 /// mean foothold z + height, yaw from the feet's arrangement: the direction of (front mid - rear
 /// mid) = ((FL - RL) + (FR - RR)) / 2, so the body turns with the path; if that vanishes, the
 /// (left mid - right mid) vector rotated by -90 deg; if both vanish, yaw 0.
-[[nodiscard]] BodyPose bodyPoseFromFootholds(const std::array<Eigen::Vector3d, kNumLegs>& footholds,
+[[nodiscard]] BodyPose BodyPoseFromFootholds(const std::array<Eigen::Vector3d, kNumLegs>& footholds,
                                              const BodyPoseOptions& options = {});
 
 }  // namespace spot_kinematics

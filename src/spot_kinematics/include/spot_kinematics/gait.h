@@ -13,7 +13,7 @@
 ///     lift-off and at touch-down, every leg in reach and inside its joint limits;
 ///  3. the body shifts (four feet planted) to stance k's pose.
 /// The body shifts are checked at 1/4, 1/2, 3/4 of the straight-line interpolation (IK; the CoM
-/// inside the four feet's hull at 1/2). Stance k's pose is the paper's (bodyPoseFromFootholds: mean of
+/// inside the four feet's hull at 1/2). Stance k's pose is the paper's (BodyPoseFromFootholds: mean of
 /// the feet, 0.45 m up, yaw from the feet) whenever that is feasible (IK, CoM in the hull, shift
 /// from the support pose); otherwise (Stance::body_adjusted) the x, y, yaw found by the search
 /// below, z unchanged. The paper's pose alone cannot carry a crawl: the mean of four feet lies on
@@ -22,10 +22,10 @@
 ///
 /// Support poses are searched, not fixed: x, y, yaw and z (0.45 m above the mean foothold
 /// height of the phase, lowered by up to GaitOptions::max_crouch when a far foot needs it)
-/// maximise min(leg workspace margins (legWorkspaceMargin, at lift-off, touch-down and halfway
+/// maximise min(leg workspace margins (LegWorkspaceMargin, at lift-off, touch-down and halfway
 /// through the shift), 4 rad/m x (CoM triangle margin - com_margin)) by a compass search from two
 /// CoM-based starts, with a grid fallback, and stop at 0.05. Hind footholds are chosen by a
-/// depth-first search with backtracking over the plan (see buildGait()).
+/// depth-first search with backtracking over the plan (see BuildGait()).
 
 #include <array>
 #include <optional>
@@ -83,18 +83,18 @@ struct Terrain {
 /// 1e-6 m, and a given "left_z"/"right_z" is the stone's z.
 /// @throws InputError on malformed JSON / missing or mistyped fields / a step moving both feet /
 ///   a foothold off its stone or an unknown stone name.
-[[nodiscard]] PairPlan parsePlan(const std::string& json_text, const Terrain* terrain = nullptr);
+[[nodiscard]] PairPlan ParsePlan(const std::string& json_text, const Terrain* terrain = nullptr);
 /// Reads (at most spot_io::kDefaultMaxInputBytes) and parses a plan file. @throws InputError.
-[[nodiscard]] PairPlan loadPlan(const std::string& path, const Terrain* terrain = nullptr);
+[[nodiscard]] PairPlan LoadPlan(const std::string& path, const Terrain* terrain = nullptr);
 /// Parses a terrain JSON with terrain_io's reader (terrain_io::ParseTerrainJson: the one set of
 /// rules footstep_plan applies: convex polygons, finite numbers, unique valid names, start on the
 /// stones, goal), keeping the stones' name, polygon (CCW) and z. @throws InputError naming the
 /// JSON path.
-[[nodiscard]] Terrain parseTerrain(const std::string& json_text);
-/// terrain_io::LoadTerrainFile() (size-limited) as parseTerrain(). @throws InputError.
-[[nodiscard]] Terrain loadTerrain(const std::string& path);
+[[nodiscard]] Terrain ParseTerrain(const std::string& json_text);
+/// terrain_io::LoadTerrainFile() (size-limited) as ParseTerrain(). @throws InputError.
+[[nodiscard]] Terrain LoadTerrain(const std::string& path);
 /// terrain_io's terrain as this package's stones (name, polygon, z): the one conversion.
-[[nodiscard]] Terrain fromTerrainIo(const terrain_io::Terrain& terrain);
+[[nodiscard]] Terrain FromTerrainIo(const terrain_io::Terrain& terrain);
 
 struct GaitOptions {
   BodyPoseOptions body;            ///< stance body height (default 0.45 m, paper)
@@ -127,7 +127,7 @@ struct SupportPhase {
   Eigen::Vector3d com_liftoff = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_touchdown = Eigen::Vector3d::Zero();
   double margin = 0.0;  ///< min signed distance of both CoMs inside the triangle (m)
-  double leg_margin = 0.0;  ///< min legWorkspaceMargin of all legs at lift-off / touch-down (rad)
+  double leg_margin = 0.0;  ///< min LegWorkspaceMargin of all legs at lift-off / touch-down (rad)
 };
 
 struct Stance {
@@ -137,7 +137,7 @@ struct Stance {
   Vector12d q = Vector12d::Zero();
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   std::optional<SupportPhase> support;  ///< set iff swing is set
-  /// false: body is bodyPoseFromFootholds(feet); true: that pose was infeasible and body is the
+  /// false: body is BodyPoseFromFootholds(feet); true: that pose was infeasible and body is the
   /// searched pose (same z).
   bool body_adjusted = false;
 };
@@ -152,7 +152,7 @@ struct GaitResult {
   std::string message;          ///< foot and reason on failure
   int hind_steps_skipped = 0;   ///< front steps not followed by a hind step (none reachable)
   int backtracks = 0;           ///< earlier hind-foot choices revisited by the search
-  int catch_up_steps = 0;       ///< hind steps of the side opposite the front step (see buildGait)
+  int catch_up_steps = 0;       ///< hind steps of the side opposite the front step (see BuildGait)
   [[nodiscard]] bool is_success() const { return status == GaitStatus::kSuccess; }
 };
 
@@ -177,7 +177,7 @@ struct GaitResult {
 ///
 /// On failure the result names the deepest plan step reached, its swing foot and the reason, and
 /// keeps the stances built on the way there.
-[[nodiscard]] GaitResult buildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
+[[nodiscard]] GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
                                    const GaitOptions& options = {});
 
 /// SVG picture of the gait: an overview (stones, every foothold, the body path) and one panel
@@ -186,12 +186,12 @@ struct GaitResult {
 /// leg planes, from the model), the CoM; for a swing, the support triangle, the support pose's
 /// outline (dashed), the touch-down CoM and the swing foot's move. A failed gait shows the
 /// stances built and the reason in the title.
-[[nodiscard]] std::string gaitToSvg(const Model& model, const GaitResult& gait,
+[[nodiscard]] std::string GaitToSvg(const Model& model, const GaitResult& gait,
                                     const Terrain& terrain);
 
 /// Gait JSON (keys of issue 3 plus "support" per stance and "status").
-[[nodiscard]] std::string gaitToJson(const Model& model, const GaitResult& gait);
-/// Parses a gait file's JSON (gaitToJson()'s format, docs/formats.md): the one reader of gaits
+[[nodiscard]] std::string GaitToJson(const Model& model, const GaitResult& gait);
+/// Parses a gait file's JSON (GaitToJson()'s format, docs/formats.md): the one reader of gaits
 /// (spot_wbc, spot_sim, spot_pipeline, spot_bridge read gaits through it). Checks:
 ///  - "status", if present, is "ok" (anything else is a partial gait);
 ///  - "joint_names", if present and `model` is given, equal the model's joint order;
@@ -202,26 +202,26 @@ struct GaitResult {
 ///  - a stance k >= 1 moves only its swing foot (1e-9 m);
 ///  - every number finite with magnitude <= 1e6 (metres and radians: larger is not a gait).
 /// @throws InputError "SOURCE: /json/path: problem" (e.g. "g.json: /stances/2/q/3: not finite").
-[[nodiscard]] std::vector<Stance> parseGait(const std::string& json_text, const Model* model = nullptr,
+[[nodiscard]] std::vector<Stance> ParseGait(const std::string& json_text, const Model* model = nullptr,
                                             const std::string& source = "gait");
 /// Reads (at most spot_io::kDefaultMaxInputBytes; unreadable is an InputError naming the file)
 /// and parses a gait file; errors name `path`.
-[[nodiscard]] std::vector<Stance> loadGait(const std::string& path, const Model* model = nullptr);
+[[nodiscard]] std::vector<Stance> LoadGait(const std::string& path, const Model* model = nullptr);
 /// A gait checked against the terrain it will be walked on: every foot of every stance lies on
 /// a stone in x-y (within kGaitFootTolerance) at that stone's height (within
 /// kGaitHeightTolerance). @throws InputError "SOURCE: /stances/K/feet/LEG (x, y, z) is on no
 /// stone of TERRAIN_SOURCE ..." (or "is not at the height of stone 'NAME' ...").
 inline constexpr double kGaitFootTolerance = 0.005;    ///< m, x-y
 inline constexpr double kGaitHeightTolerance = 0.02;   ///< m (foot radius and rounding)
-void checkGaitOnTerrain(const std::vector<Stance>& stances, const Terrain& terrain,
+void CheckGaitOnTerrain(const std::vector<Stance>& stances, const Terrain& terrain,
                         const std::string& source = "gait",
                         const std::string& terrain_source = "the terrain");
 
 /// Signed distance of p inside the triangle abc (positive inside), in x-y.
-[[nodiscard]] double triangleMargin(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+[[nodiscard]] double TriangleMargin(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                                     const Eigen::Vector2d& b, const Eigen::Vector2d& c);
 /// True if p is inside the convex hull of the four points (x-y), with tolerance tol.
-[[nodiscard]] bool insideConvexHull(const Eigen::Vector2d& p,
+[[nodiscard]] bool InsideConvexHull(const Eigen::Vector2d& p,
                                     const std::array<Eigen::Vector3d, kNumLegs>& pts,
                                     double tol = 1e-9);
 

@@ -12,7 +12,7 @@
 ///     sec. 6 correction (hy = hy' + delta, kn = kn' - delta) built in, not bolted on.
 ///  3. hip_y from the angle of the sagittal target minus the angle of the two-link vector.
 /// Every length comes from the loaded Model. The target is the sphere CENTRE: add
-/// model.foot_radius to a ground contact point's z (see footTargetFromContact()).
+/// model.foot_radius to a ground contact point's z (see FootTargetFromContact()).
 
 #include <array>
 #include <optional>
@@ -37,7 +37,7 @@ enum class IkStatus {
   kNonFinite,        ///< target contains NaN/inf
 };
 
-[[nodiscard]] const char* toString(IkStatus status);
+[[nodiscard]] const char* ToString(IkStatus status);
 
 /// Result of one leg's IK. q is meaningful for kSuccess, and for kJointLimit (the unclamped
 /// solution that violates the limit). For kJointLimit, joint/upper/limit name the limit.
@@ -55,7 +55,7 @@ struct LegIkResult {
 
 /// Leg IK. @param foot_in_body foot sphere centre in the body frame.
 /// @param limit_tol joint-limit slack (rad); a solution within limits +/- tol is accepted.
-[[nodiscard]] LegIkResult legInverseKinematics(const Model& model, Leg leg,
+[[nodiscard]] LegIkResult LegInverseKinematics(const Model& model, Leg leg,
                                                const Eigen::Vector3d& foot_in_body,
                                                KneeBranch branch = KneeBranch::kBackward,
                                                double limit_tol = 1e-12);
@@ -65,19 +65,19 @@ struct LegIkResult {
 /// lowered further by how far the target lies outside the geometric workspace (the excess of the
 /// cosine-law value |D| - 1 beyond the stretched / folded leg, the relative depth inside the
 /// hip_x offset cylinder). It is continuous across the workspace boundary, so a search can climb
-/// it. margin >= 0 exactly when legInverseKinematics(model, leg, p, branch, 0) succeeds (up to
+/// it. margin >= 0 exactly when LegInverseKinematics(model, leg, p, branch, 0) succeeds (up to
 /// round-off at the boundary; checked by test). Same cost as one IK.
 /// @param q_out if not null, receives the solution without limit clamping (always finite for a
 /// finite target; only meaningful as a configuration when the margin is >= 0).
 /// @returns -infinity for a non-finite target.
-[[nodiscard]] double legWorkspaceMargin(const Model& model, Leg leg,
+[[nodiscard]] double LegWorkspaceMargin(const Model& model, Leg leg,
                                         const Eigen::Vector3d& foot_in_body,
                                         KneeBranch branch = KneeBranch::kBackward,
                                         Eigen::Vector3d* q_out = nullptr);
 
 /// Leg FK in the body frame (sphere centre), the chain the IK inverts; no Data needed.
 /// @param q_leg (hip_x, hip_y, knee).
-[[nodiscard]] Eigen::Vector3d legForwardKinematics(const Model& model, Leg leg,
+[[nodiscard]] Eigen::Vector3d LegForwardKinematics(const Model& model, Leg leg,
                                                    const Eigen::Vector3d& q_leg);
 
 /// Whole-robot IK for four feet (world sphere centres) and a base pose.
@@ -91,12 +91,12 @@ struct IkResult {
   [[nodiscard]] std::string message(const Model& model) const;
 };
 
-[[nodiscard]] IkResult inverseKinematics(const Model& model, const Eigen::Isometry3d& base,
+[[nodiscard]] IkResult InverseKinematics(const Model& model, const Eigen::Isometry3d& base,
                                          const std::array<Eigen::Vector3d, kNumLegs>& feet_world,
                                          KneeBranch branch = KneeBranch::kBackward);
 
 /// Foot sphere centre for a ground contact point (flat ground under the foot): p + r e_z.
-[[nodiscard]] inline Eigen::Vector3d footTargetFromContact(const Model& model,
+[[nodiscard]] inline Eigen::Vector3d FootTargetFromContact(const Model& model,
                                                            const Eigen::Vector3d& contact) {
   return contact + Eigen::Vector3d(0.0, 0.0, model.foot_radius);
 }

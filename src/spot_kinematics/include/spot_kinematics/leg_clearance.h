@@ -35,33 +35,33 @@ struct LegShapes {
 
 /// Reads the <collision> cylinder of every upper and lower leg link from URDF text (the URDF the
 /// model was parsed from). @throws UrdfError if a link has no single cylinder collision.
-[[nodiscard]] LegShapes parseLegShapes(const Model& model, const std::string& urdf_xml);
-/// parseLegShapes() of a file (size-limited read). @throws UrdfError.
-[[nodiscard]] LegShapes loadLegShapes(const Model& model, const std::string& path);
-/// loadLegShapes(model, defaultUrdfPath()).
-[[nodiscard]] LegShapes loadDefaultLegShapes(const Model& model);
+[[nodiscard]] LegShapes ParseLegShapes(const Model& model, const std::string& urdf_xml);
+/// ParseLegShapes() of a file (size-limited read). @throws UrdfError.
+[[nodiscard]] LegShapes LoadLegShapes(const Model& model, const std::string& path);
+/// LoadLegShapes(model, DefaultUrdfPath()).
+[[nodiscard]] LegShapes LoadDefaultLegShapes(const Model& model);
 
 /// Signed distance (m) of p to the stone as a prism: its polygon from its top z down to minus
 /// infinity (the pit). Positive outside, negative inside (minus the depth).
-[[nodiscard]] double stoneSignedDistance(const Stone& stone, const Eigen::Vector3d& p);
+[[nodiscard]] double StoneSignedDistance(const Stone& stone, const Eigen::Vector3d& p);
 
 /// min over the terrain's stones of the signed distance of the capsule a-b (radius) to the
 /// stone (the smallest signed distance of a point of the segment, minus radius), or `cap` if
 /// every stone is farther than that. The signed distance of a convex set is convex along the
 /// segment, so its minimum is found by golden-section search (to 1e-4 of the segment).
-[[nodiscard]] double capsuleClearance(const Terrain& terrain, const Eigen::Vector3d& a,
+[[nodiscard]] double CapsuleClearance(const Terrain& terrain, const Eigen::Vector3d& a,
                                       const Eigen::Vector3d& b, double radius, double cap = 1.0);
 
 /// Clearances (m, capped at `cap`) of one leg's parts at the configuration of the last
-/// forwardKinematics(model, data, ...).
+/// ForwardKinematics(model, data, ...).
 struct LegClearance {
   double upper_leg = 0.0;
   double lower_leg = 0.0;
   double foot = 0.0;  ///< the foot sphere (0 when it stands on a stone)
   [[nodiscard]] double legs() const { return upper_leg < lower_leg ? upper_leg : lower_leg; }
 };
-/// @pre forwardKinematics() ran on `data`.
-[[nodiscard]] LegClearance legClearance(const Model& model, const Data& data,
+/// @pre ForwardKinematics() ran on `data`.
+[[nodiscard]] LegClearance ComputeLegClearance(const Model& model, const Data& data,
                                         const LegShapes& shapes, Leg leg, const Terrain& terrain,
                                         double cap = 1.0);
 

@@ -28,14 +28,14 @@ using Matrix3x18d = Eigen::Matrix<double, 3, kNv>;
 using Matrix6x18d = Eigen::Matrix<double, 6, kNv>;
 
 /// "front_left", "front_right", "rear_left", "rear_right".
-[[nodiscard]] std::string_view legName(Leg leg);
-/// Inverse of legName(); throws std::invalid_argument for an unknown name.
-[[nodiscard]] Leg legFromName(std::string_view name);
-[[nodiscard]] constexpr int legIndex(Leg leg) { return static_cast<int>(leg); }
-[[nodiscard]] constexpr bool isLeftLeg(Leg leg) {
+[[nodiscard]] std::string_view LegName(Leg leg);
+/// Inverse of LegName(); throws std::invalid_argument for an unknown name.
+[[nodiscard]] Leg LegFromName(std::string_view name);
+[[nodiscard]] constexpr int LegIndex(Leg leg) { return static_cast<int>(leg); }
+[[nodiscard]] constexpr bool IsLeftLeg(Leg leg) {
   return leg == Leg::kFrontLeft || leg == Leg::kRearLeft;
 }
-[[nodiscard]] constexpr bool isFrontLeg(Leg leg) {
+[[nodiscard]] constexpr bool IsFrontLeg(Leg leg) {
   return leg == Leg::kFrontLeft || leg == Leg::kFrontRight;
 }
 inline constexpr std::array<Leg, kNumLegs> kAllLegs = {Leg::kFrontLeft, Leg::kFrontRight,
@@ -77,7 +77,7 @@ struct LegGeometry {
   double knee_angle_offset = 0.0;
 };
 
-/// The constant description of Spot. Build it with loadModel() / parseModel().
+/// The constant description of Spot. Build it with LoadModel() / ParseModel().
 /// Invariants (checked once at load): 13 bodies (base + 4 x hip, upper leg, lower leg), joints
 /// hip_x (axis +x), hip_y (+y), knee (+y) per leg with identity-rotation origins, positive
 /// masses, physically valid inertias, finite limits with lower < upper, one foot sphere per leg.
@@ -95,18 +95,18 @@ struct Model {
 
   [[nodiscard]] static constexpr int nq() { return kNumJoints; }
   [[nodiscard]] static constexpr int nv() { return kNv; }
-  [[nodiscard]] const LegGeometry& leg(Leg l) const { return legs[legIndex(l)]; }
+  [[nodiscard]] const LegGeometry& leg(Leg l) const { return legs[LegIndex(l)]; }
   /// Index of a joint in q, or -1.
-  [[nodiscard]] int jointIndex(std::string_view joint_name) const;
+  [[nodiscard]] int JointIndex(std::string_view joint_name) const;
 };
 
 /// Parses URDF text. @throws UrdfError with the parser's message or the violated invariant.
-[[nodiscard]] Model parseModel(const std::string& urdf_xml);
+[[nodiscard]] Model ParseModel(const std::string& urdf_xml);
 /// Reads and parses a URDF file. @throws UrdfError if the file cannot be read or is invalid.
-[[nodiscard]] Model loadModel(const std::string& path);
+[[nodiscard]] Model LoadModel(const std::string& path);
 /// The installed share/spot_kinematics/urdf/spot.urdf if it exists, else the source-tree copy.
-[[nodiscard]] std::string defaultUrdfPath();
-/// loadModel(defaultUrdfPath()).
-[[nodiscard]] Model loadDefaultModel();
+[[nodiscard]] std::string DefaultUrdfPath();
+/// LoadModel(DefaultUrdfPath()).
+[[nodiscard]] Model LoadDefaultModel();
 
 }  // namespace spot_kinematics

@@ -93,7 +93,7 @@ struct PipelineOptions {
   /// spot_wbc's defaults (10 knots, 1.5 s per step, partial Hessian, warm start) with the
   /// planning mu 0.5 (DefaultPipelineWbcOptions: the pyramid inside the simulator's cone).
   spot_wbc::WbcOptions wbc = DefaultPipelineWbcOptions();
-  /// jointTrajectoryFromWbc's hold_last_forces (see there). Off since spot_wbc integrates the
+  /// JointTrajectoryFromWbc's hold_last_forces (see there). Off since spot_wbc integrates the
   /// forces exactly (issue 12): knot N-1's forces act, and holding knot N-2's would break the
   /// reference's Newton law over the last interval. (It was on with forward Euler.)
   bool wbc_hold_last_forces = false;
@@ -121,7 +121,7 @@ struct PipelineOptions {
   /// Runner (settling, fall limits, landing metrics); goal_polygon and on_progress are set by
   /// RunPipeline (the terrain's goal; progress through the callback).
   spot_sim::RunOptions run;
-  std::string urdf_path;  ///< empty: spot_kinematics::defaultUrdfPath() (also for the simulator)
+  std::string urdf_path;  ///< empty: spot_kinematics::DefaultUrdfPath() (also for the simulator)
   /// Written into summary.json as the terrain's source (a file name).
   std::string terrain_source = "<built-in default terrain>";
 };
@@ -173,7 +173,7 @@ struct PipelineResult {
   std::vector<std::string> plan_violations;  ///< footstep_planner::ValidatePlan (empty = valid)
   // gait
   int gait_stances = 0;
-  std::string gait_message;         ///< buildGait's reason on failure
+  std::string gait_message;         ///< BuildGait's reason on failure
   // trajectory
   std::string tracker;              ///< "wbc" | "gait"
   int wbc_steps = 0, wbc_converged = 0, wbc_failed = 0;

@@ -34,7 +34,7 @@ namespace spot_pipeline {
 ///   N-1's forces entered no dynamics constraint and the force cost drove them to ~0 (170 N
 ///   instead of 494 N measured). Since the exact integration (issue 12) knot N-1's forces act
 ///   and the reference is consistent only without it (spot_pipeline's default: off).
-[[nodiscard]] spot_control::JointTrajectory jointTrajectoryFromWbc(
+[[nodiscard]] spot_control::JointTrajectory JointTrajectoryFromWbc(
     const spot_wbc::GaitPlanResult& plan, const std::vector<spot_wbc::DenseSample>& dense,
     bool hold_last_forces = false);
 

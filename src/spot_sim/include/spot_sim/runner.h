@@ -2,7 +2,7 @@
 /// @file
 /// The closed loop of a run: the robot (Simulator) and the controller (spot_control's
 /// TrajectoryTracker) connected only through the robot's interface: every physics step the
-/// tracker gets Simulator::sensors() and its JointCommand goes to Simulator::setCommand(). The
+/// tracker gets Simulator::sensors() and its JointCommand goes to Simulator::SetCommand(). The
 /// runner itself reads the ground truth for the metrics (success, falls, landing errors,
 /// tracking, torque saturation, slip, friction use, estimator error, speed) and the 100 Hz log;
 /// none of it reaches the controller.
@@ -55,7 +55,7 @@ enum class RunStatus {
              ///< (not foot) contact with a stone, or anything on the pit floor
   kFailed,   ///< no fall, but the final stance / goal region was not reached
 };
-[[nodiscard]] const char* toString(RunStatus s);
+[[nodiscard]] const char* ToString(RunStatus s);
 
 struct FootholdResult {
   Leg leg = Leg::kFrontLeft;
@@ -156,7 +156,7 @@ struct ControllerOutput {
 };
 /// A controller outside the runner (another process, e.g. spot_bridge's controller node): it is
 /// called once per physics step with the robot's sensors and the reference time (t_ref, hold as
-/// TrajectoryTracker::update) and fills `out`. It may throw; the exception leaves runTrajectory.
+/// TrajectoryTracker::update) and fills `out`. It may throw; the exception leaves RunTrajectory.
 using Controller = std::function<void(const spot_control::SensorData& sensors, double t_ref,
                                       bool hold, ControllerOutput& out)>;
 
@@ -165,7 +165,7 @@ using Controller = std::function<void(const spot_control::SensorData& sensors, d
 /// its end (or post_failure_time after a failure).
 /// @throws std::invalid_argument if the trajectory or an option is invalid or no start base
 ///   pose is known.
-[[nodiscard]] RunResult runTrajectory(Simulator& sim, const JointTrajectory& trajectory,
+[[nodiscard]] RunResult RunTrajectory(Simulator& sim, const JointTrajectory& trajectory,
                                       const RunOptions& options = {},
                                       const spot_control::TrackerOptions& tracker = {});
 
@@ -173,7 +173,7 @@ using Controller = std::function<void(const spot_control::SensorData& sensors, d
 /// with a TrajectoryTracker). The controller is NOT reset by the runner: it starts wherever it
 /// is; the first call is the first settling step. Runs where the controller gives no estimate
 /// report the estimator metrics as 0 and estimator_measured = false.
-[[nodiscard]] RunResult runTrajectory(Simulator& sim, const JointTrajectory& trajectory,
+[[nodiscard]] RunResult RunTrajectory(Simulator& sim, const JointTrajectory& trajectory,
                                       const RunOptions& options, const Controller& controller);
 
 }  // namespace spot_sim

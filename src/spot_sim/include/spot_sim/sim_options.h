@@ -127,10 +127,10 @@ struct SimOptions {
   ServoOptions servo;
   SensorOptions sensors;
   PerturbationOptions perturbation;
-  std::string urdf_path;        ///< empty: spot_kinematics::defaultUrdfPath()
+  std::string urdf_path;        ///< empty: spot_kinematics::DefaultUrdfPath()
 };
 
-[[nodiscard]] const char* toString(PdMode mode);
+[[nodiscard]] const char* ToString(PdMode mode);
 
 /// A lateral push (+-y, the sign random) of |force| N for `duration` s, starting uniformly at
 /// random in [t0, t1 - duration] (simulator time); the same seed gives the same push.

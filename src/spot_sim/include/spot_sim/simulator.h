@@ -2,9 +2,9 @@
 /// @file
 /// The simulated robot: Spot on stepping stones in Bullet (double precision), the btMultiBody
 /// built from the URDF, one static convex prism per stone over a pit. Its interface is a real
-/// robot's: a joint servo that executes spot_control::JointCommand (setCommand) and sensors
+/// robot's: a joint servo that executes spot_control::JointCommand (SetCommand) and sensors
 /// that return spot_control::SensorData (sensors(): encoders, IMU, contact switches, with
-/// noise). groundTruth() is for metrics and logs only: a controller never gets it. Bullet
+/// noise). ground_truth() is for metrics and logs only: a controller never gets it. Bullet
 /// stays behind a pimpl.
 
 #include <array>
@@ -73,28 +73,28 @@ class Simulator {
   void reset(const Eigen::Isometry3d& base, const Vector12d& q, const Vector12d& v = Vector12d::Zero());
   /// Sends a servo command, held until the next one; it takes effect after
   /// ServoOptions::command_latency. @throws std::invalid_argument if not finite or a gain < 0.
-  void setCommand(const spot_control::JointCommand& command);
+  void SetCommand(const spot_control::JointCommand& command);
   /// One physics step of options().world.time_step.
   void step();
 
   /// What the robot's sensors read after the last step (noise and biases of SensorOptions).
   [[nodiscard]] const spot_control::SensorData& sensors() const;
   /// The true state (metrics and logs only).
-  [[nodiscard]] const RobotState& groundTruth() const;
+  [[nodiscard]] const RobotState& ground_truth() const;
   /// Forbidden contacts seen in the last step.
-  [[nodiscard]] const std::vector<ForbiddenContact>& forbiddenContacts() const;
+  [[nodiscard]] const std::vector<ForbiddenContact>& forbidden_contacts() const;
   [[nodiscard]] const spot_kinematics::Model& model() const;
-  [[nodiscard]] const RobotInfo& robotInfo() const;
+  [[nodiscard]] const RobotInfo& robot_info() const;
   [[nodiscard]] const SimOptions& options() const;
   [[nodiscard]] const std::vector<terrain_io::Stone>& stones() const;
 
   /// Bullet's world transform of each body's principal inertial frame, converted to the URDF
   /// link frame (index -1 is the base): for tests of the builder against spot_kinematics FK.
-  [[nodiscard]] Eigen::Isometry3d bulletLinkPose(int link) const;
+  [[nodiscard]] Eigen::Isometry3d BulletLinkPose(int link) const;
   /// Bullet's mass and world-frame inertia about the CoM of each body (-1: base).
-  [[nodiscard]] double bulletLinkMass(int link) const;
-  [[nodiscard]] Eigen::Matrix3d bulletLinkInertiaWorld(int link) const;
-  [[nodiscard]] Eigen::Vector3d bulletLinkCom(int link) const;
+  [[nodiscard]] double BulletLinkMass(int link) const;
+  [[nodiscard]] Eigen::Matrix3d BulletLinkInertiaWorld(int link) const;
+  [[nodiscard]] Eigen::Vector3d BulletLinkCom(int link) const;
 
  private:
   struct Impl;

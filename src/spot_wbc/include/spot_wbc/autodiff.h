@@ -38,10 +38,10 @@ template <class D>
 struct IsAutoDiff<Eigen::AutoDiffScalar<D>> : std::true_type {};
 
 /// Value of a double or (nested) AutoDiff scalar (for branches on values).
-inline double scalarValue(double x) { return x; }
+inline double ScalarValue(double x) { return x; }
 template <class D>
-double scalarValue(const Eigen::AutoDiffScalar<D>& x) {
-  return scalarValue(x.value());
+double ScalarValue(const Eigen::AutoDiffScalar<D>& x) {
+  return ScalarValue(x.value());
 }
 
 /// A constant of type T (zero derivatives at every level).
@@ -57,7 +57,7 @@ inline T constant(double c) {
 /// Seeds x (n values) as FixedAd2 variables: inner gradient e_i, outer direction e_c for the
 /// c-th entry of `nonlinear` (local indices, at most NN of them). @pre n <= NV.
 template <int NV, int NN>
-void seedSecondOrder(const double* x, int n, const int* nonlinear, int n_nonlinear,
+void SeedSecondOrder(const double* x, int n, const int* nonlinear, int n_nonlinear,
                      FixedAd2<NV, NN>* out) {
   using Inner = FixedAd1<NV>;
   for (int i = 0; i < NV; ++i) {

@@ -9,11 +9,11 @@
 
 namespace spot_wbc {
 
-// Reading gait files: spot_kinematics::parseGait / loadGait (the one gait reader).
+// Reading gait files: spot_kinematics::ParseGait / LoadGait (the one gait reader).
 
 /// Step k (k = 0..n-2) goes from stance k to stance k+1, swinging stance k+1's swing leg.
 /// @throws std::invalid_argument if there are fewer than 2 stances or a stance k >= 1 has no
 /// swing leg.
-[[nodiscard]] std::vector<StepSpec> stepsFromStances(const std::vector<spot_kinematics::Stance>& stances);
+[[nodiscard]] std::vector<StepSpec> StepsFromStances(const std::vector<spot_kinematics::Stance>& stances);
 
 }  // namespace spot_wbc

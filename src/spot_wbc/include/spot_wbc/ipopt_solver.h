@@ -36,7 +36,7 @@ enum class SolveStatus {
   kFailed,            ///< restoration failure, error in step computation, other
 };
 
-[[nodiscard]] const char* toString(SolveStatus s);
+[[nodiscard]] const char* ToString(SolveStatus s);
 
 struct SolveResult {
   SolveStatus status = SolveStatus::kFailed;
@@ -62,7 +62,7 @@ struct DualStart {
 
 /// Runs Ipopt from the problem's current variable values.
 /// @throws std::runtime_error if Ipopt cannot be initialized.
-[[nodiscard]] SolveResult solveWithIpopt(nlp::Problem& problem, const IpoptOptions& options,
+[[nodiscard]] SolveResult SolveWithIpopt(nlp::Problem& problem, const IpoptOptions& options,
                                          const DualStart* duals = nullptr);
 
 }  // namespace spot_wbc

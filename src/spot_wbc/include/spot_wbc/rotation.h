@@ -34,13 +34,13 @@ Mat3<T> skew(const Vec3<T>& v) {
 
 /// Exp: so(3) -> SO(3), Rodrigues' formula with series below |phi|^2 = 1e-4.
 template <class T>
-Mat3<T> rotationExp(const Vec3<T>& phi) {
+Mat3<T> RotationExp(const Vec3<T>& phi) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   const T t2 = phi.squaredNorm();
   T a, b;  // a = sin(t)/t, b = (1 - cos t)/t^2
-  if (scalarValue(t2) < 1e-4) {
+  if (ScalarValue(t2) < 1e-4) {
     a = constant<T>(1.0) - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
     b = constant<T>(0.5) - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0;
   } else {
@@ -56,7 +56,7 @@ Mat3<T> rotationExp(const Vec3<T>& phi) {
 
 /// Rotation about a fixed unit axis by angle q.
 template <class T>
-Mat3<T> axisRotation(const Eigen::Vector3d& axis, const T& q) {
+Mat3<T> AxisRotation(const Eigen::Vector3d& axis, const T& q) {
   using std::cos;
   using std::sin;
   const Mat3<T> k = skew<double>(axis).template cast<T>();
@@ -68,14 +68,14 @@ Mat3<T> axisRotation(const Eigen::Vector3d& axis, const T& q) {
 /// vee((R - R^T) / 2) = sin(angle) * axis: zero iff R = I for angles below pi. Used as the
 /// on-manifold residual of the orientation velocity consistency (no logarithm needed).
 template <class T>
-Vec3<T> rotationSineVector(const Mat3<T>& r) {
+Vec3<T> RotationSineVector(const Mat3<T>& r) {
   return Vec3<T>((r(2, 1) - r(1, 2)) * 0.5, (r(0, 2) - r(2, 0)) * 0.5, (r(1, 0) - r(0, 1)) * 0.5);
 }
 
 /// Log: SO(3) -> so(3) for doubles (angles below pi), used for initial guesses and output.
-Eigen::Vector3d rotationLog(const Eigen::Matrix3d& r);
+Eigen::Vector3d RotationLog(const Eigen::Matrix3d& r);
 
 /// Rz(yaw).
-Eigen::Matrix3d yawRotation(double yaw);
+Eigen::Matrix3d YawRotation(double yaw);
 
 }  // namespace spot_wbc

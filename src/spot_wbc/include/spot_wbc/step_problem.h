@@ -125,7 +125,7 @@ enum class StepStatus {
   kNotConverged,   ///< iteration / time limit or solver failure; violated groups reported
 };
 
-[[nodiscard]] const char* toString(StepStatus s);
+[[nodiscard]] const char* ToString(StepStatus s);
 
 struct StepResult {
   StepStatus status = StepStatus::kNotConverged;
@@ -157,7 +157,7 @@ struct WarmStart {
 
 /// Builds, checks and solves one step. @param warm optional same-swing-leg previous step.
 /// @param problem_out receives the built problem (for warm starts and tests) if non-null.
-[[nodiscard]] StepResult solveStep(const spot_kinematics::Model& model, const CentroidalChain& chain,
+[[nodiscard]] StepResult SolveStep(const spot_kinematics::Model& model, const CentroidalChain& chain,
                                    const StepSpec& spec, const WbcOptions& options,
                                    const WarmStart* warm = nullptr,
                                    std::shared_ptr<const StepProblem>* problem_out = nullptr);

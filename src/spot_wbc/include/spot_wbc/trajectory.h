@@ -27,7 +27,7 @@ using StepCallback = std::function<void(int, int, const StepResult&)>;
 
 /// Solves every step in order. A failed step does not stop the plan: the next step starts from
 /// the fixed end state anyway (the stance's IK configuration), and the failure stays reported.
-[[nodiscard]] GaitPlanResult planGaitTrajectory(const spot_kinematics::Model& model,
+[[nodiscard]] GaitPlanResult PlanGaitTrajectory(const spot_kinematics::Model& model,
                                                 const std::vector<StepSpec>& steps,
                                                 const WbcOptions& options,
                                                 const StepCallback& callback = {});
@@ -38,24 +38,24 @@ struct DenseSample {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   spot_kinematics::Vector12d joints = spot_kinematics::Vector12d::Zero();
   spot_kinematics::Vector18d v = spot_kinematics::Vector18d::Zero();  ///< derivative of the spline
-  /// The planned CoM at t and its derivatives (denseReference; zero from resampleTrajectory).
+  /// The planned CoM at t and its derivatives (DenseReference; zero from ResampleTrajectory).
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero(),
                   com_acceleration = Eigen::Vector3d::Zero();
 };
 
-/// Interpolation of the knots alone (no dynamics; the reference before denseReference, kept for
+/// Interpolation of the knots alone (no dynamics; the reference before DenseReference, kept for
 /// comparisons): cubic Hermite in (p, phi, joints) per step (phi in the step's heading frame), knot slopes by
 /// central differences over the neighbouring knots (across step junctions too, so the curve is
 /// C1 there), zero at the very first and last knot. Samples t = 0, 1/rate, ... <= duration.
 /// @throws std::invalid_argument if rate_hz <= 0 or the plan is empty.
-[[nodiscard]] std::vector<DenseSample> resampleTrajectory(const GaitPlanResult& plan,
+[[nodiscard]] std::vector<DenseSample> ResampleTrajectory(const GaitPlanResult& plan,
                                                           double rate_hz = 1000.0);
 
 /// The dense reference taken from the optimizer's solution, consistent with its dynamics:
 ///  - CoM: per knot interval the cubic that the exact integration of com_dynamics defines
 ///    (r_n, rd_n, rdd_n, rdd_{n+1}: m r'' = sum f + m g at every instant for the contact
 ///    forces linear in time between the knots, as spot_pipeline feeds them forward);
-///  - orientation: the cubic Hermite of resampleTrajectory (phi in the step's heading frame);
+///  - orientation: the cubic Hermite of ResampleTrajectory (phi in the step's heading frame);
 ///  - feet: every foot that is on its foothold at both ends of a knot interval
 ///    (KnotState::contact) is held exactly on it over the interval (sphere centre = foothold +
 ///    radius); a swing foot in the air follows the cubic Hermite of its knot positions (FK of
@@ -69,21 +69,21 @@ struct DenseSample {
 /// At the knots this reproduces the solution (to the NLP's tolerances). Samples t = 0,
 /// 1/rate, ... <= duration; a sample at a step junction belongs to the step that starts there.
 /// @throws std::invalid_argument if rate_hz <= 0, the plan is empty or specs and steps differ.
-[[nodiscard]] std::vector<DenseSample> denseReference(const spot_kinematics::Model& model,
+[[nodiscard]] std::vector<DenseSample> DenseReference(const spot_kinematics::Model& model,
                                                       const GaitPlanResult& plan,
                                                       double rate_hz = 1000.0);
 
 /// The trajectory file's JSON text (docs/formats.md).
-[[nodiscard]] std::string trajectoryToJson(const spot_kinematics::Model& model,
+[[nodiscard]] std::string TrajectoryToJson(const spot_kinematics::Model& model,
                                            const GaitPlanResult& plan, const WbcOptions& options,
                                            const std::vector<DenseSample>& dense, double rate_hz);
 
 /// spot_io::WriteFileAtomically() (kept for spot_pipeline, which calls it; new code calls
 /// spot_io directly): checked writes, fsync, rename; never a partial file.
 /// @throws spot_io::IoError (a std::runtime_error) if anything fails.
-void writeFileAtomically(const std::string& path, const std::string& content);
+void WriteFileAtomically(const std::string& path, const std::string& content);
 
 /// SO(3) left Jacobian: d/dt Exp(phi) = [J_l(phi) phi_dot]x Exp(phi).
-[[nodiscard]] Eigen::Matrix3d leftJacobian(const Eigen::Vector3d& phi);
+[[nodiscard]] Eigen::Matrix3d LeftJacobian(const Eigen::Vector3d& phi);
 
 }  // namespace spot_wbc

@@ -43,7 +43,7 @@ enum class HessianModel {
   kPartial,
 };
 
-[[nodiscard]] const char* toString(HessianModel m);
+[[nodiscard]] const char* ToString(HessianModel m);
 
 struct WbcOptions {
   int knots = 10;            ///< N (paper: 10); >= 4

@@ -54,9 +54,9 @@ class TotalTimeConstraint final : public nlp::ElementConstraintSet<TotalTimeCons
 };
 
 /// Convex hull (CCW) of points in x-y, collinear points dropped.
-[[nodiscard]] std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts);
+[[nodiscard]] std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts);
 /// Signed distance of p inside a CCW convex polygon (min over edges; positive inside).
-[[nodiscard]] double polygonMargin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p);
+[[nodiscard]] double PolygonMargin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p);
 
 // ---------------------------------------------------------------------------------------------
 

@@ -19,7 +19,7 @@ namespace spot_wbc {
 /// Group "velocity", per interval n = 0..N-2:
 ///   p_{n+1} - p_n - h_n v_lin,n = 0;  joints_{n+1} - joints_n - h_n qdot_n = 0;
 ///   sinevec(Exp(phi_{n+1}) Exp(phi_n)^T Exp(h_n R_h^T omega_n)^T) = 0, i.e.
-///   R_{n+1} = exp(h_n [omega_n]x) R_n (spot_kinematics::integrateBase's convention).
+///   R_{n+1} = exp(h_n [omega_n]x) R_n (spot_kinematics::IntegrateBase's convention).
 class VelocityConstraint final : public nlp::ElementConstraintSet<VelocityConstraint> {
  public:
   static constexpr int kJacobianVars = 10;
@@ -49,7 +49,7 @@ class OrientationConstraint final : public nlp::ElementConstraintSet<Orientation
 class ComKinematicsConstraint final : public nlp::ElementConstraintSet<ComKinematicsConstraint> {
  public:
   static constexpr int kJacobianVars = 21;
-  /// Hessian by per-leg AutoDiff (CentroidalChain::legMassMoment, 6 nonlinear of 6 variables
+  /// Hessian by per-leg AutoDiff (CentroidalChain::LegMassMoment, 6 nonlinear of 6 variables
   /// per leg) instead of nested AutoDiff over the whole element.
   static constexpr bool kCustomHessian = true;
   void CustomElementHessian(const nlp::Element& e, const double* x, const double* lambda,
@@ -72,7 +72,7 @@ class CentroidalMomentumConstraint final
     : public nlp::ElementConstraintSet<CentroidalMomentumConstraint> {
  public:
   static constexpr int kJacobianVars = 36;
-  /// Hessian by per-leg AutoDiff (CentroidalChain::legMomentum, 6 nonlinear of 12 variables
+  /// Hessian by per-leg AutoDiff (CentroidalChain::LegMomentum, 6 nonlinear of 12 variables
   /// per leg) instead of nested AutoDiff over the whole element.
   static constexpr bool kCustomHessian = true;
   void CustomElementHessian(const nlp::Element& e, const double* x, const double* lambda,
@@ -181,10 +181,10 @@ void VelocityConstraint::EvalElement(const nlp::Element& e, const T* x, T* g) co
   } else {  // orientation: [phi_n, phi_{n+1}, omega (world), h]
     const Vec3<T> w(x[6], x[7], x[8]);
     const Vec3<T> wh = heading_.transpose().template cast<T>() * w * x[9];
-    const Mat3<T> err = rotationExp(Vec3<T>(x[3], x[4], x[5])) *
-                        rotationExp(Vec3<T>(x[0], x[1], x[2])).transpose() *
-                        rotationExp(wh).transpose();
-    const Vec3<T> s = rotationSineVector<T>(err);
+    const Mat3<T> err = RotationExp(Vec3<T>(x[3], x[4], x[5])) *
+                        RotationExp(Vec3<T>(x[0], x[1], x[2])).transpose() *
+                        RotationExp(wh).transpose();
+    const Vec3<T> s = RotationSineVector<T>(err);
     for (int c = 0; c < 3; ++c) g[c] = s(c);
   }
 }
@@ -197,28 +197,28 @@ void OrientationConstraint::EvalElement(const nlp::Element&, const T* x, T* g) c
 template <class T>
 void ComKinematicsConstraint::EvalElement(const nlp::Element&, const T* x, T* g) const {
   // [p (3), phi (3), joints (12), r (3)]
-  const Vec3<T> c = chain_.centerOfMass<T>(heading_, x, x + 3, x + 6);
+  const Vec3<T> c = chain_.CenterOfMass<T>(heading_, x, x + 3, x + 6);
   for (int k = 0; k < 3; ++k) g[k] = x[18 + k] - c(k);
 }
 
 template <class T>
 void CentroidalMomentumConstraint::EvalElement(const nlp::Element&, const T* x, T* g) const {
   // [phi (3), joints (12), v (18), H (3)]
-  const Vec3<T> h = chain_.angularMomentum<T>(heading_, x, x + 3, x + 15);
+  const Vec3<T> h = chain_.AngularMomentum<T>(heading_, x, x + 3, x + 15);
   for (int k = 0; k < 3; ++k) g[k] = x[33 + k] - h(k) / chain_.total_mass;
 }
 
 template <class T>
 void StanceFootConstraint::EvalElement(const nlp::Element& e, const T* x, T* g) const {
   // [p (3), phi (3), leg joints (3)]
-  const Vec3<T> pf = chain_.footPosition<T>(e.leg, heading_, x, x + 3, x + 6);
+  const Vec3<T> pf = chain_.FootPosition<T>(e.leg, heading_, x, x + 3, x + 6);
   const Eigen::Vector3d& t = targets_[static_cast<std::size_t>(e.kind)].position;
   for (int k = 0; k < 3; ++k) g[k] = pf(k) - t(k);
 }
 
 template <class T>
 void SwingClearanceConstraint::EvalElement(const nlp::Element& e, const T* x, T* g) const {
-  const Vec3<T> pf = chain_.footPosition<T>(e.leg, heading_, x, x + 3, x + 6);
+  const Vec3<T> pf = chain_.FootPosition<T>(e.leg, heading_, x, x + 3, x + 6);
   g[0] = pf(2) - chain_.foot_radius;
 }
 
@@ -227,18 +227,18 @@ template <class T>
 void JointTorqueConstraint::EvalElement(const nlp::Element& e, const T* x, T* g) const {
   // [phi (3), leg joints (3), f (3, scaled by 1 / (m g))]; the base position cancels.
   const auto leg = static_cast<std::size_t>(e.leg);
-  Mat3<T> r = heading_.template cast<T>() * rotationExp(Vec3<T>(x[0], x[1], x[2]));
+  Mat3<T> r = heading_.template cast<T>() * RotationExp(Vec3<T>(x[0], x[1], x[2]));
   Vec3<T> pos = Vec3<T>::Constant(constant<T>(0.0));
   std::array<Vec3<T>, 3> o, a, c;
   for (int k = 0; k < 3; ++k) {
     const ChainBody& b = chain_.bodies[static_cast<std::size_t>(chain_.leg_bodies[leg][static_cast<std::size_t>(k)])];
-    pos += mulConst<T>(r, b.placement_translation);
-    r = childRotation(r, b, x[3 + k]);
+    pos += MulConst<T>(r, b.placement_translation);
+    r = ChildRotation(r, b, x[3 + k]);
     o[static_cast<std::size_t>(k)] = pos;
-    a[static_cast<std::size_t>(k)] = mulConst<T>(r, b.axis);
-    c[static_cast<std::size_t>(k)] = pos + mulConst<T>(r, b.com);
+    a[static_cast<std::size_t>(k)] = MulConst<T>(r, b.axis);
+    c[static_cast<std::size_t>(k)] = pos + MulConst<T>(r, b.com);
   }
-  const Vec3<T> foot = pos + mulConst<T>(r, chain_.foot_offset[leg]);
+  const Vec3<T> foot = pos + MulConst<T>(r, chain_.foot_offset[leg]);
   const double mg = chain_.total_mass * gravity_;
   const Vec3<T> force(x[6] * mg, x[7] * mg, x[8] * mg);
   for (int j = 0; j < 3; ++j) {

@@ -241,7 +241,7 @@ class ElementConstraintSet : public ConstraintSet {
     const int nn = static_cast<int>(e.nonlinear.size());
     T xa[NV];
     T ga[kMaxHessianRows];
-    seedSecondOrder<NV, NN>(x, n, e.nonlinear.data(), nn, xa);
+    SeedSecondOrder<NV, NN>(x, n, e.nonlinear.data(), nn, xa);
     derived().template EvalElement<T>(e, xa, ga);
     for (int c = 0; c < nn; ++c) {
       for (int i = 0; i < n; ++i) columns[c][i] = 0.0;
