@@ -46,5 +46,5 @@ endif()
 
 find_package(benchmark QUIET)
 add_executable(spot_wbc_bench bench/spot_wbc_bench.cc)
-target_link_libraries(spot_wbc_bench PRIVATE spot_wbc)
+target_link_libraries(spot_wbc_bench PRIVATE spot_wbc spot_io::spot_io)
 install(TARGETS spot_wbc_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -45,7 +45,7 @@ target_link_libraries(terrain_to_octomap PRIVATE terrain_io spot_io::spot_io CLI
 
 # The speed benchmark (not installed): a 10 m x 10 m scene at 2 cm to stones, per stage.
 add_executable(terrain_io_octomap_bench bench/octomap_bench.cc)
-target_link_libraries(terrain_io_octomap_bench PRIVATE terrain_io)
+target_link_libraries(terrain_io_octomap_bench PRIVATE terrain_io spot_io::spot_io)
 
 spot_install_package(TARGETS terrain_io terrain_gen octomap_to_terrain terrain_to_octomap
   DEPENDENCIES "Eigen3 3.3 NO_MODULE")

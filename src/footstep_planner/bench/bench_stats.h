@@ -10,17 +10,12 @@
 #include <string>
 #include <vector>
 
+#include <spot_io/stats.h>
+
 namespace footstep_planner::bench {
 
 /// Linear-interpolated quantile q in [0, 1] of `v` (NaN for none).
-inline double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
+using spot_io::Quantile;
 
 /// "a,b,,c" -> {"a", "b", "c"}.
 inline std::vector<std::string> Split(const std::string& s) {

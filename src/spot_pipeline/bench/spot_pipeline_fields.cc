@@ -23,6 +23,8 @@
 
 #include <CLI/CLI.hpp>
 #include <footstep_planner/planner.h>
+#include <spot_io/cpu_time.h>
+#include <spot_io/stats.h>
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/gait.h>
 #include <spot_kinematics/kinematics.h>
@@ -210,7 +212,7 @@ int main(int argc, char** argv) {
     spot_control::JointTrajectory traj;
     if (tracker == "wbc") {
       const std::vector<spot_wbc::StepSpec> specs = spot_wbc::StepsFromStances(gait.stances);
-      const double c0 = spot_sim::ThreadCpuSeconds();
+      const double c0 = spot_io::ThreadCpuSeconds();
       const spot_wbc::GaitPlanResult wbc = spot_wbc::PlanGaitTrajectory(
           model, specs, po.wbc, [&](int k, int n, const spot_wbc::StepResult& s) {
             if (verbose || !s.is_success()) {
@@ -219,7 +221,7 @@ int main(int argc, char** argv) {
                           s.is_success() ? "success" : s.message().c_str(), s.iterations, s.total_ms);
             }
           });
-      rep.wbc_cpu = spot_sim::ThreadCpuSeconds() - c0;
+      rep.wbc_cpu = spot_io::ThreadCpuSeconds() - c0;
       rep.wbc_steps = static_cast<int>(specs.size());
       if (!wbc.all_success()) {
         std::printf("%6llu %5zu %7zu %-8s %d of %zu WBC steps failed\n", sd, n_steps,
@@ -265,16 +267,16 @@ int main(int argc, char** argv) {
     spot_sim::Simulator sim(terrain.stones, so);
     spot_sim::RunOptions run = po.run;
     run.goal_polygon = terrain.goal;
-    const double c0 = spot_sim::ThreadCpuSeconds();
+    const double c0 = spot_io::ThreadCpuSeconds();
     const spot_sim::RunResult r = spot_sim::RunTrajectory(sim, traj, run, po.control);
-    rep.sim_cpu = spot_sim::ThreadCpuSeconds() - c0;
+    rep.sim_cpu = spot_io::ThreadCpuSeconds() - c0;
     rep.sim_time = r.sim_time;
     rep.kind = 3;
     rep.arrived = r.is_success() ? 1 : 0;
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
     std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f %7.0f %6.2f  %s\n", sd, n_steps,
-                gait.stances.size(), spot_sim::ToString(r.status), spot_sim::Median(errs), r.max_landing_error,
+                gait.stances.size(), spot_sim::ToString(r.status), (errs.empty() ? 0.0 : spot_io::Median(errs)), r.max_landing_error,
                 r.sim_time / rep.sim_cpu, rep.wbc_steps > 0 ? 1e3 * rep.wbc_cpu / rep.wbc_steps : 0.0,
                 tau_ratio, r.failure_reason.c_str());
     if (trace_dt > 0) {
@@ -321,7 +323,7 @@ int main(int argc, char** argv) {
     }
     finish(rep, errs);
   }
-  const double med = spot_sim::Median(landing);
+  const double med = (landing.empty() ? 0.0 : spot_io::Median(landing));
   const double rtf = sim_cpu_total > 0 ? sim_total / sim_cpu_total : 0.0;
   std::printf(
       "tracker %s, fields %zu: no plan %d, no gait %d, WBC failed %d; arrived %d / %d simulated "

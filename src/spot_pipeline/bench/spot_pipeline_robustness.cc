@@ -30,6 +30,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <spot_io/stats.h>
 #include <spot_sim/benchmark_field.h>
 #include <spot_sim/cli_options.h>
 #include <terrain_io/terrain.h>
@@ -102,7 +103,8 @@ struct Cell {
   std::vector<double> speed, landing, torque, slip, drift;
 };
 
-double Med(const std::vector<double>& v) { return spot_sim::Median(v); }
+/// Median, 0 for no values (an empty cell prints 0).
+double Med(const std::vector<double>& v) { return v.empty() ? 0.0 : spot_io::Median(v); }
 
 std::vector<std::string> Split(const std::string& s) {
   std::vector<std::string> out;

@@ -25,6 +25,8 @@
 
 #include <CLI/CLI.hpp>
 #include <footstep_planner/planner.h>
+#include <spot_io/cpu_time.h>
+#include <spot_io/stats.h>
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/gait.h>
 #include <spot_kinematics/straight_plan.h>
@@ -283,14 +285,14 @@ int main(int argc, char** argv) {
     Simulator sim(terrain.stones, so);
     RunOptions run = ro;
     run.goal_polygon = flat_steps > 0 && gait_file.empty() ? std::vector<Eigen::Vector2d>{} : terrain.goal;
-    const double c0 = ThreadCpuSeconds();
+    const double c0 = spot_io::ThreadCpuSeconds();
     const RunResult r = RunTrajectory(sim, traj, run, tro);
-    const double cpu = ThreadCpuSeconds() - c0;
+    const double cpu = spot_io::ThreadCpuSeconds() - c0;
     std::vector<double> errs;
     for (const auto& f : r.footholds) errs.push_back(f.error);
     std::printf("%6llu %5zu %7zu %-8s %8.4f %8.4f %6.1f tau %.2f %s (gait margin %.3f)\n",
                 static_cast<unsigned long long>(seed), plan.steps.empty() ? 0 : plan.steps.size() - 1, gait.stances.size(),
-                ToString(r.status), Median(errs), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
+                ToString(r.status), (errs.empty() ? 0.0 : spot_io::Median(errs)), r.max_landing_error, r.sim_time / cpu, r.max_torque_ratio,
                 r.failure_reason.c_str(), min_margin);
     if (trace_dt > 0) {
       spot_kinematics::Data d(model);
@@ -353,7 +355,7 @@ int main(int argc, char** argv) {
   }
   const double rate = simulated > 0 ? static_cast<double>(arrived) / simulated : 0.0;
   const double fields = static_cast<double>(seeds.size());
-  const double med = Median(landing);
+  const double med = landing.empty() ? 0.0 : spot_io::Median(landing);
   const double rtf = cpu_total > 0 ? sim_total / cpu_total : 0.0;
   std::printf(
       "fields %zu: planned+gait %d (no plan %d, no gait %d); arrived %d / %d simulated (%.1f %%; "

@@ -27,6 +27,7 @@
 #include <terrain_io/terrain_file.h>
 #include <spot_io/file.h>
 #include <spot_io/run_folder.h>
+#include <spot_io/stats.h>
 
 #include "spot_pipeline/wbc_to_sim.h"
 
@@ -529,7 +530,7 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   r.footholds_measured = static_cast<int>(run.footholds.size());
   std::vector<double> errors;
   for (const auto& f : run.footholds) errors.push_back(f.error);
-  r.median_landing_error = spot_sim::Median(errors);
+  r.median_landing_error = errors.empty() ? 0.0 : spot_io::Median(errors);
   r.max_landing_error = run.max_landing_error;
   spot_io::WriteFileAtomically((dir / "sim.csv").string(), spot_sim::LogToCsv(run, sim.model()));
   add(dir / "sim.csv");

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
+#include <spot_io/cpu_time.h>
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/kinematics.h>
 
@@ -54,12 +55,6 @@ int StoneAt(const std::vector<terrain_io::Stone>& stones, const Eigen::Vector3d&
 
 }  // namespace
 
-static double ThreadCpuSeconds() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 RunResult RunTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,
                         const spot_control::TrackerOptions& tracker_options) {
   traj.validate();
@@ -104,7 +99,7 @@ RunResult RunTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
 
   RunResult res;
   const auto wall0 = std::chrono::steady_clock::now();
-  const double cpu0 = ThreadCpuSeconds();
+  const double cpu0 = spot_io::ThreadCpuSeconds();
   sim.reset(start, traj.q.front());
   ControllerOutput ctl;
   auto control = [&](double t_ref, bool hold) {
@@ -392,7 +387,7 @@ RunResult RunTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
   res.steps = settle_steps + k;
   res.sim_time = st.time;
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  res.cpu_time = ThreadCpuSeconds() - cpu0;
+  res.cpu_time = spot_io::ThreadCpuSeconds() - cpu0;
   res.real_time_factor = res.wall_time > 0 ? res.sim_time / res.wall_time : 0.0;
   res.real_time_factor_cpu = res.cpu_time > 0 ? res.sim_time / res.cpu_time : 0.0;
   return res;

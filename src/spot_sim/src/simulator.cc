@@ -4,13 +4,12 @@
 #include <cmath>
 #include <deque>
 #include <random>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include <spot_io/file.h>
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/kinematics.h>
 
@@ -40,14 +39,6 @@ Push RandomLateralPush(double force, double duration, double t0, double t1, unsi
 }
 
 namespace {
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read URDF '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 constexpr int kStoneTag = 1;
 constexpr int kFloorTag = 2;
@@ -129,8 +120,9 @@ struct Simulator::Impl {
         throw std::invalid_argument("a push needs a finite start, duration >= 0 and a finite force");
       }
     }
-    const std::string urdf = ReadFile(opt.urdf_path.empty() ? spot_kinematics::DefaultUrdfPath()
-                                                            : opt.urdf_path);
+    const std::string urdf = spot_io::ReadFile(
+        opt.urdf_path.empty() ? spot_kinematics::DefaultUrdfPath() : opt.urdf_path, "URDF",
+        std::size_t{16} << 20);
     std::vector<std::string> order(model.joint_names.begin(), model.joint_names.end());
     robot = internal::BuildMultiBody(internal::DescribeUrdf(urdf, order));
     for (Leg leg : spot_kinematics::kAllLegs) {

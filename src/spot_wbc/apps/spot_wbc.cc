@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
       return 3;
     }
     const auto dense = spot_wbc::DenseReference(model, plan, rate);
-    spot_wbc::WriteFileAtomically(out_path, spot_wbc::TrajectoryToJson(model, plan, o, dense, rate));
+    spot_io::WriteFileAtomically(out_path, spot_wbc::TrajectoryToJson(model, plan, o, dense, rate));
     std::printf("wrote %s: %zu steps, %.3f s, %zu samples at %g Hz\n", out_path.c_str(),
                 plan.steps.size(), plan.duration(), dense.size(), rate);
   } catch (const spot_io::IoError& e) {

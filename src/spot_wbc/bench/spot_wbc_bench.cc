@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "spot_kinematics/gait.h"
+#include "spot_io/stats.h"
 #include "spot_wbc/gait_input.h"
 #include "spot_wbc/trajectory.h"
 
@@ -58,14 +59,6 @@ spot_kinematics::GaitResult RandomGait(const spot_kinematics::Model& model, std:
     push(i % 2 == 0 ? spot_kinematics::Side::kLeft : spot_kinematics::Side::kRight);
   }
   return spot_kinematics::BuildGait(model, plan, terrain);
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const double idx = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(idx));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
 }  // namespace
@@ -134,11 +127,11 @@ int main(int argc, char** argv) {
   std::printf("hessian %s, warm start %s, %d terrains (%d gaits skipped: BuildGait failed), %d steps\n",
               o.ipopt.exact_hessian ? spot_wbc::ToString(o.hessian) : "limited-memory", o.warm_start ? "on" : "off",
               terrains, gaits_skipped, steps);
-  std::printf("per step CPU ms: median %.1f  p95 %.1f  max %.1f  mean %.1f\n", percentile(cpu, 0.5),
-              percentile(cpu, 0.95), percentile(cpu, 1.0),
+  std::printf("per step CPU ms: median %.1f  p95 %.1f  max %.1f  mean %.1f\n", spot_io::Quantile(cpu, 0.5),
+              spot_io::Quantile(cpu, 0.95), spot_io::Quantile(cpu, 1.0),
               std::accumulate(cpu.begin(), cpu.end(), 0.0) / static_cast<double>(cpu.size()));
   std::printf("per step wall ms: median %.1f  p95 %.1f  max %.1f  mean %.1f (shared machine: noisy)\n",
-              percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 1.0),
+              spot_io::Quantile(ms, 0.5), spot_io::Quantile(ms, 0.95), spot_io::Quantile(ms, 1.0),
               std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size()));
   {
     const double k = static_cast<double>(cpu.size());
@@ -148,7 +141,7 @@ int main(int argc, char** argv) {
                 total - sum_solve / k, sum_solve / k, sum_hess / k, sum_jac / k, sum_fun / k,
                 (sum_solve - sum_hess - sum_jac - sum_fun) / k);
   }
-  std::printf("iterations: median %.0f  p95 %.0f\n", percentile(iters, 0.5), percentile(iters, 0.95));
+  std::printf("iterations: median %.0f  p95 %.0f\n", spot_io::Quantile(iters, 0.5), spot_io::Quantile(iters, 0.95));
   std::printf("converged: %d / %d = %.1f %%\n", converged, steps, 100.0 * converged / steps);
   std::printf("peak RSS: %.1f MB\n", static_cast<double>(ru.ru_maxrss) / 1024.0);
   return 0;

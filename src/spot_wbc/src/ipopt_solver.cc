@@ -2,8 +2,9 @@
 #include "spot_wbc/ipopt_solver.h"
 
 #include <chrono>
-#include <ctime>
 #include <stdexcept>
+
+#include <spot_io/cpu_time.h>
 
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
@@ -16,17 +17,11 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-double ThreadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
-
 /// Adds the CPU time of its scope to a counter.
 class CpuTimer {
  public:
-  explicit CpuTimer(double& acc) : acc_(acc), t0_(ThreadCpuMs()) {}
-  ~CpuTimer() { acc_ += ThreadCpuMs() - t0_; }
+  explicit CpuTimer(double& acc) : acc_(acc), t0_(spot_io::ThreadCpuMs()) {}
+  ~CpuTimer() { acc_ += spot_io::ThreadCpuMs() - t0_; }
   CpuTimer(const CpuTimer&) = delete;
   CpuTimer& operator=(const CpuTimer&) = delete;
 
@@ -206,13 +201,13 @@ SolveResult SolveWithIpopt(nlp::Problem& problem, const IpoptOptions& options,
   Ipopt::SmartPtr<ProblemTnlp> tnlp =
       new ProblemTnlp(problem, options.warm_start_duals ? duals : nullptr);
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = ThreadCpuMs();
+  const double cpu0 = spot_io::ThreadCpuMs();
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   const auto t1 = std::chrono::steady_clock::now();
 
   SolveResult r;
   r.solve_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  r.solve_cpu_ms = ThreadCpuMs() - cpu0;
+  r.solve_cpu_ms = spot_io::ThreadCpuMs() - cpu0;
   r.hessian_cpu_ms = tnlp->hessian_ms_;
   r.jacobian_cpu_ms = tnlp->jacobian_ms_;
   r.function_cpu_ms = tnlp->function_ms_;

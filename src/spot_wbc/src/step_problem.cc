@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include <spot_io/cpu_time.h>
 #include "spot_kinematics/inverse_kinematics.h"
 #include "spot_kinematics/kinematics.h"
 #include "spot_wbc/constraints/dynamics_constraints.h"
@@ -50,13 +50,6 @@ void CheckOptions(const WbcOptions& o) {
   if (o.landing_knots < 0 || o.knots - 1 - o.landing_knots <= o.knots / 2) {
     bad("landing_knots must be in [0, knots - 2 - knots / 2], got " + std::to_string(o.landing_knots));
   }
-}
-
-/// CPU time of the calling thread in ms (the machine is shared: wall time is noisy).
-double ThreadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace
@@ -557,7 +550,7 @@ StepResult SolveStep(const spot_kinematics::Model& model, const CentroidalChain&
                      const StepSpec& spec, const WbcOptions& options, const WarmStart* warm,
                      std::shared_ptr<const StepProblem>* problem_out) {
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = ThreadCpuMs();
+  const double cpu0 = spot_io::ThreadCpuMs();
   auto sp = std::make_shared<StepProblem>(model, chain, spec, options);
   if (problem_out != nullptr) *problem_out = sp;
   StepResult res;
@@ -570,7 +563,7 @@ StepResult SolveStep(const spot_kinematics::Model& model, const CentroidalChain&
     res.x = sp->reference();
     res.solution = sp->Extract(res.x);
     res.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    res.cpu_ms = ThreadCpuMs() - cpu0;
+    res.cpu_ms = spot_io::ThreadCpuMs() - cpu0;
     return res;
   }
   auto& problem = std::const_pointer_cast<StepProblem>(sp)->problem();
@@ -609,7 +602,7 @@ StepResult SolveStep(const spot_kinematics::Model& model, const CentroidalChain&
               [](const auto& a, const auto& b) { return a.violation > b.violation; });
   }
   res.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  res.cpu_ms = ThreadCpuMs() - cpu0;
+  res.cpu_ms = spot_io::ThreadCpuMs() - cpu0;
   return res;
 }
 

@@ -382,8 +382,4 @@ std::string TrajectoryToJson(const spot_kinematics::Model& model, const GaitPlan
   return os.str();
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  spot_io::WriteFileAtomically(path, content);
-}
-
 }  // namespace spot_wbc

@@ -138,16 +138,6 @@ TEST(Trajectory, HermiteResamplingHitsKnotsExactly) {
   EXPECT_THROW((void)ResampleTrajectory(plan, 0.0), std::invalid_argument);
 }
 
-TEST(Trajectory, AtomicWriteLeavesNoTemporary) {
-  const std::string path = ::testing::TempDir() + "/spot_wbc_atomic.json";
-  WriteFileAtomically(path, "{}\n");
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), "{}\n");
-  EXPECT_THROW(WriteFileAtomically("/nonexistent_dir/x.json", "{}"), std::runtime_error);
-}
-
 }  // namespace
 }  // namespace spot_wbc
 namespace spot_wbc {

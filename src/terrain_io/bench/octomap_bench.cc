@@ -19,16 +19,14 @@
 #include <string>
 #include <vector>
 
+#include "spot_io/stats.h"
 #include "terrain_io/octomap_io.h"
 #include "terrain_io/stone_extraction.h"
 #include "terrain_io/terrain_generator.h"
 
 namespace {
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using spot_io::Median;
 
 }  // namespace
 

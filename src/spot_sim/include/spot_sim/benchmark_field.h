@@ -60,12 +60,6 @@ struct BenchmarkField {
 /// an empty list.
 [[nodiscard]] bool ParseSeedList(const std::string& text, std::vector<std::uint64_t>* seeds);
 
-/// Median (mean of the two middle values for an even count; 0 for none).
-[[nodiscard]] double Median(std::vector<double> values);
-
-/// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID), s.
-[[nodiscard]] double ThreadCpuSeconds();
-
 /// The benches run each field in a forked child (a crash or a leak in one field cannot stop the
 /// others, and every line is reproducible by itself). The child sends a trivially copyable
 /// report, which has an `int n_errors`, then that many doubles (landing errors) through a pipe.

@@ -78,11 +78,6 @@ struct DenseSample {
                                            const GaitPlanResult& plan, const WbcOptions& options,
                                            const std::vector<DenseSample>& dense, double rate_hz);
 
-/// spot_io::WriteFileAtomically() (kept for spot_pipeline, which calls it; new code calls
-/// spot_io directly): checked writes, fsync, rename; never a partial file.
-/// @throws spot_io::IoError (a std::runtime_error) if anything fails.
-void WriteFileAtomically(const std::string& path, const std::string& content);
-
 /// SO(3) left Jacobian: d/dt Exp(phi) = [J_l(phi) phi_dot]x Exp(phi).
 [[nodiscard]] Eigen::Matrix3d LeftJacobian(const Eigen::Vector3d& phi);
 
