@@ -290,225 +290,265 @@ json PipelineJson(const PipelineResult& r, const PipelineOptions& o) {
 
 namespace {
 
-// The stages into r; summary.json on every exit path (RunPipeline adds the internal-error one).
-void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& options,
-               const fs::path& dir, const ProgressCallback& progress, Clock::time_point t_total,
-               PipelineResult& r) {
+/// What the four stages share: progress events, the current stage's timing and result, the
+/// files written, and summary.json, which is written on every exit path once the folder exists
+/// (RunPipeline adds the internal-error one).
+class StageRunner {
+ public:
+  StageRunner(const PipelineOptions& options, const fs::path& dir, const ProgressCallback& progress,
+              Clock::time_point t_total, PipelineResult& r)
+      : options_(options), dir_(dir), progress_(progress), t_total_(t_total), r_(r) {}
 
-  auto emit = [&](ProgressEvent::Kind kind, const std::string& stage, const std::string& text,
-                  const StageResult* result) {
-    if (!progress) return;
+  const PipelineOptions& options() const { return options_; }
+  const fs::path& dir() const { return dir_; }
+  PipelineResult& result() { return r_; }
+  bool has_progress() const { return static_cast<bool>(progress_); }
+
+  /// Starts stage i of r.stages.
+  void Begin(std::size_t i) {
+    current_ = i;
+    t_stage_ = Clock::now();
+    Emit(ProgressEvent::Kind::kStageStarted, r_.stages[i].name, "", nullptr);
+  }
+
+  /// Ends the current stage; returns ok.
+  bool Finish(bool ok, const std::string& message) {
+    StageResult& s = r_.stages[current_];
+    s.status = ok ? StageStatus::kOk : StageStatus::kFailed;
+    s.ms = MsSince(t_stage_);
+    s.message = message;
+    if (!ok) {
+      r_.failed_stage = s.name;
+      r_.failure = message;
+    }
+    Emit(ProgressEvent::Kind::kStageFinished, s.name, message, &s);
+    return ok;
+  }
+
+  /// Ends the current stage as failed and writes summary.json; returns false.
+  bool Fail(const std::string& message) {
+    Finish(false, message);
+    WriteSummary();
+    return false;
+  }
+
+  void Detail(const std::string& stage, const std::string& text) {
+    Emit(ProgressEvent::Kind::kDetail, stage, text, nullptr);
+  }
+
+  /// Lists a file of the run (written by someone else).
+  void Add(const std::string& name) { r_.files.push_back((dir_ / name).string()); }
+
+  /// Writes a file of the run atomically and lists it.
+  void Write(const std::string& name, const std::string& bytes) {
+    spot_io::WriteFileAtomically((dir_ / name).string(), bytes);
+    Add(name);
+  }
+
+  /// spot_sim's summary, once the simulation ran: summary.json is built on it.
+  void SetSimSummary(json j) { sim_summary_ = std::move(j); }
+
+  void WriteSummary() {
+    r_.total_ms = MsSince(t_total_);
+    json j;
+    if (r_.sim_ran) {
+      j = sim_summary_;
+    } else {
+      j = {{"status", "failed"}, {"success", false},
+           {"failure_reason", r_.failed_stage + ": " + r_.failure}};
+    }
+    j["pipeline"] = PipelineJson(r_, options_);
+    Write("summary.json", j.dump(1) + "\n");
+  }
+
+ private:
+  void Emit(ProgressEvent::Kind kind, const std::string& stage, const std::string& text,
+            const StageResult* result) {
+    if (!progress_) return;
     ProgressEvent e;
     e.kind = kind;
     e.stage = stage;
     e.text = text;
     e.result = result;
-    progress(e);
-  };
-  auto detail = [&](const std::string& stage, const std::string& text) {
-    emit(ProgressEvent::Kind::kDetail, stage, text, nullptr);
-  };
-  Clock::time_point t_stage;
-  std::size_t current = 0;
-  auto begin = [&](std::size_t i) {
-    current = i;
-    t_stage = Clock::now();
-    emit(ProgressEvent::Kind::kStageStarted, r.stages[i].name, "", nullptr);
-  };
-  // Ends the current stage; returns ok so callers can `if (!finish(...)) return`.
-  auto finish = [&](bool ok, const std::string& message) {
-    StageResult& s = r.stages[current];
-    s.status = ok ? StageStatus::kOk : StageStatus::kFailed;
-    s.ms = MsSince(t_stage);
-    s.message = message;
-    if (!ok) {
-      r.failed_stage = s.name;
-      r.failure = message;
-    }
-    emit(ProgressEvent::Kind::kStageFinished, s.name, message, &s);
-    return ok;
-  };
-  auto add = [&](const fs::path& p) { r.files.push_back(p.string()); };
+    progress_(e);
+  }
 
-  // summary.json is written on every exit path once the directory exists.
-  nlohmann::json sim_summary;  // spot_sim's summary, if the simulation ran
-  auto write_summary = [&]() {
-    r.total_ms = MsSince(t_total);
-    json j;
-    if (r.sim_ran) {
-      j = sim_summary;
-    } else {
-      j = {{"status", "failed"}, {"success", false},
-           {"failure_reason", r.failed_stage + ": " + r.failure}};
-    }
-    j["pipeline"] = PipelineJson(r, options);
-    const fs::path p = dir / "summary.json";
-    spot_io::WriteFileAtomically(p.string(), j.dump(1) + "\n");
-    add(p);
-  };
+  const PipelineOptions& options_;
+  const fs::path& dir_;
+  const ProgressCallback& progress_;
+  Clock::time_point t_total_;
+  PipelineResult& r_;
+  Clock::time_point t_stage_;
+  std::size_t current_ = 0;
+  json sim_summary_;
+};
 
-  // ---- plan (and gait) on the shrunk stones; the simulation below uses `terrain` itself
-  begin(0);
-  terrain_io::Terrain plan_terrain, believed;
+/// The plan stage's output: the stones as the planner believes them and as it planned on them
+/// (shrunk), and plan.json's text.
+struct PlannedSteps {
+  terrain_io::Terrain believed, plan_terrain;
+  std::string plan_json;
+};
+
+/// The gait stage's output.
+struct BuiltGait {
+  spot_kinematics::Model model;
+  spot_kinematics::Terrain kterrain;
+  spot_kinematics::GaitResult gait;
+};
+
+/// The trajectory stage's output.
+struct Reference {
+  spot_control::JointTrajectory traj;
+  spot_control::GaitTrajectoryStats stats;
+};
+
+// ---- plan on the shrunk stones (the simulation uses the stones themselves)
+bool PlanStage(StageRunner& s, const terrain_io::Terrain& terrain, PlannedSteps* out) {
+  const PipelineOptions& options = s.options();
+  PipelineResult& r = s.result();
+  s.Begin(0);
   try {
-    believed = options.terrain_error > 0
-                   ? WithTerrainError(terrain, options.terrain_error, options.terrain_error_seed)
-                   : terrain;
-    plan_terrain = options.plan_shrink > 0 ? terrain_io::ShrinkTerrain(believed, options.plan_shrink) : believed;
+    out->believed = options.terrain_error > 0 ? WithTerrainError(terrain, options.terrain_error,
+                                                                 options.terrain_error_seed)
+                                              : terrain;
+    out->plan_terrain = options.plan_shrink > 0
+                            ? terrain_io::ShrinkTerrain(out->believed, options.plan_shrink)
+                            : out->believed;
   } catch (const terrain_io::TerrainError& e) {
-    finish(false, "the stones shrunk by plan_shrink " + fmt("%g", options.plan_shrink) + " m: " + e.what());
-    write_summary();
-    return;
+    return s.Fail("the stones shrunk by plan_shrink " + fmt("%g", options.plan_shrink) + " m: " +
+                  e.what());
   }
   footstep_planner::PlannerOptions planner = options.planner;
-  footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(plan_terrain, planner);
+  footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(out->plan_terrain, planner);
   if (!plan.is_success() && options.planner_envelope) {
     // PipelineOptions::planner_envelope: the robot's whole envelope when the preferred
     // limits find no plan.
     planner = *options.planner_envelope;
-    plan = footstep_planner::PlanFootsteps(plan_terrain, planner);
+    plan = footstep_planner::PlanFootsteps(out->plan_terrain, planner);
     r.plan_envelope = "robot";
   }
   r.plan_status = gcs::ToString(plan.status);
   if (!plan.is_success()) {
-    finish(false, "no plan: " + r.plan_status + (plan.message.empty() ? "" : " (" + plan.message + ")"));
-    write_summary();
-    return;
+    return s.Fail("no plan: " + r.plan_status + (plan.message.empty() ? "" : " (" + plan.message + ")"));
   }
   r.plan_steps = static_cast<int>(plan.steps.size()) - 1;
   r.plan_cost = plan.cost;
   r.plan_lower_bound = plan.lower_bound;
   r.plan_gap = plan.gap;
-  r.plan_violations = footstep_planner::ValidatePlan(plan_terrain, plan, planner);
-  const std::string plan_json = footstep_planner::PlanToJson(plan, plan_terrain, planner);
-  spot_io::WriteFileAtomically((dir / "plan.json").string(), plan_json);
-  add(dir / "plan.json");
-  spot_io::WriteFileAtomically((dir / "plan.svg").string(),
-                                        footstep_planner::PlanToSvg(plan, plan_terrain));
-  add(dir / "plan.svg");
+  r.plan_violations = footstep_planner::ValidatePlan(out->plan_terrain, plan, planner);
+  out->plan_json = footstep_planner::PlanToJson(plan, out->plan_terrain, planner);
+  s.Write("plan.json", out->plan_json);
+  s.Write("plan.svg", footstep_planner::PlanToSvg(plan, out->plan_terrain));
   if (!r.plan_violations.empty()) {
-    finish(false, "the plan fails validation: " + r.plan_violations.front());
-    write_summary();
-    return;
+    return s.Fail("the plan fails validation: " + r.plan_violations.front());
   }
-  if (!finish(true, std::to_string(r.plan_steps) + " steps, " + r.plan_status + ", cost " +
-                        fmt("%g", r.plan_cost) + ", gap " + fmt("%g", r.plan_gap) +
-                        (r.plan_envelope == "robot" ? " (robot envelope)" : ""))) {
-    return;
-  }
+  return s.Finish(true, std::to_string(r.plan_steps) + " steps, " + r.plan_status + ", cost " +
+                            fmt("%g", r.plan_cost) + ", gap " + fmt("%g", r.plan_gap) +
+                            (r.plan_envelope == "robot" ? " (robot envelope)" : ""));
+}
 
-  // ---- gait
-  begin(1);
-  const spot_kinematics::Model model = options.urdf_path.empty()
-                                           ? spot_kinematics::LoadDefaultModel()
-                                           : spot_kinematics::LoadModel(options.urdf_path);
-  const spot_kinematics::Terrain kterrain = spot_kinematics::FromTerrainIo(plan_terrain);
-  const spot_kinematics::PairPlan pair = spot_kinematics::ParsePlan(plan_json, &kterrain);
-  const spot_kinematics::GaitResult gait =
-      spot_kinematics::BuildGait(model, pair, kterrain, options.gait);
+// ---- the four-foot gait from the pair plan (read back from plan.json, as a user's would be)
+bool GaitStage(StageRunner& s, const PlannedSteps& plan, BuiltGait* out) {
+  const PipelineOptions& options = s.options();
+  PipelineResult& r = s.result();
+  s.Begin(1);
+  out->model = options.urdf_path.empty() ? spot_kinematics::LoadDefaultModel()
+                                         : spot_kinematics::LoadModel(options.urdf_path);
+  out->kterrain = spot_kinematics::FromTerrainIo(plan.plan_terrain);
+  const spot_kinematics::PairPlan pair = spot_kinematics::ParsePlan(plan.plan_json, &out->kterrain);
+  out->gait = spot_kinematics::BuildGait(out->model, pair, out->kterrain, options.gait);
+  const spot_kinematics::GaitResult& gait = out->gait;
   r.gait_stances = static_cast<int>(gait.stances.size());
-  spot_io::WriteFileAtomically((dir / "gait.json").string(),
-                                spot_kinematics::GaitToJson(model, gait) + "\n");
-  add(dir / "gait.json");
-  spot_io::WriteFileAtomically((dir / "gait.svg").string(),
-                                spot_kinematics::GaitToSvg(model, gait, kterrain));
-  add(dir / "gait.svg");
+  s.Write("gait.json", spot_kinematics::GaitToJson(out->model, gait) + "\n");
+  s.Write("gait.svg", spot_kinematics::GaitToSvg(out->model, gait, out->kterrain));
   if (!gait.is_success()) {
     r.gait_message = gait.message;
-    finish(false, "gait cannot be built: " + gait.message);
-    write_summary();
-    return;
+    return s.Fail("gait cannot be built: " + gait.message);
   }
-  finish(true, std::to_string(r.gait_stances) + " stances (" +
-                   std::to_string(gait.hind_steps_skipped) + " hind steps skipped, " +
-                   std::to_string(gait.catch_up_steps) + " catch-up steps)");
+  return s.Finish(true, std::to_string(r.gait_stances) + " stances (" +
+                            std::to_string(gait.hind_steps_skipped) + " hind steps skipped, " +
+                            std::to_string(gait.catch_up_steps) + " catch-up steps)");
+}
 
-  // ---- trajectory
-  begin(2);
-  spot_control::JointTrajectory traj;
-  spot_control::GaitTrajectoryStats gt_stats;
+/// The WBC reference: one Ipopt problem per step, then the dense trajectory (traj.json).
+bool WbcReference(StageRunner& s, const BuiltGait& g, spot_control::JointTrajectory* traj) {
+  const PipelineOptions& options = s.options();
+  PipelineResult& r = s.result();
+  const std::vector<spot_wbc::StepSpec> specs = spot_wbc::StepsFromStances(g.gait.stances);
+  r.wbc_steps = static_cast<int>(specs.size());
+  const spot_wbc::GaitPlanResult wbc = spot_wbc::PlanGaitTrajectory(
+      g.model, specs, options.wbc, [&](int k, int n, const spot_wbc::StepResult& step) {
+        const std::string leg(spot_kinematics::LegName(specs[static_cast<std::size_t>(k)].swing));
+        s.Detail("trajectory", "wbc step " + std::to_string(k + 1) + "/" + std::to_string(n) + " " +
+                                   leg + ": " + (step.is_success() ? "success" : step.message()) +
+                                   ", " + std::to_string(step.iterations) + " iterations, " +
+                                   fmt("%.0f", step.total_ms) + " ms");
+      });
+  for (std::size_t k = 0; k < wbc.steps.size(); ++k) {
+    if (wbc.steps[k].is_success()) {
+      ++r.wbc_converged;
+    } else {
+      ++r.wbc_failed;
+      if (r.first_failed_wbc_step < 0) r.first_failed_wbc_step = static_cast<int>(k);
+    }
+  }
+  if (!wbc.all_success()) {
+    const auto k = static_cast<std::size_t>(r.first_failed_wbc_step);
+    return s.Fail("WBC failed on " + std::to_string(r.wbc_failed) + " of " +
+                  std::to_string(r.wbc_steps) + " steps; first: step " + std::to_string(k + 1) +
+                  " (" + std::string(spot_kinematics::LegName(specs[k].swing)) + "): " +
+                  wbc.steps[k].message());
+  }
+  const std::vector<spot_wbc::DenseSample> dense =
+      spot_wbc::DenseReference(g.model, wbc, options.wbc_rate_hz);
+  s.Write("traj.json",
+          spot_wbc::TrajectoryToJson(g.model, wbc, options.wbc, dense, options.wbc_rate_hz));
+  *traj = JointTrajectoryFromWbc(wbc, dense, options.wbc_hold_last_forces);
+  return true;
+}
+
+// ---- the joint reference the controller tracks (WBC or gait tracker)
+bool TrajectoryStage(StageRunner& s, const PlannedSteps& plan, const BuiltGait& g, Reference* out) {
+  const PipelineOptions& options = s.options();
+  PipelineResult& r = s.result();
+  s.Begin(2);
   if (options.tracker == "wbc") {
-    const std::vector<spot_wbc::StepSpec> specs = spot_wbc::StepsFromStances(gait.stances);
-    r.wbc_steps = static_cast<int>(specs.size());
-    const spot_wbc::GaitPlanResult wbc = spot_wbc::PlanGaitTrajectory(
-        model, specs, options.wbc, [&](int k, int n, const spot_wbc::StepResult& s) {
-          const std::string leg(spot_kinematics::LegName(specs[static_cast<std::size_t>(k)].swing));
-          detail("trajectory", "wbc step " + std::to_string(k + 1) + "/" + std::to_string(n) + " " +
-                                   leg + ": " + (s.is_success() ? "success" : s.message()) + ", " +
-                                   std::to_string(s.iterations) + " iterations, " +
-                                   fmt("%.0f", s.total_ms) + " ms");
-        });
-    for (std::size_t k = 0; k < wbc.steps.size(); ++k) {
-      if (wbc.steps[k].is_success()) {
-        ++r.wbc_converged;
-      } else {
-        ++r.wbc_failed;
-        if (r.first_failed_wbc_step < 0) r.first_failed_wbc_step = static_cast<int>(k);
-      }
-    }
-    if (!wbc.all_success()) {
-      const auto k = static_cast<std::size_t>(r.first_failed_wbc_step);
-      finish(false, "WBC failed on " + std::to_string(r.wbc_failed) + " of " +
-                        std::to_string(r.wbc_steps) + " steps; first: step " +
-                        std::to_string(k + 1) + " (" +
-                        std::string(spot_kinematics::LegName(specs[k].swing)) + "): " +
-                        wbc.steps[k].message());
-      write_summary();
-      return;
-    }
-    const std::vector<spot_wbc::DenseSample> dense = spot_wbc::DenseReference(model, wbc, options.wbc_rate_hz);
-    spot_io::WriteFileAtomically((dir / "traj.json").string(),
-                                  spot_wbc::TrajectoryToJson(model, wbc, options.wbc, dense,
-                                                             options.wbc_rate_hz));
-    add(dir / "traj.json");
-    traj = JointTrajectoryFromWbc(wbc, dense, options.wbc_hold_last_forces);
+    if (!WbcReference(s, g, &out->traj)) return false;
   } else {
     // The swings clear the stones as the planner believes them (terrain error included), not
     // shrunk: the legs collide with the whole stones.
-    const spot_kinematics::Terrain swing_stones = spot_kinematics::FromTerrainIo(believed);
+    const spot_kinematics::Terrain swing_stones = spot_kinematics::FromTerrainIo(plan.believed);
     const spot_kinematics::LegShapes shapes =
-        options.urdf_path.empty() ? spot_kinematics::LoadDefaultLegShapes(model)
-                                  : spot_kinematics::LoadLegShapes(model, options.urdf_path);
-    traj = spot_control::TrajectoryFromGait(model, gait.stances, options.gait_trajectory, &gt_stats,
-                                            spot_control::SwingTerrain{&swing_stones, &shapes});
+        options.urdf_path.empty() ? spot_kinematics::LoadDefaultLegShapes(g.model)
+                                  : spot_kinematics::LoadLegShapes(g.model, options.urdf_path);
+    out->traj = spot_control::TrajectoryFromGait(g.model, g.gait.stances, options.gait_trajectory,
+                                                 &out->stats,
+                                                 spot_control::SwingTerrain{&swing_stones, &shapes});
   }
-  traj.validate();
-  r.trajectory_duration = traj.end_time() - traj.start_time();
-  r.trajectory_knots = static_cast<int>(traj.size());
-  finish(true, options.tracker + ": " + fmt("%.2f", r.trajectory_duration) + " s, " +
-                   std::to_string(r.trajectory_knots) + " knots" +
-                   (options.tracker == "gait"
-                        ? ", " + std::to_string(gt_stats.bulged_swings) + " swings bulged (max " +
-                              fmt("%.3f", gt_stats.max_swing_bulge) + " m), min support CoM margin " +
-                              fmt("%.3f", gt_stats.min_support_com_margin) + " m, " +
-                              std::to_string(gt_stats.raised_swings) + " swings raised (max lift " +
-                              fmt("%.3f", gt_stats.max_swing_lift) + " m), min swing clearance " +
-                              fmt("%.3f", gt_stats.min_swing_clearance) + " m, min stance leg clearance " +
-                              fmt("%.3f", gt_stats.min_stance_leg_clearance) + " m"
-                        : std::string()) +
-                   (options.tracker == "wbc" ? ", " + std::to_string(r.wbc_converged) + "/" +
-                                                   std::to_string(r.wbc_steps) + " steps converged"
-                                             : ""));
+  out->traj.validate();
+  r.trajectory_duration = out->traj.end_time() - out->traj.start_time();
+  r.trajectory_knots = static_cast<int>(out->traj.size());
+  const spot_control::GaitTrajectoryStats& st = out->stats;
+  std::string text = options.tracker + ": " + fmt("%.2f", r.trajectory_duration) + " s, " +
+                     std::to_string(r.trajectory_knots) + " knots";
+  if (options.tracker == "gait") {
+    text += ", " + std::to_string(st.bulged_swings) + " swings bulged (max " +
+            fmt("%.3f", st.max_swing_bulge) + " m), min support CoM margin " +
+            fmt("%.3f", st.min_support_com_margin) + " m, " + std::to_string(st.raised_swings) +
+            " swings raised (max lift " + fmt("%.3f", st.max_swing_lift) +
+            " m), min swing clearance " + fmt("%.3f", st.min_swing_clearance) +
+            " m, min stance leg clearance " + fmt("%.3f", st.min_stance_leg_clearance) + " m";
+  }
+  if (options.tracker == "wbc") {
+    text += ", " + std::to_string(r.wbc_converged) + "/" + std::to_string(r.wbc_steps) +
+            " steps converged";
+  }
+  return s.Finish(true, text);
+}
 
-  // ---- sim
-  begin(3);
-  spot_sim::SimOptions so = options.sim;
-  if (so.urdf_path.empty()) so.urdf_path = options.urdf_path;
-  if (options.random_push_force != 0.0) {
-    const double t0 = options.run.settle_time;
-    so.perturbation.pushes.push_back(spot_sim::RandomLateralPush(
-        options.random_push_force, options.random_push_duration, t0,
-        t0 + traj.end_time() - traj.start_time(), options.random_push_seed));
-  }
-  spot_sim::Simulator sim(terrain.stones, so);
-  spot_sim::RunOptions ro = options.run;
-  ro.goal_polygon = terrain.goal;
-  if (progress) {
-    ro.on_progress = [&](double t, double t_end) {
-      detail("sim", "t = " + fmt("%.1f", t) + " / " + fmt("%.1f", t_end) + " s");
-    };
-  }
-  const spot_sim::RunResult run = spot_sim::RunTrajectory(sim, traj, ro, options.control);
+/// Copies a finished simulation's statistics into r.
+void RecordRun(const spot_sim::RunResult& run, PipelineResult& r) {
   r.sim_ran = true;
   r.sim_status = spot_sim::ToString(run.status);
   r.arrived = run.is_success();
@@ -532,39 +572,78 @@ void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& option
   for (const auto& f : run.footholds) errors.push_back(f.error);
   r.median_landing_error = errors.empty() ? 0.0 : spot_io::Median(errors);
   r.max_landing_error = run.max_landing_error;
-  spot_io::WriteFileAtomically((dir / "sim.csv").string(), spot_sim::LogToCsv(run, sim.model()));
-  add(dir / "sim.csv");
+}
+
+// ---- the simulation on the stones themselves, then the summary and the replay
+void SimStage(StageRunner& s, const terrain_io::Terrain& terrain, const BuiltGait& g,
+              const Reference& ref) {
+  const PipelineOptions& options = s.options();
+  PipelineResult& r = s.result();
+  s.Begin(3);
+  spot_sim::SimOptions so = options.sim;
+  if (so.urdf_path.empty()) so.urdf_path = options.urdf_path;
+  if (options.random_push_force != 0.0) {
+    const double t0 = options.run.settle_time;
+    so.perturbation.pushes.push_back(spot_sim::RandomLateralPush(
+        options.random_push_force, options.random_push_duration, t0,
+        t0 + ref.traj.end_time() - ref.traj.start_time(), options.random_push_seed));
+  }
+  spot_sim::Simulator sim(terrain.stones, so);
+  spot_sim::RunOptions ro = options.run;
+  ro.goal_polygon = terrain.goal;
+  if (s.has_progress()) {
+    ro.on_progress = [&](double t, double t_end) {
+      s.Detail("sim", "t = " + fmt("%.1f", t) + " / " + fmt("%.1f", t_end) + " s");
+    };
+  }
+  const spot_sim::RunResult run = spot_sim::RunTrajectory(sim, ref.traj, ro, options.control);
+  RecordRun(run, r);
+  s.Write("sim.csv", spot_sim::LogToCsv(run, sim.model()));
   spot_sim::RunSummaryInput in;
   in.gait_file = "gait.json";  // in the run folder (dir may be a staging folder)
   in.terrain_file = options.terrain_source;
   in.stances = r.gait_stances;
   in.reference = options.tracker;
   in.gait_trajectory = options.gait_trajectory;
-  in.gait_trajectory_stats = gt_stats;
+  in.gait_trajectory_stats = ref.stats;
   in.tracker = options.control;
-  sim_summary = json::parse(spot_sim::SummaryToJson(run, so, ro, in, sim.model()));
+  s.SetSimSummary(json::parse(spot_sim::SummaryToJson(run, so, ro, in, sim.model())));
   const std::string numbers = "median landing error " + fmt("%.3f", r.median_landing_error) +
                               " m, speed " + fmt("%.3f", r.forward_speed) + " m/s, estimator drift " +
                               fmt("%.3f", r.estimator_final_position_error) + " m, real-time factor " +
                               fmt("%.1f", r.real_time_factor) + " wall / " +
                               fmt("%.1f", r.real_time_factor_cpu) + " CPU";
   if (r.arrived) {
-    finish(true, "arrived, " + numbers);
+    s.Finish(true, "arrived, " + numbers);
   } else if (r.fell) {
-    finish(false, "Spot fell at t = " + fmt("%.2f", run.fall_time.value_or(0.0)) + " s: " +
-                      run.failure_reason + " (" + numbers + ")");
+    s.Finish(false, "Spot fell at t = " + fmt("%.2f", run.fall_time.value_or(0.0)) + " s: " +
+                        run.failure_reason + " (" + numbers + ")");
   } else {
-    finish(false, "Spot did not arrive" +
-                      (run.failure_time ? " (t = " + fmt("%.2f", *run.failure_time) + " s)" : std::string()) +
-                      ": " + run.failure_reason + " (" + numbers + ")");
+    s.Finish(false, "Spot did not arrive" +
+                        (run.failure_time ? " (t = " + fmt("%.2f", *run.failure_time) + " s)"
+                                          : std::string()) +
+                        ": " + run.failure_reason + " (" + numbers + ")");
   }
   // The replay (spot_view): replay.html from the files of this folder and the stones the
   // robot walked on (terrain.json), written after summary.json, which it reads.
-  spot_io::WriteFileAtomically((dir / "terrain.json").string(), terrain_io::TerrainToJson(terrain));
-  add(dir / "terrain.json");
-  add(dir / "replay.html");
-  write_summary();
-  spot_view::WriteReplay(dir.string());
+  s.Write("terrain.json", terrain_io::TerrainToJson(terrain));
+  s.Add("replay.html");
+  s.WriteSummary();
+  spot_view::WriteReplay(s.dir().string());
+}
+
+// The stages into r, each stopping the run (with summary.json) when it fails.
+void RunStages(const terrain_io::Terrain& terrain, const PipelineOptions& options,
+               const fs::path& dir, const ProgressCallback& progress, Clock::time_point t_total,
+               PipelineResult& r) {
+  StageRunner s(options, dir, progress, t_total, r);
+  PlannedSteps plan;
+  if (!PlanStage(s, terrain, &plan)) return;
+  BuiltGait gait;
+  if (!GaitStage(s, plan, &gait)) return;
+  Reference ref;
+  if (!TrajectoryStage(s, plan, gait, &ref)) return;
+  SimStage(s, terrain, gait, ref);
 }
 
 }  // namespace
