@@ -117,6 +117,7 @@ install(DIRECTORY msg/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_bridge/msg)
 install(FILES package.xml README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_bridge)
 
 if(BUILD_TESTING)
+  include(test/bad_input.cmake)
   enable_testing()
   set(_test_defs SPOT_BRIDGE_BIN="${CMAKE_CURRENT_BINARY_DIR}"
     SPOT_BRIDGE_LAUNCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/launch"

@@ -1,8 +1,15 @@
 #include "node_common.h"
 
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
+#include <spot_io/file.h>
 #include <spot_io/json.h>
 
 namespace spot_bridge {
@@ -27,8 +34,46 @@ void AddCommonOptions(CLI::App& app, NodeCommon& c) {
                  "DDS participant id (fixes the unicast ports), -1..119 (-1: the lowest free one)")
       ->check(CLI::Range(-1, 119));
   app.add_option("--report", c.report, "write the node's report (JSON) here when it ends");
-  app.add_option("--wait-timeout", c.wait_timeout, "s to wait for an input topic, (0, 3600]")
-      ->check(CLI::Range(1e-3, 3600.0));
+  app.add_option("--wait-timeout", c.wait_timeout, "s to wait for an input topic, [0.001, 3600]")
+      ->check(FiniteRange(1e-3, 3600.0));
+  app.add_flag("--exit-with-parent", c.exit_with_parent,
+               "end (SIGTERM) when the parent process dies (spot_launch passes it)");
+  app.callback([&c]() {
+    if (c.participant_id > MaxParticipantId(c.domain)) {
+      throw CLI::ValidationError("--participant-id", "expected -1.." + std::to_string(MaxParticipantId(c.domain)) +
+                                                         " on domain " + std::to_string(c.domain) + ", got " +
+                                                         std::to_string(c.participant_id));
+    }
+    if (!c.report.empty()) {
+      try {
+        spot_io::CheckOutputs({{"--report", c.report}});
+      } catch (const std::exception& e) {
+        throw CLI::ValidationError("--report", e.what());
+      }
+    }
+    if (c.exit_with_parent) {
+      const pid_t parent = getppid();
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() != parent) std::raise(SIGTERM);  // the parent died before prctl
+    }
+  });
+}
+
+CLI::Validator FiniteRange(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  const std::string text = range.str();
+  return CLI::Validator(
+      [lo, hi, text](std::string& value) -> std::string {
+        const char* begin = value.c_str();
+        char* end = nullptr;
+        const double v = std::strtod(begin, &end);
+        if (value.empty() || end != begin + value.size() || !std::isfinite(v) || v < lo || v > hi) {
+          return "Value " + value + " is not a finite number in " + text;
+        }
+        return std::string();
+      },
+      text);
 }
 
 ParticipantOptions MakeParticipantOptions(const NodeCommon& c, const std::string& node_name) {

@@ -30,9 +30,18 @@ struct NodeCommon {
   std::string report;           ///< path of the node's report, empty: none
   double wait_timeout = 60.0;   ///< s to wait for an input topic, then exit 4
   int participant_id = -1;      ///< ParticipantOptions::participant_id (spot_launch sets it)
+  bool exit_with_parent = false;  ///< SIGTERM when the parent process dies (spot_launch sets it)
 };
-/// Adds --domain, --transport, --participant-id, --report, --wait-timeout (checked ranges).
+/// Adds --domain, --transport, --participant-id, --report, --wait-timeout, --exit-with-parent,
+/// and a check after parsing (a CLI::ValidationError out of app.parse(), exit 2, before any
+/// work): the participant id within the domain's (MaxParticipantId), the report writable
+/// (spot_io::CheckOutputs). With --exit-with-parent the node asks the kernel for SIGTERM when
+/// its parent dies (PR_SET_PDEATHSIG), so a launcher killed by SIGKILL takes its nodes along.
 void AddCommonOptions(CLI::App& app, NodeCommon& c);
+
+/// A CLI11 check for a number in [lo, hi]: CLI::Range lets NaN through (every comparison with
+/// NaN is false); this one requires a finite number.
+CLI::Validator FiniteRange(double lo, double hi);
 ParticipantOptions MakeParticipantOptions(const NodeCommon& c, const std::string& node_name);
 
 /// The node's report.

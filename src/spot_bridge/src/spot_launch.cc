@@ -55,9 +55,11 @@
 #include <nlohmann/json.hpp>
 #include <spot_io/file.h>
 #include <spot_io/json.h>
+#include <spot_io/run_folder.h>
 #include <spot_view/replay.h>
 
 #include "dds.h"
+#include "node_common.h"
 #include "shm_ports.h"
 
 extern char** environ;
@@ -113,10 +115,21 @@ std::vector<NodeSpec> LoadDescription(const std::string& path, const std::map<st
     s.name = n["name"];
     s.executable = n["executable"];
     if (s.executable.find('/') != std::string::npos) throw std::invalid_argument(where + "/executable: a bare program name");
-    s.required = n.value("required", false);
-    s.restart = n.value("restart", false);
-    s.max_restarts = n.value("max_restarts", 3);
-    if (s.max_restarts < 0 || s.max_restarts > 100) throw std::invalid_argument(where + "/max_restarts: expected 0..100");
+    auto flag = [&](const char* key) {
+      if (!n.contains(key)) return false;
+      if (!n[key].is_boolean()) throw std::invalid_argument(where + "/" + key + ": expected true or false");
+      return n[key].get<bool>();
+    };
+    s.required = flag("required");
+    s.restart = flag("restart");
+    if (n.contains("max_restarts")) {
+      if (!n["max_restarts"].is_number_integer() || n["max_restarts"].get<long long>() < 0 ||
+          n["max_restarts"].get<long long>() > 100) {
+        throw std::invalid_argument(where + "/max_restarts: expected an integer 0..100");
+      }
+      s.max_restarts = n["max_restarts"].get<int>();
+    }
+    if (n.contains("args") && !n["args"].is_array()) throw std::invalid_argument(where + "/args: expected an array of strings");
     for (const json& a : n.value("args", json::array())) {
       if (!a.is_string()) throw std::invalid_argument(where + "/args: strings only");
       std::string arg = a;
@@ -246,7 +259,7 @@ int main(int argc, char** argv) {
   app.add_option("--launch-dir", launch_dir, "folder of the launch descriptions (default: <prefix>/share/spot_bridge/launch)");
   app.add_option("--bin-dir", bin_dir, "folder of the node executables (default: spot_launch's own)");
   app.add_option("--shutdown-timeout", shutdown_timeout, "s between SIGINT and SIGKILL at shutdown, [0.1, 60]")
-      ->check(CLI::Range(0.1, 60.0));
+      ->check(spot_bridge::FiniteRange(0.1, 60.0));
   app.add_option("--kill", kill_spec, "fault injection: NAME:S sends SIGKILL to node NAME S s after the start");
   try {
     app.parse(argc, argv);
@@ -277,20 +290,20 @@ int main(int argc, char** argv) {
     std::cerr << "spot_launch: --terrain: no such file '" << terrain << "'\n";
     return 2;
   }
-  const fs::path out(out_dir);
-  std::vector<Proc> procs;
-  try {
-    fs::create_directories(out / "nodes");
-    // A previous run's results in the folder never pass for this run's (the replay is made
-    // from what the nodes write now).
-    for (const char* f : {"summary.json", "sim_summary.json", "sim.csv", "terrain.json", "plan.json", "replay.html"}) {
-      fs::remove(out / f);
-    }
-    std::map<std::string, std::vector<std::string>> subst = {
-        {"{out}", {out.string()}},
+  // The run folder is one unit (spot_io::RunFolder, as spot_pipeline's): the nodes write into a
+  // staging folder beside --out, moved into place when the run ends; a previous run is kept as
+  // --out.prev; a second launcher on the same --out is refused. Everything is checked before
+  // the folder is made, so a bad input writes nothing.
+  auto substitutions = [&](const fs::path& dir) {
+    return std::map<std::string, std::vector<std::string>>{
+        {"{out}", {dir.string()}},
         {"{terrain_args}", terrain.empty() ? std::vector<std::string>{} : std::vector<std::string>{"--terrain", terrain}},
         {"{time_mode}", {realtime ? "--realtime" : "--lockstep"}}};
-    for (const NodeSpec& s : LoadDescription(desc_path, subst)) {
+  };
+  std::vector<Proc> procs;
+  std::optional<spot_io::RunFolder> folder;
+  try {
+    for (const NodeSpec& s : LoadDescription(desc_path, substitutions(out_dir))) {
       Proc p;
       p.spec = s;
       if (!fs::is_regular_file(fs::path(bin_dir) / s.executable)) {
@@ -312,16 +325,27 @@ int main(int argc, char** argv) {
       std::cerr << "spot_launch: --kill: no node named '" << kill_name << "' in " << desc_path << "\n";
       return 2;
     }
+    try {
+      folder.emplace(spot_io::RunFolder::Begin(out_dir));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("--out: ") + e.what());
+    }
+    fs::create_directories(fs::path(folder->staging()) / "nodes");
+    // The same description, now with the staging folder for {out}.
+    const std::vector<NodeSpec> staged = LoadDescription(desc_path, substitutions(folder->staging()));
+    if (staged.size() != procs.size()) throw std::runtime_error(desc_path + " changed during the launch");
+    for (std::size_t i = 0; i < procs.size(); ++i) procs[i].spec = staged[i];
   } catch (const std::exception& e) {
     std::cerr << "spot_launch: " << e.what() << "\n";
     return 2;
   }
+  const fs::path out(folder->staging());
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   std::signal(SIGPIPE, SIG_IGN);
   auto common = [&](const Proc& p) {
     return std::vector<std::string>{"--domain", std::to_string(domain), "--transport", transport, "--report",
-                                    (out / "nodes" / (p.spec.name + ".json")).string()};
+                                    (out / "nodes" / (p.spec.name + ".json")).string(), "--exit-with-parent"};
   };
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -496,13 +520,20 @@ int main(int argc, char** argv) {
   if (fs::exists(out / "sim.csv") && fs::exists(out / "terrain.json")) {
     try {
       const spot_view::ReplayResult r = spot_view::WriteReplay(out.string());
-      std::cout << "spot_launch: replay " << r.path << " (" << r.log_rows << " samples)\n";
+      std::cout << "spot_launch: replay " << (fs::path(out_dir) / fs::path(r.path).filename()).string() << " (" << r.log_rows << " samples)\n";
     } catch (const std::exception& e) {
       std::cerr << "spot_launch: cannot write replay.html: " << e.what() << "\n";
       if (code == 0) code = 1;
     }
   }
+  try {
+    folder->Commit();
+  } catch (const std::exception& e) {
+    std::cerr << "spot_launch: cannot move the run into place: " << e.what() << "\n";
+    return 1;
+  }
+  if (!folder->previous().empty()) std::cout << "spot_launch: the previous run is now " << folder->previous() << "\n";
   std::cout << "spot_launch: " << (code == 0 ? "Spot ARRIVED" : "failed: " + (reason.empty() ? summary.value("failure_reason", std::string("?")) : reason))
-            << " (exit " << code << "), " << out.string() << "/summary.json\n";
+            << " (exit " << code << "), " << (fs::path(out_dir) / "summary.json").string() << "\n";
   return code;
 }

@@ -197,6 +197,49 @@ TEST(Nodes, TerrainFromAnOctomapScene) {
   EXPECT_NE(bad.output().find("bad.bt"), std::string::npos) << bad.output();
 }
 
+// True while pid is a live process (a zombie, waiting for a reaper that may never come in a
+// container, counts as ended).
+static bool Alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const auto paren = line.rfind(')');
+  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] != 'Z';
+}
+
+// A node started by a parent that then dies by SIGKILL (as a kill -9'd spot_launch): with
+// --exit-with-parent it ends within seconds; without, it keeps waiting for its input.
+TEST(Nodes, ExitWithParentEndsTheNodeWhenItsParentIsKilled) {
+  const std::string dir = TestDir("exit_with_parent");
+  for (const bool flag : {true, false}) {
+    SCOPED_TRACE(flag ? "--exit-with-parent" : "without --exit-with-parent");
+    const std::string pid_file = dir + (flag ? "/with.pid" : "/without.pid");
+    const std::string node = Node("spot_planner_node") + " --domain " + std::to_string(RandomDomain()) +
+                             " --wait-timeout 60" + (flag ? " --exit-with-parent" : "");
+    Child parent;  // a shell that starts the node in the background, then waits
+    Start(parent, "/bin/sh", {"-c", node + " & echo $! > " + pid_file + "; sleep 60"}, dir + "/parent.log");
+    pid_t pid = -1;
+    for (int i = 0; i < 500 && pid <= 0; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::ifstream f(pid_file);
+      if (!(f >> pid)) pid = -1;
+    }
+    ASSERT_GT(pid, 0) << "no pid from the shell";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    // Still running (a rejected option would have ended it already).
+    ASSERT_TRUE(Alive(pid)) << "the node ended before its parent did";
+    kill(parent.pid, SIGKILL);
+    parent.wait(5.0);
+    bool ended = false;
+    for (int i = 0; i < 100 && !ended; ++i) {  // up to 10 s
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      ended = !Alive(pid);
+    }
+    EXPECT_EQ(ended, flag);
+    if (Alive(pid)) kill(pid, SIGKILL);
+  }
+}
+
 TEST(Nodes, RobotRefusesAControlRateThatIsNotWholeServoSteps) {
   // 300 Hz on the 1 kHz servo is 3.33 steps per command: exit 2 with the reason, before any DDS.
   // 250 Hz on a 2 ms step is 2 steps: accepted (it then waits for a terrain; stopped).

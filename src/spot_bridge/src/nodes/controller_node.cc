@@ -38,11 +38,11 @@ int main(int argc, char** argv) {
   double start_time = run_defaults.settle_time, lead = 1.0 / 500.0, start_clearance = run_defaults.start_clearance;
   AddCommonOptions(app, c);
   app.add_option("--start-time", start_time, "s of robot time when the reference starts, [0, 60]")
-      ->check(CLI::Range(0.0, 60.0))->capture_default_str();
+      ->check(FiniteRange(0.0, 60.0))->capture_default_str();
   app.add_option("--lead", lead, "s the reference time leads the sample time, [0, 0.1]")
-      ->check(CLI::Range(0.0, 0.1))->capture_default_str();
+      ->check(FiniteRange(0.0, 0.1))->capture_default_str();
   app.add_option("--start-clearance", start_clearance, "m the robot is lifted at placement, [0, 0.1]")
-      ->check(CLI::Range(0.0, 0.1))->capture_default_str();
+      ->check(FiniteRange(0.0, 0.1))->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

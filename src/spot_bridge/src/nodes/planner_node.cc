@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   AddCommonOptions(app, c);
   app.add_option("--out", out_dir, "write plan.json and plan.svg into this folder");
   app.add_option("--plan-shrink", plan_shrink, "m, plan on the stones shrunk by this, [0, 0.2]")
-      ->check(CLI::Range(0.0, 0.2))->capture_default_str();
+      ->check(FiniteRange(0.0, 0.2))->capture_default_str();
   app.add_flag("--once", once, "exit after the first plan");
   try {
     app.parse(argc, argv);

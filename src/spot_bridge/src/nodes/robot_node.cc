@@ -75,21 +75,21 @@ int main(int argc, char** argv) {
   auto* ls = app.add_flag("--lockstep", lockstep, "step only when the command for the latest sample arrived (default)");
   app.add_flag("--realtime", realtime, "step at wall-clock pace, publish /clock")->excludes(ls);
   app.add_option("--lockstep-timeout", lockstep_timeout, "s of wall clock to wait for a command, [0.01, 600]")
-      ->check(CLI::Range(0.01, 600.0))->capture_default_str();
+      ->check(FiniteRange(0.01, 600.0))->capture_default_str();
   app.add_option("--watchdog", watchdog, "s of robot time without a valid command before the damped stand, [0.002, 10]")
-      ->check(CLI::Range(0.002, 10.0))->capture_default_str();
+      ->check(FiniteRange(0.002, 10.0))->capture_default_str();
   app.add_option("--watchdog-kp", watchdog_kp, "N m/rad of the damped stand, [0, 5000]")
-      ->check(CLI::Range(0.0, 5000.0))->capture_default_str();
+      ->check(FiniteRange(0.0, 5000.0))->capture_default_str();
   app.add_option("--watchdog-kd", watchdog_kd, "N m s/rad of the damped stand, [0, 500]")
-      ->check(CLI::Range(0.0, 500.0))->capture_default_str();
+      ->check(FiniteRange(0.0, 500.0))->capture_default_str();
   app.add_option("--time-step", time_step, "s, the physics and servo step (1 kHz; spot_sim's default is 0.002), [1e-4, 0.01]")
-      ->check(CLI::Range(1e-4, 0.01))->capture_default_str();
+      ->check(FiniteRange(1e-4, 0.01))->capture_default_str();
   app.add_option("--control-rate", control_rate,
                  "Hz of the sensor samples and commands: a whole number of servo steps per tick, [10, 1/time-step]")
-      ->check(CLI::Range(10.0, 1e4))->capture_default_str();
+      ->check(FiniteRange(10.0, 1e4))->capture_default_str();
   app.add_option("--controller-wait", controller_wait, "s, realtime: wait this long for a controller before the clock starts, [0, 600]")
-      ->check(CLI::Range(0.0, 600.0))->capture_default_str();
-  app.add_option("--odom-rate", odom_rate, "Hz of /odom, [1, 1000]")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+      ->check(FiniteRange(0.0, 600.0))->capture_default_str();
+  app.add_option("--odom-rate", odom_rate, "Hz of /odom, [1, 1000]")->check(FiniteRange(1.0, 1000.0))->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

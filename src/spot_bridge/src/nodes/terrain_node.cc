@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   g->needs(oct);
   app.add_option("--out", out_dir, "write the terrain to this folder's terrain.json");
   app.add_option("--republish-after", republish_after, "s, publish again after this (0: never), [0, 3600]")
-      ->check(CLI::Range(0.0, 3600.0));
+      ->check(FiniteRange(0.0, 3600.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   AddCommonOptions(app, c);
   app.add_option("--out", out_dir, "write gait.json and gait.svg into this folder");
   app.add_option("--plan-shrink", plan_shrink, "m, the planner's stone shrink, [0, 0.2]")
-      ->check(CLI::Range(0.0, 0.2))->capture_default_str();
+      ->check(FiniteRange(0.0, 0.2))->capture_default_str();
   app.add_flag("--once", once, "exit after the first reference");
   try {
     app.parse(argc, argv);
