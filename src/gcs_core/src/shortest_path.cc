@@ -590,259 +590,317 @@ internal::WarmSearch MakeWarmSearch(const GraphOfConvexSets& g, const std::vecto
   return ws;
 }
 
-}  // namespace
-
 // Prefix checks of a round of the search with reachability boxes before the next round doubles
 // the boxes per vertex.
 constexpr int kEscalationChecks = 500;
+
+/// What the phases of SolveShortestPath share.
+struct SolveContext {
+  const GraphOfConvexSets& g;
+  VertexId s, t;
+  const SolveOptions& o;
+  const Deadline& dl;
+  std::vector<bool> active;    ///< usable edges (none into s or out of t, preprocessing applied)
+  bool integral = false;       ///< every active edge cost is an integer constant
+  bool bounded = false;        ///< every active edge has a finite point-independent cost bound
+  std::vector<double> cost_lb{};  ///< point-independent lower bound of every edge's cost
+  std::vector<double> h{}, from_s{};  ///< lower bounds of the cost to t / from s (when bounded)
+  SolveStats search_stats{};   ///< the search's and tightening's statistics
+
+  /// The least cost of any s-t path through edge e.
+  double Through(EdgeId e) const {
+    return from_s[g.edge(e).u] + std::max(0.0, cost_lb[e]) + h[g.edge(e).v];
+  }
+};
+
+/// Rounds of reachability boxes and search after the plain search `so` did not settle:
+/// reach_max_boxes boxes per vertex, then twice and four times as many if the search has not
+/// settled within kEscalationChecks checks (the union keeps more of the "or" between the edges
+/// out of a vertex). The last round gets the rest of the budget. Raises c.h to the boxes'
+/// bounds.
+internal::SearchOutcome SearchWithReachBoxes(SolveContext& c, double unit, const internal::WarmSearch* ws,
+                                             internal::SearchOutcome so) {
+  const SolveOptions& o = c.o;
+  for (int boxes = o.reach_max_boxes;; boxes *= 2) {
+    const bool last = boxes >= 4 * o.reach_max_boxes;
+    const auto tr = Clock::now();
+    // Levels past the optimum change no key (a prefix whose bound passes the last level is
+    // keyed max_level + 1, above the cutoff if the optimum is at most that): the first round
+    // goes 3 levels past h(s), the later ones to twice h(s) and then some.
+    const double hs = std::ceil(c.h[c.s] / unit - 1e-9);
+    const int max_level =
+        static_cast<int>(std::min(1000.0, boxes == o.reach_max_boxes ? hs + 3 : 2.0 * hs + 8));
+    const internal::ReachBoxes reach(c.g, c.t, c.active, c.cost_lb, unit, max_level, boxes, c.dl);
+    // Every vertex's distance is at least its set's reachability bound.
+    for (VertexId v = 0; v < c.g.num_vertices(); ++v) c.h[v] = std::max(c.h[v], reach.VertexBound(v));
+    c.search_stats.reach_ms += Ms(tr, Clock::now());
+    c.search_stats.reach_levels = reach.levels();
+    c.search_stats.reach_boxes = boxes;
+    Log(o, "reachability boxes (" + std::to_string(boxes) + " per vertex): " +
+               std::to_string(reach.levels()) + " levels, " + std::to_string(reach.propagations()) +
+               " propagations, h(s) " + std::to_string(c.h[c.s]) + ", " +
+               std::to_string(Ms(tr, Clock::now())) + " ms (the search has not settled in " +
+               std::to_string(so.checks) + " checks)");
+    const int checks_before = so.checks;
+    const int left = o.max_search_checks - checks_before;
+    const int budget = last ? std::max(1, left) : std::max(1, std::min(left, kEscalationChecks));
+    internal::SearchOutcome next = internal::SearchPaths(c.g, c.s, c.t, c.active, c.cost_lb, c.h, o,
+                                                         budget, c.dl.remaining(), &reach, ws);
+    // Both bounds are valid; the better path wins (a search settles relative to its own path,
+    // which is at least as good unless it found none).
+    next.lower_bound = std::max(next.lower_bound, so.lower_bound);
+    if (!next.found && so.found) {
+      next.found = true;
+      next.path = so.path;
+      next.restriction = so.restriction;
+      next.settled = next.settled && next.lower_bound >= internal::Cutoff(so.restriction.cost, o);
+    } else if (next.found && so.found && so.restriction.cost < next.restriction.cost) {
+      next.path = so.path;
+      next.restriction = so.restriction;
+      next.settled = next.lower_bound >= internal::Cutoff(so.restriction.cost, o);
+    }
+    next.checks += checks_before;
+    next.expanded += so.expanded;
+    so = std::move(next);
+    if (so.settled || last || so.checks >= o.max_search_checks || c.dl.expired()) return so;
+  }
+}
+
+/// 1. The path search (c.bounded only): certifies alone, or gives a path and a bound; then the
+/// edges through which no path can beat that path are dropped from *rest.
+internal::SearchOutcome PathSearch(SolveContext& c, std::vector<bool>* rest) {
+  const SolveOptions& o = c.o;
+  const GraphOfConvexSets& g = c.g;
+  internal::SearchOutcome so;
+  const auto t0 = Clock::now();
+  c.h = internal::BoundDistances(g, c.t, c.active, c.cost_lb, /*forward=*/false);
+  c.from_s = internal::BoundDistances(g, c.s, c.active, c.cost_lb, /*forward=*/true);
+  std::optional<internal::WarmSearch> warm;
+  if (o.warm_start && WarmStartFits(g, c.s, c.t, *o.warm_start)) {
+    warm.emplace(MakeWarmSearch(g, c.active, c.cost_lb, c.h, *o.warm_start));
+    c.search_stats.warm_start_used = warm->has_incumbent ? 2 : 1;
+    c.search_stats.changed_edges = warm->num_changed;
+    Log(o, "warm start: " + std::to_string(warm->num_changed) + " edges added or changed, earlier bound " +
+               std::to_string(warm->old_bound) + (warm->has_incumbent ? ", earlier path kept" : ", earlier path gone"));
+  }
+  const internal::WarmSearch* ws = warm ? &*warm : nullptr;
+  // First the plain search with a small budget: on fields whose sets chain easily it settles
+  // at once. Only if it does not are the reachability boxes built (they cost more than such a
+  // whole solve) and the search run again with them.
+  const int probe =
+      o.reach_heuristic ? std::min(o.max_search_checks, o.reach_after_checks) : o.max_search_checks;
+  if (probe > 0) {
+    so = internal::SearchPaths(g, c.s, c.t, c.active, c.cost_lb, c.h, o, probe, c.dl.remaining(), nullptr, ws);
+  }
+  double unit = kInf;  // a level: the smallest positive edge cost lower bound
+  for (EdgeId e = 0; e < g.num_edges(); ++e)
+    if (c.active[e] && c.cost_lb[e] > 1e-9) unit = std::min(unit, c.cost_lb[e]);
+  if (!so.settled && o.reach_heuristic && std::isfinite(c.h[c.s]) && std::isfinite(unit) &&
+      !c.dl.expired()) {
+    so = SearchWithReachBoxes(c, unit, ws, std::move(so));
+  } else if (!so.settled && probe < o.max_search_checks && !c.dl.expired()) {
+    // No boxes (no positive cost unit, or turned off): the plain search with its whole budget.
+    const int probe_checks = so.checks;
+    so = internal::SearchPaths(g, c.s, c.t, c.active, c.cost_lb, c.h, o, o.max_search_checks,
+                               c.dl.remaining(), nullptr, ws);
+    so.checks += probe_checks;
+  }
+  c.search_stats.search_checks = so.checks;
+  c.search_stats.search_expanded = so.expanded;
+  if (so.found && !so.settled) {
+    // Edges on which every path costs at least the cutoff cannot lead to a better path.
+    const double cutoff = internal::Cutoff(so.restriction.cost, o);
+    for (EdgeId e = 0; e < g.num_edges(); ++e) {
+      if (!(*rest)[e]) continue;
+      if (!(c.Through(e) < cutoff)) {
+        (*rest)[e] = false;
+        ++c.search_stats.edges_pruned;
+      }
+    }
+  }
+  c.search_stats.search_ms = Ms(t0, Clock::now());
+  Log(o, "path search: " + std::to_string(so.checks) + " prefix checks (" + std::to_string(so.extended) +
+             " by extension, " + std::to_string(so.bounded) + " by bounds), " +
+             (so.found ? "cost " + std::to_string(so.restriction.cost) : std::string("no path")) +
+             ", bound " + std::to_string(so.lower_bound) + (so.settled ? " (settled)" : "") + ", " +
+             std::to_string(c.search_stats.edges_pruned) + " edges pruned");
+  return so;
+}
+
+/// The result of a settled search: its path certified, or no path.
+void SettledResult(const SolveContext& c, const internal::SearchOutcome& so, SolveResult* r) {
+  if (so.found) {
+    FillPath(c.g, so.path, so.restriction, r);
+    r->status = SolveStatus::kFeasible;
+    r->lower_bound = so.lower_bound;
+    r->message = "certified by the path search; ";
+    Finish(c.o, c.integral, r);
+  } else {
+    r->status = SolveStatus::kInfeasible;
+    r->lower_bound = kInf;
+    r->message = "the path search proved that no path satisfies the convex constraints";
+  }
+}
+
+/// 2. Relaxation + rounding (exact: then branch and bound) on the pruned graph `rest`, combined
+/// with the search's path and bound. Leaves the last relaxation's reduced costs in *rc.
+void RelaxAndRound(const SolveContext& c, const internal::SearchOutcome& so, const std::vector<bool>& rest,
+                   SolveResult* r, std::vector<double>* rc, double* rc_value) {
+  const GraphOfConvexSets& g = c.g;
+  const SolveOptions& o = c.o;
+  const bool have = so.found;
+  SolveResult rr;
+  if (have && !TargetReachable(g, c.s, c.t, rest)) {
+    rr.status = SolveStatus::kInfeasible;  // no better path than the search's can exist
+    rr.lower_bound = kInf;
+  } else if (o.mode == SolveMode::kRelaxation) {
+    rr = Relaxation(g, c.s, c.t, rest, o, c.dl, c.integral, /*fallback_to_exact=*/!have, rc, rc_value);
+  } else if (!o.exact_warm_start) {
+    rr = Exact(g, c.s, c.t, rest, o, c.dl, SolveResult{}, c.integral);
+  } else {
+    // Relaxation + rounding first: its path seeds the branch and bound, its value bounds it.
+    rr = Relaxation(g, c.s, c.t, rest, o, c.dl, c.integral, /*fallback_to_exact=*/false);
+    const bool settled = rr.status == SolveStatus::kOptimal || rr.status == SolveStatus::kInfeasible;
+    if (!settled && !c.dl.expired()) rr = Exact(g, c.s, c.t, rest, o, c.dl, rr, c.integral);
+  }
+  *r = std::move(rr);
+  if (!have) {
+    r->lower_bound = std::max(r->lower_bound, so.lower_bound);
+    if (r->is_success()) Finish(o, c.integral, r);
+    return;
+  }
+  // Combine: the pruned graph's bound covers only paths better than the search's path.
+  const double best = so.restriction.cost;
+  const double rest_lb = r->status == SolveStatus::kInfeasible ? kInf : r->lower_bound;
+  const double lb = std::max(so.lower_bound, std::min(best, rest_lb));
+  if (!r->is_success() || r->cost >= best) {
+    const std::string msg = r->message;
+    FillPath(g, so.path, so.restriction, r);
+    r->message = msg;
+  }
+  r->status = SolveStatus::kFeasible;
+  r->lower_bound = lb;
+  Finish(o, c.integral, r);
+}
+
+/// 3. Tighten: with a path of cost C known, drop every edge through which no path can beat C
+/// (combinatorial bounds and reduced-cost fixing); the relaxation of what is left bounds every
+/// better path, and is tighter than the first (fewer edges to split the flow over). Repeats
+/// while it pays (at most 3 rounds).
+void Tighten(SolveContext& c, std::vector<bool> current, std::vector<double> rc, double rc_value,
+             SolveResult* r) {
+  const GraphOfConvexSets& g = c.g;
+  const SolveOptions& o = c.o;
+  for (int round = 0; c.bounded && round < 3 && r->status == SolveStatus::kFeasible && !c.dl.expired();
+       ++round) {
+    const double best = r->cost;
+    const double cutoff = internal::Cutoff(best, o);
+    // Keep an edge only if a path through it may cost <= keep (integral costs: C - 1).
+    const double keep = c.integral ? best - 1.0 : cutoff;
+    const bool use_rc = rc.size() == static_cast<size_t>(g.num_edges()) && std::isfinite(rc_value);
+    const double margin = 1e-6 * (1.0 + std::abs(rc_value));
+    std::vector<bool> tight = current;
+    int before = 0, kept = 0;
+    for (EdgeId e = 0; e < g.num_edges(); ++e) {
+      if (!tight[e]) continue;
+      ++before;
+      // Reduced-cost fixing: every path through e has relaxation value >= rc_value + rc[e].
+      const bool rc_out = use_rc && rc_value + rc[e] > keep + margin;
+      if (!(c.Through(e) < cutoff) || rc_out) tight[e] = false;
+      else ++kept;
+    }
+    if (kept > 0.5 * before) break;  // too little gone to change the relaxation much
+    SolveResult tr;
+    rc.clear();
+    if (TargetReachable(g, c.s, c.t, tight)) {
+      tr = Relaxation(g, c.s, c.t, tight, o, c.dl, c.integral, /*fallback_to_exact=*/false, &rc, &rc_value);
+    } else {
+      tr.status = SolveStatus::kInfeasible;
+    }
+    ++c.search_stats.tighten_rounds;
+    c.search_stats.edges_pruned = std::max(c.search_stats.edges_pruned, before - kept);
+    const bool proven = tr.status == SolveStatus::kInfeasible || std::isfinite(tr.lower_bound);
+    if (!proven) break;
+    const double tlb = tr.status == SolveStatus::kInfeasible ? kInf : tr.lower_bound;
+    const double lb = std::max(r->lower_bound, std::min(best, tlb));
+    Log(o, "tightening round " + std::to_string(round + 1) + ": " + std::to_string(kept) + " of " +
+               std::to_string(before) + " edges kept, bound " + std::to_string(lb));
+    if (tr.is_success() && tr.cost < best - 1e-9) {
+      const std::string msg = r->message;
+      r->path = tr.path;
+      r->path_edges = tr.path_edges;
+      r->points = tr.points;
+      r->cost = tr.cost;
+      r->flows = tr.flows;
+      r->message = msg;
+    }
+    r->relaxation_cost = std::max(r->relaxation_cost, tr.relaxation_cost);
+    r->stats.relaxation_ms += tr.stats.relaxation_ms;
+    r->stats.restriction_ms += tr.stats.restriction_ms;
+    r->lower_bound = lb;
+    Finish(o, c.integral, r);
+    current = tight;
+  }
+}
+
+/// The search's and tightening's statistics into r's.
+void CopySearchStats(const SolveStats& s, SolveStats* out) {
+  out->search_checks = s.search_checks;
+  out->search_expanded = s.search_expanded;
+  out->edges_pruned = s.edges_pruned;
+  out->search_settled = s.search_settled;
+  out->warm_start_used = s.warm_start_used;
+  out->changed_edges = s.changed_edges;
+  out->search_ms = s.search_ms;
+  out->reach_ms = s.reach_ms;
+  out->reach_levels = s.reach_levels;
+  out->reach_boxes = s.reach_boxes;
+  out->tighten_rounds = s.tighten_rounds;
+}
+
+}  // namespace
 
 SolveResult SolveShortestPath(const GraphOfConvexSets& g, VertexId s, VertexId t,
                               const SolveOptions& o) {
   Validate(g, s, t, o);
   const auto start = Clock::now();
   const Deadline dl(o.time_limit);
-  std::vector<bool> active(g.num_edges(), true);
+  SolveContext c{g, s, t, o, dl, std::vector<bool>(g.num_edges(), true)};
   for (EdgeId e = 0; e < g.num_edges(); ++e)
-    if (g.edge(e).v == s || g.edge(e).u == t || g.edge(e).removed) active[e] = false;
+    if (g.edge(e).v == s || g.edge(e).u == t || g.edge(e).removed) c.active[e] = false;
   double pre_ms = 0;
   if (o.preprocessing) {
     const auto t0 = Clock::now();
     const auto removable = internal::PreprocessEdges(g, s, t, dl);
     for (EdgeId e = 0; e < g.num_edges(); ++e)
-      if (removable[e]) active[e] = false;
+      if (removable[e]) c.active[e] = false;
     pre_ms = Ms(t0, Clock::now());
   }
-  const int used = static_cast<int>(std::count(active.begin(), active.end(), true));
+  const int used = static_cast<int>(std::count(c.active.begin(), c.active.end(), true));
   SolveResult r;
-  SolveStats search_stats;
-  if (!TargetReachable(g, s, t, active)) {
+  if (!TargetReachable(g, s, t, c.active)) {
     r.status = SolveStatus::kInfeasible;
     r.message = "the target cannot be reached from the source along any edge";
   } else {
-    const bool integral = o.integral_cost_bound && IntegralCosts(g, active);
-    // 1. The path search: certifies alone, or gives a path and a bound that prune the graph.
-    bool bounded = o.max_search_checks > 0;
-    std::vector<double> cost_lb;  // point-independent lower bound of every edge's cost
-    if (bounded) cost_lb = internal::EdgeCostLowerBounds(g);
-    for (EdgeId e = 0; bounded && e < g.num_edges(); ++e)
-      if (active[e] && !std::isfinite(cost_lb[e])) bounded = false;
+    c.integral = o.integral_cost_bound && IntegralCosts(g, c.active);
+    c.bounded = o.max_search_checks > 0;
+    if (c.bounded) c.cost_lb = internal::EdgeCostLowerBounds(g);
+    for (EdgeId e = 0; c.bounded && e < g.num_edges(); ++e)
+      if (c.active[e] && !std::isfinite(c.cost_lb[e])) c.bounded = false;
+    std::vector<bool> rest = c.active;
     internal::SearchOutcome so;
-    std::optional<internal::WarmSearch> warm;
-    std::vector<bool> rest = active;
-    std::vector<double> h, from_s;
-    // The least cost of any s-t path through edge e.
-    auto through = [&](EdgeId e) { return from_s[g.edge(e).u] + std::max(0.0, cost_lb[e]) + h[g.edge(e).v]; };
-    if (bounded) {
-      const auto t0 = Clock::now();
-      h = internal::BoundDistances(g, t, active, cost_lb, /*forward=*/false);
-      from_s = internal::BoundDistances(g, s, active, cost_lb, /*forward=*/true);
-      if (o.warm_start && WarmStartFits(g, s, t, *o.warm_start)) {
-        warm.emplace(MakeWarmSearch(g, active, cost_lb, h, *o.warm_start));
-        search_stats.warm_start_used = warm->has_incumbent ? 2 : 1;
-        search_stats.changed_edges = warm->num_changed;
-        Log(o, "warm start: " + std::to_string(warm->num_changed) + " edges added or changed, earlier bound " +
-                   std::to_string(warm->old_bound) + (warm->has_incumbent ? ", earlier path kept" : ", earlier path gone"));
-      }
-      const internal::WarmSearch* ws = warm ? &*warm : nullptr;
-      // First the plain search with a small budget: on fields whose sets chain easily it
-      // settles at once. Only if it does not are the reachability boxes built (they cost more
-      // than such a whole solve) and the search run again with them.
-      const int probe = o.reach_heuristic ? std::min(o.max_search_checks, o.reach_after_checks)
-                                          : o.max_search_checks;
-      if (probe > 0) so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, probe, dl.remaining(), nullptr, ws);
-      double unit = kInf;  // a level: the smallest positive edge cost lower bound
-      for (EdgeId e = 0; e < g.num_edges(); ++e)
-        if (active[e] && cost_lb[e] > 1e-9) unit = std::min(unit, cost_lb[e]);
-      if (!so.settled && o.reach_heuristic && std::isfinite(h[s]) && std::isfinite(unit) &&
-          !dl.expired()) {
-        // Rounds of boxes and search: reach_max_boxes boxes per vertex, then twice and four
-        // times as many if the search has not settled within kEscalationChecks checks (the
-        // union keeps more of the "or" between the edges out of a vertex). The last round gets
-        // the rest of the budget.
-        for (int boxes = o.reach_max_boxes;; boxes *= 2) {
-          const bool last = boxes >= 4 * o.reach_max_boxes;
-          const auto tr = Clock::now();
-          // Levels past the optimum change no key (a prefix whose bound passes the last level
-          // is keyed max_level + 1, above the cutoff if the optimum is at most that): the first
-          // round goes 3 levels past h(s), the later ones to twice h(s) and then some.
-          const double hs = std::ceil(h[s] / unit - 1e-9);
-          const int max_level = static_cast<int>(
-              std::min(1000.0, boxes == o.reach_max_boxes ? hs + 3 : 2.0 * hs + 8));
-          const internal::ReachBoxes reach(g, t, active, cost_lb, unit, max_level, boxes, dl);
-          // Every vertex's distance is at least its set's reachability bound.
-          for (VertexId v = 0; v < g.num_vertices(); ++v) h[v] = std::max(h[v], reach.VertexBound(v));
-          search_stats.reach_ms += Ms(tr, Clock::now());
-          search_stats.reach_levels = reach.levels();
-          search_stats.reach_boxes = boxes;
-          Log(o, "reachability boxes (" + std::to_string(boxes) + " per vertex): " +
-                     std::to_string(reach.levels()) + " levels, " + std::to_string(reach.propagations()) +
-                     " propagations, h(s) " + std::to_string(h[s]) + ", " + std::to_string(Ms(tr, Clock::now())) +
-                     " ms (the search has not settled in " + std::to_string(so.checks) + " checks)");
-          const int checks_before = so.checks;
-          const int left = o.max_search_checks - checks_before;
-          const int budget = last ? std::max(1, left) : std::max(1, std::min(left, kEscalationChecks));
-          internal::SearchOutcome next =
-              internal::SearchPaths(g, s, t, active, cost_lb, h, o, budget, dl.remaining(), &reach, ws);
-          // Both bounds are valid; the better path wins (a search settles relative to its own
-          // path, which is at least as good unless it found none).
-          next.lower_bound = std::max(next.lower_bound, so.lower_bound);
-          if (!next.found && so.found) {
-            next.found = true;
-            next.path = so.path;
-            next.restriction = so.restriction;
-            next.settled = next.settled && next.lower_bound >= internal::Cutoff(so.restriction.cost, o);
-          } else if (next.found && so.found && so.restriction.cost < next.restriction.cost) {
-            next.path = so.path;
-            next.restriction = so.restriction;
-            next.settled = next.lower_bound >= internal::Cutoff(so.restriction.cost, o);
-          }
-          next.checks += checks_before;
-          next.expanded += so.expanded;
-          so = std::move(next);
-          if (so.settled || last || so.checks >= o.max_search_checks || dl.expired()) break;
-        }
-      } else if (!so.settled && probe < o.max_search_checks && !dl.expired()) {
-        // No boxes (no positive cost unit, or turned off): the plain search with its whole budget.
-        const int probe_checks = so.checks;
-        so = internal::SearchPaths(g, s, t, active, cost_lb, h, o, o.max_search_checks, dl.remaining(), nullptr, ws);
-        so.checks += probe_checks;
-      }
-      search_stats.search_checks = so.checks;
-      search_stats.search_expanded = so.expanded;
-      if (so.found && !so.settled) {
-        // Edges on which every path costs at least the cutoff cannot lead to a better path.
-        const double cutoff = internal::Cutoff(so.restriction.cost, o);
-        for (EdgeId e = 0; e < g.num_edges(); ++e) {
-          if (!rest[e]) continue;
-          if (!(through(e) < cutoff)) {
-            rest[e] = false;
-            ++search_stats.edges_pruned;
-          }
-        }
-      }
-      search_stats.search_ms = Ms(t0, Clock::now());
-      Log(o, "path search: " + std::to_string(so.checks) + " prefix checks (" + std::to_string(so.extended) + " by extension, " + std::to_string(so.bounded) + " by bounds), " +
-                 (so.found ? "cost " + std::to_string(so.restriction.cost) : std::string("no path")) +
-                 ", bound " + std::to_string(so.lower_bound) + (so.settled ? " (settled)" : "") +
-                 ", " + std::to_string(search_stats.edges_pruned) + " edges pruned");
-    }
+    if (c.bounded) so = PathSearch(c, &rest);
     if (so.settled) {
-      search_stats.search_settled = true;
-      if (so.found) {
-        FillPath(g, so.path, so.restriction, &r);
-        r.status = SolveStatus::kFeasible;
-        r.lower_bound = so.lower_bound;
-        r.message = "certified by the path search; ";
-        Finish(o, integral, &r);
-      } else {
-        r.status = SolveStatus::kInfeasible;
-        r.lower_bound = kInf;
-        r.message = "the path search proved that no path satisfies the convex constraints";
-      }
+      c.search_stats.search_settled = true;
+      SettledResult(c, so, &r);
     } else {
-      // 2. Relaxation + rounding (exact: then branch and bound) on the pruned graph.
-      const bool have = so.found;
-      std::vector<double> rc;  // reduced costs of the flows in the last relaxation (kRelaxation)
-      double rc_value = -kInf; // that relaxation's value
-      SolveResult rr;
-      if (have && !TargetReachable(g, s, t, rest)) {
-        rr.status = SolveStatus::kInfeasible;  // no better path than the search's can exist
-        rr.lower_bound = kInf;
-      } else if (o.mode == SolveMode::kRelaxation) {
-        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/!have, &rc, &rc_value);
-      } else if (!o.exact_warm_start) {
-        rr = Exact(g, s, t, rest, o, dl, SolveResult{}, integral);
-      } else {
-        // Relaxation + rounding first: its path seeds the branch and bound, its value bounds it.
-        rr = Relaxation(g, s, t, rest, o, dl, integral, /*fallback_to_exact=*/false);
-        const bool settled = rr.status == SolveStatus::kOptimal || rr.status == SolveStatus::kInfeasible;
-        if (!settled && !dl.expired()) rr = Exact(g, s, t, rest, o, dl, rr, integral);
-      }
-      if (!have) {
-        r = std::move(rr);
-        r.lower_bound = std::max(r.lower_bound, so.lower_bound);
-        if (r.is_success()) Finish(o, integral, &r);
-      } else {
-        // Combine: the pruned graph's bound covers only paths better than the search's path.
-        r = std::move(rr);
-        const double best = so.restriction.cost;
-        const double rest_lb = r.status == SolveStatus::kInfeasible ? kInf : r.lower_bound;
-        const double lb = std::max(so.lower_bound, std::min(best, rest_lb));
-        if (!r.is_success() || r.cost >= best) {
-          const std::string msg = r.message;
-          FillPath(g, so.path, so.restriction, &r);
-          r.message = msg;
-        }
-        r.status = SolveStatus::kFeasible;
-        r.lower_bound = lb;
-        Finish(o, integral, &r);
-      }
-      // 3. Tighten: with a path of cost C known, drop every edge through which no path can beat
-      // C (combinatorial bounds); the relaxation of what is left bounds every better path, and is
-      // tighter than the first (fewer edges to split the flow over). Repeat while it pays.
-      std::vector<bool> current = rest;
-      for (int round = 0; bounded && round < 3 && r.status == SolveStatus::kFeasible && !dl.expired(); ++round) {
-        const double best = r.cost;
-        const double cutoff = internal::Cutoff(best, o);
-        // Keep an edge only if a path through it may cost <= keep (integral costs: C - 1).
-        const double keep = integral ? best - 1.0 : cutoff;
-        const bool use_rc = rc.size() == static_cast<size_t>(g.num_edges()) && std::isfinite(rc_value);
-        const double margin = 1e-6 * (1.0 + std::abs(rc_value));
-        std::vector<bool> tight = current;
-        int before = 0, kept = 0;
-        for (EdgeId e = 0; e < g.num_edges(); ++e) {
-          if (!tight[e]) continue;
-          ++before;
-          // Reduced-cost fixing: every path through e has relaxation value >= rc_value + rc[e].
-          const bool rc_out = use_rc && rc_value + rc[e] > keep + margin;
-          if (!(through(e) < cutoff) || rc_out) tight[e] = false;
-          else ++kept;
-        }
-        if (kept > 0.5 * before) break;  // too little gone to change the relaxation much
-        SolveResult tr;
-        rc.clear();
-        if (TargetReachable(g, s, t, tight)) {
-          tr = Relaxation(g, s, t, tight, o, dl, integral, /*fallback_to_exact=*/false, &rc, &rc_value);
-        } else {
-          tr.status = SolveStatus::kInfeasible;
-        }
-        ++search_stats.tighten_rounds;
-        search_stats.edges_pruned = std::max(search_stats.edges_pruned, before - kept);
-        const bool proven = tr.status == SolveStatus::kInfeasible || std::isfinite(tr.lower_bound);
-        if (!proven) break;
-        const double tlb = tr.status == SolveStatus::kInfeasible ? kInf : tr.lower_bound;
-        const double lb = std::max(r.lower_bound, std::min(best, tlb));
-        Log(o, "tightening round " + std::to_string(round + 1) + ": " + std::to_string(kept) + " of " +
-                   std::to_string(before) + " edges kept, bound " + std::to_string(lb));
-        if (tr.is_success() && tr.cost < best - 1e-9) {
-          const std::string msg = r.message;
-          r.path = tr.path;
-          r.path_edges = tr.path_edges;
-          r.points = tr.points;
-          r.cost = tr.cost;
-          r.flows = tr.flows;
-          r.message = msg;
-        }
-        r.relaxation_cost = std::max(r.relaxation_cost, tr.relaxation_cost);
-        r.stats.relaxation_ms += tr.stats.relaxation_ms;
-        r.stats.restriction_ms += tr.stats.restriction_ms;
-        r.lower_bound = lb;
-        Finish(o, integral, &r);
-        current = tight;
-      }
+      std::vector<double> rc;   // reduced costs of the flows in the last relaxation (kRelaxation)
+      double rc_value = -kInf;  // that relaxation's value
+      RelaxAndRound(c, so, rest, &r, &rc, &rc_value);
+      Tighten(c, rest, std::move(rc), rc_value, &r);
     }
   }
-  r.stats.search_checks = search_stats.search_checks;
-  r.stats.search_expanded = search_stats.search_expanded;
-  r.stats.edges_pruned = search_stats.edges_pruned;
-  r.stats.search_settled = search_stats.search_settled;
-  r.stats.warm_start_used = search_stats.warm_start_used;
-  r.stats.changed_edges = search_stats.changed_edges;
-  r.stats.search_ms = search_stats.search_ms;
-  r.stats.reach_ms = search_stats.reach_ms;
-  r.stats.reach_levels = search_stats.reach_levels;
-  r.stats.reach_boxes = search_stats.reach_boxes;
-  r.stats.tighten_rounds = search_stats.tighten_rounds;
+  CopySearchStats(c.search_stats, &r.stats);
   r.stats.vertices = g.num_vertices();
   r.stats.edges = g.num_edges();
   r.stats.edges_used = used;
