@@ -386,10 +386,10 @@ JointTrajectory TrajectoryFromGait(const spot_kinematics::Model& model,
 
 namespace {
 
-JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
-                                       const std::vector<spot_kinematics::Stance>& stances,
-                                       const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
-                                       const SwingTerrain* terrain) {
+/// TrajectoryFromGait, phase 1: the options it needs positive and the stances it can use.
+/// @throws std::invalid_argument (TrajectoryFromGait's documented errors).
+void CheckGaitTrajectoryInput(const std::vector<spot_kinematics::Stance>& stances,
+                              const GaitTrajectoryOptions& o) {
   if (stances.empty()) throw std::invalid_argument("TrajectoryFromGait: expected >= 1 stance, got 0");
   if (!(o.shift_duration > 0) || !(o.swing_duration > 0) || !(o.final_shift_duration > 0) ||
       !(o.knot_dt > 0) || o.initial_hold < 0 || o.final_hold < 0 || o.swing_height < 0 ||
@@ -403,6 +403,22 @@ JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
                                   " has no swing leg or support phase");
     }
   }
+}
+
+/// The timed phases of a crawl reference (holds, body shifts, pre-swing holds, swings, the final
+/// shift), the planned footholds and the statistics of the support-pose search and the swings.
+struct PhasePlan {
+  std::vector<Phase> phases;
+  std::vector<PlannedFoothold> footholds;
+  GaitTrajectoryStats search_stats;
+  double total = 0.0;  ///< s, the end of the last phase
+};
+
+/// TrajectoryFromGait, phase 2: per stance the support pose (searched), the shift into it, the
+/// hold and the swing (its bulge and lift, the clearances measured against `terrain` if given).
+PhasePlan BuildPhases(const spot_kinematics::Model& model,
+                      const std::vector<spot_kinematics::Stance>& stances,
+                      const GaitTrajectoryOptions& o, const SwingTerrain* terrain) {
   // Body height above the feet: the pendulum length of the ZMP rule.
   auto shift_duration_for = [&](const BodyPose& a, const BodyPose& b, const Feet& feet) {
     const double dist = (b.xyz - a.xyz).head<2>().norm();
@@ -416,7 +432,8 @@ JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
     return T;
   };
   // Phases.
-  std::vector<Phase> phases;
+  PhasePlan plan;
+  std::vector<Phase>& phases = plan.phases;
   double t = 0.0;
   auto add = [&](Phase p) {
     p.t0 = t;
@@ -435,9 +452,9 @@ JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
   BodyPose body = s0.body;
   Vector12d q_prev = s0.q;
   spot_kinematics::Data search_data(model);
-  GaitTrajectoryStats search_stats;
+  GaitTrajectoryStats& search_stats = plan.search_stats;
   int landed = -1;
-  std::vector<PlannedFoothold> footholds;
+  std::vector<PlannedFoothold>& footholds = plan.footholds;
   for (std::size_t k = 1; k < stances.size(); ++k) {
     const auto& prev = stances[k - 1];
     const auto& st = stances[k];
@@ -555,12 +572,20 @@ JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
     p.q0 = p.q1 = last.q;
     add(p);
   }
-  const double total = t;
+  plan.total = t;
 
-  // Knots.
+  return plan;
+}
+
+/// TrajectoryFromGait, phase 3: a knot every knot_dt: the body pose and feet of its phase, the
+/// legs' IK with the stance feet's rolling, contact flags and quasi-static contact forces. The IK
+/// clamps and fallbacks are counted in st.
+JointTrajectory SampleKnots(const spot_kinematics::Model& model, const PhasePlan& plan,
+                            const GaitTrajectoryOptions& o, GaitTrajectoryStats& st) {
+  const std::vector<Phase>& phases = plan.phases;
+  const double total = plan.total;
   JointTrajectory traj;
   spot_kinematics::Data data(model);
-  GaitTrajectoryStats st;
   const int n = static_cast<int>(std::ceil(total / o.knot_dt - 1e-9));
   std::size_t ph = 0;
   std::array<Eigen::Vector3d, kNumLegs> roll;  // accumulated rolling of each stance foot centre
@@ -669,6 +694,13 @@ JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
     }
     traj.contact_force.push_back(f);
   }
+  return traj;
+}
+
+/// TrajectoryFromGait, phase 4: joint velocities (central differences), the footholds, the final
+/// feet, and the statistics of the phases into st.
+void FinishTrajectory(const spot_kinematics::Stance& last, const PhasePlan& plan,
+                      JointTrajectory& traj, GaitTrajectoryStats& st) {
   // Velocities: central differences (one-sided at the ends).
   const std::size_t K = traj.t.size();
   traj.v.assign(K, Vector12d::Zero());
@@ -676,18 +708,29 @@ JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
     const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == K ? K - 1 : i + 1;
     traj.v[i] = (traj.q[b] - traj.q[a]) / (traj.t[b] - traj.t[a]);
   }
-  traj.footholds = footholds;
+  traj.footholds = plan.footholds;
   traj.final_feet = last.feet;
   st.knots = static_cast<int>(K);
-  st.min_support_com_margin = search_stats.min_support_com_margin;
-  st.min_support_leg_margin = search_stats.min_support_leg_margin;
-  st.max_support_torque_ratio = search_stats.max_support_torque_ratio;
-  st.bulged_swings = search_stats.bulged_swings;
-  st.max_swing_bulge = search_stats.max_swing_bulge;
-  st.raised_swings = search_stats.raised_swings;
-  st.max_swing_lift = search_stats.max_swing_lift;
-  st.min_swing_clearance = search_stats.min_swing_clearance;
-  st.min_stance_leg_clearance = search_stats.min_stance_leg_clearance;
+  st.min_support_com_margin = plan.search_stats.min_support_com_margin;
+  st.min_support_leg_margin = plan.search_stats.min_support_leg_margin;
+  st.max_support_torque_ratio = plan.search_stats.max_support_torque_ratio;
+  st.bulged_swings = plan.search_stats.bulged_swings;
+  st.max_swing_bulge = plan.search_stats.max_swing_bulge;
+  st.raised_swings = plan.search_stats.raised_swings;
+  st.max_swing_lift = plan.search_stats.max_swing_lift;
+  st.min_swing_clearance = plan.search_stats.min_swing_clearance;
+  st.min_stance_leg_clearance = plan.search_stats.min_stance_leg_clearance;
+}
+
+JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,
+                                       const std::vector<spot_kinematics::Stance>& stances,
+                                       const GaitTrajectoryOptions& o, GaitTrajectoryStats* stats,
+                                       const SwingTerrain* terrain) {
+  CheckGaitTrajectoryInput(stances, o);
+  const PhasePlan plan = BuildPhases(model, stances, o, terrain);
+  GaitTrajectoryStats st;
+  JointTrajectory traj = SampleKnots(model, plan, o, st);
+  FinishTrajectory(stances.back(), plan, traj, st);
   if (stats != nullptr) *stats = st;
   traj.validate();
   return traj;
