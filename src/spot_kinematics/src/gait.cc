@@ -577,88 +577,98 @@ bool InsideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector3d
   return HullMargin(p, pts) >= -tol;
 }
 
+namespace {
+
 /// Hind-pair stagger (m, along the heading) beyond which a hind candidate is tried late.
 constexpr double kHindStagger = 0.35;
 
-GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
-                     const GaitOptions& options) {
-  if (plan.steps.empty()) throw std::invalid_argument("plan has no steps: expected >= 1, got 0");
-  GaitResult res;
-  PhaseBuilder pb(model, options);
-  const int FL = LegIndex(Leg::kFrontLeft), FR = LegIndex(Leg::kFrontRight);
-  const int RL = LegIndex(Leg::kRearLeft), RR = LegIndex(Leg::kRearRight);
+/// A front step of the plan; history_index = index of its foothold in its side's history.
+struct FrontStep {
+  int plan_step;
+  int side;  // 0 left, 1 right
+  Eigen::Vector3d foothold;
+  int history_index;
+};
 
-  // The front steps of the plan (zero steps dropped) and, per side, the front footholds in order
-  // (index 0: the start); history_index = index of the step's foothold in its side's history.
-  struct FrontStep {
-    int plan_step;
-    int side;  // 0 left, 1 right
-    Eigen::Vector3d foothold;
-    int history_index;
-  };
+/// The plan's front steps (zero steps dropped) and, per side, the front footholds in order
+/// (index 0: the start).
+struct FrontSteps {
+  std::vector<FrontStep> steps;
+  std::array<std::vector<Eigen::Vector3d>, 2> history;
+};
+
+FrontSteps FrontStepsOf(const PairPlan& plan) {
   const PlanStep& s0 = plan.steps.front();
-  pb.SetStartPair(s0.left, s0.right);
-  std::array<std::vector<Eigen::Vector3d>, 2> history = {{{s0.left}, {s0.right}}};
-  std::vector<FrontStep> fronts;
+  FrontSteps out;
+  out.history = {{{s0.left}, {s0.right}}};
   for (std::size_t i = 1; i < plan.steps.size(); ++i) {
     const PlanStep& ps = plan.steps[i];
     if (!ps.moved) continue;
     const int side = *ps.moved == Side::kLeft ? 0 : 1;
     const Eigen::Vector3d& f = side == 0 ? ps.left : ps.right;
-    if ((f - history[side].back()).norm() <= 1e-12) continue;  // a zero step
-    history[side].push_back(f);
-    fronts.push_back({static_cast<int>(i), side, f, static_cast<int>(history[side].size()) - 1});
+    auto& h = out.history[static_cast<std::size_t>(side)];
+    if ((f - h.back()).norm() <= 1e-12) continue;  // a zero step
+    h.push_back(f);
+    out.steps.push_back({static_cast<int>(i), side, f, static_cast<int>(h.size()) - 1});
   }
+  return out;
+}
 
-  // Initial hind feet: about one hip spacing (front hip_x.x - rear hip_x.x, from the model) behind
-  // the front feet along the plan's overall heading; a few spacings are tried (the first decision
-  // of the search).
-  const Eigen::Vector2d mid0 = ((s0.left + s0.right) / 2).head<2>();
+/// The plan's overall heading: from the first to the last midpoint of the front feet (+x if
+/// they coincide).
+Eigen::Vector2d PlanHeading(const PairPlan& plan) {
+  const Eigen::Vector2d mid0 = ((plan.steps.front().left + plan.steps.front().right) / 2).head<2>();
   const Eigen::Vector2d midN = ((plan.steps.back().left + plan.steps.back().right) / 2).head<2>();
   Eigen::Vector2d heading = midN - mid0;
   if (heading.norm() < 1e-6) heading = Eigen::Vector2d::UnitX();
-  heading.normalize();
-  pb.SetReferenceYaw(std::atan2(heading.y(), heading.x()));
-  const double spacing = model.leg(Leg::kFrontLeft).hip_x_origin.x() -
-                         model.leg(Leg::kRearLeft).hip_x_origin.x();
-  // Candidate footholds near an ideal point: on flat ground (no stones) the point itself at the
-  // front foot's height; else per stone the nearest point, the centroid and the vertices, the ten
-  // nearest first.
-  auto nearby = [&](const Eigen::Vector2d& ideal, double z_flat) {
-    std::vector<std::pair<double, Eigen::Vector3d>> c;
-    if (terrain.stones.empty()) c.push_back({0.0, Eigen::Vector3d(ideal.x(), ideal.y(), z_flat)});
-    for (const Stone& st : terrain.stones) {
-      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-      for (const auto& v : st.polygon) centroid += v / static_cast<double>(st.polygon.size());
-      std::vector<Eigen::Vector2d> pts = {ClosestInPolygon(ideal, st.polygon), centroid};
-      pts.insert(pts.end(), st.polygon.begin(), st.polygon.end());
-      for (const Eigen::Vector2d& p : pts) {
-        c.push_back({(p - ideal).norm(), Eigen::Vector3d(p.x(), p.y(), st.z)});
-      }
-    }
-    std::stable_sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    if (c.size() > 10) c.resize(10);
-    return c;
-  };
-  // Start pairs: every combination of the candidates for a few spacing factors that keeps the
-  // hind feet behind the front foot of their side, the left one left of the right one,
-  // min_foot_separation to every other foot, and a support triangle for either front foot's
-  // first swing that can hold the CoM margin (inradius >= com_margin + 1 cm); the least total
-  // distance to the ideal points first, at most 12.
+  return heading.normalized();
+}
+
+/// Candidate footholds near an ideal point: on flat ground (no stones) the point itself at
+/// z_flat; else per stone the nearest point, the centroid and the vertices, the ten nearest
+/// first (with their distance to the ideal point).
+std::vector<std::pair<double, Eigen::Vector3d>> NearbyFootholds(const Terrain& terrain,
+                                                                const Eigen::Vector2d& ideal, double z_flat) {
+  std::vector<std::pair<double, Eigen::Vector3d>> c;
+  if (terrain.stones.empty()) c.push_back({0.0, Eigen::Vector3d(ideal.x(), ideal.y(), z_flat)});
+  for (const Stone& st : terrain.stones) {
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (const auto& v : st.polygon) centroid += v / static_cast<double>(st.polygon.size());
+    std::vector<Eigen::Vector2d> pts = {ClosestInPolygon(ideal, st.polygon), centroid};
+    pts.insert(pts.end(), st.polygon.begin(), st.polygon.end());
+    for (const Eigen::Vector2d& p : pts) c.push_back({(p - ideal).norm(), Eigen::Vector3d(p.x(), p.y(), st.z)});
+  }
+  std::stable_sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (c.size() > 10) c.resize(10);
+  return c;
+}
+
+struct StartPair {
+  double cost;
+  Eigen::Vector3d rl, rr;
+};
+
+/// Start pairs of hind feet: about one hip spacing behind the front feet along the heading (a
+/// few spacing factors: the first decision of the search), every combination of the candidates
+/// that keeps the hind feet behind the front foot of their side, the left one left of the right
+/// one, min_foot_separation to every other foot, and a support triangle for either front foot's
+/// first swing that can hold the CoM margin (inradius >= com_margin + 1 cm); the least total
+/// distance to the ideal points first, at most 12.
+std::vector<StartPair> StartPairs(const PlanStep& s0, const Terrain& terrain, const GaitOptions& options,
+                                  const Eigen::Vector2d& heading, double spacing) {
   const Eigen::Vector2d left_normal(-heading.y(), heading.x());
-  struct StartPair {
-    double cost;
-    Eigen::Vector3d rl, rr;
-  };
-  std::vector<StartPair> starts;
   auto inradius = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
     const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
     const Eigen::Vector2d i = (la * a + lb * b + lc * c) / std::max(la + lb + lc, 1e-300);
     return TriangleMargin(i, a, b, c);
   };
+  auto far = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return (a - b).head<2>().norm() >= options.min_foot_separation;
+  };
+  std::vector<StartPair> starts;
   for (double f : {0.7, 0.85, 1.0, 0.55, 1.15}) {
-    const auto cl = nearby(s0.left.head<2>() - f * spacing * heading, s0.left.z());
-    const auto cr = nearby(s0.right.head<2>() - f * spacing * heading, s0.right.z());
+    const auto cl = NearbyFootholds(terrain, s0.left.head<2>() - f * spacing * heading, s0.left.z());
+    const auto cr = NearbyFootholds(terrain, s0.right.head<2>() - f * spacing * heading, s0.right.z());
     for (const auto& candidate_l : cl) {
       // Named references, not structured bindings: a C++17 lambda below cannot capture those.
       const double dl = candidate_l.first;
@@ -666,9 +676,6 @@ GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& te
       for (const auto& candidate_r : cr) {
         const double dr = candidate_r.first;
         const Eigen::Vector3d& pr = candidate_r.second;
-        auto far = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-          return (a - b).head<2>().norm() >= options.min_foot_separation;
-        };
         const bool behind = (s0.left - pl).head<2>().dot(heading) > 0.0 &&
                             (s0.right - pr).head<2>().dot(heading) > 0.0;
         if (!behind || !far(pl, pr) || !far(pl, s0.left) || !far(pl, s0.right) ||
@@ -690,22 +697,102 @@ GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& te
   std::stable_sort(starts.begin(), starts.end(),
                    [](const StartPair& a, const StartPair& b) { return a.cost < b.cost; });
   if (starts.size() > 12) starts.resize(12);
+  return starts;
+}
 
-  // Per front step j, the index of each side's current front foothold in its history.
-  std::vector<std::array<int, 2>> current(fronts.size());
-  {
+/// Depth-first search over the hind-foot decisions (the front steps are fixed by the plan).
+/// Decisions (levels): the initial hind pair; after front step j, the hind foot of the same side
+/// (the paper's step; "no step" is its last option) and then the other hind foot (a catch-up
+/// step; "no step" is its first option, so it steps only when backtracking needs it, e.g. after
+/// a run of front steps on one side that would strand that hind foot).
+class HindSearch {
+ public:
+  HindSearch(const Model& model, const PairPlan& plan, const Terrain& terrain, const GaitOptions& options,
+             GaitResult& res)
+      : options_(options), res_(res), pb_(model, options), s0_(plan.steps.front()) {
+    pb_.SetStartPair(s0_.left, s0_.right);
+    FrontSteps fs = FrontStepsOf(plan);
+    fronts_ = std::move(fs.steps);
+    history_ = std::move(fs.history);
+    const Eigen::Vector2d heading = PlanHeading(plan);
+    pb_.SetReferenceYaw(std::atan2(heading.y(), heading.x()));
+    spacing_ = model.leg(Leg::kFrontLeft).hip_x_origin.x() - model.leg(Leg::kRearLeft).hip_x_origin.x();
+    starts_ = StartPairs(s0_, terrain, options, heading, spacing_);
+    // Per front step j, the index of each side's current front foothold in its history.
+    current_.resize(fronts_.size());
     std::array<int, 2> cur = {0, 0};
-    for (std::size_t j = 0; j < fronts.size(); ++j) {
-      cur[static_cast<std::size_t>(fronts[j].side)] = fronts[j].history_index;
-      current[j] = cur;
+    for (std::size_t j = 0; j < fronts_.size(); ++j) {
+      cur[static_cast<std::size_t>(fronts_[j].side)] = fronts_[j].history_index;
+      current_[j] = cur;
     }
   }
 
-  // Depth-first search over the hind-foot decisions (the front steps are fixed by the plan).
-  // Decisions (levels): the initial hind pair; after front step j, the hind foot of the same side
-  // (the paper's step; "no step" is its last option) and then the other hind foot (a catch-up
-  // step; "no step" is its first option, so it steps only when backtracking needs it, e.g. after
-  // a run of front steps on one side that would strand that hind foot).
+  /// Fills res (stances, status, counts, the failure of the deepest attempt).
+  void Run() {
+    Level init{Kind::kStart, -1, -1, 0, hind_at_, {}, 0, {}};
+    for (std::size_t k = 0; k < starts_.size(); ++k) init.options.push_back({static_cast<int>(k), false});
+    levels_.push_back(init);
+    if (starts_.empty()) {
+      Record(-1, 0, {Leg::kRearLeft, "initial stance: no hind footholds behind the front feet that "
+                                     "keep min_foot_separation"});
+    }
+    bool ok = Advance(levels_.back());
+    if (!ok) levels_.clear();
+    std::size_t j = 0;
+    int backtracks = 0;
+    while (ok && j < fronts_.size()) {
+      const FrontStep& fs = fronts_[j];
+      const Leg front = fs.side == 0 ? Leg::kFrontLeft : Leg::kFrontRight;
+      Stance next;
+      Failure why;
+      const bool stepped = pb_.step(res_.stances.back(), front, fs.foothold, next, why, false) ||
+                           pb_.step(res_.stances.back(), front, fs.foothold, next, why, true);
+      if (stepped) {
+        res_.stances.push_back(next);
+        levels_.push_back(MakeLevel(Kind::kSameSide, static_cast<int>(j), fs.side));
+        Advance(levels_.back());
+        PushCatchUp(static_cast<int>(j));
+        ++j;
+        continue;
+      }
+      Record(static_cast<int>(j), fs.plan_step, Failure{front, why.reason});
+      // Backtrack to the latest decision with an untried option.
+      ok = false;
+      while (!levels_.empty() && backtracks < options_.max_backtracks) {
+        ++backtracks;
+        Level& L = levels_.back();
+        if (Advance(L)) {
+          const int lj = L.j;
+          if (L.kind == Kind::kSameSide) PushCatchUp(lj);
+          j = static_cast<std::size_t>(lj + 1);
+          ok = true;
+          break;
+        }
+        levels_.pop_back();
+      }
+    }
+    res_.backtracks = backtracks;
+    if (!ok) {
+      res_.status = GaitStatus::kUnreachable;
+      res_.stances = std::move(deepest_stances_);
+      res_.failed_plan_step = deepest_step_;
+      res_.failed_leg = deepest_why_.leg;
+      res_.message = "plan step " + std::to_string(deepest_step_) +
+                     (deepest_why_.leg ? ", " + std::string(LegName(*deepest_why_.leg)) : std::string()) +
+                     ": " + deepest_why_.reason;
+      return;
+    }
+    res_.hind_steps_skipped = 0;
+    res_.catch_up_steps = 0;
+    for (const Level& L : levels_) {
+      const int chosen = L.options[L.next - 1].c;
+      if (L.kind == Kind::kSameSide && chosen < 0) ++res_.hind_steps_skipped;
+      if (L.kind == Kind::kCatchUp && chosen >= 0) ++res_.catch_up_steps;
+    }
+    res_.status = GaitStatus::kSuccess;
+  }
+
+ private:
   enum class Kind { kStart, kSameSide, kCatchUp };
   struct Option {
     int c;  // start pair index, or history index of the foothold, or -1: no step
@@ -721,176 +808,135 @@ GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& te
     std::size_t next = 0;
     std::vector<int> cheap_ok;  // candidates that succeeded in the cheap pass
   };
-  std::array<int, 2> hind_at = {-1, -1};  // history index the hind foot stands on (-1: start)
-  std::vector<Level> levels;
-  int deepest = -2;
-  Failure deepest_why;
-  int deepest_step = 0;
-  std::vector<Stance> deepest_stances;
-  auto record = [&](int j, int plan_step, const Failure& why) {
-    if (j > deepest) {
-      deepest = j;
-      deepest_why = why;
-      deepest_step = plan_step;
-      deepest_stances = res.stances;
-    }
-  };
 
-  // Candidate footholds for the hind foot of `side` after front step j: earlier front footholds
-  // of that side ahead of the hind foot, vacated by the front foot and at least half the hip
-  // spacing behind it along the body's heading (a hind foot next to or ahead of its front foot
-  // shortens or twists the body), nearest first to (hip spacing - last front step / 2) behind, which centres the
-  // front-hind distance on the hip spacing over the next front step; candidates that leave the
-  // hind pair staggered by more than kHindStagger come after the others. Every candidate is tried
-  // cheaply, then (if it failed) with the search's grid fallback.
-  auto make_level = [&](Kind kind, int j, int side) {
-    Level L{kind, j, side, res.stances.size(), hind_at, {}, 0, {}};
-    const auto& h = history[static_cast<std::size_t>(side)];
-    const int cur = current[static_cast<std::size_t>(j)][static_cast<std::size_t>(side)];
-    const Stance& now = res.stances.back();
+  /// Keeps the failure of the deepest front step reached (the result's message if all fail).
+  void Record(int j, int plan_step, const Failure& why) {
+    if (j > deepest_) {
+      deepest_ = j;
+      deepest_why_ = why;
+      deepest_step_ = plan_step;
+      deepest_stances_ = res_.stances;
+    }
+  }
+
+  /// Candidate footholds for the hind foot of `side` after front step j: earlier front footholds
+  /// of that side ahead of the hind foot, vacated by the front foot and at least half the hip
+  /// spacing behind it along the body's heading (a hind foot next to or ahead of its front foot
+  /// shortens or twists the body), nearest first to (hip spacing - last front step / 2) behind,
+  /// which centres the front-hind distance on the hip spacing over the next front step;
+  /// candidates that leave the hind pair staggered by more than kHindStagger come after the
+  /// others. Every candidate is tried cheaply, then (if it failed) with the search's grid
+  /// fallback.
+  Level MakeLevel(Kind kind, int j, int side) {
+    Level L{kind, j, side, res_.stances.size(), hind_at_, {}, 0, {}};
+    const auto& h = history_[static_cast<std::size_t>(side)];
+    const int cur = current_[static_cast<std::size_t>(j)][static_cast<std::size_t>(side)];
+    const Stance& now = res_.stances.back();
     const Eigen::Vector2d u(std::cos(now.body.yaw), std::sin(now.body.yaw));
     const Eigen::Vector3d& front = h[static_cast<std::size_t>(cur)];
-    const double len =
-        cur > 0 ? (front - h[static_cast<std::size_t>(cur - 1)]).head<2>().norm() : 0.0;
-    const double want = spacing - 0.5 * len;
+    const double len = cur > 0 ? (front - h[static_cast<std::size_t>(cur - 1)]).head<2>().norm() : 0.0;
+    const double want = spacing_ - 0.5 * len;
     auto behind = [&](int c) { return (front - h[static_cast<std::size_t>(c)]).head<2>().dot(u); };
-    const Eigen::Vector3d& other_hind =
-        now.feet[LegIndex(side == 0 ? Leg::kRearRight : Leg::kRearLeft)];
+    const Eigen::Vector3d& other_hind = now.feet[LegIndex(side == 0 ? Leg::kRearRight : Leg::kRearLeft)];
     auto stagger = [&](int c) {
       return std::max(0.0, std::abs((h[static_cast<std::size_t>(c)] - other_hind).head<2>().dot(u)) -
                                kHindStagger);
     };
     std::vector<int> cand;
-    for (int c = cur - 1; c > hind_at[static_cast<std::size_t>(side)]; --c) {
-      if (behind(c) >= 0.5 * spacing) cand.push_back(c);
+    for (int c = cur - 1; c > hind_at_[static_cast<std::size_t>(side)]; --c) {
+      if (behind(c) >= 0.5 * spacing_) cand.push_back(c);
     }
     std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) {
       const double sa = stagger(a), sb = stagger(b);
       if (std::abs(sa - sb) > 1e-9) return sa < sb;
       return std::abs(behind(a) - want) < std::abs(behind(b) - want) - 1e-9;
     });
-
     // A catch-up step comes first only if this hind foot lags more than the hip spacing behind
     // its front foot; otherwise "no step" is its first option.
     const Eigen::Vector3d& hind_now = now.feet[LegIndex(side == 0 ? Leg::kRearLeft : Leg::kRearRight)];
-    const bool lagging = (front - hind_now).head<2>().dot(u) > spacing;
+    const bool lagging = (front - hind_now).head<2>().dot(u) > spacing_;
     const bool step_first = kind == Kind::kSameSide || lagging;
     if (!step_first) L.options.push_back({-1, false});
     for (int c : cand) L.options.push_back({c, false});
     for (int c : cand) L.options.push_back({c, true});
     if (step_first) L.options.push_back({-1, false});
     return L;
-  };
+  }
 
-  // Tries the level's remaining options; true when one produced its stance (or "no step").
-  auto advance = [&](Level& L) {
-    res.stances.resize(L.stance_count);
-    hind_at = L.hind_at;
+  /// Tries the level's remaining options; true when one produced its stance (or "no step").
+  bool Advance(Level& L) {
+    res_.stances.resize(L.stance_count);
+    hind_at_ = L.hind_at;
+    const int FL = LegIndex(Leg::kFrontLeft), FR = LegIndex(Leg::kFrontRight);
+    const int RL = LegIndex(Leg::kRearLeft), RR = LegIndex(Leg::kRearRight);
     while (L.next < L.options.size()) {
       const Option opt = L.options[L.next++];
       if (L.kind == Kind::kStart) {
         Feet feet;
-        feet[FL] = s0.left;
-        feet[FR] = s0.right;
-        feet[RL] = starts[static_cast<std::size_t>(opt.c)].rl;
-        feet[RR] = starts[static_cast<std::size_t>(opt.c)].rr;
+        feet[FL] = s0_.left;
+        feet[FR] = s0_.right;
+        feet[RL] = starts_[static_cast<std::size_t>(opt.c)].rl;
+        feet[RR] = starts_[static_cast<std::size_t>(opt.c)].rr;
         Stance st;
         Failure why;
-        if (pb.stance(feet, std::nullopt, st, why)) {
-          res.stances.push_back(st);
+        if (pb_.stance(feet, std::nullopt, st, why)) {
+          res_.stances.push_back(st);
           return true;
         }
         why.reason = "initial stance: " + why.reason;
-        record(-1, 0, why);
+        Record(-1, 0, why);
         continue;
       }
       if (opt.c < 0) return true;  // no step
-      if (opt.thorough &&
-          std::find(L.cheap_ok.begin(), L.cheap_ok.end(), opt.c) != L.cheap_ok.end()) {
+      if (opt.thorough && std::find(L.cheap_ok.begin(), L.cheap_ok.end(), opt.c) != L.cheap_ok.end()) {
         continue;  // already explored from its cheap success
       }
       const Leg hind = L.side == 0 ? Leg::kRearLeft : Leg::kRearRight;
       Stance hs;
       Failure why;
-      if (pb.step(res.stances.back(), hind,
-                  history[static_cast<std::size_t>(L.side)][static_cast<std::size_t>(opt.c)], hs,
-                  why, opt.thorough)) {
+      if (pb_.step(res_.stances.back(), hind,
+                   history_[static_cast<std::size_t>(L.side)][static_cast<std::size_t>(opt.c)], hs, why,
+                   opt.thorough)) {
         if (!opt.thorough) L.cheap_ok.push_back(opt.c);
-        res.stances.push_back(hs);
-        hind_at[static_cast<std::size_t>(L.side)] = opt.c;
+        res_.stances.push_back(hs);
+        hind_at_[static_cast<std::size_t>(L.side)] = opt.c;
         return true;
       }
     }
     return false;
-  };
-  // After front step j: the same-side hind decision, then the catch-up decision (both always
-  // succeed: "no step" is among their options).
-  auto push_catch_up = [&](int j) {
-    levels.push_back(make_level(Kind::kCatchUp, j, 1 - fronts[static_cast<std::size_t>(j)].side));
-    advance(levels.back());
-  };
+  }
 
-  Level init{Kind::kStart, -1, -1, 0, hind_at, {}, 0, {}};
-  for (std::size_t k = 0; k < starts.size(); ++k) init.options.push_back({static_cast<int>(k), false});
-  levels.push_back(init);
-  if (starts.empty()) {
-    record(-1, 0, {Leg::kRearLeft, "initial stance: no hind footholds behind the front feet that "
-                                   "keep min_foot_separation"});
+  /// After front step j: the catch-up decision for the other hind foot (always succeeds: "no
+  /// step" is among its options).
+  void PushCatchUp(int j) {
+    levels_.push_back(MakeLevel(Kind::kCatchUp, j, 1 - fronts_[static_cast<std::size_t>(j)].side));
+    Advance(levels_.back());
   }
-  bool ok = advance(levels.back());
-  if (!ok) levels.clear();
-  std::size_t j = 0;
-  int backtracks = 0;
-  while (ok && j < fronts.size()) {
-    const FrontStep& fs = fronts[j];
-    const Leg front = fs.side == 0 ? Leg::kFrontLeft : Leg::kFrontRight;
-    Stance next;
-    Failure why;
-    const bool stepped = pb.step(res.stances.back(), front, fs.foothold, next, why, false) ||
-                         pb.step(res.stances.back(), front, fs.foothold, next, why, true);
-    if (stepped) {
-      res.stances.push_back(next);
-      levels.push_back(make_level(Kind::kSameSide, static_cast<int>(j), fs.side));
-      advance(levels.back());
-      push_catch_up(static_cast<int>(j));
-      ++j;
-      continue;
-    }
-    record(static_cast<int>(j), fs.plan_step, Failure{front, why.reason});
-    // Backtrack to the latest decision with an untried option.
-    ok = false;
-    while (!levels.empty() && backtracks < options.max_backtracks) {
-      ++backtracks;
-      Level& L = levels.back();
-      if (advance(L)) {
-        const int lj = L.j;
-        if (L.kind == Kind::kSameSide) push_catch_up(lj);
-        j = static_cast<std::size_t>(lj + 1);
-        ok = true;
-        break;
-      }
-      levels.pop_back();
-    }
-  }
-  res.backtracks = backtracks;
-  if (!ok) {
-    res.status = GaitStatus::kUnreachable;
-    res.stances = std::move(deepest_stances);
-    res.failed_plan_step = deepest_step;
-    res.failed_leg = deepest_why.leg;
-    res.message = "plan step " + std::to_string(deepest_step) +
-                  (deepest_why.leg ? ", " + std::string(LegName(*deepest_why.leg)) : std::string()) +
-                  ": " + deepest_why.reason;
-    return res;
-  }
-  res.hind_steps_skipped = 0;
-  res.catch_up_steps = 0;
-  for (const Level& L : levels) {
-    const int chosen = L.options[L.next - 1].c;
-    if (L.kind == Kind::kSameSide && chosen < 0) ++res.hind_steps_skipped;
-    if (L.kind == Kind::kCatchUp && chosen >= 0) ++res.catch_up_steps;
-  }
-  res.status = GaitStatus::kSuccess;
+
+  const GaitOptions& options_;
+  GaitResult& res_;
+  PhaseBuilder pb_;
+  const PlanStep& s0_;
+  std::vector<FrontStep> fronts_;
+  std::array<std::vector<Eigen::Vector3d>, 2> history_;
+  double spacing_ = 0.0;
+  std::vector<StartPair> starts_;
+  std::vector<std::array<int, 2>> current_;
+  std::array<int, 2> hind_at_ = {-1, -1};  // history index the hind foot stands on (-1: start)
+  std::vector<Level> levels_;
+  int deepest_ = -2;
+  Failure deepest_why_;
+  int deepest_step_ = 0;
+  std::vector<Stance> deepest_stances_;
+};
+
+}  // namespace
+
+GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
+                     const GaitOptions& options) {
+  if (plan.steps.empty()) throw std::invalid_argument("plan has no steps: expected >= 1, got 0");
+  GaitResult res;
+  HindSearch(model, plan, terrain, options, res).Run();
   return res;
 }
 
