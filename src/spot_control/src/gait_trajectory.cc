@@ -102,6 +102,14 @@ double SwingClearance(const spot_kinematics::Model& model, spot_kinematics::Data
   const Eigen::Isometry3d inv = base.inverse();
   double m = std::numeric_limits<double>::infinity();
   Vector12d q = q_other;
+  // The stones higher than the swing's lower end (kHigherStoneStep): the leg, lifted from and
+  // set down on stones no higher than its ends, stays above the others (its lower leg 2-4 cm
+  // above the stone it stands on at the ends, inside the contact zones). Counting every stone
+  // raised 20-25 swings on a flat field for nothing (docs/benchmarks_spot_sim.md).
+  spot_kinematics::Terrain higher;
+  for (const auto& s : terrain.terrain->stones) {
+    if (s.z > std::min(a.z(), b.z()) + kHigherStoneStep) higher.stones.push_back(s);
+  }
   for (int i = 1; i < knots; ++i) {
     const double u = static_cast<double>(i) / knots;
     const Eigen::Vector3d c =
@@ -113,9 +121,10 @@ double SwingClearance(const spot_kinematics::Model& model, spot_kinematics::Data
     // Within the contact zone the leg is in (about) its stance configuration, which no lift
     // changes (its lower leg stands 2-4 cm clear of flat ground).
     if ((c - c0).norm() < kSwingFootContactZone || (c - c1).norm() < kSwingFootContactZone) continue;
+    if (higher.stones.empty()) continue;
     q.segment<3>(3 * L) = r.q;
     spot_kinematics::ForwardKinematics(model, data, base, q);
-    const auto lc = spot_kinematics::ComputeLegClearance(model, data, *terrain.shapes, leg, *terrain.terrain, 0.2);
+    const auto lc = spot_kinematics::ComputeLegClearance(model, data, *terrain.shapes, leg, higher, 0.2);
     m = std::min({m, lc.legs(), lc.foot});
   }
   return m;
@@ -132,6 +141,29 @@ double StanceLegClearance(const spot_kinematics::Model& model, spot_kinematics::
     m = std::min(m, spot_kinematics::ComputeLegClearance(model, data, *terrain.shapes,
                                                   spot_kinematics::kAllLegs[static_cast<std::size_t>(l)],
                                                   *terrain.terrain, 0.2)
+                        .legs());
+  }
+  return m;
+}
+
+/// The smallest upper/lower-leg clearance of the four legs at the configuration of the last
+/// ForwardKinematics (or ComputeKinematics) on `data`, each leg against the stones higher than
+/// its own foothold `feet` (contact points) by more than kHigherStoneStep; +infinity if no
+/// stone is higher.
+double HigherStoneLegClearance(const spot_kinematics::Model& model, const spot_kinematics::Data& data,
+                               const std::array<Eigen::Vector3d, 4>& feet,
+                               const SwingTerrain& terrain) {
+  double m = std::numeric_limits<double>::infinity();
+  spot_kinematics::Terrain higher;
+  for (int l = 0; l < kNumLegs; ++l) {
+    const auto I = static_cast<std::size_t>(l);
+    higher.stones.clear();
+    for (const auto& s : terrain.terrain->stones) {
+      if (s.z > feet[I].z() + kHigherStoneStep) higher.stones.push_back(s);
+    }
+    if (higher.stones.empty()) continue;
+    m = std::min(m, spot_kinematics::ComputeLegClearance(model, data, *terrain.shapes,
+                                                         spot_kinematics::kAllLegs[I], higher, 0.2)
                         .legs());
   }
   return m;
@@ -251,7 +283,8 @@ SupportPoseScore ScoreSupportPose(const spot_kinematics::Model& model, spot_kine
                                   const std::array<Eigen::Vector3d, 4>& feet_liftoff,
                                   const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing,
                                   double gravity, double friction,
-                                  std::array<Vector12d, 2>* q_out) {
+                                  std::array<Vector12d, 2>* q_out, const SwingTerrain* terrain,
+                                  const spot_kinematics::BodyPose* shift_from) {
   SupportPoseScore sc;
   sc.com_margin = sc.leg_margin = std::numeric_limits<double>::infinity();
   const Eigen::Isometry3d base = body.transform();
@@ -277,6 +310,9 @@ SupportPoseScore ScoreSupportPose(const spot_kinematics::Model& model, spot_kine
     }
     if (q_out != nullptr) (*q_out)[static_cast<std::size_t>(c)] = q;
     spot_kinematics::ComputeKinematics(model, data, base, q);
+    if (terrain != nullptr && sc.leg_margin >= 0) {
+      sc.stance_clearance = std::min(sc.stance_clearance, HigherStoneLegClearance(model, data, feet, *terrain));
+    }
     const Eigen::Vector3d com = data.com;
     sc.com_margin = std::min(
         sc.com_margin, spot_kinematics::TriangleMargin(
@@ -293,6 +329,28 @@ SupportPoseScore ScoreSupportPose(const spot_kinematics::Model& model, spot_kine
     }
     sc.torque_ratio = std::max(sc.torque_ratio, tau.cwiseAbs().cwiseQuotient(model.effort_limit).maxCoeff());
   }
+  if (terrain != nullptr && shift_from != nullptr && sc.leg_margin >= 0) {
+    // The body shift into this pose with the lift-off feet planted (the reference's shift
+    // phase follows the straight line between the poses).
+    for (double s : {0.25, 0.5, 0.75}) {
+      const Eigen::Isometry3d b = LerpBody(*shift_from, body, s).transform();
+      const Eigen::Isometry3d b_inv = b.inverse();
+      Vector12d q;
+      bool reach = true;
+      for (int l = 0; l < kNumLegs && reach; ++l) {
+        const auto I = static_cast<std::size_t>(l);
+        const auto r = spot_kinematics::LegInverseKinematics(
+            model, spot_kinematics::kAllLegs[I],
+            b_inv * spot_kinematics::FootTargetFromContact(model, feet_liftoff[I]));
+        reach = r.is_success();
+        q.segment<3>(3 * l) = r.q;
+      }
+      if (!reach) continue;  // the reference clamps or interpolates such a knot (ik stats)
+      spot_kinematics::ForwardKinematics(model, data, b, q);
+      sc.stance_clearance =
+          std::min(sc.stance_clearance, HigherStoneLegClearance(model, data, feet_liftoff, *terrain));
+    }
+  }
   if (!(sc.leg_margin > -0.5)) sc.torque_ratio = 10.0;
   return sc;
 }
@@ -306,7 +364,12 @@ namespace {
 /// interpolated that leg in joint space, its stance foot moved, 527 leg-knots on heights seed 6.)
 double SupportObjective(const SupportPoseScore& s, const GaitTrajectoryOptions& o) {
   if (!(s.leg_margin >= 0)) return -1e3 + std::max(s.leg_margin, -1e2);
-  return std::min({(s.leg_margin - o.support_leg_margin) / 0.1,
+  // The legs' clearance from higher stones binds only below its target (1 cm short weighs as
+  // much as 3 cm of CoM margin): above it a pose is not preferred for more clearance.
+  const double clearance = o.support_stance_clearance > 0 && s.stance_clearance < o.support_stance_clearance
+                               ? (s.stance_clearance - o.support_stance_clearance) / 0.01
+                               : std::numeric_limits<double>::infinity();
+  return std::min({clearance, (s.leg_margin - o.support_leg_margin) / 0.1,
                    (s.com_margin - o.support_com_margin) / 0.03,
                    (o.support_torque_ratio - s.torque_ratio) / 0.15});
 }
@@ -319,10 +382,14 @@ spot_kinematics::BodyPose SearchSupportPose(const spot_kinematics::Model& model,
                                             const std::array<Eigen::Vector3d, 4>& feet_liftoff,
                                             const std::array<Eigen::Vector3d, 4>& feet_touchdown,
                                             Leg swing, const GaitTrajectoryOptions& o,
-                                            SupportPoseScore* score) {
+                                            SupportPoseScore* score, const SwingTerrain* terrain,
+                                            const spot_kinematics::BodyPose* shift_from) {
+  const SwingTerrain* clearance_terrain = o.support_stance_clearance > 0 ? terrain : nullptr;
   auto eval = [&](const BodyPose& b) {
-    return SupportObjective(
-        ScoreSupportPose(model, data, b, feet_liftoff, feet_touchdown, swing, o.gravity, o.force_friction), o);
+    return SupportObjective(ScoreSupportPose(model, data, b, feet_liftoff, feet_touchdown, swing,
+                                             o.gravity, o.force_friction, nullptr,
+                                             clearance_terrain, shift_from),
+                            o);
   };
   BodyPose best = start;
   double best_f = eval(start);
@@ -363,7 +430,7 @@ spot_kinematics::BodyPose SearchSupportPose(const spot_kinematics::Model& model,
   }
   if (score != nullptr) {
     *score = ScoreSupportPose(model, data, best, feet_liftoff, feet_touchdown, swing, o.gravity,
-                              o.force_friction);
+                              o.force_friction, nullptr, terrain, shift_from);
   }
   return best;
 }
@@ -464,7 +531,10 @@ PhasePlan BuildPhases(const spot_kinematics::Model& model,
     Vector12d q_lift = sp.q_liftoff, q_touch = sp.q_touchdown;
     if (o.search_support) {
       SupportPoseScore sc;
-      support = SearchSupportPose(model, search_data, sp.body, prev.feet, st.feet, *st.swing, o, &sc);
+      support = SearchSupportPose(model, search_data, sp.body, prev.feet, st.feet, *st.swing, o, &sc,
+                                  terrain, &body);
+      search_stats.min_support_stance_clearance =
+          std::min(search_stats.min_support_stance_clearance, sc.stance_clearance);
       std::array<Vector12d, 2> qs;
       (void)ScoreSupportPose(model, search_data, support, prev.feet, st.feet, *st.swing, o.gravity,
                              o.force_friction, &qs);
@@ -720,6 +790,7 @@ void FinishTrajectory(const spot_kinematics::Stance& last, const PhasePlan& plan
   st.max_swing_lift = plan.search_stats.max_swing_lift;
   st.min_swing_clearance = plan.search_stats.min_swing_clearance;
   st.min_stance_leg_clearance = plan.search_stats.min_stance_leg_clearance;
+  st.min_support_stance_clearance = plan.search_stats.min_support_stance_clearance;
 }
 
 JointTrajectory TrajectoryFromGaitImpl(const spot_kinematics::Model& model,

@@ -1,4 +1,8 @@
 // The swings clear the terrain along the whole leg (GaitTrajectoryOptions::swing_terrain_clearance).
+#include <limits>
+#include <string>
+#include <utility>
+
 #include <gtest/gtest.h>
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/inverse_kinematics.h>
@@ -107,8 +111,10 @@ TEST(SwingTerrainClearance, RaisedSwingsClearAHigherStone) {
   EXPECT_GT(stats.raised_swings, 0);
   EXPECT_EQ(plain_stats.raised_swings, 0);
   EXPECT_LE(stats.max_swing_lift, o.swing_max_lift + 1e-12);
-  // The stats' clearance (searched on the swing path without rolling) is the sampled one.
-  EXPECT_NEAR(stats.min_swing_clearance, c, 0.01);
+  // The stats' clearance (searched on the swing path without rolling) counts only the stones
+  // higher than each swing's lower end (kHigherStoneStep): at least the sampled clearance from
+  // every stone, within the sampling's 1 cm.
+  EXPECT_GE(stats.min_swing_clearance, c - 0.01);
   EXPECT_THROW((void)TrajectoryFromGait(model(), g.stances, o, nullptr, SwingTerrain{}),
                std::invalid_argument);
 }
@@ -164,6 +170,86 @@ TEST(GaitTrajectoryIk, ALegBeyondAJointLimitIsClampedContinuously) {
     }
   }
   EXPECT_LT(largest_step, 0.01);
+}
+
+
+/// The smallest clearance, over every knot of `traj`, of the upper and lower leg of every leg in
+/// contact from every stone of `terrain` (the stone it stands on included).
+double MinStanceLegClearance(const JointTrajectory& traj, const Terrain& terrain,
+                             const spot_kinematics::LegShapes& shapes) {
+  spot_kinematics::Data d(model());
+  double m = 1.0;
+  for (std::size_t k = 0; k < traj.size(); ++k) {
+    spot_kinematics::ForwardKinematics(model(), d, traj.base[k], traj.q[k]);
+    for (int l = 0; l < spot_kinematics::kNumLegs; ++l) {
+      if (!traj.in_contact[k][static_cast<std::size_t>(l)]) continue;
+      m = std::min(m, spot_kinematics::ComputeLegClearance(
+                          model(), d, shapes, spot_kinematics::kAllLegs[static_cast<std::size_t>(l)],
+                          terrain)
+                          .legs());
+    }
+  }
+  return m;
+}
+
+// Walking down a step (the start platform `drop` above the next stone, a gap of 8 cm), the front
+// footholds 6-10 cm past the low stone's edge: a foot there has the higher platform 14-18 cm
+// behind it, and a lower leg trails about 0.2 m behind and above its foot (heights family:
+// the reference's stance legs reached 1.3-6.6 cm into such a stone, and runs ended with the
+// lower leg on it). Without the terrain the support poses put some stance leg's lower leg into
+// the platform (clearance < 0); with it (GaitTrajectoryOptions::support_stance_clearance, the
+// pipeline's support margins) every leg in contact keeps its upper and lower leg >= 1 cm clear of
+// every stone at every knot of the reference (the 3 cm asked is a target the search trades
+// against the CoM and torque margins). Not every step-down is solved by the body pose alone:
+// with the footholds 14-18 cm past the edge a hind leg stays 2-5 cm inside the platform
+// (measured; the footholds would have to see it).
+TEST(SupportStanceClearance, StanceLegsClearAHigherStoneBehindTheFeet) {
+  const auto shapes = spot_kinematics::LoadDefaultLegShapes(model());
+  GaitTrajectoryOptions o;
+  o.support_com_margin = 0.08;  // spot_pipeline's DefaultPipelineGaitTrajectoryOptions
+  o.support_torque_ratio = 0.7;
+  for (const auto& [drop, first] : {std::pair{0.15, 0.06}, std::pair{0.15, 0.10}, std::pair{0.2, 0.06}}) {
+    SCOPED_TRACE("drop " + std::to_string(drop) + " m, footholds " + std::to_string(first) +
+                 " m past the edge");
+    const StepDown s = MakeStepDown(drop, 0.3, 0.08, first + 0.08, 0.3, 6);
+    const auto g = spot_kinematics::BuildGait(model(), s.plan, s.terrain);
+    ASSERT_TRUE(g.is_success()) << g.message;
+    const auto plain = TrajectoryFromGait(model(), g.stances, o);
+    GaitTrajectoryStats stats;
+    const auto with = TrajectoryFromGait(model(), g.stances, o, &stats, SwingTerrain{&s.terrain, &shapes});
+    EXPECT_LT(MinStanceLegClearance(plain, s.terrain, shapes), 0.0);
+    EXPECT_GE(MinStanceLegClearance(with, s.terrain, shapes), 0.01);
+    EXPECT_GE(stats.min_support_stance_clearance, 0.01);
+    // Off (0): the searched poses are those without the terrain.
+    GaitTrajectoryOptions off = o;
+    off.support_stance_clearance = 0.0;
+    off.swing_terrain_clearance = 0.0;
+    const auto without = TrajectoryFromGait(model(), g.stances, off, nullptr, SwingTerrain{&s.terrain, &shapes});
+    ASSERT_EQ(without.size(), plain.size());
+    for (std::size_t k = 0; k < plain.size(); k += 97) {
+      EXPECT_LT((without.q[k] - plain.q[k]).cwiseAbs().maxCoeff(), 1e-12) << "knot " << k;
+    }
+  }
+}
+
+// On flat ground no stone is higher than a foothold: the terrain changes no support pose and
+// raises no swing (support_stance_clearance and swing_terrain_clearance count higher stones
+// only), so the reference is the one without the terrain, knot for knot.
+TEST(SupportStanceClearance, FlatGroundReferenceUnchanged) {
+  const auto shapes = spot_kinematics::LoadDefaultLegShapes(model());
+  const StepDown s = MakeStepDown(0.0, 0.3, 0.08, 0.16, 0.3, 6);
+  const auto g = spot_kinematics::BuildGait(model(), s.plan, s.terrain);
+  ASSERT_TRUE(g.is_success()) << g.message;
+  const GaitTrajectoryOptions o;
+  GaitTrajectoryStats stats;
+  const auto plain = TrajectoryFromGait(model(), g.stances, o);
+  const auto with = TrajectoryFromGait(model(), g.stances, o, &stats, SwingTerrain{&s.terrain, &shapes});
+  ASSERT_EQ(with.size(), plain.size());
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    ASSERT_LT((with.q[k] - plain.q[k]).cwiseAbs().maxCoeff(), 1e-12) << "knot " << k;
+  }
+  EXPECT_EQ(stats.raised_swings, 0);
+  EXPECT_EQ(stats.min_support_stance_clearance, std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -104,10 +104,15 @@ spot_control::GaitTrajectoryOptions DefaultPipelineGaitTrajectoryOptions() {
   spot_control::GaitTrajectoryOptions g;
   g.support_com_margin = 0.08;
   g.support_torque_ratio = 0.7;
-  // Swing lifts are not raised for the terrain by default (the clearance is still measured and
-  // reported): with 0.03 m the held-out field family (flat) arrived on 0 of 10 instead of 2 and
-  // heights on 0 of 10 as before (docs/benchmarks_spot_sim.md, issue 12).
-  g.swing_terrain_clearance = 0.0;
+  // Swing lifts raised until the swing leg clears the stones higher than the swing's lower end
+  // by 3 cm (GaitTrajectoryOptions::swing_terrain_clearance, kHigherStoneStep), and the support
+  // poses keep the legs 3 cm from the stones higher than their feet (support_stance_clearance,
+  // GaitTrajectoryOptions' default): both change nothing on terrain without height steps (the
+  // field, narrow, wide and symmetric families). Counting every stone, the raise lifted 20-25
+  // swings on the flat held-out field for nothing (0 of 10 arrived instead of 2); heights
+  // development seeds 0-9: 1 -> 3 of 10 arrived with both (2 with the support poses alone)
+  // (docs/benchmarks_spot_sim.md, issue 12).
+  g.swing_terrain_clearance = 0.03;
   return g;
 }
 
@@ -129,6 +134,8 @@ std::string CheckCrawlOptionRanges(const PipelineOptions& o) {
       {"gait reference: swing_terrain_clearance (--swing-terrain-clearance)",
        o.gait_trajectory.swing_terrain_clearance, 0, 0.1, "m"},
       {"gait reference: swing_max_lift (--swing-max-lift)", o.gait_trajectory.swing_max_lift, 0.01, 0.4, "m"},
+      {"gait reference: support_stance_clearance (--support-stance-clearance)",
+       o.gait_trajectory.support_stance_clearance, 0, 0.1, "m"},
   });
 }
 
@@ -265,7 +272,10 @@ json PipelineJson(const PipelineResult& r, const PipelineOptions& o) {
                           {"pre_swing_hold", o.gait_trajectory.pre_swing_hold},
                           {"zmp_excursion", o.gait_trajectory.zmp_excursion},
                           {"swing_clearance", o.gait_trajectory.swing_clearance},
-                          {"swing_max_bulge", o.gait_trajectory.swing_max_bulge}}},
+                          {"swing_max_bulge", o.gait_trajectory.swing_max_bulge},
+                          {"swing_terrain_clearance", o.gait_trajectory.swing_terrain_clearance},
+                          {"swing_max_lift", o.gait_trajectory.swing_max_lift},
+                          {"support_stance_clearance", o.gait_trajectory.support_stance_clearance}}},
       {"wbc", {{"knots", o.wbc.knots}, {"duration", o.wbc.duration}, {"mu", o.wbc.mu},
                {"rate_hz", o.wbc_rate_hz}, {"torque_limit_ratio", o.wbc.torque_limit_ratio},
                {"hold_last_forces", o.wbc_hold_last_forces}}},
@@ -538,7 +548,9 @@ bool TrajectoryStage(StageRunner& s, const PlannedSteps& plan, const BuiltGait& 
             fmt("%.3f", st.min_support_com_margin) + " m, " + std::to_string(st.raised_swings) +
             " swings raised (max lift " + fmt("%.3f", st.max_swing_lift) +
             " m), min swing clearance " + fmt("%.3f", st.min_swing_clearance) +
-            " m, min stance leg clearance " + fmt("%.3f", st.min_stance_leg_clearance) + " m";
+            " m, min stance leg clearance " + fmt("%.3f", st.min_stance_leg_clearance) +
+            " m, min support stance clearance (higher stones) " +
+            fmt("%.3f", st.min_support_stance_clearance) + " m";
   }
   if (options.tracker == "wbc") {
     text += ", " + std::to_string(r.wbc_converged) + "/" + std::to_string(r.wbc_steps) +

@@ -98,7 +98,20 @@ struct GaitTrajectoryOptions {
   double support_leg_margin = 0.05;    ///< rad, wanted LegWorkspaceMargin of every leg
   double support_torque_ratio = 0.85;  ///< wanted max |tau_ff| / effort of the static torques
   double support_search_radius = 0.25; ///< m, x-y search box half-width around the gait's pose
+  /// m, wanted clearance of every leg's upper and lower leg from the stones higher than its own
+  /// foothold (by more than kHigherStoneStep) at the searched support poses: at the swing's
+  /// lift-off and touch-down and at 1/4, 1/2, 3/4 of the body shift into the pose (0: off; only
+  /// with a SwingTerrain). Why: on the heights family a stance leg's lower leg, which trails
+  /// about 0.2 m behind and above its foot, reached 1.3-6.6 cm into a higher stone behind the
+  /// foot in the reference (held-out seeds 1000-1009), and the run ended with that lower leg on
+  /// the stone (docs/benchmarks_spot_sim.md, issue 12). On terrain without height steps it
+  /// changes nothing.
+  double support_stance_clearance = 0.03;
 };
+
+/// m: a stone counts as higher than a foothold (for support_stance_clearance and
+/// swing_terrain_clearance) if its top is more than this above the foothold's.
+inline constexpr double kHigherStoneStep = 0.01;
 
 struct GaitTrajectoryStats {
   int knots = 0;
@@ -120,6 +133,9 @@ struct GaitTrajectoryStats {
   double max_swing_lift = 0.0;
   double min_swing_clearance = std::numeric_limits<double>::infinity();
   double min_stance_leg_clearance = std::numeric_limits<double>::infinity();
+  /// With a SwingTerrain and search_support: the smallest SupportPoseScore::stance_clearance of
+  /// the support poses used (m; the legs against the stones higher than their footholds).
+  double min_support_stance_clearance = std::numeric_limits<double>::infinity();
 };
 
 /// Inside the foot's contact zone (m: its sphere centre this close to its lift-off or touch-down
@@ -141,6 +157,10 @@ struct SupportPoseScore {
   double leg_margin = 0.0;    ///< rad, min spot_kinematics::LegWorkspaceMargin of the four legs
   double torque_ratio = 0.0;  ///< max |tau| / effort of the static torques with the
                               ///< TorqueAwareContactForces of the three stance feet
+  /// m, with a terrain: the smallest clearance of a leg (upper or lower leg) from the stones
+  /// higher than its foothold (kHigherStoneStep), at lift-off, touch-down and along the shift
+  /// from `shift_from`; +infinity without a terrain or with no higher stone.
+  double stance_clearance = std::numeric_limits<double>::infinity();
 };
 
 /// @throws std::invalid_argument if stances is empty, a stance k >= 1 has no swing or support
@@ -199,7 +219,8 @@ struct SupportPoseScore {
     const spot_kinematics::Model& model, spot_kinematics::Data& data,
     const spot_kinematics::BodyPose& body, const std::array<Eigen::Vector3d, 4>& feet_liftoff,
     const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing, double gravity,
-    double friction, std::array<spot_kinematics::Vector12d, 2>* q_out = nullptr);
+    double friction, std::array<spot_kinematics::Vector12d, 2>* q_out = nullptr,
+    const SwingTerrain* terrain = nullptr, const spot_kinematics::BodyPose* shift_from = nullptr);
 
 /// The support pose (x, y, yaw; z kept) that maximises min((leg margin - support_leg_margin) /
 /// 0.1 rad, (CoM margin - support_com_margin) / 3 cm, (support_torque_ratio - torque ratio) /
@@ -208,6 +229,7 @@ struct SupportPoseScore {
     const spot_kinematics::Model& model, spot_kinematics::Data& data,
     const spot_kinematics::BodyPose& start, const std::array<Eigen::Vector3d, 4>& feet_liftoff,
     const std::array<Eigen::Vector3d, 4>& feet_touchdown, Leg swing,
-    const GaitTrajectoryOptions& options, SupportPoseScore* score = nullptr);
+    const GaitTrajectoryOptions& options, SupportPoseScore* score = nullptr,
+    const SwingTerrain* terrain = nullptr, const spot_kinematics::BodyPose* shift_from = nullptr);
 
 }  // namespace spot_control

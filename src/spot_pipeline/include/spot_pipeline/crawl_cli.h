@@ -48,7 +48,10 @@ inline void AddCrawlCliOptions(CLI::App& app, PipelineOptions& o) {
                  "gait reference: m, the largest outward bulge of a swing, in [0, 0.15]")
       ->capture_default_str();
   app.add_option("--swing-terrain-clearance", o.gait_trajectory.swing_terrain_clearance,
-                 "gait reference: m, swing lifts raised until the swing leg clears the stones by this (0: off), in [0, 0.1]")
+                 "gait reference: m, swing lifts raised until the swing leg clears the stones higher than the swing's lower end by this (0: off), in [0, 0.1]")
+      ->capture_default_str();
+  app.add_option("--support-stance-clearance", o.gait_trajectory.support_stance_clearance,
+                 "gait reference: m, wanted clearance of the legs from the stones higher than their feet at the support poses (0: off), in [0, 0.1]")
       ->capture_default_str();
   app.add_option("--swing-max-lift", o.gait_trajectory.swing_max_lift,
                  "gait reference: m, the highest raised swing lift, in [0.01, 0.4]")

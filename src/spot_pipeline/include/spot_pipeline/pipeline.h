@@ -54,9 +54,11 @@ class PipelineInputError : public std::invalid_argument {
 [[nodiscard]] spot_kinematics::GaitOptions DefaultPipelineGaitOptions();
 
 /// spot_control's GaitTrajectoryOptions with support_com_margin 0.08 m (not 0.05),
-/// support_torque_ratio 0.7 (not 0.85) and swing_terrain_clearance 0 (swings not raised for the
-/// terrain; --swing-terrain-clearance; measured: held-out field 0 of 10 arrived with 0.03 instead
-/// of 2, heights 0 of 10 either way): see DefaultPipelineGaitOptions(). The torque ratio:
+/// support_torque_ratio 0.7 (not 0.85), swing_terrain_clearance 0.03 m and
+/// support_stance_clearance 0.03 m (--swing-terrain-clearance, --support-stance-clearance; both
+/// count only the stones higher than a foothold, so they change nothing on terrain without
+/// height steps; heights development seeds 0-9: 1 -> 3 of 10 arrived): see
+/// DefaultPipelineGaitOptions(). The torque ratio:
 /// development seeds 0-3, 7 of 18 simulated terrains arrived with 0.7, 6 with 0.85 (field:
 /// some joint at its torque limit 0.9 % of the time instead of 6.5 %, median largest slip 19
 /// instead of 97 mm); a loaded hind leg's hip_y at its 45 N m limit was one way the crawl fell.
