@@ -62,6 +62,29 @@ struct Row {
   std::vector<double> cbc_all_ms, cbc_all_cpu, speedup_all_cpu;
 };
 
+/// Plans one terrain and counts it in row: CPU and total time (gcs_stats.total_ms is the whole
+/// PlanFootsteps, graph building included), graph size, and the outcome.
+fp::FootstepPlan PlanAndCount(const terrain_io::Terrain& terrain, const fp::PlannerOptions& o, Row& row) {
+  const double cpu0 = CpuMs();
+  fp::FootstepPlan p = fp::PlanFootsteps(terrain, o);
+  row.cpu_ms.push_back(CpuMs() - cpu0);
+  ++row.terrains;
+  row.ms.push_back(p.gcs_stats.total_ms);
+  row.vertices.push_back(p.gcs_stats.vertices);
+  row.edges.push_back(p.gcs_stats.edges);
+  if (p.is_success()) {
+    ++row.plans;
+    if (p.status == gcs::SolveStatus::kOptimal) ++row.certified;
+    row.max_gap = std::max(row.max_gap, p.gap);
+  } else if (p.status == gcs::SolveStatus::kInfeasible) {
+    ++row.infeasible;
+    if (p.graph_stats.unreachable) ++row.prechecked;
+  } else if (p.status == gcs::SolveStatus::kTimeLimit) {
+    ++row.timeouts;
+  }
+  return p;
+}
+
 // The terrain without the stones whose bounding box meets the band |x - x_mid| <= 0.25 m, x_mid
 // the middle of the stones' x range (start and goal platforms kept): no step of at most 0.4 m
 // crosses it.
@@ -172,24 +195,7 @@ int main(int argc, char** argv) {
         o.reachability_precheck = false;
         o.foot_reach_bound = false;
       }
-      const double cpu0 = CpuMs();
-      const fp::FootstepPlan p = fp::PlanFootsteps(terrain, o);
-      row.cpu_ms.push_back(CpuMs() - cpu0);
-      ++row.terrains;
-      // gcs_stats.total_ms is the whole PlanFootsteps, graph building included.
-      row.ms.push_back(p.gcs_stats.total_ms);
-      row.vertices.push_back(p.gcs_stats.vertices);
-      row.edges.push_back(p.gcs_stats.edges);
-      if (p.is_success()) {
-        ++row.plans;
-        if (p.status == gcs::SolveStatus::kOptimal) ++row.certified;
-        row.max_gap = std::max(row.max_gap, p.gap);
-      } else if (p.status == gcs::SolveStatus::kInfeasible) {
-        ++row.infeasible;
-        if (p.graph_stats.unreachable) ++row.prechecked;
-      } else if (p.status == gcs::SolveStatus::kTimeLimit) {
-        ++row.timeouts;
-      }
+      const fp::FootstepPlan p = PlanAndCount(terrain, o, row);
       std::string cbc;
       if (!with_moat && cbc_every > 0 && k % cbc_every == 0) {
         fp::PlannerOptions x = o;
@@ -274,27 +280,13 @@ int main(int argc, char** argv) {
         o.solve.time_limit = time_limit;
         o.lr_margin = course_lr_margin;
         if (follow) o.course = c.centerline;
-        const double cpu0 = CpuMs();
-        const fp::FootstepPlan p = fp::PlanFootsteps(c.terrain, o);
-        row.cpu_ms.push_back(CpuMs() - cpu0);
-        ++row.terrains;
-        row.ms.push_back(p.gcs_stats.total_ms);
-        row.vertices.push_back(p.gcs_stats.vertices);
-        row.edges.push_back(p.gcs_stats.edges);
+        const fp::FootstepPlan p = PlanAndCount(c.terrain, o, row);
         if (p.is_success()) {
-          ++row.plans;
-          if (p.status == gcs::SolveStatus::kOptimal) ++row.certified;
-          row.max_gap = std::max(row.max_gap, p.gap);
           if (!fp::ValidatePlan(c.terrain, p, o).empty()) ++invalid;
           // The margin in the course's local frame, whichever heading planned it.
           fp::PlannerOptions local = o;
           local.course = c.centerline;
           if (!fp::ValidatePlan(c.terrain, p, local).empty()) ++crossed;
-        } else if (p.status == gcs::SolveStatus::kInfeasible) {
-          ++row.infeasible;
-          if (p.graph_stats.unreachable) ++row.prechecked;
-        } else if (p.status == gcs::SolveStatus::kTimeLimit) {
-          ++row.timeouts;
         }
         if (per_field) {
           std::printf("  %s seed %llu: %zu stones, %s cost %.6g bound %.6g, %.1f ms\n", row.name.c_str(),
