@@ -129,6 +129,11 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
 
+  // A terrain with a centreline (a course that turns): the lr margin follows the course.
+  if (!terrain.centerline.empty()) {
+    o.course = terrain.centerline;
+    if (o.lr_margin) std::cerr << "footstep_plan: the lr margin follows the terrain's centreline\n";
+  }
   try {
     std::cerr << "footstep_plan: " << terrain.stones.size() << " stones; building the graph and solving ("
               << mode << ")...\n";

@@ -280,17 +280,17 @@ int main(int argc, char** argv) {
         o.solve.time_limit = time_limit;
         o.lr_margin = course_lr_margin;
         if (follow) o.course = c.centerline;
-        const fp::FootstepPlan p = PlanAndCount(c.terrain, o, row);
+        const fp::FootstepPlan p = PlanAndCount(c, o, row);
         if (p.is_success()) {
-          if (!fp::ValidatePlan(c.terrain, p, o).empty()) ++invalid;
+          if (!fp::ValidatePlan(c, p, o).empty()) ++invalid;
           // The margin in the course's local frame, whichever heading planned it.
           fp::PlannerOptions local = o;
           local.course = c.centerline;
-          if (!fp::ValidatePlan(c.terrain, p, local).empty()) ++crossed;
+          if (!fp::ValidatePlan(c, p, local).empty()) ++crossed;
         }
         if (per_field) {
           std::printf("  %s seed %llu: %zu stones, %s cost %.6g bound %.6g, %.1f ms\n", row.name.c_str(),
-                      static_cast<unsigned long long>(first + k), c.terrain.stones.size(),
+                      static_cast<unsigned long long>(first + k), c.stones.size(),
                       gcs::ToString(p.status), p.cost, p.lower_bound, row.ms.back());
         }
       }

@@ -51,7 +51,7 @@ TEST(CourseTest, CoursesTurnAsDescribed) {
     const double turn = std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
     const double expected = shape == CourseShape::kL ? M_PI / 2 : shape == CourseShape::kS ? 0.0 : M_PI;
     EXPECT_NEAR(std::abs(turn), expected, 1e-6) << terrain_io::CourseName(shape);
-    EXPECT_GT(c.terrain.stones.size(), 10u);
+    EXPECT_GT(c.stones.size(), 10u);
     // Sampled every 1 cm or less.
     for (size_t i = 0; i + 1 < c.centerline.size(); ++i)
       EXPECT_LE((c.centerline[i + 1] - c.centerline[i]).norm(), 0.0101);
@@ -67,16 +67,16 @@ TEST(CourseTest, MarginFollowsTheHeadingOnTurningCourses) {
       PlannerOptions o;
       o.lr_margin = kMargin;
       o.course = c.centerline;
-      const FootstepPlan p = PlanFootsteps(c.terrain, o);
+      const FootstepPlan p = PlanFootsteps(c, o);
       std::printf("course %s seed %llu: %zu stones, %s, cost %g, bound %g\n", terrain_io::CourseName(shape).c_str(),
-                  static_cast<unsigned long long>(seed), c.terrain.stones.size(), gcs::ToString(p.status), p.cost,
+                  static_cast<unsigned long long>(seed), c.stones.size(), gcs::ToString(p.status), p.cost,
                   p.lower_bound);
       EXPECT_NE(p.status, gcs::SolveStatus::kSolverFailure) << p.message;
       EXPECT_NE(p.status, gcs::SolveStatus::kTimeLimit) << p.message;
       if (!p.is_success()) continue;
       ++planned;
-      for (const auto& msg : ValidatePlan(c.terrain, p, o)) ADD_FAILURE() << terrain_io::CourseName(shape) << " seed " << seed << ": " << msg;
-      EXPECT_GE(WorstLocalMargin(c.terrain, c.centerline, p), -1e-6) << terrain_io::CourseName(shape) << " seed " << seed;
+      for (const auto& msg : ValidatePlan(c, p, o)) ADD_FAILURE() << terrain_io::CourseName(shape) << " seed " << seed << ": " << msg;
+      EXPECT_GE(WorstLocalMargin(c, c.centerline, p), -1e-6) << terrain_io::CourseName(shape) << " seed " << seed;
       EXPECT_LE(p.lower_bound, p.cost + 1e-9);
     }
     // Most courses of these development seeds have a plan (not a property of every seed: a
@@ -98,13 +98,13 @@ TEST(CourseTest, FixedHeadingBreaksTheLocalMarginOnAUTurn) {
     PlannerOptions o;
     o.lr_margin = kMargin;
     o.solve.time_limit = 5.0;
-    const FootstepPlan p = PlanFootsteps(c.terrain, o);
+    const FootstepPlan p = PlanFootsteps(c, o);
     std::printf("U seed %llu, fixed heading +x: %s, cost %g\n", static_cast<unsigned long long>(seed),
                 gcs::ToString(p.status), p.cost);
     if (!p.is_success()) continue;
     ++found;
-    for (const auto& msg : ValidatePlan(c.terrain, p, o)) ADD_FAILURE() << msg;  // valid for +x
-    if (WorstLocalMargin(c.terrain, c.centerline, p) < -1e-6) ++broken;
+    for (const auto& msg : ValidatePlan(c, p, o)) ADD_FAILURE() << msg;  // valid for +x
+    if (WorstLocalMargin(c, c.centerline, p) < -1e-6) ++broken;
   }
   EXPECT_EQ(broken, found);
 }

@@ -146,6 +146,19 @@ function(spot_write_hostile_inputs dir)
     [=["goal": {"polygon": [[1.6, -0.6], [2.2, 0.6], [2.2, -0.6], [1.6, 0.6]]}]=])
   terrain(goal_two_vertices OFF "/goal/polygon" "${s1}" "${start}"
     [=["goal": {"polygon": [[1.6, -0.6], [2.2, 0.6]]}]=])
+  # The optional centreline (a course that turns, terrain_io's Terrain::centerline).
+  terrain(centerline_one_point OFF "/centerline: a centreline needs at least 2 points, got 1" "${s1}"
+    "${start}" "${goal}, \"centerline\": [[0.5, 0.0]]")
+  terrain(centerline_repeated OFF "/centerline/1: centreline point \\(0.5, 0\\) repeats the point before it"
+    "${s1}" "${start}" "${goal}, \"centerline\": [[0.5, 0.0], [0.5, 0.0], [1.5, 0.0]]")
+  terrain(centerline_object OFF "/centerline: expected an array of points" "${s1}" "${start}"
+    "${goal}, \"centerline\": {\"x\": 1}")
+  terrain(centerline_empty OFF "/centerline: the centreline is empty" "${s1}" "${start}"
+    "${goal}, \"centerline\": []")
+  terrain(centerline_point_string OFF "/centerline/1/0: expected a number" "${s1}" "${start}"
+    "${goal}, \"centerline\": [[0.5, 0.0], [\"1.5\", 0.0]]")
+  terrain(centerline_huge OFF "/centerline/1/1: coordinate 1e\\+?308 is outside" "${s1}" "${start}"
+    "${goal}, \"centerline\": [[0.5, 0.0], [1.5, 1e308]]")
   file(WRITE ${t}/stones_empty.json "{\"stones\": [], ${start}, ${goal}}")
   file(WRITE ${t}/stones_object.json "{\"stones\": {}, ${start}, ${goal}}")
   file(WRITE ${t}/stones_missing.json "{${start}, ${goal}}")

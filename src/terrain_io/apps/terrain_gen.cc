@@ -3,6 +3,8 @@
 //   terrain_gen --out T.json [--kind grid|symmetric|default] [--rows 3] [--cols 6]
 //               [--family field|narrow|wide|symmetric|heights (replaces --kind; --seed, and
 //                --rows/--cols to scale it)]
+//               [--course L|S|U (a course that turns, GenerateCourseTerrain: narrow stones along
+//                a centreline, written into the file as "centerline"; replaces --kind; --seed)]
 //               [--stone-size 0.4] [--gap 0.15] [--rotation-deg 0] [--jitter 0] [--missing 0]
 //               [--seed 0] [--shrink 0] [--heights 0]
 //
@@ -72,6 +74,12 @@ int main(int argc, char** argv) {
                  "A benchmark family (terrain_io/terrain_family.h) instead of --kind; uses --seed, "
                  "and --rows/--cols if given")
       ->check(CLI::IsMember({"field", "narrow", "wide", "symmetric", "heights"}));
+  std::string course;
+  app.add_option("--course", course,
+                 "A course that turns (terrain_io::GenerateCourseTerrain: L, S or U; narrow stones "
+                 "along a centreline, which the file keeps as \"centerline\") instead of --kind; "
+                 "uses --seed")
+      ->check(CLI::IsMember({"L", "S", "U"}));
   double shrink = 0.0;
   app.add_option("--shrink", shrink, "Shrink every stone by this margin, m (>= 0)")
       ->capture_default_str();
@@ -86,7 +94,23 @@ int main(int argc, char** argv) {
   terrain_io::Terrain terrain;
   try {
     spot_io::CheckOutputs({{"--out", out}});
-    if (!family.empty()) {
+    if (!course.empty()) {
+      if (app.count("--kind") > 0 || !family.empty()) {
+        throw std::invalid_argument("--course excludes --kind and --family");
+      }
+      if (app.count("--rows") > 0 || app.count("--cols") > 0) {
+        throw std::invalid_argument("--course takes no --rows/--cols (a course has its own length)");
+      }
+      terrain_io::CourseOptions co;
+      co.shape = *terrain_io::ParseCourseName(course);
+      co.seed = options.seed;
+      terrain = terrain_io::GenerateCourseTerrain(co);
+      if (!(std::isfinite(shrink) && shrink >= 0)) {
+        throw std::invalid_argument("--shrink must be finite and >= 0");
+      }
+      if (shrink > 0) terrain = terrain_io::ShrinkTerrain(terrain, shrink);
+      kind = "course " + course;
+    } else if (!family.empty()) {
       if (app.count("--kind") > 0) throw std::invalid_argument("--family and --kind exclude each other");
       terrain_io::TerrainFamilyOptions fo;
       fo.family = *terrain_io::ParseFamilyName(family);

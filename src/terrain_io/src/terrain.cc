@@ -42,6 +42,57 @@ void CheckFoot(const Terrain& terrain, const Eigen::Vector2d& foot, const std::s
 
 }  // namespace
 
+std::optional<CenterlineProblem> CheckCenterline(const std::vector<Eigen::Vector2d>& centerline) {
+  if (centerline.empty()) return std::nullopt;
+  if (centerline.size() < 2) {
+    return CenterlineProblem{-1, "a centreline needs at least 2 points, got 1"};
+  }
+  if (centerline.size() > kMaxCenterlinePoints) {
+    return CenterlineProblem{-1, "a centreline may have at most " + std::to_string(kMaxCenterlinePoints) +
+                                     " points, got " + std::to_string(centerline.size())};
+  }
+  for (std::size_t i = 0; i < centerline.size(); ++i) {
+    const Eigen::Vector2d& p = centerline[i];
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxTerrainCoordinate) {
+      return CenterlineProblem{static_cast<int>(i), "centreline point " + internal::FormatPoint(p) +
+                                                        " is not finite or outside +-" +
+                                                        internal::FormatDouble(kMaxTerrainCoordinate) + " m"};
+    }
+    if (i > 0 && (p - centerline[i - 1]).norm() < 1e-6) {
+      return CenterlineProblem{static_cast<int>(i),
+                               "centreline point " + internal::FormatPoint(p) +
+                                   " repeats the point before it (consecutive points must be at least "
+                                   "1e-6 m apart: a segment needs a direction)"};
+    }
+  }
+  return std::nullopt;
+}
+
+Eigen::Vector2d CenterlineDirection(const std::vector<Eigen::Vector2d>& centerline,
+                                    const Eigen::Vector2d& p) {
+  if (centerline.size() < 2) {
+    throw std::invalid_argument("CenterlineDirection: a centreline needs at least 2 points, got " +
+                                std::to_string(centerline.size()));
+  }
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d dir = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i + 1 < centerline.size(); ++i) {
+    const Eigen::Vector2d d = centerline[i + 1] - centerline[i];
+    const double len2 = d.squaredNorm();
+    if (len2 <= 0) continue;
+    const double f = std::clamp((p - centerline[i]).dot(d) / len2, 0.0, 1.0);
+    const double dist = (centerline[i] + f * d - p).squaredNorm();
+    if (dist < best) {
+      best = dist;
+      dir = d / std::sqrt(len2);
+    }
+  }
+  if (dir.squaredNorm() == 0.0) {
+    throw std::invalid_argument("CenterlineDirection: the centreline has no segment of positive length");
+  }
+  return dir;
+}
+
 std::optional<std::string> StoneNameProblem(const std::string& name) {
   if (name.empty()) return "stone name is empty";
   if (name.size() > kMaxStoneNameBytes) {
@@ -103,6 +154,11 @@ void ValidateTerrain(const Terrain& terrain, const std::string& source_name) {
     throw TerrainError(source_name, "/goal/polygon",
                        "goal polygon must be counter-clockwise (it is clockwise)");
   }
+  if (const auto problem = CheckCenterline(terrain.centerline)) {
+    std::string path = "/centerline";
+    if (problem->vertex >= 0) path += "/" + std::to_string(problem->vertex);
+    throw TerrainError(source_name, path, problem->message);
+  }
 }
 
 Terrain ShrinkTerrain(const Terrain& terrain, double margin) {
@@ -113,6 +169,7 @@ Terrain ShrinkTerrain(const Terrain& terrain, double margin) {
   Terrain shrunk;
   shrunk.start = terrain.start;
   shrunk.goal = terrain.goal;
+  shrunk.centerline = terrain.centerline;
   for (const Stone& stone : terrain.stones) {
     if (std::optional<Stone> s = stone.Shrunk(margin)) shrunk.stones.push_back(std::move(*s));
   }

@@ -257,7 +257,7 @@ std::optional<CourseShape> ParseCourseName(const std::string& name) {
   return std::nullopt;
 }
 
-CourseTerrain GenerateCourseTerrain(const CourseOptions& options) {
+Terrain GenerateCourseTerrain(const CourseOptions& options) {
   if (!(options.radius >= 0.5 && options.radius <= 10.0)) {
     throw std::invalid_argument("CourseOptions: radius = " + std::to_string(options.radius) +
                                 " must be in [0.5, 10] m");
@@ -271,6 +271,17 @@ CourseTerrain GenerateCourseTerrain(const CourseOptions& options) {
     case CourseShape::kL: pieces = {{0.8, 0.0}, {quarter, 1.0 / R}, {0.8, 0.0}}; break;
     case CourseShape::kS: pieces = {{0.5, 0.0}, {quarter, 1.0 / R}, {quarter, -1.0 / R}, {0.5, 0.0}}; break;
     case CourseShape::kU: pieces = {{0.8, 0.0}, {2.0 * quarter, 1.0 / R}, {0.8, 0.0}}; break;
+  }
+  // A whole number of cells between the platforms: the last straight is shortened by what is
+  // left over, so the goal platform lies platform_gap past the last cell. (Left in, the leftover,
+  // up to a pitch, widened the gap to the goal: 0.21 m more on the L, beyond the 0.4 m step on
+  // most L courses.)
+  {
+    double length = 0.0;
+    for (const auto& piece : pieces) length += piece.first;
+    const double cells = std::floor((length - 2.0 * p.platform_gap) / p.pitch + 1e-9);
+    const double leftover = length - 2.0 * p.platform_gap - cells * p.pitch;
+    pieces.back().first -= std::max(0.0, leftover);  // the last piece is a straight >= 0.5 m
   }
   // Sampled by exact integration of each piece (straight: a segment; arc: a circle).
   struct Pose {
@@ -348,8 +359,7 @@ CourseTerrain GenerateCourseTerrain(const CourseOptions& options) {
       }
     }
   }
-  CourseTerrain out;
-  Terrain& terrain = out.terrain;
+  Terrain terrain;
   terrain.stones.emplace_back("start", start_platform, 0.0);
   for (std::size_t i = 0; i < stones.size(); ++i) {
     terrain.stones.emplace_back("s" + std::to_string(i), std::move(stones[i]), 0.0);
@@ -358,9 +368,9 @@ CourseTerrain GenerateCourseTerrain(const CourseOptions& options) {
   terrain.start.left = Eigen::Vector2d(0.2, 0.2);
   terrain.start.right = Eigen::Vector2d(0.2, -0.2);
   terrain.goal = goal_platform;
+  for (const Pose& q : samples) terrain.centerline.push_back(q.x);
   ValidateTerrain(terrain, "<GenerateCourseTerrain " + CourseName(options.shape) + ">");
-  for (const Pose& q : samples) out.centerline.push_back(q.x);
-  return out;
+  return terrain;
 }
 
 }  // namespace terrain_io

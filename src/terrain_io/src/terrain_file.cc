@@ -268,6 +268,18 @@ class DocumentReader {
     ExpectType(goal, "/goal", json::value_t::object, "an object {\"polygon\": ...}");
     terrain.goal = Polygon(Member(goal, "/goal", "polygon"), "/goal/polygon", "goal ");
 
+    if (const auto it = doc.find("centerline"); it != doc.end()) {
+      ExpectType(*it, "/centerline", json::value_t::array, "an array of points [[x, y], ...]");
+      if (it->size() > kMaxCenterlinePoints) {
+        Fail("/centerline", "a centreline may have at most " + std::to_string(kMaxCenterlinePoints) +
+                                " points, got " + std::to_string(it->size()));
+      }
+      for (std::size_t i = 0; i < it->size(); ++i) {
+        terrain.centerline.push_back(Point((*it)[i], "/centerline/" + std::to_string(i)));
+      }
+      if (terrain.centerline.empty()) Fail("/centerline", "the centreline is empty (leave the key out for none)");
+    }
+
     ValidateTerrain(terrain, file_);
     return terrain;
   }
@@ -364,7 +376,9 @@ std::string TerrainToJson(const Terrain& terrain) {
   out += "  ],\n";
   out += "  \"start\": {\"left\": " + PointJson(terrain.start.left) +
          ", \"right\": " + PointJson(terrain.start.right) + "},\n";
-  out += "  \"goal\": {\"polygon\": " + PolygonJson(terrain.goal) + "}\n}\n";
+  out += "  \"goal\": {\"polygon\": " + PolygonJson(terrain.goal) + "}";
+  if (!terrain.centerline.empty()) out += ",\n  \"centerline\": " + PolygonJson(terrain.centerline);
+  out += "\n}\n";
   return out;
 }
 

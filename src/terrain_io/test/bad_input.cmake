@@ -66,6 +66,14 @@ spot_add_cli_test(tg_family_too_many_stones EXPECT 2 STDERR "rows \\* cols must 
   ABSENT @DIR@/out.json COMMAND ${_g} --family field --rows 1000 --cols 1000)
 bad_values(tg_family "${_g};--family;field" --rows "0;-1;1001;abc" "rows")
 bad_values(tg_family "${_g};--family;field" --shrink "-1;nan;inf" "shrink")
+# --course (issue 16's turning courses)
+spot_add_cli_test(tg_course_unknown EXPECT 2 STDERR "--course" ABSENT @DIR@/out.json
+  COMMAND ${_g} --course Z)
+spot_add_cli_test(tg_course_and_family EXPECT 2 STDERR "--course excludes --kind and --family"
+  ABSENT @DIR@/out.json COMMAND ${_g} --course L --family narrow)
+spot_add_cli_test(tg_course_rows EXPECT 2 STDERR "--course takes no --rows/--cols"
+  ABSENT @DIR@/out.json COMMAND ${_g} --course L --rows 3)
+bad_values(tg_course "${_g};--course;L" --shrink "-1;nan;inf;0.5" "shrink|start")
 spot_add_cli_test(tg_unknown_option EXPECT 2 STDERR "frobnicate" ABSENT @DIR@/out.json
   COMMAND ${_g} --frobnicate 1)
 spot_add_cli_test(tg_no_out EXPECT 2 STDERR "--out" COMMAND ${_gen} --kind grid)

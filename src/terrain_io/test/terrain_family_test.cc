@@ -111,5 +111,30 @@ GTEST_TEST(TerrainFamilyTest, NamesRoundTripAndBadSizesThrow) {
                std::invalid_argument);
 }
 
+// Courses: a whole number of cells between the platforms (the last straight shortened), so the
+// gap to the goal platform is the family's platform_gap, not up to a pitch more; the centreline
+// ends at the goal platform's near edge and is written into the terrain.
+TEST(CourseTerrain, WholeCellsBetweenThePlatforms) {
+  const TerrainFamilyParameters p = FamilyParameters(TerrainFamily::kNarrow);
+  for (const CourseShape shape : {CourseShape::kL, CourseShape::kS, CourseShape::kU}) {
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      const Terrain t = GenerateCourseTerrain({shape, seed});
+      ASSERT_GE(t.centerline.size(), 2u);
+      double length = 0.0;
+      for (std::size_t i = 0; i + 1 < t.centerline.size(); ++i) length += (t.centerline[i + 1] - t.centerline[i]).norm();
+      const double cells = (length - 2.0 * p.platform_gap) / p.pitch;
+      // Chords of the 1 cm samples of the arcs are shorter than the arcs by < 1e-5 relatively.
+      EXPECT_NEAR(cells, std::round(cells), 2e-3) << CourseName(shape) << " seed " << seed << ": " << length;
+      EXPECT_GE(std::round(cells), 8) << CourseName(shape);
+      // The goal platform's near edge passes through the centreline's end.
+      EXPECT_LT(t.stones.back().MaxViolation(t.centerline.back()), 1e-9) << CourseName(shape);
+      EXPECT_EQ(t.stones.back().name(), "goal");
+    }
+  }
+  // The L, radius 1: 0.8 + pi/2 + 0.8 = 3.17 m long before, 0.24 + 8 x 0.34 = 2.96 m now.
+  const Terrain l = GenerateCourseTerrain({CourseShape::kL, 0});
+  EXPECT_NEAR(l.centerline.back().y(), 1.0 + (2.96 - 0.8 - M_PI / 2), 1e-3);
+}
+
 }  // namespace
 }  // namespace terrain_io

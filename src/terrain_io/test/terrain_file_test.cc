@@ -1,5 +1,6 @@
 #include "terrain_io/terrain_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "terrain_io/terrain_family.h"
 #include "terrain_io/terrain_generator.h"
 #include "test_utilities.h"
 
@@ -29,6 +31,7 @@ void ExpectSameTerrain(const Terrain& a, const Terrain& b) {
   EXPECT_EQ(a.start.left, b.start.left);
   EXPECT_EQ(a.start.right, b.start.right);
   EXPECT_EQ(a.goal, b.goal);
+  EXPECT_EQ(a.centerline, b.centerline);  // Bitwise.
 }
 
 // A fresh empty directory for one test.
@@ -88,6 +91,61 @@ GTEST_TEST(TerrainFileTest, ParseTerrainJsonMatchesTerrainToJson) {
             std::string::npos)
       << text;
   ExpectSameTerrain(t, ParseTerrainJson(text, "<memory>"));
+}
+
+GTEST_TEST(TerrainFileTest, CenterlineRoundTripsAndIsOptional) {
+  // A course that turns: its centreline is written and read back bit for bit.
+  const Terrain course = GenerateCourseTerrain({CourseShape::kL, 3});
+  ASSERT_GE(course.centerline.size(), 2u);
+  const std::string text = TerrainToJson(course);
+  EXPECT_NE(text.find("\"centerline\": [["), std::string::npos);
+  ExpectSameTerrain(course, ParseTerrainJson(text, "<memory>"));
+  // No centreline: no key, and a file without the key has none.
+  EXPECT_EQ(TerrainToJson(DefaultTerrain()).find("centerline"), std::string::npos);
+  EXPECT_TRUE(ParseTerrainJson(TerrainToJson(DefaultTerrain()), "<memory>").centerline.empty());
+}
+
+GTEST_TEST(TerrainFileTest, BadCenterlinesNameTheirPoint) {
+  // The default terrain's text with a centreline key appended.
+  const std::string base = TerrainToJson(DefaultTerrain());
+  auto with = [&](const std::string& centerline) {
+    return base.substr(0, base.rfind('}')) + ", \"centerline\": " + centerline + "}";
+  };
+  auto expect = [&](const std::string& centerline, const std::string& path, const std::string& what) {
+    try {
+      (void)ParseTerrainJson(with(centerline), "c.json");
+      ADD_FAILURE() << centerline;
+    } catch (const TerrainError& e) {
+      EXPECT_EQ(e.file(), "c.json");
+      EXPECT_EQ(e.json_path(), path) << e.what();
+      EXPECT_CONTAINS(e.what(), what);
+    }
+  };
+  EXPECT_EQ(ParseTerrainJson(with("[[0, 0], [1, 0]]"), "c.json").centerline.size(), 2u);
+  expect("[[0, 0]]", "/centerline", "at least 2 points, got 1");
+  expect("[]", "/centerline", "the centreline is empty");
+  expect("\"L\"", "/centerline", "expected an array of points");
+  expect("[[0, 0], [1, 0], [1, 0]]", "/centerline/2", "repeats the point before it");
+  expect("[[0, 0], [1, 0, 2]]", "/centerline/1", "expected a point [x, y] of 2 numbers");
+  expect("[[0, 0], [1, null]]", "/centerline/1/1", "expected a number, got null");
+  expect("[[0, 0], [1e308, 0]]", "/centerline/1/0", "is outside");
+  std::string many = "[";
+  for (std::size_t i = 0; i <= kMaxCenterlinePoints; ++i) many += (i ? ", [" : "[") + std::to_string(i) + ", 0]";
+  expect(many + "]", "/centerline", "at most 10000 points, got 10001");
+  // The same rules for a terrain built in memory (ValidateTerrain, hence TerrainToJson too).
+  Terrain t = DefaultTerrain();
+  t.centerline = {{0, 0}, {std::nan(""), 1}};
+  try {
+    ValidateTerrain(t, "mem");
+    ADD_FAILURE();
+  } catch (const TerrainError& e) {
+    EXPECT_EQ(e.json_path(), "/centerline/1");
+    EXPECT_CONTAINS(e.what(), "not finite");
+  }
+  EXPECT_THROW((void)TerrainToJson(t), TerrainError);
+  // ShrinkTerrain keeps it.
+  EXPECT_EQ(ShrinkTerrain(GenerateCourseTerrain({CourseShape::kS, 1}), 0.02).centerline,
+            GenerateCourseTerrain({CourseShape::kS, 1}).centerline);
 }
 
 struct BadFile {

@@ -87,10 +87,12 @@ struct TerrainFamilyOptions {
 /// `radius` (left turns positive):
 ///   kL: 0.8 m, +90 deg, 0.8 m (ends heading +y);
 ///   kS: 0.5 m, +90 deg, -90 deg, 0.5 m (ends heading +x, displaced by 2 radius in y);
-///   kU: 0.8 m, +180 deg, 0.8 m (ends heading -x, back beside the start, 2 radius away).
+///   kU: 0.8 m, +180 deg, 0.8 m (ends heading -x, back beside the start, 2 radius away);
+/// the last straight shortened to a whole number of cells: the centreline's length is
+/// 2 platform_gap + n pitch for the largest such n (L, radius 1, narrow: 0.59 m instead of 0.8;
+/// the leftover used to widen the gap to the goal by up to a pitch, beyond the step).
 /// Cell c of lane r is centred at arc length s_c = platform_gap + (c + 0.5) pitch along the
-/// centreline, (r - (lanes - 1) / 2) pitch to its left, for every c with s_c + pitch / 2 +
-/// platform_gap <= the centreline's length; each cell's stone is drawn as in the family (sides,
+/// centreline, (r - (lanes - 1) / 2) pitch to its left, for c = 0 .. n - 1; each cell's stone is drawn as in the family (sides,
 /// rotation about the local heading, jitter, missing, clearance; no heights). The goal platform
 /// (0.7 m along x 0.9 m across, also the goal region) lies past the end, along the end heading.
 enum class CourseShape { kL, kS, kU };
@@ -109,16 +111,11 @@ struct CourseOptions {
   double radius = 1.0;  ///< of the turns [m], in [0.5, 10]
 };
 
-struct CourseTerrain {
-  Terrain terrain;
-  /// The centreline, from the start platform's front edge to the goal platform's near edge,
-  /// sampled every 1 cm or less: its direction at a point is the course's heading there.
-  std::vector<Eigen::Vector2d> centerline;
-};
-
 /// A turning course (see CourseShape). Stones named as in GenerateFamilyTerrain ("start", "s0",
-/// ... in the order of the cells along the course, "goal").
+/// ... in the order of the cells along the course, "goal"); Terrain::centerline is the
+/// centreline, from the start platform's front edge to the goal platform's near edge, sampled
+/// every 1 cm or less: its direction at a point is the course's heading there.
 /// @throws std::invalid_argument if radius is out of range.
-[[nodiscard]] CourseTerrain GenerateCourseTerrain(const CourseOptions& options);
+[[nodiscard]] Terrain GenerateCourseTerrain(const CourseOptions& options);
 
 }  // namespace terrain_io

@@ -13,10 +13,12 @@ namespace terrain_io {
 //   {
 //     "stones": [{"name": "s0", "polygon": [[x, y], ...], "z": 0.0}, ...],
 //     "start": {"left": [x, y], "right": [x, y]},
-//     "goal": {"polygon": [[x, y], ...]}
+//     "goal": {"polygon": [[x, y], ...]},
+//     "centerline": [[x, y], ...]
 //   }
 //
-// "z" is optional (default 0). Polygons may be given CW or CCW; they are stored CCW. Numbers must
+// "z" is optional (default 0). "centerline" is optional (Terrain::centerline: a course that
+// turns; 2 to kMaxCenterlinePoints points, consecutive ones at least 1e-6 m apart; absent: none). Polygons may be given CW or CCW; they are stored CCW. Numbers must
 // be finite (JSON has no NaN/Infinity literals; values that overflow a double, such as 1e400, are
 // rejected) and coordinates within +-kMaxTerrainCoordinate (10^6 m). Names: unique, 1 to
 // kMaxStoneNameBytes (256) bytes, no control characters. Files larger than 64 MiB are refused
