@@ -52,6 +52,7 @@ if(BUILD_TESTING)
   enable_testing()
   spot_add_gtest(spot_pipeline_test
     SOURCES test/wbc_to_sim_test.cc test/pipeline_test.cc test/crawl_reference_test.cc
+            test/course_test.cc
     LIBS spot_pipeline nlohmann_json::nlohmann_json)
   target_compile_definitions(spot_pipeline_test PRIVATE
     SPOT_PIPELINE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/test_out")

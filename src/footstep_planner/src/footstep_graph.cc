@@ -30,14 +30,17 @@ Polytope PairSet(const Stone& a, const Stone& b, const PlannerOptions& o) {
   const int extra = 4 + (o.lr_margin ? 1 : 0);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(extra, 4);
   Eigen::VectorXd bb(extra);
-  A.row(0) << 1, 0, -1, 0;
-  A.row(1) << -1, 0, 1, 0;
-  A.row(2) << 0, 1, 0, -1;
-  A.row(3) << 0, -1, 0, 1;
+  // The heading's left normal, fixed or the course's at this pair of stones.
+  const Eigen::Vector2d n = StanceLeftNormal(o, a.Centroid(), b.Centroid());
+  // The sprawl box: in x and y, or turned to the course (t along it, n across).
+  const Eigen::Vector2d t = o.course.empty() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(n.y(), -n.x());
+  const Eigen::Vector2d m = o.course.empty() ? Eigen::Vector2d(0, 1) : n;
+  A.row(0) << t.x(), t.y(), -t.x(), -t.y();
+  A.row(1) << -t.x(), -t.y(), t.x(), t.y();
+  A.row(2) << m.x(), m.y(), -m.x(), -m.y();
+  A.row(3) << -m.x(), -m.y(), m.x(), m.y();
   bb.head<4>() << o.sprawl_x, o.sprawl_x, o.sprawl_y, o.sprawl_y;  // bb(4): the lr margin
   if (o.lr_margin) {
-    // The heading's left normal, fixed or the course's at this pair of stones.
-    const Eigen::Vector2d n = StanceLeftNormal(o, a.Centroid(), b.Centroid());
     A.row(4) << -n.x(), -n.y(), n.x(), n.y();  // -n.(l - r) <= -delta
     bb(4) = -*o.lr_margin;
   }
@@ -335,8 +338,9 @@ class Builder {
       if (std::abs(t_.stones[a].z() - t_.stones[b].z()) > o_.max_step_up + 1e-12) return false;
       const auto& ba = boxes_[a];
       const auto& bb = boxes_[b];
-      if (ba.min.x() - o_.sprawl_x > bb.max.x() || bb.min.x() - o_.sprawl_x > ba.max.x() ||
-          ba.min.y() - o_.sprawl_y > bb.max.y() || bb.min.y() - o_.sprawl_y > ba.max.y())
+      const Eigen::Vector2d sp = Sprawl(a, b);
+      if (ba.min.x() - sp.x() > bb.max.x() || bb.min.x() - sp.x() > ba.max.x() ||
+          ba.min.y() - sp.y() > bb.max.y() || bb.min.y() - sp.y() > ba.max.y())
         return false;
       if (!SeparationPossible(t_.stones[a], t_.stones[b])) return false;
       if (o_.lr_margin) {
@@ -444,8 +448,9 @@ class Builder {
     // Stones farther apart than the sprawl can never hold a stance: no LP needed.
     const auto& ba = boxes_[a];
     const auto& bb = boxes_[b];
-    if (ba.min.x() - o_.sprawl_x > bb.max.x() || bb.min.x() - o_.sprawl_x > ba.max.x() ||
-        ba.min.y() - o_.sprawl_y > bb.max.y() || bb.min.y() - o_.sprawl_y > ba.max.y() ||
+    const Eigen::Vector2d sp = Sprawl(a, b);
+    if (ba.min.x() - sp.x() > bb.max.x() || bb.min.x() - sp.x() > ba.max.x() ||
+        ba.min.y() - sp.y() > bb.max.y() || bb.min.y() - sp.y() > ba.max.y() ||
         !SeparationPossible(t_.stones[a], t_.stones[b])) {
       empty_pairs_.insert({{a, b}, true});
       return std::nullopt;
@@ -616,6 +621,11 @@ class Builder {
 
   Terrain t_;  // a copy: AddStone appends to it
   const PlannerOptions o_;
+  // The sprawl box's half extents in x and y for a stance on stones (a, b) (SprawlExtents).
+  Eigen::Vector2d Sprawl(int a, int b) const {
+    if (o_.course.empty()) return {o_.sprawl_x, o_.sprawl_y};
+    return SprawlExtents(o_, StanceLeftNormal(o_, t_.stones[a].Centroid(), t_.stones[b].Centroid()));
+  }
   std::vector<terrain_io::BoundingBox2d> boxes_;
   std::vector<char> alive_;  // per stone: not removed (RemoveStone)
   StoneGrid grid_;

@@ -62,18 +62,27 @@ std::vector<std::string> ValidatePlan(const terrain_io::Terrain& terrain, const 
     if ((is_left ? s.right_stone != prev.right_stone : s.left_stone != prev.left_stone))
       fail(i, "the stance foot changed stone");
     const Eigen::Vector2d lr = s.left - s.right;
-    if (std::abs(lr.x()) > o.sprawl_x + tol) fail(i, "|x_left - x_right| exceeds sprawl_x");
-    if (std::abs(lr.y()) > o.sprawl_y + tol) fail(i, "|y_left - y_right| exceeds sprawl_y");
-    if (o.lr_margin) {
-      // The heading's left normal at this stance (fixed, or the course's at its stones).
-      Eigen::Vector2d n = StanceLeftNormal(o, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
-      if (!o.course.empty()) {
-        if (s.left_stone < 0 || s.right_stone < 0) {
-          fail(i, "a stance off the stones has no course heading");
-        } else {
-          n = StanceLeftNormal(o, terrain.stones[s.left_stone].Centroid(), terrain.stones[s.right_stone].Centroid());
-        }
+    // The heading's left normal at this stance (fixed, or the course's at its stones).
+    Eigen::Vector2d n = StanceLeftNormal(o, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+    bool has_heading = true;
+    if (!o.course.empty()) {
+      if (s.left_stone < 0 || s.right_stone < 0) {
+        fail(i, "a stance off the stones has no course heading");
+        has_heading = false;
+      } else {
+        n = StanceLeftNormal(o, terrain.stones[s.left_stone].Centroid(), terrain.stones[s.right_stone].Centroid());
       }
+    }
+    if (o.course.empty()) {
+      if (std::abs(lr.x()) > o.sprawl_x + tol) fail(i, "|x_left - x_right| exceeds sprawl_x");
+      if (std::abs(lr.y()) > o.sprawl_y + tol) fail(i, "|y_left - y_right| exceeds sprawl_y");
+    } else if (has_heading) {
+      // The sprawl box turned to the course (PlannerOptions::course).
+      const Eigen::Vector2d t(n.y(), -n.x());
+      if (std::abs(t.dot(lr)) > o.sprawl_x + tol) fail(i, "the feet's distance along the course exceeds sprawl_x");
+      if (std::abs(n.dot(lr)) > o.sprawl_y + tol) fail(i, "the feet's distance across the course exceeds sprawl_y");
+    }
+    if (o.lr_margin && has_heading) {
       if (n.dot(lr) < *o.lr_margin - tol) fail(i, "the left-right margin is violated");
     }
     if (s.left_stone >= 0 && s.right_stone >= 0 &&

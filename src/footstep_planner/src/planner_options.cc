@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "footstep_planner/footstep_plan.h"
+#include "terrain_io/terrain.h"
 
 namespace footstep_planner {
 
@@ -74,19 +75,7 @@ void InRange(double v, double lo, double hi, bool open_low, const char* field, c
 
 Eigen::Vector2d CourseLeftNormal(const std::vector<Eigen::Vector2d>& course, const Eigen::Vector2d& p) {
   if (course.size() < 2) throw std::invalid_argument("CourseLeftNormal: the course needs at least 2 points");
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector2d dir(1, 0);
-  for (size_t i = 0; i + 1 < course.size(); ++i) {
-    const Eigen::Vector2d d = course[i + 1] - course[i];
-    const double len2 = d.squaredNorm();
-    if (len2 <= 0) continue;
-    const double f = std::clamp((p - course[i]).dot(d) / len2, 0.0, 1.0);
-    const double dist = (course[i] + f * d - p).squaredNorm();
-    if (dist < best) {
-      best = dist;
-      dir = d / std::sqrt(len2);
-    }
-  }
+  const Eigen::Vector2d dir = terrain_io::CenterlineDirection(course, p);
   return {-dir.y(), dir.x()};
 }
 
@@ -100,6 +89,13 @@ Eigen::Vector2d StanceLeftNormal(const PlannerOptions& o, const Eigen::Vector2d&
     case Heading::kMinusY: return {1, 0};
   }
   return {0, 1};
+}
+
+Eigen::Vector2d SprawlExtents(const PlannerOptions& o, const Eigen::Vector2d& n) {
+  if (o.course.empty()) return {o.sprawl_x, o.sprawl_y};
+  const Eigen::Vector2d t(n.y(), -n.x());
+  return {std::abs(t.x()) * o.sprawl_x + std::abs(n.x()) * o.sprawl_y,
+          std::abs(t.y()) * o.sprawl_x + std::abs(n.y()) * o.sprawl_y};
 }
 
 void CheckPlannerOptions(const PlannerOptions& o) {

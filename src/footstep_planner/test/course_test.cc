@@ -5,6 +5,7 @@
 // margin to the left of the right foot in the local heading frame, the frame of the course's
 // direction at the stance's stones. The seeds are development seeds (0-5).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -14,6 +15,7 @@
 
 #include "footstep_planner/plan_validator.h"
 #include "footstep_planner/planner.h"
+#include "terrain_io/terrain.h"
 #include "terrain_io/terrain_family.h"
 
 namespace footstep_planner {
@@ -107,6 +109,51 @@ TEST(CourseTest, FixedHeadingBreaksTheLocalMarginOnAUTurn) {
     if (WorstLocalMargin(c, c.centerline, p) < -1e-6) ++broken;
   }
   EXPECT_EQ(broken, found);
+}
+
+// The sprawl box turns with the course (PlannerOptions::course): with spot_pipeline's preferred
+// limits (sprawl 0.3 along x 0.4 across, lr margin 0.3), the +y leg of an L needs the feet 0.3 to
+// 0.4 m apart across the course; the box in x and y allowed at most 0.3 there, so no L course had
+// a plan with them. Checked from the definition at every stance: along the course's heading at
+// the stance's stones |t . (l - r)| <= sprawl_x, across it |n . (l - r)| <= sprawl_y.
+TEST(CourseTest, SprawlBoxTurnsWithTheCourse) {
+  PlannerOptions o;
+  o.sprawl_x = 0.3;
+  o.sprawl_y = 0.4;
+  o.lr_margin = 0.3;
+  int planned = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const auto c = terrain_io::GenerateCourseTerrain({CourseShape::kL, seed});
+    o.course = c.centerline;
+    const FootstepPlan p = PlanFootsteps(c, o);
+    if (!p.is_success()) continue;
+    ++planned;
+    EXPECT_TRUE(ValidatePlan(c, p, o).empty());
+    double along = 0, across = 0;
+    bool turned = false;
+    for (size_t i = 1; i < p.steps.size(); ++i) {
+      const Stance& s = p.steps[i];
+      const Eigen::Vector2d mid = 0.5 * (c.stones[s.left_stone].Centroid() + c.stones[s.right_stone].Centroid());
+      const Eigen::Vector2d t = terrain_io::CenterlineDirection(c.centerline, mid);
+      const Eigen::Vector2d d = s.left - s.right;
+      along = std::max(along, std::abs(t.dot(d)));
+      across = std::max(across, std::abs(t.x() * d.y() - t.y() * d.x()));
+      if (t.y() > 0.99 && std::abs(d.x()) > o.sprawl_x + 1e-6) turned = true;  // beyond the x-y box
+    }
+    EXPECT_LE(along, o.sprawl_x + 1e-6) << "seed " << seed;
+    EXPECT_LE(across, o.sprawl_y + 1e-6) << "seed " << seed;
+    EXPECT_TRUE(turned) << "seed " << seed << ": on the +y leg the feet stay within the x-y box";
+  }
+  // Measured: 1 of seeds 0-5 (a lane pitch of 0.34 m leaves little between the margin 0.3 and
+  // the sprawl 0.4 across); with the box in x and y, 0 of 6.
+  EXPECT_GE(planned, 1);
+  // The box's hull in x and y: the turned box at 45 deg reaches (0.3 + 0.4) / sqrt(2) in each.
+  const Eigen::Vector2d n45(-std::sqrt(0.5), std::sqrt(0.5));
+  const Eigen::Vector2d e = SprawlExtents(o, n45);
+  EXPECT_NEAR(e.x(), 0.7 * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(e.y(), 0.7 * std::sqrt(0.5), 1e-12);
+  o.course.clear();
+  EXPECT_EQ(SprawlExtents(o, n45), Eigen::Vector2d(0.3, 0.4));
 }
 
 TEST(CourseTest, BadCoursesAreRejected) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "spot_kinematics/data.h"
+#include "terrain_io/terrain.h"
 #include "spot_kinematics/kinematics.h"
 
 namespace spot_kinematics {
@@ -709,12 +710,17 @@ class HindSearch {
  public:
   HindSearch(const Model& model, const PairPlan& plan, const Terrain& terrain, const GaitOptions& options,
              GaitResult& res)
-      : options_(options), res_(res), pb_(model, options), s0_(plan.steps.front()) {
+      : options_(options), res_(res), pb_(model, options), s0_(plan.steps.front()),
+        centerline_(terrain.centerline) {
     pb_.SetStartPair(s0_.left, s0_.right);
     FrontSteps fs = FrontStepsOf(plan);
     fronts_ = std::move(fs.steps);
     history_ = std::move(fs.history);
-    const Eigen::Vector2d heading = PlanHeading(plan);
+    // A course that turns: its heading at the start; else the plan's overall heading.
+    const Eigen::Vector2d heading =
+        centerline_.size() >= 2
+            ? terrain_io::CenterlineDirection(centerline_, (0.5 * (s0_.left + s0_.right)).head<2>())
+            : PlanHeading(plan);
     pb_.SetReferenceYaw(std::atan2(heading.y(), heading.x()));
     spacing_ = model.leg(Leg::kFrontLeft).hip_x_origin.x() - model.leg(Leg::kRearLeft).hip_x_origin.x();
     starts_ = StartPairs(s0_, terrain, options, heading, spacing_);
@@ -745,6 +751,7 @@ class HindSearch {
       const Leg front = fs.side == 0 ? Leg::kFrontLeft : Leg::kFrontRight;
       Stance next;
       Failure why;
+      FollowCourse(res_.stances.back().feet);
       const bool stepped = pb_.step(res_.stances.back(), front, fs.foothold, next, why, false) ||
                            pb_.step(res_.stances.back(), front, fs.foothold, next, why, true);
       if (stepped) {
@@ -894,6 +901,7 @@ class HindSearch {
       const Leg hind = L.side == 0 ? Leg::kRearLeft : Leg::kRearRight;
       Stance hs;
       Failure why;
+      FollowCourse(res_.stances.back().feet);
       if (pb_.step(res_.stances.back(), hind,
                    history_[static_cast<std::size_t>(L.side)][static_cast<std::size_t>(opt.c)], hs, why,
                    opt.thorough)) {
@@ -904,6 +912,15 @@ class HindSearch {
       }
     }
     return false;
+  }
+
+  /// With a course: the grid fallback's reference yaw is the course heading at the front feet'
+  /// midpoint (the body follows the turn); without one it stays the plan's overall heading.
+  void FollowCourse(const Feet& feet) {
+    if (centerline_.size() < 2) return;
+    const Eigen::Vector2d mid = (0.5 * (feet[LegIndex(Leg::kFrontLeft)] + feet[LegIndex(Leg::kFrontRight)])).head<2>();
+    const Eigen::Vector2d d = terrain_io::CenterlineDirection(centerline_, mid);
+    pb_.SetReferenceYaw(std::atan2(d.y(), d.x()));
   }
 
   /// After front step j: the catch-up decision for the other hind foot (always succeeds: "no
@@ -917,6 +934,7 @@ class HindSearch {
   GaitResult& res_;
   PhaseBuilder pb_;
   const PlanStep& s0_;
+  const std::vector<Eigen::Vector2d>& centerline_;
   std::vector<FrontStep> fronts_;
   std::array<std::vector<Eigen::Vector3d>, 2> history_;
   double spacing_ = 0.0;

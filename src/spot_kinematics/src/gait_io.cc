@@ -69,6 +69,7 @@ const Stone* Terrain::find(const std::string& name) const {
 Terrain FromTerrainIo(const terrain_io::Terrain& t) {
   Terrain out;
   for (const terrain_io::Stone& s : t.stones) out.stones.push_back({s.name(), s.vertices(), s.z()});
+  out.centerline = t.centerline;
   return out;
 }
 

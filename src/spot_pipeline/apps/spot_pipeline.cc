@@ -7,8 +7,9 @@
 //     [--kp --kd --rate --[no-]feedforward --[no-]posture] [--sim-mu --command-latency
 //     --payload-mass --payload-offset --push --random-push --encoder-noise --gyro-noise ...]
 //     [--terrain-error M --terrain-error-seed S] [--urdf F] [--quiet]
-// Without --terrain: terrain_io::DefaultTerrain(). Writes run/plan.json, plan.svg, gait.json,
-// gait.svg, traj.json (wbc), sim.csv, summary.json and, once the simulation ran, terrain.json
+// Without --terrain: terrain_io::DefaultTerrain(); --course L|S|U [--course-seed N]: a built-in
+// course that turns (terrain_io::GenerateCourseTerrain), whose centreline the plan and gait
+// follow. Writes run/plan.json, plan.svg, gait.json, gait.svg, traj.json (wbc), sim.csv, summary.json and, once the simulation ran, terrain.json
 // (the stones) and replay.html (spot_view: the run in 3-D with plots). The folder is one unit: the run is written
 // into a staging folder beside it (".run.staging-*") and moved into place when it ends; a
 // previous run there is kept as run.prev; a second run on the same --out is refused while the
@@ -30,6 +31,7 @@
 #include <terrain_io/terrain_error.h>
 #include <terrain_io/terrain_file.h>
 #include <spot_sim/cli_options.h>
+#include <terrain_io/terrain_family.h>
 #include <terrain_io/terrain_generator.h>
 #include <spot_kinematics/model.h>
 
@@ -38,6 +40,8 @@
 
 namespace {
 constexpr int kArrived = 0, kInternal = 1, kBadInput = 2, kStageFailed = 3;
+/// --course's default seed: the built-in L course Spot walks (docs/benchmarks_spot_sim.md).
+constexpr unsigned long long kDefaultCourseSeed = 9;
 }
 
 int main(int argc, char** argv) {
@@ -47,7 +51,22 @@ int main(int argc, char** argv) {
   std::string terrain_path, out_dir;
   footstep_planner::PlannerCliOptions planner_cli;
   bool quiet = false;
-  app.add_option("--terrain", terrain_path, "terrain JSON (default: the built-in default terrain)");
+  auto* terrain_opt =
+      app.add_option("--terrain", terrain_path, "terrain JSON (default: the built-in default terrain)");
+  std::string course;
+  unsigned long long course_seed = kDefaultCourseSeed;
+  auto* course_opt =
+      app.add_option("--course", course,
+                     "a built-in course that turns, instead of --terrain: L (90 deg), S or U (180 deg) "
+                     "(terrain_io::GenerateCourseTerrain, narrow stones; the lr margin and the gait "
+                     "follow its centreline)")
+          ->check(CLI::IsMember({"L", "S", "U"}))
+          ->excludes(terrain_opt);
+  app.add_option("--course-seed", course_seed, "the stones of --course (default " +
+                                                   std::to_string(kDefaultCourseSeed) +
+                                                   ": the one Spot is measured to walk)")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(course_opt);
   app.add_option("--out", out_dir, "output folder (created if missing; a previous run in it is kept as <out>.prev)")->required();
   app.add_option("--tracker", o.tracker, "gait (default: the reference from the gait, no WBC; the better measured arrival) or wbc (spot_wbc trajectory)")
       ->check(CLI::IsMember({"wbc", "gait"}))
@@ -107,7 +126,13 @@ int main(int argc, char** argv) {
   terrain_io::Terrain terrain;
   try {
     CheckPipelineOptions(o);
-    if (terrain_path.empty()) {
+    if (!course.empty()) {
+      terrain_io::CourseOptions co;
+      co.shape = *terrain_io::ParseCourseName(course);
+      co.seed = course_seed;
+      terrain = terrain_io::GenerateCourseTerrain(co);
+      o.terrain_source = "<built-in course " + course + ", seed " + std::to_string(course_seed) + ">";
+    } else if (terrain_path.empty()) {
       terrain = terrain_io::DefaultTerrain();
     } else {
       terrain = terrain_io::LoadTerrainFile(terrain_path);

@@ -2,11 +2,14 @@
 // gait reference, Bullet robot with spot_control's tracker) over terrain families x
 // perturbations x trackers, one forked child per run, and an arrival table.
 //
-//   spot_pipeline_robustness [--seeds 1..3] [--families field,narrow,wide,symmetric,heights]
+//   spot_pipeline_robustness [--seeds 1..3] [--families field,narrow,wide,symmetric,heights,
+//                            course-L,course-S,course-U]
 //                            [--perturbations all|nominal,mu0.5,...] [--trackers wbc,gait] [-v]
 //
 // Terrain families: terrain_io::GenerateFamilyTerrain (terrain_io/terrain_family.h, issue 11's
-// ranges: field, narrow, wide, symmetric, heights), the family's seed = the bench's seed.
+// ranges: field, narrow, wide, symmetric, heights), the family's seed = the bench's seed; and the
+// courses that turn (issue 16): course-L, course-S, course-U (terrain_io::GenerateCourseTerrain,
+// narrow stones along a centreline, which the plan's lr margin and the gait follow).
 // Perturbations: nominal; mu0.5 (the simulator's mu 0.5, the planner's unchanged); payload5,
 // payload10 (kg at (0, 0, 0.1) m from the body's CoM, unmodelled); push (100 N lateral, 0.2 s,
 // random time); latency (10 ms command latency); noise (encoders 2 mrad / 0.1 rad/s, gyro
@@ -24,6 +27,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -158,14 +162,34 @@ int main(int argc, char** argv) {
     std::cerr << "spot_pipeline_robustness: bad --seeds '" << seeds_text << "'\n";
     return 2;
   }
-  std::vector<terrain_io::TerrainFamily> families;
+  // A terrain family or a course that turns ("course-L"), by name.
+  struct Family {
+    std::string name;
+    std::optional<terrain_io::TerrainFamily> family;
+    terrain_io::CourseShape course = terrain_io::CourseShape::kL;
+    terrain_io::Terrain Make(std::uint64_t seed) const {
+      if (family) {
+        terrain_io::TerrainFamilyOptions fo;
+        fo.family = *family;
+        fo.seed = seed;
+        return terrain_io::GenerateFamilyTerrain(fo);
+      }
+      terrain_io::CourseOptions co;
+      co.shape = course;
+      co.seed = seed;
+      return terrain_io::GenerateCourseTerrain(co);
+    }
+  };
+  std::vector<Family> families;
   for (const std::string& name : Split(families_text)) {
     const auto f = terrain_io::ParseFamilyName(name);
-    if (f) families.push_back(*f);
-    if (!f) {
-      std::cerr << "spot_pipeline_robustness: unknown family '" << name << "'\n";
+    const auto c = name.rfind("course-", 0) == 0 ? terrain_io::ParseCourseName(name.substr(7)) : std::nullopt;
+    if (!f && !c) {
+      std::cerr << "spot_pipeline_robustness: unknown family '" << name
+                << "' (field, narrow, wide, symmetric, heights, course-L, course-S, course-U)\n";
       return 2;
     }
+    families.push_back({name, f, c.value_or(terrain_io::CourseShape::kL)});
   }
   std::vector<Perturbation> perturbations;
   for (const Perturbation& p : AllPerturbations()) {
@@ -189,8 +213,8 @@ int main(int argc, char** argv) {
   if (!keep) out_root = (fs::temp_directory_path() / ("spot_robustness_" + std::to_string(::getpid()))).string();
 
   std::map<std::string, Cell> cells;  // "family|perturbation|tracker"
-  for (const terrain_io::TerrainFamily family : families) {
-    const std::string fam_name = terrain_io::FamilyName(family);
+  for (const Family& family : families) {
+    const std::string& fam_name = family.name;
     for (const Perturbation& pert : perturbations) {
       for (const std::string& tracker : trackers) {
         for (const std::uint64_t seed : seeds) {
@@ -205,10 +229,7 @@ int main(int argc, char** argv) {
             close(fds[0]);
             RunReport rep;
             try {
-              terrain_io::TerrainFamilyOptions fo;
-              fo.family = family;
-              fo.seed = seed;
-              const terrain_io::Terrain terrain = terrain_io::GenerateFamilyTerrain(fo);
+              const terrain_io::Terrain terrain = family.Make(seed);
               spot_pipeline::PipelineOptions o = base;
               o.tracker = tracker;
               o.terrain_source = fam_name + " seed " + std::to_string(seed);
@@ -292,8 +313,8 @@ int main(int argc, char** argv) {
   std::printf("\n|---|---|");
   for (std::size_t i = 0; i < trackers.size(); ++i) std::printf("---|---|---|---|---|---|");
   std::printf("\n");
-  for (const terrain_io::TerrainFamily family : families) {
-    const std::string fam_name = terrain_io::FamilyName(family);
+  for (const Family& family : families) {
+    const std::string& fam_name = family.name;
     for (const Perturbation& pert : perturbations) {
       std::printf("| %s | %s |", fam_name.c_str(), pert.name.c_str());
       for (const std::string& t : trackers) {

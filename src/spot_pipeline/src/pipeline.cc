@@ -228,7 +228,8 @@ json PipelineJson(const PipelineResult& r, const PipelineOptions& o) {
   j["stages"] = stages;
   j["plan"] = {{"status", r.plan_status}, {"steps", r.plan_steps}, {"cost", r.plan_cost},
                {"lower_bound", r.plan_lower_bound}, {"gap", r.plan_gap},
-               {"violations", r.plan_violations}, {"envelope", r.plan_envelope}};
+               {"violations", r.plan_violations}, {"envelope", r.plan_envelope},
+               {"follows_course", r.plan_follows_course}};
   j["gait"] = {{"stances", r.gait_stances},
                {"message", r.gait_message.empty() ? json(nullptr) : json(r.gait_message)}};
   j["trajectory"] = {{"tracker", r.tracker}, {"wbc_steps", r.wbc_steps},
@@ -429,16 +430,23 @@ bool PlanStage(StageRunner& s, const terrain_io::Terrain& terrain, PlannedSteps*
     return s.Fail("the stones shrunk by plan_shrink " + fmt("%g", options.plan_shrink) + " m: " +
                   e.what());
   }
-  footstep_planner::PlannerOptions planner = options.planner;
+  // A course that turns (the terrain's centreline): the left-right margin follows it unless the
+  // options give a course of their own.
+  auto follow = [&](footstep_planner::PlannerOptions o) {
+    if (o.course.empty()) o.course = out->plan_terrain.centerline;
+    return o;
+  };
+  footstep_planner::PlannerOptions planner = follow(options.planner);
   footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(out->plan_terrain, planner);
   if (!plan.is_success() && options.planner_envelope) {
     // PipelineOptions::planner_envelope: the robot's whole envelope when the preferred
     // limits find no plan.
-    planner = *options.planner_envelope;
+    planner = follow(*options.planner_envelope);
     plan = footstep_planner::PlanFootsteps(out->plan_terrain, planner);
     r.plan_envelope = "robot";
   }
   r.plan_status = gcs::ToString(plan.status);
+  r.plan_follows_course = !planner.course.empty();
   if (!plan.is_success()) {
     return s.Fail("no plan: " + r.plan_status + (plan.message.empty() ? "" : " (" + plan.message + ")"));
   }
@@ -455,7 +463,8 @@ bool PlanStage(StageRunner& s, const terrain_io::Terrain& terrain, PlannedSteps*
   }
   return s.Finish(true, std::to_string(r.plan_steps) + " steps, " + r.plan_status + ", cost " +
                             fmt("%g", r.plan_cost) + ", gap " + fmt("%g", r.plan_gap) +
-                            (r.plan_envelope == "robot" ? " (robot envelope)" : ""));
+                            (r.plan_envelope == "robot" ? " (robot envelope)" : "") +
+                            (r.plan_follows_course ? ", lr margin along the course" : ""));
 }
 
 // ---- the four-foot gait from the pair plan (read back from plan.json, as a user's would be)

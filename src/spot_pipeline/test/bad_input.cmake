@@ -67,6 +67,18 @@ spot_add_cli_test(pipeline_out_under_file EXPECT 2 STDERR "--out" KEEP @DIR@/fil
 spot_add_cli_test(pipeline_out_unwritable EXPECT 2 STDERR "--out" ABSENT /proc/spot_pipeline_run
   COMMAND ${_p} ${_fast} --out /proc/spot_pipeline_run)
 spot_add_cli_test(pipeline_out_dot EXPECT 2 STDERR "--out" COMMAND ${_p} ${_fast} --out @DIR@/.)
+# --course (a built-in course that turns)
+spot_add_cli_test(pipeline_course_unknown EXPECT 2 STDERR "--course" ABSENT @DIR@/run
+  COMMAND ${_p} --course Z --out @DIR@/run)
+spot_add_cli_test(pipeline_course_and_terrain EXPECT 2 STDERR "--course excludes --terrain|--terrain excludes --course"
+  ABSENT @DIR@/run COMMAND ${_p} ${_fast} --course L --out @DIR@/run)
+spot_add_cli_test(pipeline_course_seed_alone EXPECT 2 STDERR "--course-seed requires --course"
+  ABSENT @DIR@/run COMMAND ${_p} --course-seed 3 --out @DIR@/run)
+spot_add_cli_test(pipeline_course_seed_negative EXPECT 2 STDERR "--course-seed"
+  ABSENT @DIR@/run COMMAND ${_p} --course L --course-seed -1 --out @DIR@/run)
+# The built-in L course: Spot arrives (exit 0; about 100 s of walk, ~10 s of simulation).
+spot_add_cli_test(pipeline_course_L_arrives EXPECT 0 STDOUT "Spot ARRIVED"
+  TIMEOUT 300 COMMAND ${_p} --course L --quiet --out @DIR@/run)
 # A failed stage is a result, not an error: exit 3, and the folder says why.
 spot_add_cli_test(pipeline_no_plan EXPECT 3 STDOUT "stage 'plan' failed"
   COMMAND ${_p} ${_fast} --out @DIR@/run)

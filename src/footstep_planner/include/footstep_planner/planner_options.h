@@ -37,8 +37,13 @@ struct PlannerOptions {
   /// on stones (a, b), the direction of the course's segment closest to the midpoint of the two
   /// stones' centroids (StanceLeftNormal). The stance's set then holds n . (l - r) >= delta with
   /// n that heading's left normal: a linear constraint per stone pair, so the graph stays a GCS.
-  /// Only the left-right margin follows it; step and sprawl limits stay in x and y. E.g.
-  /// terrain_io::GenerateCourseTerrain's centreline. Default: empty (the fixed `heading`).
+  /// The sprawl box turns with it: |t . (l - r)| <= sprawl_x along the course's heading t and
+  /// |n . (l - r)| <= sprawl_y across it (with a fixed heading it stays |x_l - x_r| <= sprawl_x,
+  /// |y_l - y_r| <= sprawl_y), so sprawl_x stays the fore-aft and sprawl_y the lateral limit
+  /// through a turn (issue 16: on the +y leg of an L, the world-frame box limited the feet's
+  /// lateral distance to sprawl_x 0.3 while the lr margin asked for >= 0.3). The step box stays
+  /// in x and y. E.g. terrain_io::GenerateCourseTerrain's centreline. Default: empty (the fixed
+  /// `heading`).
   std::vector<Eigen::Vector2d> course;
   CostKind cost = CostKind::kSteps;   ///< default: number of steps
   double sq_weight = 1.0;             ///< w of the steps+sq cost [1/m^2]. Default 1.
@@ -87,6 +92,12 @@ Eigen::Vector2d CourseLeftNormal(const std::vector<Eigen::Vector2d>& course, con
 /// course at their midpoint (PlannerOptions::course).
 Eigen::Vector2d StanceLeftNormal(const PlannerOptions& options, const Eigen::Vector2d& left_centroid,
                                  const Eigen::Vector2d& right_centroid);
+
+/// The half extents in x and y of the sprawl box of a stance whose heading's left normal is n
+/// (StanceLeftNormal): with a course, the axis-aligned hull of the box turned to the course
+/// (|t.x| sprawl_x + |n.x| sprawl_y, |t.y| sprawl_x + |n.y| sprawl_y, t = (n.y, -n.x)); without
+/// one, (sprawl_x, sprawl_y). Every stance has |x_l - x_r| and |y_l - y_r| within them.
+Eigen::Vector2d SprawlExtents(const PlannerOptions& options, const Eigen::Vector2d& left_normal);
 
 /// The largest length option accepted (step, sprawl, margins, separation, step-up): 10 m.
 inline constexpr double kMaxPlannerLength = 10.0;

@@ -73,6 +73,11 @@ struct Stone {
 
 struct Terrain {
   std::vector<Stone> stones;
+  /// The course's centreline (terrain_io::Terrain::centerline, a course that turns), or empty.
+  /// BuildGait places the start's hind feet behind the front feet along its heading at the
+  /// start, and its grid fallback tries the course heading at the front feet; empty: the plan's
+  /// overall heading (first to last front-foot midpoint).
+  std::vector<Eigen::Vector2d> centerline;
   [[nodiscard]] const Stone* find(const std::string& name) const;
 };
 
@@ -160,7 +165,9 @@ struct GaitResult {
 ///
 /// Start: the plan's front feet; the hind feet on the start stones about one hip spacing (front
 /// hip_x.x - rear hip_x.x, from the model; 0.55 to 1.15 spacings are tried) behind the front feet
-/// along the plan's overall heading (nearest stone points, centroids or vertices; behind the
+/// along the course's heading at the start front feet' midpoint (Terrain::centerline; without
+/// one, the plan's overall heading, which on a course that turns points across the turn and
+/// twisted the start stance by 45 deg on an L) (nearest stone points, centroids or vertices; behind the
 /// front foot of their side, left hind left of right hind, min_foot_separation from every foot,
 /// support triangles for the first front swings that hold the CoM margin).
 ///

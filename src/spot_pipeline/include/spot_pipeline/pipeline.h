@@ -67,7 +67,10 @@ class PipelineInputError : public std::invalid_argument {
 /// Every default documented; the defaults are those of each package's CLI pipeline.
 struct PipelineOptions {
   /// Footstep planner, preferred limits: RecommendedPlannerOptions() (step 0.4, sprawl 0.3 x
-  /// 0.4, lr_margin 0.3, heading +x).
+  /// 0.4, lr_margin 0.3, heading +x). On a terrain with a centreline (a course that turns,
+  /// terrain_io::Terrain::centerline) the lr margin follows the course (PlannerOptions::course
+  /// set to the centreline here and in planner_envelope, unless they give a course already),
+  /// and the gait places its start along the course (spot_kinematics::Terrain::centerline).
   footstep_planner::PlannerOptions planner = RecommendedPlannerOptions();
   /// If set and `planner` finds no plan, the plan stage plans again with these limits (default:
   /// RobotEnvelopePlannerOptions(), the robot's whole envelope, docs/planner_envelope.md). Why
@@ -170,6 +173,9 @@ struct PipelineResult {
   std::string plan_status;          ///< gcs status: optimal, feasible, infeasible, ...
   /// "preferred" (PipelineOptions::planner) or "robot" (planner_envelope, after no plan).
   std::string plan_envelope = "preferred";
+  /// The plan's lr margin followed a course (PlannerOptions::course: the terrain's centreline
+  /// or the options' own), not the fixed heading.
+  bool plan_follows_course = false;
   int plan_steps = 0;               ///< footsteps (plan steps after the start)
   double plan_cost = 0.0, plan_lower_bound = 0.0, plan_gap = 0.0;
   std::vector<std::string> plan_violations;  ///< footstep_planner::ValidatePlan (empty = valid)
