@@ -73,6 +73,7 @@ spot_gcs_msgs::msg::SteppingStones ToMsg(const terrain_io::Terrain& t) {
   m.start_left(point(t.start.left.x(), t.start.left.y(), 0));
   m.start_right(point(t.start.right.x(), t.start.right.y(), 0));
   for (const Eigen::Vector2d& g : t.goal) m.goal().push_back(point(g.x(), g.y(), 0));
+  for (const Eigen::Vector2d& c : t.centerline) m.centerline().push_back(point(c.x(), c.y(), 0));
   return m;
 }
 
@@ -86,6 +87,7 @@ terrain_io::Terrain FromMsg(const spot_gcs_msgs::msg::SteppingStones& m) {
   t.start.left = {m.start_left().x(), m.start_left().y()};
   t.start.right = {m.start_right().x(), m.start_right().y()};
   for (const auto& g : m.goal()) t.goal.emplace_back(g.x(), g.y());
+  for (const auto& c : m.centerline()) t.centerline.emplace_back(c.x(), c.y());
   terrain_io::ValidateTerrain(t, "<topic /terrain>");
   return t;
 }

@@ -18,6 +18,7 @@
 #include <terrain_io/terrain_generator.h>
 
 #include "convert.h"
+#include <terrain_io/terrain_family.h>
 #include "dds.h"
 #include "test_util.h"
 
@@ -101,6 +102,10 @@ TEST(Convert, TerrainRoundTrip) {
   }
   EXPECT_EQ(back.start.left, t.start.left);
   EXPECT_EQ(back.goal, t.goal);
+  EXPECT_TRUE(back.centerline.empty());
+  // A course that turns keeps its centreline over the wire.
+  const terrain_io::Terrain course = terrain_io::GenerateCourseTerrain({terrain_io::CourseShape::kL, 9});
+  EXPECT_EQ(FromMsg(ToMsg(course)).centerline, course.centerline);
 }
 
 TEST(Convert, RobotRejectsBadCommands) {

@@ -1,12 +1,14 @@
 // spot_planner_node: /terrain -> GCS footstep plan -> the latched /footstep_plan
 // (spot_gcs_msgs/FootstepPlan) and /plan/front_left_path, /plan/front_right_path (nav_msgs/Path);
 // plans again on every new terrain. The planner options are spot_pipeline's (its recommended
-// envelope, the stones shrunk by --plan-shrink). With --out DIR it writes DIR/plan.json and
+// limits, then the robot envelope if they find no plan, the lr margin and sprawl along the
+// terrain's centreline if it has one, the stones shrunk by --plan-shrink). With --out DIR it writes DIR/plan.json and
 // DIR/plan.svg as spot_pipeline does.
 //   spot_planner_node [--out DIR] [--plan-shrink 0.03] [--once] [--domain N] [--transport ..]
 // Exit 0 when stopped (or after the first plan with --once), 3 no plan (with --once), 4 no
 // terrain within --wait-timeout, 2 bad option, 1 internal error.
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include <footstep_planner/plan_file.h>
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   NodeReport report("planner", c.report);
   try {
     const footstep_planner::PlannerOptions po = spot_pipeline::RecommendedPlannerOptions();
+    const std::optional<footstep_planner::PlannerOptions> envelope = spot_pipeline::PipelineOptions{}.planner_envelope;
     Participant p(MakeParticipantOptions(c, "planner"));
     Reader<spot_gcs_msgs::msg::SteppingStonesPubSubType> terrain_in(p, "/terrain", Qos::kLatched);
     Writer<spot_gcs_msgs::msg::FootstepPlanPubSubType> plan_out(p, "/footstep_plan", Qos::kLatched);
@@ -72,11 +75,22 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "planner: bad /terrain ignored: %s\n", e.what());
       }
       if (!plan_terrain.stones.empty()) {
-        const footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(plan_terrain, po);
+        // A course that turns (the terrain's centreline): the lr margin and sprawl follow it,
+        // as in spot_pipeline.
+        footstep_planner::PlannerOptions course_po = po;
+        if (course_po.course.empty()) course_po.course = plan_terrain.centerline;
+        footstep_planner::FootstepPlan plan = footstep_planner::PlanFootsteps(plan_terrain, course_po);
+        if (!plan.is_success() && envelope) {
+          // spot_pipeline's PipelineOptions::planner_envelope: the robot's whole envelope when
+          // the preferred limits find no plan (every turning course measured needed it).
+          course_po = *envelope;
+          if (course_po.course.empty()) course_po.course = plan_terrain.centerline;
+          plan = footstep_planner::PlanFootsteps(plan_terrain, course_po);
+        }
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         spot_gcs_msgs::msg::FootstepPlan pm = ToMsg(plan, plan_terrain);
         std::vector<std::string> violations;
-        if (plan.is_success()) violations = footstep_planner::ValidatePlan(plan_terrain, plan, po);
+        if (plan.is_success()) violations = footstep_planner::ValidatePlan(plan_terrain, plan, course_po);
         if (!violations.empty()) {
           pm.status("invalid");
           pm.steps().clear();
@@ -99,7 +113,7 @@ int main(int argc, char** argv) {
           std::filesystem::create_directories(out_dir);
           spot_io::WriteFilesAtomically(
               {{(std::filesystem::path(out_dir) / "plan.json").string(),
-                footstep_planner::PlanToJson(plan, plan_terrain, po)},
+                footstep_planner::PlanToJson(plan, plan_terrain, course_po)},
                {(std::filesystem::path(out_dir) / "plan.svg").string(),
                 footstep_planner::PlanToSvg(plan, plan_terrain)}});
         }

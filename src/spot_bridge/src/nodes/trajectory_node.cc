@@ -106,8 +106,7 @@ int main(int argc, char** argv) {
       }
       terrain_io::Terrain t = FromMsg(tm);
       if (plan_shrink > 0) t = terrain_io::ShrinkTerrain(t, plan_shrink);
-      spot_kinematics::Terrain kt;
-      for (const terrain_io::Stone& s : t.stones) kt.stones.push_back({s.name(), s.vertices(), s.z()});
+      const spot_kinematics::Terrain kt = spot_kinematics::FromTerrainIo(t);  // with its centreline
       const spot_kinematics::PairPlan pair = ToPairPlan(pm);
       const spot_kinematics::GaitResult gait = spot_kinematics::BuildGait(model, pair, kt, po.gait);
       if (!out_dir.empty()) {
