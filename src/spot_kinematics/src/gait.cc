@@ -953,8 +953,21 @@ class HindSearch {
 GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
                      const GaitOptions& options) {
   if (plan.steps.empty()) throw std::invalid_argument("plan has no steps: expected >= 1, got 0");
+  for (double margin : options.preferred_com_margins) {
+    if (!(margin > options.com_margin)) continue;
+    GaitOptions preferred = options;
+    preferred.com_margin = margin;
+    preferred.preferred_com_margins.clear();
+    GaitResult res;
+    HindSearch(model, plan, terrain, preferred, res).Run();
+    if (res.is_success()) {
+      res.com_margin = margin;
+      return res;
+    }
+  }
   GaitResult res;
   HindSearch(model, plan, terrain, options, res).Run();
+  res.com_margin = options.com_margin;
   return res;
 }
 

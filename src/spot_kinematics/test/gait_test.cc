@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <limits>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -182,6 +183,70 @@ TEST(Gait, PlannerDefaultsWithoutLrMarginAreReported) {
   EXPECT_TRUE(std::regex_search(g.message, std::regex("front_left and front_right footholds closer than")))
       << g.message;
   EXPECT_FALSE(g.stances.empty());  // the partial gait up to the failure
+}
+
+/// The smallest CoM margin of a gait's support phases, recomputed here (FK of the support
+/// pose with the lift-off and touch-down configurations, the triangle of the three stance feet).
+double MinSupportComMargin(const GaitResult& g) {
+  const Model& m = SpotModel();
+  Data d(m);
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < g.stances.size(); ++k) {
+    const Stance& s = g.stances[k];
+    std::array<Eigen::Vector2d, 3> tri;
+    int n = 0;
+    for (Leg leg : kAllLegs) {
+      if (leg != *s.swing) tri[n++] = s.feet[LegIndex(leg)].head<2>();
+    }
+    for (const Vector12d& q : {s.support->q_liftoff, s.support->q_touchdown}) {
+      const Eigen::Vector3d c = CenterOfMass(m, d, s.support->body.transform(), q);
+      least = std::min(least, TriangleMargin(c.head<2>(), tri[0], tri[1], tri[2]));
+    }
+  }
+  return least;
+}
+
+// GaitOptions::preferred_com_margins: on the default terrain's recommended plan the gait with
+// com_margin 0.04 swings with the CoM 4.1 cm inside a support triangle; preferring 0.07 builds
+// another gait (other hind choices) whose every swing keeps the CoM >= 7 cm inside.
+TEST(Gait, PreferredComMarginBuildsTheGaitWithTheLargerMargin) {
+  const Terrain t = LoadTerrain(kData + "/default_terrain.json");
+  const PairPlan p = LoadPlan(kData + "/default_plan_recommended.json", &t);
+  GaitOptions plain;
+  plain.com_margin = 0.04;
+  const GaitResult g0 = BuildGait(SpotModel(), p, t, plain);
+  ASSERT_TRUE(g0.is_success()) << g0.message;
+  EXPECT_EQ(g0.com_margin, 0.04);
+  EXPECT_LT(MinSupportComMargin(g0), 0.07);
+  GaitOptions preferred = plain;
+  preferred.preferred_com_margins = {0.07, 0.055};
+  const GaitResult g = BuildGait(SpotModel(), p, t, preferred);
+  ASSERT_TRUE(g.is_success()) << g.message;
+  EXPECT_EQ(g.com_margin, 0.07);
+  EXPECT_GE(MinSupportComMargin(g), 0.07 - 1e-9);
+  GaitOptions check = preferred;
+  check.com_margin = 0.07;
+  EXPECT_TRUE(test::ValidGait(SpotModel(), p, t, g, check));
+}
+
+// A preferred margin no gait of the plan can hold is skipped: the gait is the plain one.
+TEST(Gait, PreferredComMarginFallsBackToComMargin) {
+  const Terrain t = LoadTerrain(kData + "/default_terrain.json");
+  const PairPlan p = LoadPlan(kData + "/default_plan_lr_margin_0.2.json", &t);
+  GaitOptions plain;
+  plain.com_margin = 0.04;
+  const GaitResult g0 = BuildGait(SpotModel(), p, t, plain);
+  ASSERT_TRUE(g0.is_success()) << g0.message;
+  GaitOptions preferred = plain;
+  preferred.preferred_com_margins = {0.3, 0.02};  // 0.3: no triangle holds it; 0.02 < com_margin: skipped
+  const GaitResult g = BuildGait(SpotModel(), p, t, preferred);
+  ASSERT_TRUE(g.is_success()) << g.message;
+  EXPECT_EQ(g.com_margin, 0.04);
+  ASSERT_EQ(g.stances.size(), g0.stances.size());
+  for (std::size_t k = 0; k < g.stances.size(); ++k) {
+    for (int l = 0; l < kNumLegs; ++l) EXPECT_EQ(g.stances[k].feet[l], g0.stances[k].feet[l]) << k;
+  }
+  EXPECT_GE(MinSupportComMargin(g), 0.04 - 1e-9);
 }
 
 // The checker itself: each corruption of a valid gait must be caught.

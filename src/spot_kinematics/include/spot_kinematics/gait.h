@@ -122,6 +122,16 @@ struct GaitOptions {
   /// Revisits of earlier hind-foot choices (and of the initial hind spacing) allowed before the
   /// gait is declared unbuildable.
   int max_backtracks = 128;
+  /// m: CoM margins preferred to com_margin, tried in the order given (margins <= com_margin are
+  /// skipped): BuildGait() builds the whole gait with the first one that succeeds, and with
+  /// com_margin only if none does (GaitResult::com_margin says which). Empty (default): com_margin
+  /// alone. Why: the hind-foot search takes the first choice whose support phases hold
+  /// com_margin, so a gait built with 0.04 m swings with the CoM 4-5 cm inside its triangle where
+  /// other choices (catch-up steps, other hind footholds) allow 7 cm; in the simulator the
+  /// body then tips over the triangle's edge during the swing (issue 12: development seeds
+  /// 3000-3009, the flat families: 14 of 14 terrains whose gait builds with 0.07 m arrive, 19 of
+  /// 32 with 0.04 m; docs/benchmarks_spot_sim.md).
+  std::vector<double> preferred_com_margins;
 };
 
 /// The body pose held while a foot swings into a stance.
@@ -158,6 +168,9 @@ struct GaitResult {
   int hind_steps_skipped = 0;   ///< front steps not followed by a hind step (none reachable)
   int backtracks = 0;           ///< earlier hind-foot choices revisited by the search
   int catch_up_steps = 0;       ///< hind steps of the side opposite the front step (see BuildGait)
+  /// m: the CoM margin the gait was built with (one of GaitOptions::preferred_com_margins, else
+  /// GaitOptions::com_margin; on failure com_margin): every support phase's margin is >= it.
+  double com_margin = 0.0;
   [[nodiscard]] bool is_success() const { return status == GaitStatus::kSuccess; }
 };
 
@@ -184,6 +197,10 @@ struct GaitResult {
 ///
 /// On failure the result names the deepest plan step reached, its swing foot and the reason, and
 /// keeps the stances built on the way there.
+///
+/// With GaitOptions::preferred_com_margins the whole search above runs with each preferred
+/// margin in turn, then with com_margin; the first gait built is returned (failures: the
+/// com_margin attempt's).
 [[nodiscard]] GaitResult BuildGait(const Model& model, const PairPlan& plan, const Terrain& terrain,
                                    const GaitOptions& options = {});
 
