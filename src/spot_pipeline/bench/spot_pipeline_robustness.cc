@@ -299,10 +299,17 @@ int main(int argc, char** argv) {
               "time some joint is at >= 98 %% of its limit; slip = median of the per-run max slip "
               "[mm]; drift = median final estimator position error [mm] (simulated runs)\n\n",
               seeds.size(), seeds_text.c_str());
-  std::printf("crawl: com-margin %.3f, max-crouch %.3f, support-com-margin %.3f, swing %.2f s x "
+  std::string preferred;
+  for (double m : base.gait.preferred_com_margins) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%s%.3f", preferred.empty() ? "" : ",", m);
+    preferred += buf;
+  }
+  std::printf("crawl: com-margin %.3f (preferred %s), max-crouch %.3f, support-com-margin %.3f, swing %.2f s x "
               "%.3f m, shift >= %.2f s, pre-swing hold %.2f s, zmp excursion %.3f m, support torque ratio %.2f, "
               "swing clearance %.3f m (bulge <= %.3f m); kp %.0f kd %.0f\n\n",
-              base.gait.com_margin, base.gait.max_crouch, base.gait_trajectory.support_com_margin,
+              base.gait.com_margin, preferred.empty() ? "none" : preferred.c_str(),
+              base.gait.max_crouch, base.gait_trajectory.support_com_margin,
               base.gait_trajectory.swing_duration, base.gait_trajectory.swing_height,
               base.gait_trajectory.shift_duration, base.gait_trajectory.pre_swing_hold,
               base.gait_trajectory.zmp_excursion, base.gait_trajectory.support_torque_ratio,

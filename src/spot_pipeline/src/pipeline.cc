@@ -97,6 +97,9 @@ const StageResult* PipelineResult::stage(const std::string& name) const {
 spot_kinematics::GaitOptions DefaultPipelineGaitOptions() {
   spot_kinematics::GaitOptions g;
   g.com_margin = 0.04;
+  // The whole gait with the CoM 7 cm, else 5.5 cm, inside every support triangle where the plan
+  // allows it (GaitOptions::preferred_com_margins; docs/benchmarks_spot_sim.md, issue 12).
+  g.preferred_com_margins = {0.07, 0.055};
   return g;
 }
 
@@ -117,6 +120,11 @@ spot_control::GaitTrajectoryOptions DefaultPipelineGaitTrajectoryOptions() {
 }
 
 std::string CheckCrawlOptionRanges(const PipelineOptions& o) {
+  for (double m : o.gait.preferred_com_margins) {
+    const std::string problem = spot_io::CheckOptionRange(
+        {"gait: preferred_com_margins (--preferred-com-margins)", m, 0, 1, "m"});
+    if (!problem.empty()) return problem;
+  }
   return spot_io::CheckOptionRanges({
       {"gait: com_margin (--com-margin)", o.gait.com_margin, 0, 1, "m"},
       {"gait: max_crouch (--max-crouch)", o.gait.max_crouch, 0, 0.15, "m"},
@@ -231,6 +239,7 @@ json PipelineJson(const PipelineResult& r, const PipelineOptions& o) {
                {"violations", r.plan_violations}, {"envelope", r.plan_envelope},
                {"follows_course", r.plan_follows_course}};
   j["gait"] = {{"stances", r.gait_stances},
+               {"com_margin", r.gait_com_margin},
                {"message", r.gait_message.empty() ? json(nullptr) : json(r.gait_message)}};
   j["trajectory"] = {{"tracker", r.tracker}, {"wbc_steps", r.wbc_steps},
                      {"wbc_converged", r.wbc_converged}, {"wbc_failed", r.wbc_failed},
@@ -264,6 +273,7 @@ json PipelineJson(const PipelineResult& r, const PipelineOptions& o) {
                    {"time_limit", std::isfinite(o.planner.solve.time_limit)
                                       ? json(o.planner.solve.time_limit) : json(nullptr)}}},
       {"gait", {{"height", o.gait.body.height}, {"com_margin", o.gait.com_margin},
+                {"preferred_com_margins", o.gait.preferred_com_margins},
                 {"max_crouch", o.gait.max_crouch}}},
       {"gait_reference", {{"support_com_margin", o.gait_trajectory.support_com_margin},
                           {"support_torque_ratio", o.gait_trajectory.support_torque_ratio},
@@ -479,6 +489,7 @@ bool GaitStage(StageRunner& s, const PlannedSteps& plan, BuiltGait* out) {
   out->gait = spot_kinematics::BuildGait(out->model, pair, out->kterrain, options.gait);
   const spot_kinematics::GaitResult& gait = out->gait;
   r.gait_stances = static_cast<int>(gait.stances.size());
+  r.gait_com_margin = gait.com_margin;
   s.Write("gait.json", spot_kinematics::GaitToJson(out->model, gait) + "\n");
   s.Write("gait.svg", spot_kinematics::GaitToSvg(out->model, gait, out->kterrain));
   if (!gait.is_success()) {
@@ -487,7 +498,8 @@ bool GaitStage(StageRunner& s, const PlannedSteps& plan, BuiltGait* out) {
   }
   return s.Finish(true, std::to_string(r.gait_stances) + " stances (" +
                             std::to_string(gait.hind_steps_skipped) + " hind steps skipped, " +
-                            std::to_string(gait.catch_up_steps) + " catch-up steps)");
+                            std::to_string(gait.catch_up_steps) + " catch-up steps, CoM margin " +
+                            fmt("%g", gait.com_margin) + " m)");
 }
 
 /// The WBC reference: one Ipopt problem per step, then the dense trajectory (traj.json).

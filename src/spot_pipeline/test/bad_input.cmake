@@ -40,7 +40,8 @@ set(_opts
   "random_push_huge|--random-push|1e12" "random_push_duration_huge|--random-push-duration|1e9"
   "terrain_error_huge|--terrain-error|1e9" "terrain_error_nan|--terrain-error|nan"
   "terrain_error_seed_negative|--terrain-error-seed|-1" "sensor_seed_negative|--sensor-seed|-1"
-  "heading|--heading|+z" "tracker|--tracker|wcb")
+  "heading|--heading|+z" "tracker|--tracker|wcb" "preferred_com_margins_huge|--preferred-com-margins|0.07,5"
+  "preferred_com_margins_nan|--preferred-com-margins|nan")
 foreach(_o IN LISTS _opts)
   string(REPLACE "|" ";" _o "${_o}")
   list(GET _o 0 _name)

@@ -17,6 +17,11 @@ inline void AddCrawlCliOptions(CLI::App& app, PipelineOptions& o) {
   app.add_option("--com-margin", o.gait.com_margin,
                  "gait: m, CoM inside the support triangle of every swing, in [0, 1]")
       ->capture_default_str();
+  app.add_option("--preferred-com-margins", o.gait.preferred_com_margins,
+                 "gait: m, CoM margins tried before --com-margin, in order, comma separated (each in [0, 1]; "
+                 "those <= --com-margin are skipped, so 0 turns them off)")
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--max-crouch", o.gait.max_crouch,
                  "gait: m, how far a support pose may lower the body, in [0, 0.15]")
       ->capture_default_str();

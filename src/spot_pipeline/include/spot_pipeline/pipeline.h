@@ -51,6 +51,12 @@ class PipelineInputError : public std::invalid_argument {
 /// 0.05 (support_com_margin) and on 6 with 0.04 / 0.08; held-out seeds 1000-1009: 3 -> 15 of
 /// 50 with the torque ratio below (docs/benchmarks_spot_sim.md); most falls with the smaller margins
 /// tipped over the diagonal of the two loaded feet while the third stance foot unloaded.
+/// preferred_com_margins {0.07, 0.055}: the whole gait is built with the CoM 7 cm (else 5.5 cm)
+/// inside every support triangle when the plan allows it, 4 cm only when neither builds. The
+/// 4 cm gaits swung with the CoM 2-3 cm inside the support triangle in the simulator where
+/// they tipped (the reference 3 cm; the stance feet roll and the body lags); development seeds
+/// 3000-3009 of field, narrow, wide, symmetric: 19 -> 25 of 32 simulated terrains arrived
+/// (docs/benchmarks_spot_sim.md, issue 12).
 [[nodiscard]] spot_kinematics::GaitOptions DefaultPipelineGaitOptions();
 
 /// spot_control's GaitTrajectoryOptions with support_com_margin 0.08 m (not 0.05),
@@ -86,7 +92,7 @@ struct PipelineOptions {
   /// measured). The success benchmarks use 0.05. 0: plan on the stones as they are.
   double plan_shrink = 0.03;
   /// Crawl gait: DefaultPipelineGaitOptions() (spot_kinematics' defaults, body height 0.45 m,
-  /// with the CoM margin 0.04 m).
+  /// with the CoM margin 0.04 m and the preferred margins 0.07, 0.055 m).
   spot_kinematics::GaitOptions gait = DefaultPipelineGaitOptions();
   /// "gait" (default): the reference from the gait (no WBC; seconds instead of ~1.5 s per step).
   /// "wbc": spot_wbc's per-step whole-body trajectory, resampled at `wbc_rate_hz`, is tracked.
@@ -182,6 +188,7 @@ struct PipelineResult {
   // gait
   int gait_stances = 0;
   std::string gait_message;         ///< BuildGait's reason on failure
+  double gait_com_margin = 0.0;     ///< m, the CoM margin the gait was built with (GaitResult)
   // trajectory
   std::string tracker;              ///< "wbc" | "gait"
   int wbc_steps = 0, wbc_converged = 0, wbc_failed = 0;
