@@ -14,8 +14,17 @@ spot_add_library(spot_control
   src/posture_feedback.cc
   src/feedforward.cc
   src/state_estimator.cc
+  src/qp_solver.cc
+  src/centroidal_mpc.cc
   src/tracker.cc)
 target_link_libraries(spot_control PUBLIC Eigen3::Eigen spot_kinematics::spot_kinematics)
+
+# The MPC's solve-time bench (docs/benchmarks_spot_sim.md); spot_io for its clock and quantiles
+# (the bench only: the library does not use it).
+find_package(spot_io 0.1 REQUIRED)
+add_executable(spot_control_mpc_bench bench/mpc_bench.cc)
+target_link_libraries(spot_control_mpc_bench PRIVATE spot_control spot_io::spot_io)
+install(TARGETS spot_control_mpc_bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_control)
 spot_install_package(TARGETS spot_control
@@ -26,6 +35,7 @@ if(BUILD_TESTING)
   spot_add_gtest(spot_control_test
     SOURCES test/trajectory_test.cc test/posture_test.cc test/sensor_data_test.cc
             test/estimator_test.cc test/tracker_test.cc test/swing_clearance_test.cc
+            test/mpc_test.cc
     LIBS spot_control)
   # spot_control and its test program load no Bullet library (ldd: the whole dependency tree),
   # and no spot_control source or header includes a Bullet header.

@@ -8,6 +8,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>spot_common</build_depend>
+  <build_depend>spot_io</build_depend>
   <depend>spot_kinematics</depend>
   <depend>eigen</depend>
   <test_depend>gtest</test_depend>
