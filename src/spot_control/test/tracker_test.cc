@@ -86,5 +86,45 @@ TEST(Tracker, RejectsBadOptions) {
   EXPECT_THROW(TrajectoryTracker(model(), traj, o), std::invalid_argument);
 }
 
+/// The tracker's MPC option: solves at mpc_rate on the estimate, its first forces (zero on a
+/// foot the estimator has not in stance) go into tau_ff = FeedforwardTorque(...) in place of
+/// the reference's, and they carry the robot.
+TEST(TrackerMpc, FeedsTheMpcForcesForward) {
+  const JointTrajectory traj = OneStep();
+  TrackerOptions o;
+  o.mpc = true;
+  o.mpc_rate = 50.0;
+  o.posture.enabled = false;
+  TrajectoryTracker tr(model(), traj, o);
+  SensorData s;
+  s.q = traj.q.front();
+  s.imu.linear_acceleration = traj.base.front().linear().transpose() * Eigen::Vector3d(0, 0, 9.81);
+  s.foot_contact = {true, true, true, true};
+  tr.reset(traj.base.front(), s);
+  const double t0 = traj.start_time();
+  for (int k = 0; k < 50; ++k) {  // 100 ms of 2 ms samples, standing at the first knot
+    s.time = k * 0.002;
+    const JointCommand& c = tr.update(s, t0 + s.time);
+    ASSERT_TRUE(tr.mpc_forces().has_value()) << k;
+    const auto& f = *tr.mpc_forces();
+    const Vector12d expected = FeedforwardTorque(model(), tr.estimate().pose, s.q, &f, o.gravity);
+    EXPECT_LT((c.tau_ff - expected).lpNorm<Eigen::Infinity>(), 1e-9) << k;
+    Eigen::Vector3d total = Eigen::Vector3d::Zero();
+    for (const auto& fi : f) total += fi;
+    EXPECT_NEAR(total.z(), model().total_mass * o.gravity, 0.1 * model().total_mass * o.gravity) << k;
+    EXPECT_LT(total.head<2>().norm(), 30.0) << k;
+  }
+  EXPECT_EQ(tr.mpc_stats().solves, 5);  // every 20 ms of the robot's clock
+  EXPECT_EQ(tr.mpc_stats().failures, 0);
+  // Without the option: no MPC, the reference's forces.
+  TrackerOptions plain = o;
+  plain.mpc = false;
+  TrajectoryTracker tp(model(), traj, plain);
+  tp.reset(traj.base.front(), s);
+  (void)tp.update(s, t0);
+  EXPECT_FALSE(tp.mpc_forces().has_value());
+  EXPECT_EQ(tp.mpc_stats().solves, 0);
+}
+
 }  // namespace
 }  // namespace spot_control

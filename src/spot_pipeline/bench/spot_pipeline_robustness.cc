@@ -5,6 +5,8 @@
 //   spot_pipeline_robustness [--seeds 1..3] [--families field,narrow,wide,symmetric,heights,
 //                            course-L,course-S,course-U]
 //                            [--perturbations all|nominal,mu0.5,...] [--trackers wbc,gait] [-v]
+//                            (trackers: wbc, gait, wbc+mpc, gait+mpc: the reference, and the
+//                            controller's centroidal MPC for the feed-forward forces)
 //
 // Terrain families: terrain_io::GenerateFamilyTerrain (terrain_io/terrain_family.h, issue 11's
 // ranges: field, narrow, wide, symmetric, heights), the family's seed = the bench's seed; and the
@@ -204,8 +206,9 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> trackers = Split(trackers_text);
   for (const std::string& t : trackers) {
-    if (t != "wbc" && t != "gait") {
-      std::cerr << "spot_pipeline_robustness: tracker must be wbc or gait, got '" << t << "'\n";
+    if (t != "wbc" && t != "gait" && t != "wbc+mpc" && t != "gait+mpc") {
+      std::cerr << "spot_pipeline_robustness: tracker must be wbc, gait, wbc+mpc or gait+mpc, got '"
+                << t << "'\n";
       return 2;
     }
   }
@@ -231,7 +234,10 @@ int main(int argc, char** argv) {
             try {
               const terrain_io::Terrain terrain = family.Make(seed);
               spot_pipeline::PipelineOptions o = base;
-              o.tracker = tracker;
+              // "gait+mpc": the gait reference with the centroidal MPC's forces (TrackerOptions::mpc).
+              const std::size_t plus = tracker.find("+mpc");
+              o.tracker = tracker.substr(0, plus);
+              if (plus != std::string::npos) o.control.mpc = true;
               o.terrain_source = fam_name + " seed " + std::to_string(seed);
               Apply(pert.name, seed, &o);
               const spot_pipeline::PipelineResult r = spot_pipeline::RunPipeline(terrain, o, dir);

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <spot_io/cpu_time.h>
+#include <spot_io/stats.h>
 #include <spot_kinematics/data.h>
 #include <spot_kinematics/kinematics.h>
 
@@ -387,7 +388,17 @@ RunResult RunTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOp
     out.command = tracker->update(s, t_ref, hold);
     out.estimate = tracker->estimate();
   };
-  return RunTrajectory(sim, traj, o, local);
+  RunResult res = RunTrajectory(sim, traj, o, local);
+  if (tracker && tracker_options.mpc && tracker->mpc_stats().solves > 0) {
+    const spot_control::MpcTrackerStats& m = tracker->mpc_stats();
+    res.mpc_solves = m.solves;
+    res.mpc_inaccurate = m.inaccurate;
+    res.mpc_failures = m.failures;
+    res.mpc_solve_time_median = spot_io::Quantile(m.solve_times, 0.5);
+    res.mpc_solve_time_p99 = spot_io::Quantile(m.solve_times, 0.99);
+    res.mpc_solve_time_max = spot_io::Quantile(m.solve_times, 1.0);
+  }
+  return res;
 }
 
 RunResult RunTrajectory(Simulator& sim, const JointTrajectory& traj, const RunOptions& o,

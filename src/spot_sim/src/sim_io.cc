@@ -160,6 +160,12 @@ std::string SummaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
   j["real_time_factor_wall"] = r.real_time_factor;
   j["real_time_factor_cpu"] = r.real_time_factor_cpu;
   j["steps"] = r.steps;
+  j["mpc"] = in.tracker.mpc ? json{{"solves", r.mpc_solves}, {"inaccurate", r.mpc_inaccurate},
+                                   {"failures", r.mpc_failures},
+                                   {"solve_time_median", r.mpc_solve_time_median},
+                                   {"solve_time_p99", r.mpc_solve_time_p99},
+                                   {"solve_time_max", r.mpc_solve_time_max}}
+                            : json(nullptr);
   j["inputs"] = {{"gait", in.gait_file}, {"terrain", in.terrain_file}, {"stances", in.stances}};
   const auto& w = sim.world;
   const auto& c = sim.contact;
@@ -196,7 +202,10 @@ std::string SummaryToJson(const RunResult& r, const SimOptions& sim, const RunOp
                       {"posture", k.posture.enabled}, {"posture_gain", k.posture.gain},
                       {"posture_blend_time", k.posture.blend_time},
                       {"estimator_uses_schedule", k.estimator_uses_schedule},
-                      {"estimator_tilt_correction_time", k.estimator.tilt_correction_time}}},
+                      {"estimator_tilt_correction_time", k.estimator.tilt_correction_time},
+                      {"mpc", k.mpc}, {"mpc_rate", k.mpc_rate},
+                      {"mpc_horizon", k.mpc_options.horizon}, {"mpc_dt", k.mpc_options.dt},
+                      {"mpc_mu", k.mpc_options.mu}}},
       {"run", {{"settle_time", run.settle_time}, {"log_rate", run.log_rate},
                {"max_roll_pitch", run.max_roll_pitch}, {"max_height_error", run.max_height_error},
                {"min_body_height", run.min_body_height}, {"landing_delay", run.landing_delay},

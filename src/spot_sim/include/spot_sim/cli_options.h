@@ -101,14 +101,19 @@ inline void AddTrackerCliOptions(CLI::App& app, spot_control::TrackerOptions& t)
       ->capture_default_str();
   app.add_flag("--posture,!--no-posture", t.posture.enabled,
                "controller: body-posture feedback on the estimated pose")->capture_default_str();
+  app.add_flag("--mpc,!--no-mpc", t.mpc,
+               "controller: the feed-forward's contact forces from the centroidal MPC on the estimated state")
+      ->capture_default_str();
+  app.add_option("--mpc-rate", t.mpc_rate, "controller: MPC solves per second (Hz)")->capture_default_str();
 }
 
 /// "" or the problem of a TrackerOptions from the command line. Ranges: --kp [0, 1e5] N m/rad,
-/// --kd [0, 1e4] N m s/rad, --rate [1, 1e4] Hz.
+/// --kd [0, 1e4] N m s/rad, --rate [1, 1e4] Hz, --mpc-rate [1, 1000] Hz.
 inline std::string CheckTrackerCliOptions(const spot_control::TrackerOptions& t) {
   return spot_io::CheckOptionRanges({{"--kp", t.kp, 0, 1e5, "N m/rad"},
                                      {"--kd", t.kd, 0, 1e4, "N m s/rad"},
-                                     {"--rate", t.rate, 1, 1e4, "Hz"}});
+                                     {"--rate", t.rate, 1, 1e4, "Hz"},
+                                     {"--mpc-rate", t.mpc_rate, 1, 1000, "Hz"}});
 }
 
 /// Comma-separated numbers; false on any bad or missing one.

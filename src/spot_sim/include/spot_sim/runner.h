@@ -145,6 +145,11 @@ struct RunResult {
   double real_time_factor = 0.0;       ///< sim_time / wall_time (wall clock)
   double real_time_factor_cpu = 0.0;   ///< sim_time / cpu_time (one core's CPU time)
   long steps = 0;
+  /// The controller's centroidal MPC (TrackerOptions::mpc; in-process tracker only): solves,
+  /// solves that hit the QP's iteration limit, failures (the reference's forces used), and the
+  /// per-solve wall time (s) median, p99, max. Zero without the MPC.
+  int mpc_solves = 0, mpc_inaccurate = 0, mpc_failures = 0;
+  double mpc_solve_time_median = 0.0, mpc_solve_time_p99 = 0.0, mpc_solve_time_max = 0.0;
   std::vector<LogRow> log;
 };
 
