@@ -4,11 +4,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "mcap_format.h"
+
 namespace spot_bridge {
 
 namespace {
-constexpr char kMagic[] = "\x89MCAP0\r\n";  // 8 bytes
-constexpr std::size_t kMagicSize = 8;
+using mcap::kMagic;
+using mcap::kMagicSize;
 
 // A bounded little-endian cursor over one record's body (or the file).
 struct Cursor {

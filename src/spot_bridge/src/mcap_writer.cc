@@ -8,12 +8,14 @@
 
 #include <spot_io/file.h>
 
+#include "mcap_format.h"
 #include "msg_definitions.h"
 
 namespace spot_bridge {
 
 namespace {
-constexpr char kMagic[] = "\x89MCAP0\r\n";  // 8 bytes
+using mcap::kMagic;
+using mcap::kMagicSize;
 enum Op : std::uint8_t {
   kHeader = 0x01, kFooter = 0x02, kSchema = 0x03, kChannel = 0x04, kMessage = 0x05,
   kStatistics = 0x0B, kSummaryOffset = 0x0E, kDataEnd = 0x0F,
@@ -100,7 +102,7 @@ void McapWriter::AddMessage(std::uint16_t channel_id, std::uint64_t log_time, st
 }
 
 std::string McapWriter::finish() {
-  std::string out(kMagic, 8);
+  std::string out(kMagic, kMagicSize);
   {
     std::string h;
     str(h, "ros2");
@@ -172,7 +174,7 @@ std::string McapWriter::finish() {
     u32(f, 0);
     record(out, kFooter, f);
   }
-  out.append(kMagic, 8);
+  out.append(kMagic, kMagicSize);
   finished_ = true;
   return out;
 }

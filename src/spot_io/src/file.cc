@@ -10,11 +10,12 @@
 #include <filesystem>
 #include <utility>
 
+#include "errno_text.h"
+
 namespace spot_io {
+using internal::ErrnoText;
 namespace fs = std::filesystem;
 namespace {
-
-std::string ErrnoText(int error) { return std::strerror(error); }
 
 std::string FolderOf(const std::string& path) {
   const std::string dir = fs::path(path).parent_path().string();

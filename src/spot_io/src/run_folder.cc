@@ -12,7 +12,10 @@
 #include <system_error>
 #include <utility>
 
+#include "errno_text.h"
+
 namespace spot_io {
+using internal::ErrnoText;
 namespace fs = std::filesystem;
 
 struct RunFolder::State {
@@ -34,8 +37,6 @@ struct RunFolder::State {
 };
 
 namespace {
-
-std::string ErrnoText(int error) { return std::strerror(error); }
 
 void SyncFolder(const std::string& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

@@ -8,7 +8,7 @@
 namespace spot_io {
 namespace {
 
-std::string ErrorOf(const std::string& text) {
+std::string JsonErrorOf(const std::string& text) {
   try {
     (void)ParseJson(text, "f.json");
   } catch (const IoError& e) {
@@ -19,19 +19,19 @@ std::string ErrorOf(const std::string& text) {
 
 TEST(Json, ParsesAndLocatesErrors) {
   EXPECT_EQ(ParseJson("{\"a\": [1, 2]}", "f.json")["a"][1], 2);
-  const std::string e = ErrorOf("{\"a\": 1,\n \"b\": }");
+  const std::string e = JsonErrorOf("{\"a\": 1,\n \"b\": }");
   EXPECT_NE(e.find("f.json: invalid JSON at line 2, column 7"), std::string::npos) << e;
-  EXPECT_NE(ErrorOf("").find("f.json: invalid JSON at line 1"), std::string::npos);
-  EXPECT_NE(ErrorOf("[1e400]").find("invalid JSON"), std::string::npos);
-  EXPECT_NE(ErrorOf("[NaN]").find("invalid JSON"), std::string::npos);
-  EXPECT_NE(ErrorOf("{\"a\": \"\xff\"}").find("invalid JSON"), std::string::npos);
+  EXPECT_NE(JsonErrorOf("").find("f.json: invalid JSON at line 1"), std::string::npos);
+  EXPECT_NE(JsonErrorOf("[1e400]").find("invalid JSON"), std::string::npos);
+  EXPECT_NE(JsonErrorOf("[NaN]").find("invalid JSON"), std::string::npos);
+  EXPECT_NE(JsonErrorOf("{\"a\": \"\xff\"}").find("invalid JSON"), std::string::npos);
 }
 
 // Deeply nested input is parsed and destroyed without recursion (nlohmann 3.11).
 TEST(Json, DeepNestingDoesNotOverflowTheStack) {
   const std::string deep = std::string(200000, '[') + std::string(200000, ']');
   EXPECT_NO_THROW((void)ParseJson(deep, "deep.json"));
-  EXPECT_NE(ErrorOf(std::string(200000, '[')).find("invalid JSON"), std::string::npos);
+  EXPECT_NE(JsonErrorOf(std::string(200000, '[')).find("invalid JSON"), std::string::npos);
 }
 
 TEST(Json, WritesNonFiniteAsNull) {

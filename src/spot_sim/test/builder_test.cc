@@ -18,10 +18,7 @@ namespace {
 
 using spot_kinematics::Model;
 
-const Model& model() {
-  static const Model m = spot_kinematics::LoadDefaultModel();
-  return m;
-}
+using test::model;
 
 std::string ReadUrdf() {
   std::ifstream in(spot_kinematics::DefaultUrdfPath());

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 using test::model;
 
-spot_kinematics::GaitResult FlatGait(int n, double step) {
+spot_kinematics::GaitResult FlatGaitResult(int n, double step) {
   return spot_kinematics::BuildGait(model(), spot_kinematics::StraightPairPlan(n, step), test::FlatKinematicsTerrain());
 }
 
@@ -137,7 +137,7 @@ TEST(Cli, WalksAGaitFileAndWritesBothOutputs) {
   const Cli c("ok");
   // One front step (plus the hind step that may follow): multi-step spot_gait gaits can tip over
   // at the first front-right swing (README, known issues).
-  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGait(1, 0.15)));
+  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGaitResult(1, 0.15)));
   terrain_io::SaveTerrainFile(TerrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
                               (c.dir / "t.json").string());
   const std::string d = c.dir.string();
@@ -161,7 +161,7 @@ TEST(Cli, WalksAGaitFileAndWritesBothOutputs) {
 // with the fall time.
 TEST(Cli, FootOffAStoneIsBadInputAndAFallExitsThree) {
   const Cli c("fall");
-  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGait(1, 0.20)));
+  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGaitResult(1, 0.20)));
   terrain_io::SaveTerrainFile(
       TerrainWith({test::square("start", -1.5, 0.42, -1.0, 1.0), test::square("far", 0.75, 2.0, -1.0, 1.0)}, 0.8),
       (c.dir / "t.json").string());
@@ -203,7 +203,7 @@ namespace {
 // the simulator (the summary lists them as used).
 TEST(Cli, RobotOptionsAreCheckedAndApplied) {
   const Cli c("robot_options");
-  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGait(1, 0.15)));
+  c.write("gait.json", spot_kinematics::GaitToJson(model(), FlatGaitResult(1, 0.15)));
   terrain_io::SaveTerrainFile(TerrainWith({test::square("ground", -1.5, 2.0, -1.0, 1.0)}, 0.25),
                               (c.dir / "t.json").string());
   const std::string d = c.dir.string();

@@ -9,11 +9,12 @@
 #include "spot_wbc/constraints/contact_constraints.h"
 #include "spot_wbc/constraints/dynamics_constraints.h"
 #include "spot_wbc/constraints/kinematic_constraints.h"
+#include "infinity.h"
 
 namespace spot_wbc {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using internal::kInf;
 
 std::vector<int> range(int first, int count) {
   std::vector<int> v(static_cast<std::size_t>(count));

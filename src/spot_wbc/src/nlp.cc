@@ -7,11 +7,12 @@
 #include "spot_wbc/nlp/cost_term.h"
 #include "spot_wbc/nlp/problem.h"
 #include "spot_wbc/nlp/variable_set.h"
+#include "infinity.h"
 
 namespace spot_wbc::nlp {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using internal::kInf;
 }
 
 VariableSet::VariableSet(std::string name, int size) : name_(std::move(name)) {

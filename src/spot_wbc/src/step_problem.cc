@@ -13,11 +13,12 @@
 #include "spot_wbc/constraints/dynamics_constraints.h"
 #include "spot_wbc/constraints/kinematic_constraints.h"
 #include "spot_wbc/rotation.h"
+#include "infinity.h"
 
 namespace spot_wbc {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using internal::kInf;
 constexpr double kPi = 3.14159265358979323846;
 using Vector18 = Eigen::Matrix<double, 18, 1>;
 

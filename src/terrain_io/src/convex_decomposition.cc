@@ -18,6 +18,7 @@
 #include <boost/geometry/geometries/multi_polygon.hpp>
 
 #include "convex_polygon.h"
+#include "option_check.h"
 
 namespace terrain_io {
 namespace {
@@ -30,9 +31,7 @@ using BRing = bg::model::ring<BPoint, false, true>;
 
 Eigen::Vector2d ToEigen(const BPoint& p) { return Eigen::Vector2d(p.x(), p.y()); }
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
+using internal::Cross;
 
 BRing ToRing(const std::vector<Eigen::Vector2d>& points) {
   BRing ring;
@@ -150,14 +149,12 @@ struct Part {
   double area{0.0};
 };
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("ConvexDecompositionOptions: " + what);
-}
 
 }  // namespace
 
 ConvexDecomposition DecomposeConvex(const PolygonWithHoles& polygon,
                                     const ConvexDecompositionOptions& options) {
+  const internal::OptionCheck Require("ConvexDecompositionOptions");
   Require(std::isfinite(options.concavity_tolerance) && options.concavity_tolerance >= 0,
           "concavity_tolerance = " + internal::FormatDouble(options.concavity_tolerance) +
               " must be finite and >= 0");

@@ -12,10 +12,6 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 // The intersection of the lines of h1 and h2, or fallback if they are (nearly) parallel.
 Eigen::Vector2d IntersectLines(const Halfplane& h1, const Halfplane& h2,
                                const Eigen::Vector2d& fallback) {

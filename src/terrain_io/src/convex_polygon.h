@@ -10,6 +10,13 @@
 
 namespace terrain_io::internal {
 
+inline constexpr double kPi = 3.14159265358979323846;
+
+/// The z component of the cross product a x b (positive if b is CCW of a).
+[[nodiscard]] inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
 /// Why a polygon is not an acceptable convex polygon; vertex is the offending input index or -1.
 struct PolygonProblem {
   std::string message;

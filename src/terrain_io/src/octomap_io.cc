@@ -19,6 +19,8 @@
 
 #include "atomic_file.h"
 #include "convex_polygon.h"
+#include "option_check.h"
+#include "wall_clock.h"
 
 namespace terrain_io {
 namespace {
@@ -31,9 +33,7 @@ constexpr int kTreeDepth = 16;                 // OctoMap's fixed tree depth.
 constexpr std::int64_t kKeyOffset = 1 << 15;   // Key of the cell whose lower corner is at 0.
 
 using Clock = std::chrono::steady_clock;
-double MillisecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using internal::MillisecondsSince;
 
 // An istream over bytes we own elsewhere (no copy of a possibly large buffer).
 class MemoryBuffer final : public std::streambuf {
@@ -534,9 +534,6 @@ OctomapHeightMap ReadOctomapHeightMap(const std::string& path, const OctomapRead
 
 namespace {
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("WriteStonesOctomap: " + what);
-}
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -554,6 +551,7 @@ struct SceneGrid {
 
 // Checks the options and the scene's extent; throws std::invalid_argument.
 SceneGrid ComputeSceneGrid(const std::vector<Stone>& stones, const OctomapWriteOptions& o) {
+  const internal::OptionCheck Require("WriteStonesOctomap");
   Require(!stones.empty(), "there are no stones");
   Require(std::isfinite(o.resolution) && o.resolution >= 0.001 && o.resolution <= 1.0,
           "resolution = " + FormatDouble(o.resolution) + " must be in [0.001, 1]");
@@ -620,6 +618,7 @@ std::uint64_t EstimateOctomapWriteBytes(const std::vector<Stone>& stones,
 
 OctomapWriteStats WriteStonesOctomap(const std::vector<Stone>& stones,
                                      const OctomapWriteOptions& o, const std::string& path) {
+  const internal::OptionCheck Require("WriteStonesOctomap");
   const std::uint64_t estimate = EstimateOctomapWriteBytes(stones, o);
   Require(estimate <= kMaxOctomapWriteBytes,
           "the scene would need about " + FormatDouble(static_cast<double>(estimate) / (1 << 20)) +

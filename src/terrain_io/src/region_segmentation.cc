@@ -8,15 +8,13 @@
 #include <Eigen/Dense>
 
 #include "convex_polygon.h"
+#include "option_check.h"
 
 namespace terrain_io {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using internal::kPi;
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("SegmentationOptions: " + what);
-}
 
 // Walkability of every cell (see SegmentationOptions::max_slope_deg).
 std::vector<std::uint8_t> WalkableCells(const HeightMap& map, const SegmentationOptions& o,
@@ -82,6 +80,7 @@ std::vector<std::uint8_t> WalkableCells(const HeightMap& map, const Segmentation
 }  // namespace
 
 void CheckSegmentationOptions(const SegmentationOptions& o) {
+  const internal::OptionCheck Require("SegmentationOptions");
   Require(std::isfinite(o.max_step) && o.max_step > 0,
           "max_step = " + internal::FormatDouble(o.max_step) + " must be finite and > 0");
   Require(std::isfinite(o.max_deviation) && o.max_deviation > 0,

@@ -8,22 +8,17 @@
 
 #include "convex_polygon.h"
 #include "terrain_io/region_outline.h"
+#include "option_check.h"
+#include "wall_clock.h"
 
 namespace terrain_io {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double MillisecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using internal::MillisecondsSince;
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("StoneExtractionOptions: " + what);
-}
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
+using internal::Cross;
 
 // Removes, smallest first, convex-polygon vertices closer than tol to the line through their
 // neighbours (each removal cuts a triangle off, so the result is inside the input).
@@ -53,6 +48,7 @@ std::string Format(double x) { return internal::FormatDouble(std::round(x * 1e6)
 }  // namespace
 
 void CheckStoneExtractionOptions(const StoneExtractionOptions& o) {
+  const internal::OptionCheck Require("StoneExtractionOptions");
   Require(std::isfinite(o.margin) && o.margin >= 0,
           "margin = " + internal::FormatDouble(o.margin) + " must be finite and >= 0");
   Require(std::isfinite(o.min_stone_area) && o.min_stone_area >= 0,

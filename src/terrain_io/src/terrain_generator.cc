@@ -10,20 +10,18 @@
 
 #include "convex_polygon.h"
 #include "generator_util.h"
+#include "option_check.h"
 
 namespace terrain_io {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using internal::kPi;
 
 using internal::FormatDouble;
 
 using internal::Rectangle;
 using internal::Uniform01;
 
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("GridTerrainOptions: " + what);
-}
 
 
 std::vector<Eigen::Vector2d> MirrorY(const std::vector<Eigen::Vector2d>& polygon) {
@@ -35,6 +33,7 @@ std::vector<Eigen::Vector2d> MirrorY(const std::vector<Eigen::Vector2d>& polygon
 }  // namespace
 
 void CheckGridTerrainOptions(const GridTerrainOptions& o) {
+  const internal::OptionCheck Require("GridTerrainOptions");
   Require(o.rows >= 1, "rows = " + std::to_string(o.rows) + " must be >= 1");
   Require(o.cols >= 2, "cols = " + std::to_string(o.cols) + " must be >= 2");
   Require(static_cast<long long>(o.rows) * o.cols <= 1000000,
