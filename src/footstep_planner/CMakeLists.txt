@@ -60,7 +60,7 @@ if(BUILD_TESTING)
 endif()
 
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(SPOT_BUILD_BENCHMARKS AND benchmark_FOUND)
   add_executable(footstep_bench bench/footstep_bench.cc)
   target_link_libraries(footstep_bench PRIVATE footstep_planner benchmark::benchmark)
   add_executable(footstep_compare bench/footstep_compare.cc)

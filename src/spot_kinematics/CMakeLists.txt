@@ -49,7 +49,7 @@ if(BUILD_TESTING)
 endif()
 
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(SPOT_BUILD_BENCHMARKS AND benchmark_FOUND)
   add_executable(spot_kinematics_bench bench/spot_kinematics_bench.cc)
   target_link_libraries(spot_kinematics_bench PRIVATE spot_kinematics benchmark::benchmark)
   target_compile_definitions(spot_kinematics_bench PRIVATE

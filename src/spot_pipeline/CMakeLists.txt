@@ -29,19 +29,21 @@ add_executable(spot_pipeline_cli apps/spot_pipeline.cc)
 set_target_properties(spot_pipeline_cli PROPERTIES OUTPUT_NAME spot_pipeline)
 target_link_libraries(spot_pipeline_cli PRIVATE spot_pipeline CLI11::CLI11)
 
-# The success benchmark on random fields (as spot_sim_fields), either tracker.
-add_executable(spot_pipeline_fields bench/spot_pipeline_fields.cc)
-target_link_libraries(spot_pipeline_fields PRIVATE spot_pipeline CLI11::CLI11)
-install(TARGETS spot_pipeline_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The robustness bench: terrain families x perturbations x trackers (docs/benchmarks_spot_sim.md).
-add_executable(spot_pipeline_robustness bench/spot_pipeline_robustness.cc)
-target_link_libraries(spot_pipeline_robustness PRIVATE spot_pipeline CLI11::CLI11)
-install(TARGETS spot_pipeline_robustness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The gait tracker's success benchmark on random fields, without the WBC (docs/benchmarks_spot_sim.md):
-# here and not in spot_sim because it plans with footstep_planner.
-add_executable(spot_sim_fields bench/spot_sim_fields.cc)
-target_link_libraries(spot_sim_fields PRIVATE spot_pipeline CLI11::CLI11)
-install(TARGETS spot_sim_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(SPOT_BUILD_BENCHMARKS)
+  # The success benchmark on random fields (as spot_sim_fields), either tracker.
+  add_executable(spot_pipeline_fields bench/spot_pipeline_fields.cc)
+  target_link_libraries(spot_pipeline_fields PRIVATE spot_pipeline CLI11::CLI11)
+  install(TARGETS spot_pipeline_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The robustness bench: terrain families x perturbations x trackers (docs/benchmarks_spot_sim.md).
+  add_executable(spot_pipeline_robustness bench/spot_pipeline_robustness.cc)
+  target_link_libraries(spot_pipeline_robustness PRIVATE spot_pipeline CLI11::CLI11)
+  install(TARGETS spot_pipeline_robustness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The gait tracker's success benchmark on random fields, without the WBC (docs/benchmarks_spot_sim.md):
+  # here and not in spot_sim because it plans with footstep_planner.
+  add_executable(spot_sim_fields bench/spot_sim_fields.cc)
+  target_link_libraries(spot_sim_fields PRIVATE spot_pipeline CLI11::CLI11)
+  install(TARGETS spot_sim_fields RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/spot_pipeline)
 spot_install_package(TARGETS spot_pipeline spot_pipeline_cli

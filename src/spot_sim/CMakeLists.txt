@@ -53,7 +53,7 @@ if(BUILD_TESTING)
 endif()
 
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(SPOT_BUILD_BENCHMARKS AND benchmark_FOUND)
   add_executable(spot_sim_bench bench/spot_sim_bench.cc)
   target_link_libraries(spot_sim_bench PRIVATE spot_sim benchmark::benchmark)
   target_include_directories(spot_sim_bench PRIVATE test)

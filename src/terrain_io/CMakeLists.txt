@@ -44,8 +44,10 @@ add_executable(terrain_to_octomap apps/terrain_to_octomap.cc)
 target_link_libraries(terrain_to_octomap PRIVATE terrain_io spot_io::spot_io CLI11::CLI11)
 
 # The speed benchmark (not installed): a 10 m x 10 m scene at 2 cm to stones, per stage.
-add_executable(terrain_io_octomap_bench bench/octomap_bench.cc)
-target_link_libraries(terrain_io_octomap_bench PRIVATE terrain_io spot_io::spot_io)
+if(SPOT_BUILD_BENCHMARKS)
+  add_executable(terrain_io_octomap_bench bench/octomap_bench.cc)
+  target_link_libraries(terrain_io_octomap_bench PRIVATE terrain_io spot_io::spot_io)
+endif()
 
 spot_install_package(TARGETS terrain_io terrain_gen octomap_to_terrain terrain_to_octomap
   DEPENDENCIES "Eigen3 3.3 NO_MODULE")

@@ -37,6 +37,9 @@ macro(spot_package)
     endforeach()
   endif()
   option(BUILD_TESTING "Build the tests" ON)
+  # The benchmarks (bench/; docs/benchmarks*.md). scripts/test_sanitize turns them off: they are
+  # no tests, and the Release build of scripts/test builds them.
+  option(SPOT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 endmacro()
 
 function(spot_install_package)
