@@ -14,7 +14,10 @@ if ! command -v clang++ >/dev/null 2>&1; then
   exit 77
 fi
 mkdir -p "$build"
-cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$build/configure.log"
+# Unity build (as scripts/test_sanitize): terrain_io's sources share one parse of Eigen, Boost
+# and nlohmann-json, which is most of the build's time.
+cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_UNITY_BUILD=ON >"$build/configure.log"
 cmake --build "$build" -j2 >"$build/build.log" 2>&1 || { tail -30 "$build/build.log"; exit 1; }
 seeds="$build/seeds"
 rm -rf "$seeds"
