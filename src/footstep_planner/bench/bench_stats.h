@@ -11,20 +11,13 @@
 #include <vector>
 
 #include <spot_io/stats.h>
+#include <spot_io/text.h>
 
 namespace footstep_planner::bench {
 
 /// Linear-interpolated quantile q in [0, 1] of `v` (NaN for none).
 using spot_io::Quantile;
 
-/// "a,b,,c" -> {"a", "b", "c"}.
-inline std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 /// The process's CPU time (CLOCK_PROCESS_CPUTIME_ID), ms.
 inline double CpuMs() {

@@ -47,7 +47,6 @@
 namespace fp = footstep_planner;
 using footstep_planner::bench::CpuMs;
 using footstep_planner::bench::Quantile;
-using footstep_planner::bench::Split;
 
 namespace {
 
@@ -156,10 +155,10 @@ int main(int argc, char** argv) {
     };
     if (a == "--seeds") seeds = std::atoi(next().c_str());
     else if (a == "--first-seed") first = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--families") families = Split(next());
+    else if (a == "--families") families = spot_io::SplitList(next());
     else if (a == "--scaled") {
       scaled.clear();
-      for (const auto& s : Split(next())) scaled.push_back(std::atoi(s.c_str()));
+      for (const auto& s : spot_io::SplitList(next())) scaled.push_back(std::atoi(s.c_str()));
     } else if (a == "--scaled-seeds") scaled_seeds = std::atoi(next().c_str());
     else if (a == "--cbc-every") cbc_every = std::atoi(next().c_str());
     else if (a == "--cbc-limit") cbc_limit = std::atof(next().c_str());
@@ -169,7 +168,7 @@ int main(int argc, char** argv) {
     else if (a == "--moat") moat = true;
     else if (a == "--baseline") baseline = true;
     else if (a == "--reach-boxes") reach_boxes = std::atoi(next().c_str());
-    else if (a == "--courses") courses = Split(next());
+    else if (a == "--courses") courses = spot_io::SplitList(next());
     else if (a == "--course-lr-margin") course_lr_margin = std::atof(next().c_str());
     else {
       std::fprintf(stderr, "footstep_families: unknown argument %s\n", a.c_str());

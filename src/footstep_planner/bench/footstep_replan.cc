@@ -36,7 +36,6 @@
 namespace fp = footstep_planner;
 using footstep_planner::bench::CpuMs;
 using footstep_planner::bench::Quantile;
-using footstep_planner::bench::Split;
 
 namespace {
 
@@ -80,7 +79,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--seeds") seeds = std::atoi(next().c_str());
     else if (a == "--first-seed") first = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--families") families = Split(next());
+    else if (a == "--families") families = spot_io::SplitList(next());
     else if (a == "--edits") edits = std::atoi(next().c_str());
     else if (a == "--kind") kind = next();
     else if (a == "--max-move") max_move = std::atof(next().c_str());

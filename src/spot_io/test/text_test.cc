@@ -17,6 +17,16 @@ TEST(Text, EscapeXml) {
   EXPECT_EQ(EscapeXml("\t\n"), "\t\n");
 }
 
+TEST(Text, SplitList) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(SplitList("a,b,,c"), (V{"a", "b", "c"}));
+  EXPECT_EQ(SplitList(""), V{});
+  EXPECT_EQ(SplitList(",,"), V{});
+  EXPECT_EQ(SplitList(",x,"), V{"x"});
+  EXPECT_EQ(SplitList("field"), V{"field"});
+  EXPECT_EQ(SplitList("1..3;7", ';'), (V{"1..3", "7"}));
+}
+
 TEST(Text, Printable) {
   EXPECT_EQ(Printable("abc"), "abc");
   EXPECT_EQ(Printable("a\nb\x1b[31m"), "a\\x0Ab\\x1B[31m");

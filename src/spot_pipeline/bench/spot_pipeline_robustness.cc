@@ -37,6 +37,7 @@
 
 #include <CLI/CLI.hpp>
 #include <spot_io/stats.h>
+#include <spot_io/text.h>
 #include <spot_sim/benchmark_field.h>
 #include <spot_sim/cli_options.h>
 #include <terrain_io/terrain.h>
@@ -112,15 +113,6 @@ struct Cell {
 /// Median, 0 for no values (an empty cell prints 0).
 double Med(const std::vector<double>& v) { return v.empty() ? 0.0 : spot_io::Median(v); }
 
-std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -183,7 +175,7 @@ int main(int argc, char** argv) {
     }
   };
   std::vector<Family> families;
-  for (const std::string& name : Split(families_text)) {
+  for (const std::string& name : spot_io::SplitList(families_text)) {
     const auto f = terrain_io::ParseFamilyName(name);
     const auto c = name.rfind("course-", 0) == 0 ? terrain_io::ParseCourseName(name.substr(7)) : std::nullopt;
     if (!f && !c) {
@@ -195,7 +187,7 @@ int main(int argc, char** argv) {
   }
   std::vector<Perturbation> perturbations;
   for (const Perturbation& p : AllPerturbations()) {
-    const auto want = Split(perturbations_text);
+    const auto want = spot_io::SplitList(perturbations_text);
     if (perturbations_text == "all" || std::find(want.begin(), want.end(), p.name) != want.end()) {
       perturbations.push_back(p);
     }
@@ -204,7 +196,7 @@ int main(int argc, char** argv) {
     std::cerr << "spot_pipeline_robustness: no known perturbation in '" << perturbations_text << "'\n";
     return 2;
   }
-  const std::vector<std::string> trackers = Split(trackers_text);
+  const std::vector<std::string> trackers = spot_io::SplitList(trackers_text);
   for (const std::string& t : trackers) {
     if (t != "wbc" && t != "gait" && t != "wbc+mpc" && t != "gait+mpc") {
       std::cerr << "spot_pipeline_robustness: tracker must be wbc, gait, wbc+mpc or gait+mpc, got '"
