@@ -287,7 +287,10 @@ int main(int argc, char** argv) {
     }
   }
   if (!terrain.empty() && !fs::is_regular_file(terrain)) {
-    std::cerr << "spot_launch: --terrain: no such file '" << terrain << "'\n";
+    std::error_code ec;
+    const bool exists = fs::exists(terrain, ec);
+    std::cerr << "spot_launch: --terrain: " << (exists ? "not a regular file" : "no such file")
+              << " '" << terrain << "'\n";
     return 2;
   }
   // The run folder is one unit (spot_io::RunFolder, as spot_pipeline's): the nodes write into a

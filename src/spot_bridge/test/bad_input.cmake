@@ -99,8 +99,12 @@ foreach(_c "slash|executable: a bare program name" "twice|name: 'a' twice" "no_e
 endforeach()
 spot_add_cli_test(bridge_launch_description_missing EXPECT 2 STDERR "no_such_launch.json" ABSENT @DIR@/run
   COMMAND ${_launch} no_such_launch ${_ld} --out @DIR@/run)
-spot_add_cli_test(bridge_launch_terrain_missing EXPECT 2 STDERR "--terrain" ABSENT @DIR@/run
+spot_add_cli_test(bridge_launch_terrain_missing EXPECT 2 STDERR "--terrain: no such file" ABSENT @DIR@/run
   COMMAND ${_launch} pipeline ${_ld} --terrain @DIR@/no_such_terrain.json --out @DIR@/run)
+spot_add_cli_test(bridge_launch_terrain_not_a_file EXPECT 2 STDERR "--terrain: not a regular file '/dev/null'"
+  ABSENT @DIR@/run COMMAND ${_launch} pipeline ${_ld} --terrain /dev/null --out @DIR@/run)
+spot_add_cli_test(bridge_launch_terrain_folder EXPECT 2 STDERR "--terrain: not a regular file" ABSENT @DIR@/run
+  COMMAND ${_launch} pipeline ${_ld} --terrain @DIR@ --out @DIR@/run)
 spot_add_cli_test(bridge_launch_kill_malformed EXPECT 2 STDERR "--kill" ABSENT @DIR@/run
   COMMAND ${_launch} pipeline ${_ld} --kill planner --out @DIR@/run)
 spot_add_cli_test(bridge_launch_kill_nan EXPECT 2 STDERR "--kill" ABSENT @DIR@/run
