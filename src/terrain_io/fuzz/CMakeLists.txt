@@ -18,10 +18,13 @@ find_package(octomap REQUIRED)
 find_package(Boost 1.71 REQUIRED)
 
 set(_pkg ${CMAKE_CURRENT_SOURCE_DIR}/..)
-file(GLOB _sources ${_pkg}/src/*.cc)
+# terrain_io reads and writes files through spot_io (the workspace's one reader/writer): its
+# sources are compiled in here too, from the source tree beside terrain_io.
+set(_spot_io ${_pkg}/../spot_io)
+file(GLOB _sources ${_pkg}/src/*.cc ${_spot_io}/src/*.cc)
 set(_san -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(terrain_io_fuzzing STATIC ${_sources})
-target_include_directories(terrain_io_fuzzing PUBLIC ${_pkg}/include)
+target_include_directories(terrain_io_fuzzing PUBLIC ${_pkg}/include ${_spot_io}/include)
 target_link_libraries(terrain_io_fuzzing PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json octomap Boost::headers)
 target_compile_options(terrain_io_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
