@@ -5,7 +5,7 @@ spot_package()
 
 find_package(nlohmann_json 3.2 REQUIRED)
 
-spot_add_library(spot_io src/file.cc src/json.cc src/text.cc src/run_folder.cc
+spot_add_library(spot_io src/file.cc src/json.cc src/text.cc src/split_list.cc src/run_folder.cc
   src/option_range.cc src/cpu_time.cc)
 # json.h hands out nlohmann::json values: nlohmann_json is part of the interface.
 target_link_libraries(spot_io PUBLIC nlohmann_json::nlohmann_json)

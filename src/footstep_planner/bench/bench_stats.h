@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <spot_io/stats.h>
-#include <spot_io/text.h>
+#include <spot_io/split_list.h>
 
 namespace footstep_planner::bench {
 

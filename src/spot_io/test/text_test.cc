@@ -1,4 +1,5 @@
 #include "spot_io/text.h"
+#include "spot_io/split_list.h"
 
 #include <gtest/gtest.h>
 

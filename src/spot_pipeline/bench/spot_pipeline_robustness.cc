@@ -37,7 +37,7 @@
 
 #include <CLI/CLI.hpp>
 #include <spot_io/stats.h>
-#include <spot_io/text.h>
+#include <spot_io/split_list.h>
 #include <spot_sim/benchmark_field.h>
 #include <spot_sim/cli_options.h>
 #include <terrain_io/terrain.h>

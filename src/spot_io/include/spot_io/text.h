@@ -1,12 +1,10 @@
 #pragma once
 /// @file
-/// Text helpers: escaping of untrusted text (stone names, file names) embedded in SVG/XML and in
-/// messages; comma lists of command-line options.
+/// Escaping of untrusted text (stone names, file names) embedded in SVG/XML and in messages.
 
 #include <cstddef>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace spot_io {
 
@@ -19,8 +17,5 @@ namespace spot_io {
 /// \xNN; text longer than max_bytes is cut (at a character boundary) and ends in
 /// "... (N bytes)".
 [[nodiscard]] std::string Printable(std::string_view text, std::size_t max_bytes = 80);
-
-/// The non-empty items of a separated list: "a,b,,c" -> {"a", "b", "c"}; "" -> {}.
-[[nodiscard]] std::vector<std::string> SplitList(std::string_view text, char separator = ',');
 
 }  // namespace spot_io
