@@ -9,6 +9,8 @@
 #include <Eigen/SparseCore>
 #include <spot_kinematics/kinematics.h>
 
+#include "wall_seconds.h"
+
 namespace spot_control {
 
 namespace {
@@ -17,9 +19,7 @@ using Clock = std::chrono::steady_clock;
 using Vector12 = Eigen::Matrix<double, 12, 1>;
 using Matrix12 = Eigen::Matrix<double, 12, 12>;
 
-double Seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
+using internal::Seconds;
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d s;

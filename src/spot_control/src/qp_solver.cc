@@ -10,15 +10,15 @@
 #include <Eigen/Cholesky>
 #include <Eigen/SparseCore>
 
+#include "wall_seconds.h"
+
 namespace spot_control {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
+using internal::Seconds;
 
 std::string SizeMessage(const std::string& what, long expected, long got) {
   return "QpProblem: " + what + " expected " + std::to_string(expected) + ", got " +
